@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(vkscan LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# The CPU reference must round like the kernels, which use `precise`:
+# no fused multiply-adds.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
+
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_program(GLSLC glslc REQUIRED)
+
+# Kernels: GLSL -> SPIR-V words (glslc -mfmt=num) included by host/vk/spirv.cpp.
+# The depfile makes a change to a shaders/shared/ header rebuild its kernels.
+set(SHADERS raster.comp shade.comp resolve.comp peer.vert peer.frag)
+set(SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv)
+file(MAKE_DIRECTORY ${SPIRV_DIR})
+set(SPIRV_INCS)
+foreach(shader ${SHADERS})
+  set(src ${CMAKE_SOURCE_DIR}/shaders/${shader})
+  set(out ${SPIRV_DIR}/${shader}.inc)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${GLSLC} --target-env=vulkan1.2 -O -mfmt=num -I ${CMAKE_SOURCE_DIR}/shaders
+            -MD -MF ${out}.d -MT ${out} -o ${out} ${src}
+    DEPENDS ${src}
+    DEPFILE ${out}.d
+    COMMENT "glslc ${shader}")
+  list(APPEND SPIRV_INCS ${out})
+endforeach()
+
+add_library(vkscan_core STATIC
+  host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/frame.cpp
+  host/image_io.cpp host/obj.cpp host/render.cpp host/setup.cpp
+  host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/graphics_peer.cpp
+  host/vk/gpu_renderer.cpp host/vk/kernel.cpp host/vk/spirv.cpp
+  ${SPIRV_INCS})
+target_include_directories(vkscan_core PUBLIC host PRIVATE ${SPIRV_DIR})
+target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader
+                      CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+
+add_executable(vkscan host/main.cpp)
+target_link_libraries(vkscan PRIVATE vkscan_core)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+// The scalar CPU reference: the same frame, the same spans, depth formula,
+// z-buffer keys and shading functions (shaders/shared/), one pixel at a time.
+#pragma once
+#include "frame.h"
+
+namespace vks {
+
+FrameImages render_cpu(const Frame& frame);
+
+// Number of triangles (or pieces) covering each pixel, for coverage tests:
+// a closed mesh has no holes and no pixel drawn twice on a shared edge.
+std::vector<uint32_t> coverage_count(const Frame& frame);
+
+}  // namespace vks

@@ -1,0 +1,74 @@
+// A frame: what the host's half of the viewing pipeline (seed ch. 19) hands to
+// either backend. MC -> WC -> clip space, per-object box culling, back-face
+// culling by the seed's NPC test, homogeneous clipping, snapping and setup.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "camera.h"
+#include "mesh.h"
+#include "../shaders/shared/raster.h"
+#include "../shaders/shared/shade.h"
+
+namespace vks {
+
+enum class Cull { back, none };
+
+struct FrameSettings {
+  int width = 800, height = 600;
+  Camera camera;
+  Cull cull = Cull::back;
+  glm::vec3 background{0.1f, 0.1f, 0.12f};
+};
+
+struct StageTime {
+  std::string name;
+  double ms;
+};
+
+struct FrameStats {
+  uint64_t triangles_in = 0;
+  uint64_t culled_box = 0;        // in objects whose box lies outside the view volume
+  uint64_t culled_backface = 0;   // the seed's NPC z-component test
+  uint64_t culled_outside = 0;    // triangles outside the view volume in partly visible objects
+  uint64_t clipped = 0;           // triangles that crossed a clip plane
+  uint64_t pieces = 0;            // triangles the clipped ones became
+  uint64_t rasterized = 0;        // triangles and pieces sent to the rasterizer
+  uint64_t jobs = 0;              // raster jobs (bands of rows)
+  std::vector<StageTime> host;    // host stage times
+};
+
+struct Frame {
+  int width = 0, height = 0;
+  glm::vec3 background{0.0f};
+  glm::vec4 eye{0.0f};             // homogeneous WC eye (w = 0: parallel camera)
+  std::vector<RasterTri> tris;     // after setup, possibly several per original triangle
+  std::vector<RasterJob> jobs;     // bands of rows of `tris`
+  std::vector<TriShade> shade;     // per original triangle, indexed by id - 1
+  FrameStats stats;
+};
+
+// What a backend produces for a frame: the z-buffer (depth|inverted id keys),
+// the linear color, the 8-bit sRGB image, the covered-pixel count, and the
+// backend's stage times.
+struct FrameImages {
+  int width = 0, height = 0;
+  std::vector<uint64_t> zbuf;
+  std::vector<glm::vec4> color;
+  std::vector<uint32_t> rgba8;
+  uint64_t covered = 0;
+  std::vector<StageTime> times;
+};
+
+Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings);
+
+// The seed's back-face test (17.1): the face plane (n, -n.a) dotted with the eye,
+// which in NPC is (0, 0, 1, 0); pulled back to WC that is the column
+// inverse(P V) * (0, 0, 1, 0). e >= 0 is a front face.
+double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                  const glm::dvec4& eye_npc_in_wc);
+
+}  // namespace vks

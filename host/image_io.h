@@ -1,0 +1,24 @@
+// Image output. Every file is written to a temporary name beside the target
+// and renamed into place, so a failed or interrupted run leaves no partial file.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vks {
+
+// RGBA8 pixels (row 0 at the top) -> 8-bit RGB PNG.
+void write_png(const std::string& path, int width, int height, const std::vector<uint32_t>& rgba8);
+
+// Linear floats (`channels` 1 or 3 per pixel, row 0 at the top) -> PFM, whose
+// rows are stored bottom to top, little endian (negative scale).
+void write_pfm(const std::string& path, int width, int height, int channels,
+               const std::vector<float>& pixels);
+
+struct PfmImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> pixels;  // row 0 at the top
+};
+PfmImage read_pfm(const std::string& path);
+
+}  // namespace vks

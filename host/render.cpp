@@ -1,0 +1,186 @@
+#include "render.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "cpu_reference.h"
+#include "image_io.h"
+#include "vk/gpu.h"
+
+namespace vks {
+namespace {
+
+constexpr int kCpuMaxDimension = 16384;  // the CPU reference's limit per side
+
+std::string extension(const std::string& path) {
+  return std::filesystem::path(path).extension().string();
+}
+
+// Fails before any work if a file could not be written, so that no output
+// exists at all rather than some of them.
+void check_output(const std::string& what, const std::string& path,
+                  std::initializer_list<const char*> allowed) {
+  bool ok = false;
+  for (const char* ext : allowed) ok |= extension(path) == ext;
+  if (!ok) {
+    std::string list;
+    for (const char* ext : allowed) list += std::string(list.empty() ? "" : ", ") + ext;
+    throw std::invalid_argument(what + " " + path + ": the file type must be one of " + list);
+  }
+  auto dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw std::invalid_argument(what + " " + path + ": folder " + dir.string() + " does not exist");
+}
+
+void write_aov(const std::string& name, const std::string& path, const FrameImages& im) {
+  const size_t n = im.zbuf.size();
+  std::vector<float> v;
+  int channels = 1;
+  if (name == "depth" || name == "ids") {
+    v.resize(n);
+    for (size_t p = 0; p < n; ++p)
+      v[p] = name == "depth" ? key_depth(im.zbuf[p]) : float(key_id(im.zbuf[p]));
+  } else {  // color: linear RGB before the sRGB curve
+    channels = 3;
+    v.resize(n * 3);
+    for (size_t p = 0; p < n; ++p)
+      for (int c = 0; c < 3; ++c) v[p * 3 + c] = im.color[p][c];
+  }
+  if (extension(path) == ".pfm") return write_pfm(path, im.width, im.height, channels, v);
+  // A PNG for a human view: depth and ids scaled to the largest value.
+  float top = 0;
+  for (float x : v) top = std::max(top, x);
+  std::vector<uint32_t> rgba(n);
+  for (size_t p = 0; p < n; ++p) {
+    glm::vec3 c = channels == 3 ? glm::vec3(v[p * 3], v[p * 3 + 1], v[p * 3 + 2])
+                                : glm::vec3(top > 0 ? v[p] / top : 0.0f);
+    rgba[p] = pack_srgb8(c);
+  }
+  write_png(path, im.width, im.height, rgba);
+}
+
+void print_stats(const RenderOptions& o, const std::string& device, const FrameStats& st,
+                 const FrameImages& im, double load_ms) {
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["scene"] = o.scene;
+    j["width"] = o.width;
+    j["height"] = o.height;
+    j["backend"] = o.backend == Backend::gpu ? "gpu" : "cpu";
+    j["device"] = device;
+    j["triangles_in"] = st.triangles_in;
+    j["culled_box"] = st.culled_box;
+    j["culled_backface"] = st.culled_backface;
+    j["culled_outside"] = st.culled_outside;
+    j["clipped"] = st.clipped;
+    j["pieces"] = st.pieces;
+    j["rasterized"] = st.rasterized;
+    j["raster_jobs"] = st.jobs;
+    j["pixels_covered"] = im.covered;
+    j["ms"]["load"] = load_ms;
+    for (auto& t : st.host) j["ms"][t.name] = t.ms;
+    for (auto& t : im.times) j["ms"][t.name] = t.ms;
+    std::printf("%s\n", j.dump().c_str());
+    return;
+  }
+  std::printf("device            %s\n", device.c_str());
+  std::printf("triangles in      %llu\n", (unsigned long long)st.triangles_in);
+  std::printf("culled by box     %llu\n", (unsigned long long)st.culled_box);
+  std::printf("culled back faces %llu\n", (unsigned long long)st.culled_backface);
+  std::printf("culled outside    %llu\n", (unsigned long long)st.culled_outside);
+  std::printf("clipped           %llu (into %llu pieces)\n", (unsigned long long)st.clipped,
+              (unsigned long long)st.pieces);
+  std::printf("rasterized        %llu (%llu jobs)\n", (unsigned long long)st.rasterized,
+              (unsigned long long)st.jobs);
+  std::printf("pixels covered    %llu\n", (unsigned long long)im.covered);
+  std::printf("time load         %.3f ms\n", load_ms);
+  for (auto& t : st.host) std::printf("time %-12s %.3f ms (host)\n", t.name.c_str(), t.ms);
+  for (auto& t : im.times)
+    std::printf("time %-12s %.3f ms (%s)\n", t.name.c_str(), t.ms,
+                o.backend == Backend::gpu ? "gpu" : "cpu");
+}
+
+}  // namespace
+
+Camera resolve_camera(const RenderOptions& o, const Bounds& bounds) {
+  const double aspect = double(o.width) / double(o.height);
+  Camera c = frame_bounds(bounds, aspect, o.fovy.value_or(45.0f));
+  if (o.eye) c.eye = *o.eye;
+  if (o.target) c.target = *o.target;
+  if (o.up) c.up = *o.up;
+  if (o.projection) c.projection = *o.projection;
+  if (c.projection == Projection::parallel) {
+    // The default window shows the whole box at the image's aspect.
+    float r = glm::length(bounds.hi - bounds.lo) * 0.55f;
+    c.window = o.window.value_or(aspect >= 1 ? glm::vec2(2 * r * aspect, 2 * r) : glm::vec2(2 * r, 2 * r / aspect));
+  }
+  if ((o.eye || o.target) && !(o.near && o.far)) {
+    // Fit near and far to the box as seen from the actual eye.
+    glm::vec3 center = (bounds.lo + bounds.hi) * 0.5f;
+    float r = glm::length(bounds.hi - bounds.lo) * 0.5f;
+    glm::vec3 dir = c.target - c.eye;
+    float d = glm::length(dir) > 0 ? glm::dot(center - c.eye, glm::normalize(dir)) : 0.0f;
+    c.far = std::max(d + r * 1.1f, r * 1e-2f);
+    c.near = std::max(d - r * 1.1f, c.far * 1e-4f);
+  }
+  if (o.near) c.near = *o.near;
+  if (o.far) c.far = *o.far;
+  validate(c);
+  return c;
+}
+
+int run_render(const RenderOptions& o) {
+  if (o.width <= 0 || o.height <= 0)
+    throw std::invalid_argument("--width/--height must be positive (got " + std::to_string(o.width) +
+                                " x " + std::to_string(o.height) + ")");
+  check_output("-o", o.output, {".png"});
+  for (auto& [name, path] : o.aovs) {
+    if (name != "depth" && name != "ids" && name != "color")
+      throw std::invalid_argument("--aov " + name + "=" + path + ": unknown AOV (depth, ids, color)");
+    check_output("--aov " + name + "=", path, {".pfm", ".png"});
+  }
+  if (extension(o.scene) != ".obj")
+    throw std::invalid_argument(o.scene + ": unsupported scene type (vkscan reads .obj meshes)");
+
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<Mesh> meshes{load_obj(o.scene)};
+  double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  Bounds bounds;
+  for (auto& m : meshes)
+    for (auto& p : m.positions) bounds.add(p);
+
+  FrameSettings settings;
+  settings.width = o.width, settings.height = o.height;
+  settings.cull = o.cull;
+  settings.camera = resolve_camera(o, bounds);
+
+  std::unique_ptr<Gpu> gpu;
+  int limit = kCpuMaxDimension;
+  if (o.backend == Backend::gpu) {
+    gpu = std::make_unique<Gpu>(GpuOptions{o.device, o.validation});
+    limit = int(gpu->max_image_dimension());
+  }
+  if (o.width > limit || o.height > limit)
+    throw std::invalid_argument("--width/--height " + std::to_string(o.width) + " x " +
+                                std::to_string(o.height) + ": the device allows at most " +
+                                std::to_string(limit) + " per side");
+
+  Frame frame = build_frame(meshes, settings);
+  FrameImages images = gpu ? GpuRenderer(*gpu).render(frame) : render_cpu(frame);
+
+  write_png(o.output, images.width, images.height, images.rgba8);
+  for (auto& [name, path] : o.aovs) write_aov(name, path, images);
+  if (o.stats) print_stats(o, gpu ? gpu->device_name() : "cpu reference", frame.stats, images, load_ms);
+  if (gpu && gpu->validation_messages() > 0) {
+    std::fprintf(stderr, "vkscan: error: %llu validation message(s)\n",
+                 (unsigned long long)gpu->validation_messages());
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace vks

@@ -1,0 +1,63 @@
+#include "setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace vks {
+
+int snap_x(float x, float w, int width) {
+  float half = float(width) * 0.5f;
+  float d = (x / w) * half + half;
+  return int(std::lrint(double(d) * SUBPIXEL_ONE));
+}
+
+int snap_y(float y, float w, int height) {
+  float half = float(height) * 0.5f;
+  float d = (-y / w) * half + half;
+  return int(std::lrint(double(d) * SUBPIXEL_ONE));
+}
+
+bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, RasterTri& out) {
+  int64_t x[3], y[3];
+  double z[3];
+  for (int i = 0; i < 3; ++i) {
+    glm::vec4 c(clip[i]);  // the precision a vertex shader output has
+    x[i] = snap_x(c.x, c.w, width);
+    y[i] = snap_y(c.y, c.w, height);
+    z[i] = double(c.z) / double(c.w);
+  }
+  int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
+  if (area2 == 0) return false;
+  if (area2 < 0) {  // canonical orientation: positive edge functions inside
+    std::swap(x[1], x[2]), std::swap(y[1], y[2]), std::swap(z[1], z[2]);
+    area2 = -area2;
+  }
+  double dx1 = double(x[1] - x[0]), dy1 = double(y[1] - y[0]);
+  double dx2 = double(x[2] - x[0]), dy2 = double(y[2] - y[0]);
+  double dz1 = z[1] - z[0], dz2 = z[2] - z[0];
+  out.x0 = int(x[0]), out.y0 = int(y[0]);
+  out.x1 = int(x[1]), out.y1 = int(y[1]);
+  out.x2 = int(x[2]), out.y2 = int(y[2]);
+  out.z0 = float(z[0]);
+  out.dzdx = float((dz1 * dy2 - dz2 * dy1) / double(area2));
+  out.dzdy = float((dx1 * dz2 - dx2 * dz1) / double(area2));
+  out.id = id;
+  return true;
+}
+
+void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs) {
+  // Pixel x is a candidate if its centre 256x + 128 lies within the box.
+  auto first = [](int lo) { return int(floor_div_pos(int64_t(lo) - SUBPIXEL_HALF + SUBPIXEL_ONE - 1, SUBPIXEL_ONE)); };
+  auto last = [](int hi) { return int(floor_div_pos(int64_t(hi) - SUBPIXEL_HALF, SUBPIXEL_ONE)); };
+  int c0 = std::max(first(std::min({t.x0, t.x1, t.x2})), 0);
+  int c1 = std::min(last(std::max({t.x0, t.x1, t.x2})), width - 1);
+  int r0 = std::max(first(std::min({t.y0, t.y1, t.y2})), 0);
+  int r1 = std::min(last(std::max({t.y0, t.y1, t.y2})), height - 1);
+  if (c0 > c1 || r0 > r1) return;
+  int rows = std::max(1, RASTER_JOB_PIXELS / (c1 - c0 + 1));
+  for (int r = r0; r <= r1; r += rows)
+    jobs.push_back({index, r, std::min(r + rows - 1, r1), c0, c1});
+}
+
+}  // namespace vks

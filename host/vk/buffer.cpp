@@ -1,0 +1,103 @@
+#include "vk/buffer.h"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "vk/check.h"
+
+namespace vks {
+namespace {
+
+uint32_t find_memory(const Context& ctx, uint32_t type_bits, VkMemoryPropertyFlags want) {
+  for (uint32_t i = 0; i < ctx.memory.memoryTypeCount; ++i)
+    if ((type_bits & (1u << i)) && (ctx.memory.memoryTypes[i].propertyFlags & want) == want)
+      return i;
+  return UINT32_MAX;
+}
+
+Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host) {
+  Buffer b;
+  b.size = size < 4 ? 4 : size;
+  if (b.size > ctx.props.limits.maxStorageBufferRange &&
+      (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
+    throw std::runtime_error("a buffer of " + std::to_string(b.size) +
+                             " bytes exceeds the device's storage buffer limit of " +
+                             std::to_string(ctx.props.limits.maxStorageBufferRange) + " bytes");
+  VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bci.size = b.size;
+  bci.usage = usage;
+  VK_CHECK(vkCreateBuffer(ctx.device, &bci, nullptr, &b.buffer));
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(ctx.device, b.buffer, &req);
+  constexpr VkMemoryPropertyFlags visible =
+      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  uint32_t type = UINT32_MAX;
+  if (host) {
+    type = find_memory(ctx, req.memoryTypeBits, visible);
+  } else {
+    type = find_memory(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | visible);
+    if (type == UINT32_MAX)
+      type = find_memory(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  }
+  if (type == UINT32_MAX) throw std::runtime_error("no suitable Vulkan memory type");
+  VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  mai.allocationSize = req.size;
+  mai.memoryTypeIndex = type;
+  VkResult r = vkAllocateMemory(ctx.device, &mai, nullptr, &b.memory);
+  if (r != VK_SUCCESS) {
+    vkDestroyBuffer(ctx.device, b.buffer, nullptr);
+    throw_vk(r, "vkAllocateMemory", __FILE__, __LINE__);
+  }
+  VK_CHECK(vkBindBufferMemory(ctx.device, b.buffer, b.memory, 0));
+  if (ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+    VK_CHECK(vkMapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+  return b;
+}
+
+}  // namespace
+
+Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage) {
+  return make(ctx, size,
+              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                  VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra_usage,
+              false);
+}
+
+void destroy_buffer(Context& ctx, Buffer& b) {
+  if (b.buffer) vkDestroyBuffer(ctx.device, b.buffer, nullptr);
+  if (b.memory) vkFreeMemory(ctx.device, b.memory, nullptr);
+  b = Buffer{};
+}
+
+void upload(Context& ctx, Buffer& b, const void* data, size_t bytes) {
+  if (bytes == 0) return;
+  if (b.mapped) {
+    std::memcpy(b.mapped, data, bytes);
+    return;
+  }
+  Buffer staging = make(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  std::memcpy(staging.mapped, data, bytes);
+  submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+    VkBufferCopy region{0, 0, bytes};
+    vkCmdCopyBuffer(cmd, staging.buffer, b.buffer, 1, &region);
+  });
+  destroy_buffer(ctx, staging);
+}
+
+void download(Context& ctx, const Buffer& b, void* data, size_t bytes) {
+  if (bytes == 0) return;
+  if (b.mapped) {
+    std::memcpy(data, b.mapped, bytes);
+    return;
+  }
+  Buffer staging = make(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+    VkBufferCopy region{0, 0, bytes};
+    vkCmdCopyBuffer(cmd, b.buffer, staging.buffer, 1, &region);
+  });
+  std::memcpy(data, staging.mapped, bytes);
+  destroy_buffer(ctx, staging);
+}
+
+}  // namespace vks

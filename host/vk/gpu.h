@@ -1,0 +1,60 @@
+// The GPU as the rest of vkscan sees it: no Vulkan types cross this header.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "frame.h"
+
+namespace vks {
+
+struct Context;
+
+struct GpuOptions {
+  int device = -1;          // --device N; -1 picks discrete > integrated > virtual > cpu
+  bool validation = false;  // enable VK_LAYER_KHRONOS_validation and count its messages
+};
+
+class Gpu {
+ public:
+  explicit Gpu(const GpuOptions& options);
+  ~Gpu();
+  Gpu(const Gpu&) = delete;
+  Gpu& operator=(const Gpu&) = delete;
+
+  std::string device_name() const;
+  uint32_t max_image_dimension() const;
+  uint64_t validation_messages() const;
+  Context& context() { return *ctx_; }
+
+ private:
+  std::unique_ptr<Context> ctx_;
+};
+
+// The compute path: clear, raster, shade, resolve; one submit, timestamps per stage.
+class GpuRenderer {
+ public:
+  explicit GpuRenderer(Gpu& gpu);
+  ~GpuRenderer();
+  FrameImages render(const Frame& frame);
+
+ private:
+  struct Kernels;
+  Gpu& gpu_;
+  std::unique_ptr<Kernels> k_;
+};
+
+// The peer rasterizer no one here wrote: the same clip-space triangles drawn by
+// the Vulkan graphics pipeline (hardware depth test, GREATER, cleared to 0),
+// returning per pixel the id (1 + index in `clip`, 0 = background) and depth.
+struct PeerImages {
+  std::vector<uint32_t> ids;
+  std::vector<float> depth;
+};
+PeerImages render_peer(Gpu& gpu, const std::vector<glm::vec4>& clip, int width, int height,
+                       bool cull_back);
+
+}  // namespace vks

@@ -1,0 +1,121 @@
+#include <stdexcept>
+
+#include "vk/buffer.h"
+#include "vk/check.h"
+#include "vk/gpu.h"
+#include "vk/kernel.h"
+#include "vk/spirv.h"
+
+namespace vks {
+
+Gpu::Gpu(const GpuOptions& options) : ctx_(std::make_unique<Context>()) {
+  try {
+    create_context(*ctx_, {options.device, options.validation});
+  } catch (...) {
+    destroy_context(*ctx_);
+    throw;
+  }
+}
+Gpu::~Gpu() { destroy_context(*ctx_); }
+std::string Gpu::device_name() const { return ctx_->props.deviceName; }
+uint32_t Gpu::max_image_dimension() const { return ctx_->props.limits.maxImageDimension2D; }
+uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
+
+struct GpuRenderer::Kernels {
+  Kernel raster, shade, resolve;
+};
+
+GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) {
+  Context& ctx = gpu.context();
+  k_->raster = create_kernel(ctx, "raster", spirv::raster(), RASTER_BINDING_COUNT,
+                             sizeof(RasterPush), RASTER_GROUP_SIZE);
+  k_->shade = create_kernel(ctx, "shade", spirv::shade(), SHADE_BINDING_COUNT, sizeof(ShadePush),
+                            SHADE_GROUP_SIZE);
+  k_->resolve = create_kernel(ctx, "resolve", spirv::resolve(), RESOLVE_BINDING_COUNT,
+                              sizeof(ResolvePush), SHADE_GROUP_SIZE);
+}
+
+GpuRenderer::~GpuRenderer() {
+  Context& ctx = gpu_.context();
+  destroy_kernel(ctx, k_->raster);
+  destroy_kernel(ctx, k_->shade);
+  destroy_kernel(ctx, k_->resolve);
+}
+
+FrameImages GpuRenderer::render(const Frame& f) {
+  Context& ctx = gpu_.context();
+  const uint64_t pixels = uint64_t(f.width) * uint64_t(f.height);
+  BufferSet buffers(ctx);
+  Buffer& tris = buffers.add(f.tris.size() * sizeof(RasterTri));
+  Buffer& jobs = buffers.add(f.jobs.size() * sizeof(RasterJob));
+  Buffer& shade = buffers.add(f.shade.size() * sizeof(TriShade));
+  Buffer& zbuf = buffers.add(pixels * sizeof(uint64_t));
+  Buffer& color = buffers.add(pixels * sizeof(glm::vec4));
+  Buffer& image = buffers.add(pixels * sizeof(uint32_t));
+  Buffer& counters = buffers.add(sizeof(uint32_t));
+  upload(ctx, tris, f.tris);
+  upload(ctx, jobs, f.jobs);
+  upload(ctx, shade, f.shade);
+
+  constexpr uint32_t kStamps = 5;
+  VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  qpi.queryCount = kStamps;
+  VkQueryPool queries;
+  VK_CHECK(vkCreateQueryPool(ctx.device, &qpi, nullptr, &queries));
+
+  const RasterPush rp{uint(f.width), uint(f.height), uint(f.jobs.size()), 0};
+  const ShadePush sp{uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+                     f.background.r, f.background.g, f.background.b, 0};
+  const ResolvePush vp{uint(f.width), uint(f.height)};
+  try {
+    submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+      vkCmdResetQueryPool(cmd, queries, 0, kStamps);
+      auto stamp = [&](uint32_t i) {
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, i);
+      };
+      stamp(0);
+      vkCmdFillBuffer(cmd, zbuf.buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
+      vkCmdFillBuffer(cmd, counters.buffer, 0, VK_WHOLE_SIZE, 0);
+      barrier(cmd);
+      stamp(1);
+      dispatch(ctx, cmd, k_->raster, {&tris, &jobs, &zbuf}, rp, f.jobs.size());
+      barrier(cmd);
+      stamp(2);
+      dispatch(ctx, cmd, k_->shade, {&zbuf, &shade, &color, &counters}, sp, pixels);
+      barrier(cmd);
+      stamp(3);
+      dispatch(ctx, cmd, k_->resolve, {&color, &image}, vp, pixels);
+      barrier(cmd);
+      stamp(4);
+    });
+  } catch (...) {
+    vkDestroyQueryPool(ctx.device, queries, nullptr);
+    throw;
+  }
+  uint64_t ticks[kStamps];
+  VkResult r = vkGetQueryPoolResults(ctx.device, queries, 0, kStamps, sizeof(ticks), ticks,
+                                     sizeof(uint64_t),
+                                     VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+  vkDestroyQueryPool(ctx.device, queries, nullptr);
+  VK_CHECK(r);
+
+  FrameImages out;
+  out.width = f.width, out.height = f.height;
+  out.zbuf.resize(pixels);
+  out.color.resize(pixels);
+  out.rgba8.resize(pixels);
+  uint32_t covered = 0;
+  download(ctx, zbuf, out.zbuf.data(), pixels * sizeof(uint64_t));
+  download(ctx, color, out.color.data(), pixels * sizeof(glm::vec4));
+  download(ctx, image, out.rgba8.data(), pixels * sizeof(uint32_t));
+  download(ctx, counters, &covered, sizeof(covered));
+  out.covered = covered;
+  const double ms = ctx.props.limits.timestampPeriod * 1e-6;
+  const char* names[] = {"clear", "raster", "shade", "resolve"};
+  for (uint32_t i = 0; i + 1 < kStamps; ++i)
+    out.times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
+  return out;
+}
+
+}  // namespace vks

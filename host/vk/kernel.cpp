@@ -1,0 +1,95 @@
+#include "vk/kernel.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "vk/check.h"
+
+namespace vks {
+
+Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
+                     uint32_t bindings, uint32_t push_size, uint32_t group_size) {
+  Kernel k;
+  k.name = std::move(name);
+  k.bindings = bindings;
+  k.push_size = push_size;
+  k.group_size = group_size;
+
+  std::vector<VkDescriptorSetLayoutBinding> slots(bindings);
+  for (uint32_t i = 0; i < bindings; ++i)
+    slots[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo dli{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  dli.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  dli.bindingCount = bindings;
+  dli.pBindings = slots.data();
+  VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &dli, nullptr, &k.set_layout));
+
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_size};
+  VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  pli.setLayoutCount = 1;
+  pli.pSetLayouts = &k.set_layout;
+  pli.pushConstantRangeCount = push_size ? 1 : 0;
+  pli.pPushConstantRanges = &range;
+  VK_CHECK(vkCreatePipelineLayout(ctx.device, &pli, nullptr, &k.layout));
+
+  VkShaderModuleCreateInfo smi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  smi.codeSize = spirv.size_bytes();
+  smi.pCode = spirv.data();
+  VkShaderModule module;
+  VK_CHECK(vkCreateShaderModule(ctx.device, &smi, nullptr, &module));
+  VkComputePipelineCreateInfo cpi{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  cpi.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  cpi.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  cpi.stage.module = module;
+  cpi.stage.pName = "main";
+  cpi.layout = k.layout;
+  VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &cpi, nullptr, &k.pipeline);
+  vkDestroyShaderModule(ctx.device, module, nullptr);
+  VK_CHECK(r);
+  return k;
+}
+
+void destroy_kernel(Context& ctx, Kernel& k) {
+  if (k.pipeline) vkDestroyPipeline(ctx.device, k.pipeline, nullptr);
+  if (k.layout) vkDestroyPipelineLayout(ctx.device, k.layout, nullptr);
+  if (k.set_layout) vkDestroyDescriptorSetLayout(ctx.device, k.set_layout, nullptr);
+  k = Kernel{};
+}
+
+void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
+                  std::initializer_list<const Buffer*> buffers, const void* push,
+                  uint32_t push_size, uint64_t invocations) {
+  if (buffers.size() != k.bindings)
+    throw std::logic_error(k.name + ": " + std::to_string(buffers.size()) +
+                           " buffers bound, the kernel declares " + std::to_string(k.bindings));
+  if (push_size != k.push_size)
+    throw std::logic_error(k.name + ": push constants of " + std::to_string(push_size) +
+                           " bytes, the kernel declares " + std::to_string(k.push_size));
+  if (invocations == 0) return;
+  std::vector<VkDescriptorBufferInfo> infos;
+  std::vector<VkWriteDescriptorSet> writes;
+  infos.reserve(buffers.size());
+  for (const Buffer* b : buffers) infos.push_back({b->buffer, 0, VK_WHOLE_SIZE});
+  for (uint32_t i = 0; i < infos.size(); ++i) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstBinding = i;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    w.pBufferInfo = &infos[i];
+    writes.push_back(w);
+  }
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.pipeline);
+  ctx.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.layout, 0, uint32_t(writes.size()),
+                       writes.data());
+  if (push_size) vkCmdPushConstants(cmd, k.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_size, push);
+  uint64_t groups = (invocations + k.group_size - 1) / k.group_size;
+  uint64_t max_x = ctx.props.limits.maxComputeWorkGroupCount[0];
+  uint64_t gx = groups < max_x ? groups : max_x;
+  uint64_t gy = (groups + gx - 1) / gx;
+  if (gy > ctx.props.limits.maxComputeWorkGroupCount[1])
+    throw std::runtime_error(k.name + ": " + std::to_string(invocations) +
+                             " invocations exceed the device's dispatch limits");
+  vkCmdDispatch(cmd, uint32_t(gx), uint32_t(gy), 1);
+}
+
+}  // namespace vks

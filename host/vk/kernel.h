@@ -1,0 +1,43 @@
+// A compute kernel: a pipeline from embedded SPIR-V whose storage buffers are
+// bound with push descriptors (binding i = the i-th buffer passed), and a
+// one-line dispatch that checks the push-constant size and binding count.
+#pragma once
+#include <cstdint>
+#include <initializer_list>
+#include <span>
+#include <string>
+#include <vulkan/vulkan.h>
+
+#include "vk/buffer.h"
+#include "vk/context.h"
+
+namespace vks {
+
+struct Kernel {
+  std::string name;
+  uint32_t bindings = 0;
+  uint32_t push_size = 0;
+  uint32_t group_size = 0;
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
+                     uint32_t bindings, uint32_t push_size, uint32_t group_size);
+void destroy_kernel(Context& ctx, Kernel& k);
+
+// Records one dispatch of `invocations` threads (spread over a 2D grid of groups
+// when it exceeds the 65,535-group limit; kernels index with LINEAR_INVOCATION).
+void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
+                  std::initializer_list<const Buffer*> buffers, const void* push,
+                  uint32_t push_size, uint64_t invocations);
+
+template <class Push>
+void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
+              std::initializer_list<const Buffer*> buffers, const Push& push,
+              uint64_t invocations) {
+  dispatch_raw(ctx, cmd, k, buffers, &push, sizeof(Push), invocations);
+}
+
+}  // namespace vks

@@ -1,0 +1,28 @@
+#include "vk/spirv.h"
+
+namespace vks::spirv {
+namespace {
+// Each .inc is glslc's "-mfmt=num" output: the words as a comma-separated list.
+const uint32_t raster_words[] = {
+#include "raster.comp.inc"
+};
+const uint32_t shade_words[] = {
+#include "shade.comp.inc"
+};
+const uint32_t resolve_words[] = {
+#include "resolve.comp.inc"
+};
+const uint32_t peer_vert_words[] = {
+#include "peer.vert.inc"
+};
+const uint32_t peer_frag_words[] = {
+#include "peer.frag.inc"
+};
+}  // namespace
+
+std::span<const uint32_t> raster() { return raster_words; }
+std::span<const uint32_t> shade() { return shade_words; }
+std::span<const uint32_t> resolve() { return resolve_words; }
+std::span<const uint32_t> peer_vert() { return peer_vert_words; }
+std::span<const uint32_t> peer_frag() { return peer_frag_words; }
+}  // namespace vks::spirv

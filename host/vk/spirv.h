@@ -1,0 +1,12 @@
+// SPIR-V of the kernels, compiled by glslc at build time and embedded.
+#pragma once
+#include <cstdint>
+#include <span>
+
+namespace vks::spirv {
+std::span<const uint32_t> raster();
+std::span<const uint32_t> shade();
+std::span<const uint32_t> resolve();
+std::span<const uint32_t> peer_vert();
+std::span<const uint32_t> peer_frag();
+}  // namespace vks::spirv

@@ -1,0 +1,16 @@
+#version 460
+// Linear color -> 8-bit sRGB image.
+#include "shared/shade.h"
+
+layout(local_size_x = SHADE_GROUP_SIZE) in;
+
+layout(std430, binding = RESOLVE_BINDING_COLOR) readonly buffer Color { vec4 color[]; };
+layout(std430, binding = RESOLVE_BINDING_IMAGE) writeonly buffer Image { uint image[]; };
+
+layout(push_constant) uniform Push { ResolvePush pc; };
+
+void main() {
+  uint p = LINEAR_INVOCATION;
+  if (p >= pc.width * pc.height) return;
+  image[p] = pack_srgb8(color[p].rgb);
+}

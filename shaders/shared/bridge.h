@@ -1,0 +1,50 @@
+// The bridge that lets every header in shaders/shared/ compile both as GLSL
+// (included by the kernels) and as C++ (included by the host and the CPU
+// reference), so that each struct, binding number and formula is written once.
+#ifndef VKSCAN_BRIDGE_H
+#define VKSCAN_BRIDGE_H
+
+#ifdef __cplusplus
+#include <cmath>
+#include <cstring>
+#include <cstdint>
+#include <glm/glm.hpp>
+using uint = std::uint32_t;
+using std::int64_t;
+using std::uint64_t;
+using glm::abs;
+using glm::clamp;
+using glm::pow;
+using glm::dot;
+using glm::ivec2;
+using glm::max;
+using glm::min;
+using glm::normalize;
+using glm::uvec2;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+inline float uintBitsToFloat(uint u) { float f; std::memcpy(&f, &u, 4); return f; }
+inline uint floatBitsToUint(float f) { uint u; std::memcpy(&u, &f, 4); return u; }
+// `precise` forbids fused or reordered float arithmetic in GLSL; the C++
+// side gets the same guarantee from -ffp-contract=off (see CMakeLists.txt).
+#define precise
+#define SHARED_FN inline
+#define CONST constexpr
+#define INOUT(T) T&
+#define OUT(T) T&
+#define SHARED_STRUCT(name, bytes) \
+  static_assert(sizeof(name) == (bytes), #name " must match its std430 size")
+#else
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#define SHARED_FN
+#define CONST const
+#define INOUT(T) inout T
+#define OUT(T) out T
+#define SHARED_STRUCT(name, bytes)
+// 1D work is dispatched as a 2D grid of groups (at most 65,535 per dimension).
+#define LINEAR_INVOCATION \
+  (gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x)
+#endif
+
+#endif

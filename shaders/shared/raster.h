@@ -1,0 +1,117 @@
+// Triangle rasterization, shared by raster.comp and the CPU reference.
+// Seed ch. 18: a triangle is split into horizontal spans whose end points
+// come from its edges, then each span is filled. Here the end points are
+// computed exactly from integer edge functions (8 subpixel bits, pixel
+// centres at +0.5, top-left rule), so a span holds exactly the pixels an
+// edge-function test would accept, and both backends agree bit for bit.
+#ifndef VKSCAN_RASTER_H
+#define VKSCAN_RASTER_H
+#include "bridge.h"
+
+#define SUBPIXEL_BITS 8
+#define SUBPIXEL_ONE 256
+#define SUBPIXEL_HALF 128
+
+#define RASTER_BINDING_TRIS 0
+#define RASTER_BINDING_JOBS 1
+#define RASTER_BINDING_ZBUF 2
+#define RASTER_BINDING_COUNT 3
+#define RASTER_GROUP_SIZE 64
+
+// Rows of a large triangle are split into jobs of at most about this many
+// pixels, so that no invocation fills a whole screen-sized triangle alone.
+#define RASTER_JOB_PIXELS 2048
+
+// One triangle (or clipped piece) after setup. Vertices are device
+// coordinates in 1/256 pixel, y down, ordered so that the interior has
+// positive edge functions. Depth is the reversed window depth (near 1,
+// far 0), a plane in subpixel units around vertex 0.
+struct RasterTri {
+  int x0, y0, x1, y1, x2, y2;
+  float z0, dzdx, dzdy;  // depth at vertex 0 and its step per subpixel unit
+  uint id;               // 1 + index of the original triangle in scene order
+};
+SHARED_STRUCT(RasterTri, 40);
+
+// A band of rows [row_begin, row_end] of one triangle, clamped to the image.
+struct RasterJob {
+  uint tri;
+  int row_begin, row_end;
+  int col_begin;  // bounding box columns, clamped to the image
+  int col_end;
+};
+SHARED_STRUCT(RasterJob, 20);
+
+struct RasterPush {
+  uint width, height;
+  uint job_count, pad;
+};
+SHARED_STRUCT(RasterPush, 16);
+
+// floor(n / d) for d > 0 using only divisions of non-negative numbers
+// (GLSL leaves the sign of integer division of negatives loosely defined).
+SHARED_FN int64_t floor_div_pos(int64_t n, int64_t d) {
+  if (n >= 0) return n / d;
+  return -((-n + d - int64_t(1)) / d);
+}
+
+// True for a top edge (horizontal, interior below in y-down images) or a
+// left edge (the interior to its right), for the canonical orientation.
+SHARED_FN bool is_top_left(int64_t dx, int64_t dy) {
+  return dy < 0 || (dy == 0 && dx > 0);
+}
+
+// Narrows [xl, xr] to the pixels of row y whose centre passes the edge a->b:
+// E = dx*(py - ay) - dy*(px - ax) > 0, or = 0 on a top or left edge, with
+// px = 256x + 128. E is linear in x, so the bound is one exact division.
+SHARED_FN void clip_span_to_edge(int ax, int ay, int bx, int by, int y,
+                                 INOUT(int) xl, INOUT(int) xr) {
+  int64_t dx = int64_t(bx) - int64_t(ax);
+  int64_t dy = int64_t(by) - int64_t(ay);
+  int64_t t = is_top_left(dx, dy) ? int64_t(0) : int64_t(1);  // E >= t
+  int64_t py = int64_t(y) * SUBPIXEL_ONE + SUBPIXEL_HALF;
+  // E(x) = k - 256*dy*x, k = dx*(py - ay) - dy*(128 - ax); need E(x) - t >= 0.
+  int64_t k = dx * (py - int64_t(ay)) - dy * (int64_t(SUBPIXEL_HALF) - int64_t(ax)) - t;
+  if (dy == 0) {
+    if (k < 0) xr = xl - 1;  // the whole row fails this edge
+  } else if (dy > 0) {
+    int64_t bound = floor_div_pos(k, dy * SUBPIXEL_ONE);
+    if (bound < int64_t(xr)) xr = int(max(bound, int64_t(xl) - int64_t(1)));
+  } else {
+    int64_t bound = -floor_div_pos(k, -dy * SUBPIXEL_ONE);  // ceil(-k / (256|dy|))
+    if (bound > int64_t(xl)) xl = int(min(bound, int64_t(xr) + int64_t(1)));
+  }
+}
+
+// The span of row y: the pixels [xl, xr] inside the triangle (empty if xl > xr),
+// starting from the clamped bounding box columns [col_begin, col_end].
+SHARED_FN void triangle_span(RasterTri t, int y, int col_begin, int col_end,
+                             OUT(int) xl, OUT(int) xr) {
+  xl = col_begin;
+  xr = col_end;
+  clip_span_to_edge(t.x0, t.y0, t.x1, t.y1, y, xl, xr);
+  clip_span_to_edge(t.x1, t.y1, t.x2, t.y2, y, xl, xr);
+  clip_span_to_edge(t.x2, t.y2, t.x0, t.y0, y, xl, xr);
+}
+
+// Reversed depth at the centre of pixel (x, y), clamped to [0, 1]. The offsets
+// are exact integers, so both backends round the same two products.
+SHARED_FN float depth_at(RasterTri t, int x, int y) {
+  precise float ox = float(x * SUBPIXEL_ONE + SUBPIXEL_HALF - t.x0);
+  precise float oy = float(y * SUBPIXEL_ONE + SUBPIXEL_HALF - t.y0);
+  precise float z = t.z0 + t.dzdx * ox + t.dzdy * oy;
+  return clamp(z, 0.0f, 1.0f);
+}
+
+// z-buffer entry: depth bits high (non-negative floats order like their bits),
+// the inverted id low, so atomicMax keeps the nearest fragment and, at equal
+// depth, the lower id. 0 is the cleared buffer (background).
+SHARED_FN uint64_t depth_key(float z, uint id) {
+  return (uint64_t(floatBitsToUint(z)) << 32) | uint64_t(0xFFFFFFFFu - id);
+}
+SHARED_FN uint key_id(uint64_t key) {
+  return key == uint64_t(0) ? 0u : 0xFFFFFFFFu - uint(key & uint64_t(0xFFFFFFFFu));
+}
+SHARED_FN float key_depth(uint64_t key) { return uintBitsToFloat(uint(key >> 32)); }
+
+#endif
