@@ -108,6 +108,8 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
 
 Camera resolve_camera(const RenderOptions& o, const Bounds& bounds) {
   const double aspect = double(o.width) / double(o.height);
+  if (o.fovy && !(*o.fovy > 0.0f && *o.fovy < 180.0f))
+    throw std::invalid_argument("--fovy " + std::to_string(*o.fovy) + ": must lie in (0, 180)");
   Camera c = frame_bounds(bounds, aspect, o.fovy.value_or(45.0f));
   if (o.eye) c.eye = *o.eye;
   if (o.target) c.target = *o.target;

@@ -1,0 +1,164 @@
+// `vkscan render` as a user scripts it: outputs, AOVs, both backends, and one
+// clear message with a non-zero exit (and no output file) for bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "image_io.h"
+#include "support.h"
+
+namespace fs = std::filesystem;
+
+namespace vks {
+namespace {
+
+struct Outcome {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Outcome run(const std::string& args) {
+  std::string cmd = "VKSCAN_VALIDATION=1 " VKSCAN_EXE " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  Outcome r{-1, ""};
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("vkscan_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    out = (dir / "out.png").string();
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+  // Expects failure with `fragment` in the message and no output left behind.
+  void expect_error(const std::string& args, const std::string& fragment) {
+    Outcome r = run("render " + args + " -o " + out);
+    EXPECT_NE(r.code, 0) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << "expected '" << fragment << "' in:\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << args;
+    for (auto& e : fs::directory_iterator(dir))
+      EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+  }
+  fs::path dir;
+  std::string out;
+};
+
+const char* kQuad = "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n";
+
+TEST_F(Cli, RendersWithAovsOnBothBackends) {
+  std::string obj = write("quad.obj", kQuad);
+  for (const char* backend : {"cpu", "gpu"}) {
+    if (std::string(backend) == "gpu" && !test::shared_gpu().gpu) {
+      if (test::in_ci()) FAIL() << "CI=true and no Vulkan device";
+      continue;
+    }
+    std::string ids = (dir / (std::string(backend) + "_ids.pfm")).string();
+    std::string depth = (dir / (std::string(backend) + "_depth.pfm")).string();
+    Outcome r = run("render " + obj + " -o " + out + " --width 64 --height 32 --backend " + backend +
+                " --aov ids=" + ids + " --aov depth=" + depth + " --stats");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+    EXPECT_NE(r.output.find("triangles in      2"), std::string::npos) << r.output;
+    PfmImage id = read_pfm(ids), z = read_pfm(depth);
+    ASSERT_EQ(id.width, 64);
+    ASSERT_EQ(id.height, 32);
+    // The default camera frames the quad: its middle is covered, by ids 1 and 2 only.
+    size_t covered = 0;
+    for (size_t p = 0; p < id.pixels.size(); ++p) {
+      EXPECT_TRUE(id.pixels[p] == 0 || id.pixels[p] == 1 || id.pixels[p] == 2);
+      covered += id.pixels[p] != 0;
+      EXPECT_EQ(id.pixels[p] != 0, z.pixels[p] > 0) << "depth 0 exactly where nothing was drawn";
+    }
+    EXPECT_GT(covered, 200u);
+    EXPECT_NE(id.pixels[16 * 64 + 32], 0.0f);
+    fs::remove(out);
+  }
+  // Both backends produce the same ids.
+  if (fs::exists(dir / "gpu_ids.pfm"))
+    EXPECT_EQ(read_pfm((dir / "gpu_ids.pfm").string()).pixels, read_pfm((dir / "cpu_ids.pfm").string()).pixels);
+}
+
+TEST_F(Cli, PfmRowsAreStoredBottomToTop) {
+  // A triangle in the top half only: the PFM's first stored row (the image's
+  // bottom) must be background.
+  std::string obj = write("top.obj", "v -1 0.2 0\nv 1 0.2 0\nv 0 1 0\nf 1 2 3\n");
+  std::string ids = (dir / "ids.pfm").string();
+  Outcome r = run("render " + obj + " -o " + out + " --backend cpu --width 20 --height 20 --eye 0,0,3 "
+              "--target 0,0,0 --aov ids=" + ids);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(ids, std::ios::binary);
+  std::string magic;
+  int w, h;
+  double scale;
+  in >> magic >> w >> h >> scale;
+  in.get();
+  std::vector<float> raw(size_t(w) * h);
+  in.read(reinterpret_cast<char*>(raw.data()), raw.size() * 4);
+  float first_rows = 0, last_rows = 0;
+  for (int x = 0; x < w * 3; ++x) first_rows += raw[x], last_rows += raw[raw.size() - 1 - x];
+  EXPECT_EQ(first_rows, 0.0f);
+  EXPECT_EQ(magic, "Pf");
+  EXPECT_LT(scale, 0.0) << "little endian";
+  EXPECT_GT(std::count(raw.begin(), raw.end(), 1.0f), 10);
+}
+
+TEST_F(Cli, BadMeshFilesNameTheFileAndLine) {
+  expect_error((dir / "missing.obj").string(), "missing.obj: cannot open");
+  expect_error(write("num.obj", "v 0 0 0\nv 1 abc 0\nv 0 1 0\nf 1 2 3\n"), "num.obj:2: 'abc' is not a number");
+  expect_error(write("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n"), "nan.obj:3: non-finite");
+  expect_error(write("inf.obj", "v 0 0 inf\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "inf.obj:1: non-finite");
+  expect_error(write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "range.obj:4: index 4");
+  expect_error(write("neg.obj", "v 0 0 0\nv 1 0 0\nf -3 1 2\n"), "neg.obj:3: index -3");
+  expect_error(write("short.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n"),
+               "short.obj:5: a face needs at least 3 vertices");
+  expect_error(write("short_v.obj", "v 0 0\n"), "short_v.obj:1: 'v' needs 3 numbers");
+  expect_error(write("empty.obj", "# nothing\n"), "empty.obj: no faces");
+  expect_error(write("scene.gltf", "{}"), "unsupported scene type");
+}
+
+TEST_F(Cli, BadFlagsNameTheFlag) {
+  std::string obj = write("quad.obj", kQuad);
+  expect_error(obj + " --width 0", "--width/--height must be positive");
+  expect_error(obj + " --height -5", "--width/--height must be positive");
+  expect_error(obj + " --width 100000 --backend cpu", "at most 16384");
+  if (test::shared_gpu().gpu || test::in_ci()) expect_error(obj + " --width 100000", "the device allows at most");
+  expect_error(obj + " --near 5 --far 5", "--near must be less than --far");
+  expect_error(obj + " --near 9 --far 2", "--near must be less than --far");
+  expect_error(obj + " --fovy 0", "--fovy");
+  expect_error(obj + " --fovy 180", "--fovy");
+  expect_error(obj + " --fovy 200", "must lie in (0, 180)");
+  expect_error(obj + " --eye 1,2", "--eye: expected 3");
+  expect_error(obj + " --eye nan,0,1", "finite");
+  expect_error(obj + " --eye 0,0,0 --target 0,0,0", "--eye and --target must differ");
+  expect_error(obj + " --width abc", "--width");
+  expect_error(obj + " --cull sideways", "--cull");
+  expect_error(obj + " --aov normals=" + (dir / "n.pfm").string(), "unknown AOV");
+  expect_error(obj + " --aov depth=" + (dir / "d.exr").string(), "file type");
+  expect_error(obj + " --aov depth=" + (dir / "nowhere/d.pfm").string(), "does not exist");
+  expect_error(obj + " --device 99", "--device 99");
+}
+
+TEST_F(Cli, BadOutputNamesTheFile) {
+  std::string obj = write("quad.obj", kQuad);
+  Outcome r = run("render " + obj + " -o " + (dir / "out.jpg").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("out.jpg: the file type"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out.jpg"));
+}
+
+}  // namespace
+}  // namespace vks

@@ -1,0 +1,92 @@
+// The compute kernels against the CPU reference on the same frames: the ids
+// must agree exactly, depth to 2 ulps (both evaluate the same float formula
+// without fused operations, so they are expected to match bit for bit; the
+// slack covers devices that round denormals differently) and the 8-bit image
+// to 1/255 (pow() in the sRGB curve is not correctly rounded everywhere).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "cpu_reference.h"
+#include "support.h"
+
+namespace vks {
+namespace {
+
+struct Case {
+  const char* name;
+  std::vector<Mesh> meshes;
+  FrameSettings settings;
+};
+
+int32_t ulps(float a, float b) {
+  int32_t ia, ib;
+  std::memcpy(&ia, &a, 4);
+  std::memcpy(&ib, &b, 4);
+  return std::abs(ia - ib);
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> c;
+  auto add = [&](const char* name, std::vector<Mesh> m, FrameSettings s) { c.push_back({name, std::move(m), s}); };
+  add("soup perspective", {test::soup(3000, 1.5f, 1)}, test::settings(321, 203, {0.5f, 1, 4}, {0, 0, 0}, Cull::none));
+  FrameSettings par = test::settings(256, 256, {2, 3, 6}, {0, 0, 0}, Cull::none);
+  par.camera.projection = Projection::parallel;
+  par.camera.window = {4.5f, 4.5f};
+  add("soup parallel", {test::soup(3000, 1.5f, 2)}, par);
+  add("closed sphere", {test::sphere(40, 60, 1.2f)}, test::settings(300, 200, {1, 1.5f, 3.5f}));
+  add("sphere no culling", {test::sphere(24, 31, 1.2f)}, test::settings(300, 200, {1, 1.5f, 3.5f}, {0, 0, 0}, Cull::none));
+  add("grid", {test::grid(40, 1.0f)}, test::settings(257, 199, {0.2f, 0.3f, 2.2f}, {0, 0, 0}, Cull::none));
+  add("fan", {test::polygon_fan(101, 1.0f)}, test::settings(200, 200, {0, 0, 2.5f}));
+  add("slivers", {test::soup(2000, 1.5f, 3, 0.004f), test::soup(500, 1.5f, 4, 2.0f)},
+      test::settings(300, 300, {0, 0, 4}, {0, 0, 0}, Cull::none));
+  add("sub-pixel", {test::soup(20000, 1.5f, 5, 0.003f)}, test::settings(300, 300, {0, 0, 4}, {0, 0, 0}, Cull::none));
+  add("larger than the screen", {test::soup(40, 1.0f, 6, 30.0f)}, test::settings(160, 120, {0, 0, 3}, {0, 0, 0}, Cull::none));
+  // Through the near plane and the eye, out of the sides, beyond the far plane.
+  add("crossing every clip plane", {test::soup(400, 6.0f, 7, 8.0f), test::grid(8, 40.0f)},
+      test::settings(240, 180, {0, 0, 2}, {0, 0, 0}, Cull::none));
+  FrameSettings par_clip = test::settings(200, 150, {0, 0, 2}, {0, 0, 0}, Cull::none);
+  par_clip.camera.projection = Projection::parallel;
+  par_clip.camera.window = {3, 2.25f};
+  add("parallel clipped", {test::soup(400, 6.0f, 8, 8.0f)}, par_clip);
+  return c;
+}
+
+class GpuVsCpu : public test::GpuTest {};
+
+TEST_F(GpuVsCpu, SameIdsDepthAndImage) {
+  GpuRenderer renderer(*gpu);
+  for (const Case& c : cases()) {
+    SCOPED_TRACE(c.name);
+    Frame f = build_frame(c.meshes, c.settings);
+    FrameImages g = renderer.render(f), r = render_cpu(f);
+    ASSERT_EQ(g.zbuf.size(), r.zbuf.size());
+    size_t id_diff = 0, covered = 0;
+    int32_t worst = 0;
+    int worst_color = 0;
+    for (size_t p = 0; p < r.zbuf.size(); ++p) {
+      id_diff += key_id(g.zbuf[p]) != key_id(r.zbuf[p]);
+      covered += key_id(r.zbuf[p]) != 0;
+      worst = std::max(worst, ulps(key_depth(g.zbuf[p]), key_depth(r.zbuf[p])));
+      for (int k = 0; k < 24; k += 8)
+        worst_color = std::max(worst_color, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+    }
+    EXPECT_EQ(id_diff, 0u);
+    EXPECT_LE(worst, 2) << "depth ulps";
+    EXPECT_LE(worst_color, 1);
+    EXPECT_EQ(g.covered, covered) << "the shading pass's covered-pixel counter";
+    EXPECT_GT(covered, 100u) << "the case must draw something";
+  }
+}
+
+TEST_F(GpuVsCpu, LargeDispatchUsesTwoDimensionalGrid) {
+  // 3000 x 1500 pixels is 70,313 groups of 64: more than one grid dimension holds.
+  FrameSettings s = test::settings(3000, 1500, {0, 0, 3}, {0, 0, 0}, Cull::none);
+  Frame f = build_frame({test::soup(200, 1.0f, 9, 1.5f)}, s);
+  FrameImages g = GpuRenderer(*gpu).render(f), r = render_cpu(f);
+  EXPECT_TRUE(g.zbuf == r.zbuf);
+  EXPECT_EQ(g.rgba8.back(), r.rgba8.back());
+}
+
+}  // namespace
+}  // namespace vks

@@ -1,0 +1,97 @@
+// A peer rasterizer no one here wrote: lavapipe's graphics pipeline (or any
+// Vulkan GPU's) draws the same clip-space triangles with a hardware depth
+// test. Both snap to 8 subpixel bits and use the top-left rule, so coverage of
+// unclipped triangles without depth ties must agree on every pixel; depth is
+// interpolated from unsnapped floats there, so near-ties may go either way.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "cpu_reference.h"
+#include "support.h"
+
+namespace vks {
+namespace {
+
+// Random triangles each inside its own depth slab: no two triangles come
+// within a slab's gap of each other in depth, so there are no ties. They stay
+// inside the image too: lavapipe clips triangles that cross its edges, which
+// moves their vertices by a rounding step.
+Mesh layered_soup(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-0.55f, 0.55f), d(-0.45f, 0.45f), tilt(-0.02f, 0.02f);
+  std::vector<glm::vec3> p;
+  for (int i = 0; i < count; ++i) {
+    float z = -1.0f + 2.0f * i / count;
+    glm::vec3 c(u(rng), u(rng), z);
+    for (int k = 0; k < 3; ++k) p.push_back(c + glm::vec3(d(rng), d(rng), tilt(rng) / count));
+  }
+  return test::single(p, false);
+}
+
+double agreement(Gpu& gpu, const std::vector<Mesh>& meshes, const FrameSettings& s, size_t* covered) {
+  FrameImages ours = GpuRenderer(gpu).render(build_frame(meshes, s));
+  PeerImages peer = render_peer(gpu, test::peer_vertices(meshes, s), s.width, s.height,
+                                s.cull == Cull::back);
+  size_t same = 0;
+  *covered = 0;
+  for (size_t p = 0; p < peer.ids.size(); ++p) {
+    same += key_id(ours.zbuf[p]) == peer.ids[p];
+    *covered += peer.ids[p] != 0;
+  }
+  return double(same) / double(peer.ids.size());
+}
+
+class Peer : public test::GpuTest {};
+
+TEST_F(Peer, UnclippedTrianglesWithoutTiesAgreeEverywhere) {
+  for (Projection proj : {Projection::perspective, Projection::parallel}) {
+    FrameSettings s = test::settings(320, 240, {0, 0, 3.5f}, {0, 0, 0}, Cull::none);
+    s.camera.projection = proj;
+    s.camera.window = {3.2f, 2.4f};
+    size_t covered;
+    double a = agreement(*gpu, {layered_soup(1500, proj == Projection::parallel ? 2 : 1)}, s, &covered);
+    EXPECT_EQ(a, 1.0) << "fraction of pixels with the same id";
+    EXPECT_GT(covered, 320u * 240u / 5);
+    Frame f = build_frame({layered_soup(1500, 1)}, s);
+    EXPECT_EQ(f.stats.clipped, 0u) << "the case must be unclipped";
+    for (const RasterTri& t : f.tris)
+      for (int k : {0, 1, 2}) {
+        int x = k == 0 ? t.x0 : k == 1 ? t.x1 : t.x2, y = k == 0 ? t.y0 : k == 1 ? t.y1 : t.y2;
+        ASSERT_TRUE(x >= 0 && x <= 320 * 256 && y >= 0 && y <= 240 * 256) << "inside the image";
+      }
+  }
+}
+
+TEST_F(Peer, ClosedMeshWithBackFaceCulling) {
+  size_t covered;
+  double a = agreement(*gpu, {test::sphere(48, 64, 1.0f)}, test::settings(400, 300, {0.7f, 1.1f, 3.0f}), &covered);
+  EXPECT_EQ(a, 1.0);
+  EXPECT_GT(covered, 20000u);
+}
+
+TEST_F(Peer, StanfordBunnyFullHd) {
+  if (!std::filesystem::exists(VKSCAN_BUNNY)) {
+    if (test::in_ci()) FAIL() << VKSCAN_BUNNY << " missing (package glmark2-data)";
+    GTEST_SKIP() << VKSCAN_BUNNY << " missing (package glmark2-data)";
+  }
+  Mesh bunny = load_obj(VKSCAN_BUNNY);
+  Bounds b;
+  for (auto& p : bunny.positions) b.add(p);
+  FrameSettings s;
+  s.width = 1920, s.height = 1080;
+  s.camera = frame_bounds(b, 1920.0 / 1080.0);
+  for (Cull cull : {Cull::back, Cull::none}) {
+    s.cull = cull;
+    size_t covered;
+    double a = agreement(*gpu, {bunny}, s, &covered);
+    EXPECT_GE(a, 0.9999) << "cull " << (cull == Cull::back ? "back" : "none");
+    EXPECT_GT(covered, 200000u);
+    std::printf("bunny 1920x1080 cull %s: %.6f%% of pixels agree\n",
+                cull == Cull::back ? "back" : "none", a * 100.0);
+  }
+}
+
+}  // namespace
+}  // namespace vks

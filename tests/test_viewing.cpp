@@ -1,0 +1,172 @@
+// The host half of the viewing pipeline against closed forms: the depth
+// formula, the seed's back-face test against screen-space winding, box
+// culling, homogeneous clipping and the default camera.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "clip.h"
+#include "cpu_reference.h"
+#include "render.h"
+#include "support.h"
+
+namespace vks {
+namespace {
+
+// A square of side 2*half facing the camera at view distance d (camera at the origin looking down -z).
+Mesh facing_square(float d, float half) {
+  Mesh m;
+  m.positions = {{-half, -half, -d}, {half, -half, -d}, {half, half, -d}, {-half, half, -d}};
+  fan({0, 1, 2, 3}, m.triangles);
+  return m;
+}
+
+TEST(Viewing, ReversedDepthMatchesTheFormula) {
+  const float n = 0.5f, f = 20.0f;
+  for (Projection proj : {Projection::perspective, Projection::parallel}) {
+    for (float d : {0.6f, 1.0f, 3.0f, 7.5f, 19.0f}) {
+      FrameSettings s = test::settings(64, 48, {0, 0, 0}, {0, 0, -1});
+      s.camera.near = n, s.camera.far = f;
+      s.camera.projection = proj;
+      s.camera.window = {4, 3};
+      FrameImages im = render_cpu(build_frame({facing_square(d, 50)}, s));
+      double expect = proj == Projection::perspective ? n * (f - d) / (d * (f - n)) : (f - d) / (f - n);
+      for (uint64_t key : im.zbuf) {
+        ASSERT_NE(key_id(key), 0u) << "the square fills the image";
+        ASSERT_NEAR(key_depth(key), expect, 2e-7 + 1e-6 * expect) << "d = " << d;
+      }
+    }
+  }
+}
+
+TEST(Viewing, NearIsOneFarIsZero) {
+  Camera c;
+  c.eye = {0, 0, 0}, c.target = {0, 0, -1}, c.near = 1, c.far = 10;
+  for (Projection p : {Projection::perspective, Projection::parallel}) {
+    c.projection = p;
+    glm::dmat4 m = projection_matrix(c, 1.0) * view_matrix(c);
+    glm::dvec4 near = m * glm::dvec4(0, 0, -1, 1), far = m * glm::dvec4(0, 0, -10, 1);
+    EXPECT_NEAR(near.z / near.w, 1.0, 1e-12);
+    EXPECT_NEAR(far.z / far.w, 0.0, 1e-12);
+  }
+}
+
+TEST(Viewing, BackfaceTestAgreesWithScreenWinding) {
+  // The seed's NPC z-component test must call a face front exactly when its
+  // projection is counter-clockwise on screen (y up), for both projections.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  int agreed = 0;
+  for (Projection proj : {Projection::perspective, Projection::parallel}) {
+    Camera c;
+    c.eye = {1, 2, 5}, c.target = {0, 0, 0}, c.near = 0.5f, c.far = 20, c.projection = proj;
+    glm::dmat4 m = projection_matrix(c, 1.3) * view_matrix(c);
+    glm::dvec4 eye_npc = glm::inverse(m) * glm::dvec4(0, 0, 1, 0);
+    for (int i = 0; i < 20000; ++i) {
+      glm::dvec3 p[3];
+      glm::dvec2 s[3];
+      for (int k = 0; k < 3; ++k) {
+        p[k] = {u(rng), u(rng), u(rng)};
+        glm::dvec4 q = m * glm::dvec4(p[k], 1);
+        s[k] = glm::dvec2(q.x / q.w, q.y / q.w);
+      }
+      double area = (s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[1].y - s[0].y) * (s[2].x - s[0].x);
+      if (std::abs(area) < 1e-9) continue;
+      ASSERT_EQ(backface_e(p[0], p[1], p[2], eye_npc) >= 0, area > 0);
+      ++agreed;
+    }
+  }
+  EXPECT_GT(agreed, 39000);
+}
+
+TEST(Viewing, BoxCullingSkipsOrTrustsWholeObjects) {
+  FrameSettings s = test::settings(64, 48, {0, 0, 5});
+  Mesh behind = test::sphere(8, 8, 1.0f, {0, 0, 9});   // behind the eye
+  Mesh inside = test::sphere(8, 8, 0.5f, {0, 0, 0});
+  Frame f = build_frame({behind, inside}, s);
+  EXPECT_EQ(f.stats.culled_box, behind.triangles.size());
+  EXPECT_EQ(f.stats.clipped, 0u);
+  EXPECT_EQ(f.stats.culled_outside, 0u);
+  EXPECT_EQ(f.stats.triangles_in, behind.triangles.size() + inside.triangles.size());
+  EXPECT_EQ(f.stats.culled_backface + f.stats.rasterized, inside.triangles.size());
+  EXPECT_EQ(f.shade.size(), f.stats.triangles_in) << "one shading record per id";
+}
+
+TEST(Viewing, ClippedPiecesLieInTheViewVolumeAndKeepTheirId) {
+  // Triangles through the eye plane, beyond the far plane and far outside the
+  // guard band: every piece vertex must satisfy the clip planes.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-30, 30), w(-2, 8);
+  int pieces = 0;
+  for (int i = 0; i < 5000; ++i) {
+    glm::dvec4 v[3];
+    for (auto& x : v) x = {u(rng), u(rng), w(rng), std::abs(w(rng)) + 0.01};
+    auto poly = clip_triangle(v[0], v[1], v[2]);
+    for (auto& p : poly) {
+      EXPECT_GE(p.z, -1e-9 * p.w);
+      EXPECT_LE(p.z, p.w * (1 + 1e-9));
+      EXPECT_LE(std::abs(p.x), GUARD_BAND * p.w * (1 + 1e-9) + 1e-9);
+      EXPECT_LE(std::abs(p.y), GUARD_BAND * p.w * (1 + 1e-9) + 1e-9);
+    }
+    pieces += poly.size() >= 3 ? int(poly.size()) - 2 : 0;
+  }
+  EXPECT_GT(pieces, 1000);
+
+  // A floor running from behind the eye to beyond the far plane is clipped on
+  // both; its pieces keep id 1 and their depths stay in [0, 1].
+  Mesh floor;
+  floor.positions = {{-50, -1, 50}, {50, -1, 50}, {0, -1, -200}};
+  floor.triangles = {{0, 1, 2}};
+  FrameSettings s = test::settings(80, 60, {0, 0, 0}, {0, 0, -1});
+  Frame f = build_frame({floor}, s);
+  EXPECT_EQ(f.stats.clipped, 1u);
+  EXPECT_GE(f.stats.pieces, 2u);
+  FrameImages im = render_cpu(f);
+  uint64_t covered = 0;
+  for (uint64_t key : im.zbuf) {
+    if (!key) continue;
+    ++covered;
+    EXPECT_EQ(key_id(key), 1u);
+    EXPECT_GE(key_depth(key), 0.0f);
+    EXPECT_LE(key_depth(key), 1.0f);
+  }
+  EXPECT_GT(covered, 80u * 20u) << "the lower part of the image shows the floor";
+}
+
+TEST(Viewing, DefaultCameraFramesTheBox) {
+  Bounds b;
+  b.add({-3, 0, 1}), b.add({5, 2, 4});
+  for (auto [w, h] : {std::pair{800, 600}, std::pair{300, 900}}) {
+    RenderOptions o;
+    o.width = w, o.height = h;
+    Camera c = resolve_camera(o, b);
+    glm::dmat4 m = projection_matrix(c, double(w) / h) * view_matrix(c);
+    for (int i = 0; i < 8; ++i) {
+      glm::dvec4 q = m * glm::dvec4(i & 1 ? b.hi.x : b.lo.x, i & 2 ? b.hi.y : b.lo.y, i & 4 ? b.hi.z : b.lo.z, 1);
+      EXPECT_LT(std::abs(q.x / q.w), 1.0);
+      EXPECT_LT(std::abs(q.y / q.w), 1.0);
+      EXPECT_GT(q.z / q.w, 0.0);
+      EXPECT_LT(q.z / q.w, 1.0);
+    }
+  }
+}
+
+TEST(Viewing, CameraValidation) {
+  Camera c;
+  EXPECT_NO_THROW(validate(c));
+  auto bad = [](auto change) {
+    Camera x;
+    change(x);
+    EXPECT_THROW(validate(x), std::invalid_argument);
+  };
+  bad([](Camera& x) { x.fovy = 0; });
+  bad([](Camera& x) { x.fovy = 180; });
+  bad([](Camera& x) { x.near = 5, x.far = 5; });
+  bad([](Camera& x) { x.near = -1; });
+  bad([](Camera& x) { x.eye = x.target; });
+  bad([](Camera& x) { x.up = x.target - x.eye; });
+  bad([](Camera& x) { x.eye.x = std::nanf(""); });
+}
+
+}  // namespace
+}  // namespace vks
