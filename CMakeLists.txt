@@ -16,10 +16,11 @@ find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_program(GLSLC glslc REQUIRED)
+find_program(GLSLANG glslangValidator REQUIRED)
 
-# Kernels: GLSL -> SPIR-V words (glslc -mfmt=num) included by host/vk/spirv.cpp.
-# The depfile makes a change to a shaders/shared/ header rebuild its kernels.
+# Kernels: GLSL -> SPIR-V words (glslang's -x: a comma-separated list) that
+# host/vk/spirv.cpp includes. The depfile makes a change to a shaders/shared/
+# header rebuild the kernels that include it.
 set(SHADERS raster.comp shade.comp resolve.comp peer.vert peer.frag)
 set(SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${SPIRV_DIR})
@@ -29,11 +30,11 @@ foreach(shader ${SHADERS})
   set(out ${SPIRV_DIR}/${shader}.inc)
   add_custom_command(
     OUTPUT ${out}
-    COMMAND ${GLSLC} --target-env=vulkan1.2 -O -mfmt=num -I ${CMAKE_SOURCE_DIR}/shaders
-            -MD -MF ${out}.d -MT ${out} -o ${out} ${src}
+    COMMAND ${GLSLANG} -V --target-env vulkan1.2 -x -I${CMAKE_SOURCE_DIR}/shaders
+            --depfile ${out}.d -o ${out} ${src} > /dev/null
     DEPENDS ${src}
     DEPFILE ${out}.d
-    COMMENT "glslc ${shader}")
+    COMMENT "glslang ${shader}")
   list(APPEND SPIRV_INCS ${out})
 endforeach()
 

@@ -2,6 +2,7 @@
 // Scanline rasterization (seed ch. 18) into the 64-bit z-buffer (seed 17.2):
 // one invocation per job (a band of rows of one triangle), spans from the
 // exact edge bounds, fragments merged by atomicMax of depth|inverted id.
+#extension GL_GOOGLE_include_directive : require
 #include "shared/raster.h"
 #extension GL_EXT_shader_atomic_int64 : require
 

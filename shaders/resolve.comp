@@ -1,5 +1,6 @@
 #version 460
 // Linear color -> 8-bit sRGB image.
+#extension GL_GOOGLE_include_directive : require
 #include "shared/shade.h"
 
 layout(local_size_x = SHADE_GROUP_SIZE) in;

@@ -1,6 +1,7 @@
 #version 460
 // Shading from the visibility buffer: each pixel looks up the triangle that
 // won its z-buffer entry and shades it (a headlight for now).
+#extension GL_GOOGLE_include_directive : require
 #include "shared/shade.h"
 #extension GL_KHR_shader_subgroup_ballot : require
 

@@ -2,7 +2,7 @@
 
 namespace vks::spirv {
 namespace {
-// Each .inc is glslc's "-mfmt=num" output: the words as a comma-separated list.
+// Each .inc is glslangValidator's "-x" output: the words as a comma-separated list.
 const uint32_t raster_words[] = {
 #include "raster.comp.inc"
 };

@@ -1,4 +1,4 @@
-// SPIR-V of the kernels, compiled by glslc at build time and embedded.
+// SPIR-V of the kernels, compiled by glslang at build time and embedded.
 #pragma once
 #include <cstdint>
 #include <span>
