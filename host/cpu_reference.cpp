@@ -46,7 +46,8 @@ FrameImages render_cpu(const Frame& f) {
   for (size_t p = 0; p < n; ++p) {
     uint id = key_id(out.zbuf[p]);
     out.covered += id != 0;
-    glm::vec3 c = id ? headlight(f.shade[id - 1], f.eye) : f.background;
+    glm::vec2 ndc = pixel_ndc(int(p % f.width), int(p / f.width), f.width, f.height);
+    glm::vec3 c = id ? headlight(f.shade[id - 1], ndc, f.eye) : f.background;
     out.color[p] = glm::vec4(c, 1.0f);
   }
   double t_shade = ms_since(t2);

@@ -1,5 +1,6 @@
 #include "frame.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "clip.h"
@@ -26,6 +27,30 @@ BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
   }
   if (all) return BoxClass::outside;  // every corner outside one plane
   return any ? BoxClass::partial : BoxClass::inside;
+}
+
+// The shading record of one triangle (see TriShade in shaders/shared/shade.h).
+TriShade shade_record(const std::vector<glm::dvec3>& world, const std::vector<glm::dvec4>& clip,
+                      glm::uvec3 tri) {
+  const glm::dvec3 p[3] = {world[tri.x], world[tri.y], world[tri.z]};
+  glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+  double len = glm::length(n);
+  n = len > 0 ? n / len : glm::dvec3(0);
+  glm::dvec3 v[3];
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec4& c = clip[tri[i]];
+    v[i] = {c.x, c.y, c.w};
+  }
+  glm::dvec3 e[3] = {glm::cross(v[1], v[2]), glm::cross(v[2], v[0]), glm::cross(v[0], v[1])};
+  // Only the ratios of the weights matter: scale them into float's comfortable range.
+  double scale = 0;
+  for (auto& r : e) scale = std::max({scale, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
+  for (auto& r : e) r = scale > 0 ? r / scale : r;
+  return {float(n.x), float(n.y), float(n.z),
+          float(p[0].x), float(p[0].y), float(p[0].z), float(p[1].x), float(p[1].y), float(p[1].z),
+          float(p[2].x), float(p[2].y), float(p[2].z),
+          float(e[0].x), float(e[0].y), float(e[0].z), float(e[1].x), float(e[1].y), float(e[1].z),
+          float(e[2].x), float(e[2].y), float(e[2].z)};
 }
 
 }  // namespace
@@ -56,46 +81,43 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   // Transform and cull, per object. Each stage is one pass so that its time
   // is measured once (and can later be spread over threads).
   double t_transform = 0, t_cull = 0;
-  uint first_id = 1;
+  uint id = 1;
+  std::vector<glm::dvec3> world;
   std::vector<glm::dvec4> clip;
   for (const Mesh& mesh : meshes) {
     auto t0 = Clock::now();
-    Bounds box;
-    for (auto& p : mesh.positions) box.add(p);
-    BoxClass where = classify_box(box, clip_from_world);
     st.triangles_in += mesh.triangles.size();
-    for (auto& tri : mesh.triangles) {
-      glm::dvec3 p[3] = {mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]};
-      glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
-      double len = glm::length(n);
-      glm::dvec3 unit = len > 0 ? n / len : glm::dvec3(0);
-      glm::dvec3 centroid = (p[0] + p[1] + p[2]) / 3.0;
-      f.shade.push_back({float(unit.x), float(unit.y), float(unit.z), float(centroid.x),
-                         float(centroid.y), float(centroid.z)});
-    }
-    uint id = first_id;
-    first_id += uint(mesh.triangles.size());
-    if (where == BoxClass::outside) {
+    const glm::dmat4 model(mesh.model);
+    Bounds box;  // in MC; its corners go through the model matrix in classify_box
+    for (auto& p : mesh.positions) box.add(p);
+    const BoxClass where = classify_box(box, clip_from_world * model);
+    if (where == BoxClass::outside) {  // skipped whole; its shading records are never read
       st.culled_box += mesh.triangles.size();
+      f.shade.resize(f.shade.size() + mesh.triangles.size(), TriShade{});
+      id += uint(mesh.triangles.size());
       t_cull += ms_since(t0);
       continue;
     }
     auto t1 = Clock::now();
-    t_cull += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    world.resize(mesh.positions.size());
     clip.resize(mesh.positions.size());
-    for (size_t i = 0; i < mesh.positions.size(); ++i)
-      clip[i] = clip_from_world * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0);
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+      world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
+      clip[i] = clip_from_world * glm::dvec4(world[i], 1.0);
+    }
+    for (auto& tri : mesh.triangles) f.shade.push_back(shade_record(world, clip, tri));
     auto t2 = Clock::now();
+    t_cull += std::chrono::duration<double, std::milli>(t1 - t0).count();
     t_transform += std::chrono::duration<double, std::milli>(t2 - t1).count();
+
     const bool cull = s.cull == Cull::back && mesh.cull;
-    for (size_t k = 0; k < mesh.triangles.size(); ++k, ++id) {
+    for (size_t k = 0; k < mesh.triangles.size(); ++k) {
       const glm::uvec3 tri = mesh.triangles[k];
-      if (cull && backface_e(mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z],
-                             eye_npc) < 0) {
+      if (cull && backface_e(world[tri.x], world[tri.y], world[tri.z], eye_npc) < 0) {
         ++st.culled_backface;
         continue;
       }
-      Candidate c{{clip[tri.x], clip[tri.y], clip[tri.z]}, id};
+      Candidate c{{clip[tri.x], clip[tri.y], clip[tri.z]}, id + uint(k)};
       if (where == BoxClass::inside) {
         direct.push_back(c);
         continue;
@@ -106,6 +128,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
       else
         ((o0 | o1 | o2) & NEEDS_CLIP ? to_clip : direct).push_back(c);
     }
+    id += uint(mesh.triangles.size());
     t_cull += ms_since(t2);
   }
 

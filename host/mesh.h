@@ -9,7 +9,8 @@ namespace vks {
 
 struct Mesh {
   std::string name;
-  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> positions;  // MC
+  glm::mat4 model{1.0f};             // MC -> WC
   // Triangles in scene order: a polygon with k vertices becomes the k - 2
   // triangles (v0, vi, vi+1) in place, so triangle ids follow the file.
   std::vector<glm::uvec3> triangles;

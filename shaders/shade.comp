@@ -23,6 +23,9 @@ void main() {
   if (subgroupElect() && n != 0u) atomicAdd(covered, n);
   if (!inside) return;
   vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
-  if (id != 0u) c = headlight(tris[id - 1u], vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w));
+  if (id != 0u) {
+    vec2 ndc = pixel_ndc(int(p % pc.width), int(p / pc.width), pc.width, pc.height);
+    c = headlight(tris[id - 1u], ndc, vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w));
+  }
   color[p] = vec4(c, 1.0);
 }

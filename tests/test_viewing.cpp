@@ -5,6 +5,8 @@
 
 #include <random>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "clip.h"
 #include "cpu_reference.h"
 #include "render.h"
@@ -123,14 +125,43 @@ TEST(Viewing, ClippedPiecesLieInTheViewVolumeAndKeepTheirId) {
   EXPECT_GE(f.stats.pieces, 2u);
   FrameImages im = render_cpu(f);
   uint64_t covered = 0;
-  for (uint64_t key : im.zbuf) {
+  const double n = s.camera.near, far = s.camera.far;
+  for (size_t p = 0; p < im.zbuf.size(); ++p) {
+    uint64_t key = im.zbuf[p];
     if (!key) continue;
     ++covered;
-    EXPECT_EQ(key_id(key), 1u);
-    EXPECT_GE(key_depth(key), 0.0f);
-    EXPECT_LE(key_depth(key), 1.0f);
+    ASSERT_EQ(key_id(key), 1u);
+    ASSERT_GE(key_depth(key), 0.0f);
+    ASSERT_LE(key_depth(key), 1.0f);
+    // Attributes of a piece come from the original triangle: the interpolated
+    // position lies inside it, on the floor, at the distance the z-buffer says.
+    glm::vec2 ndc = pixel_ndc(int(p % s.width), int(p / s.width), s.width, s.height);
+    glm::vec3 b = perspective_barycentrics(f.shade[0], ndc);
+    EXPECT_GE(std::min({b.x, b.y, b.z}), -1e-4f);
+    glm::vec3 pos = interpolate_position(f.shade[0], b);
+    EXPECT_NEAR(pos.y, -1.0f, 1e-4f);
+    double d = -pos.z;  // view distance: the camera looks down -z from the origin
+    double d_zbuf = n * far / (double(key_depth(key)) * (far - n) + n);
+    EXPECT_NEAR(d / d_zbuf, 1.0, 2e-3) << "pixel " << p;
   }
   EXPECT_GT(covered, 80u * 20u) << "the lower part of the image shows the floor";
+}
+
+TEST(Viewing, ModelMatrixPlacesObjectsInTheWorld) {
+  // The same sphere moved behind the eye by its model matrix is culled by box;
+  // moved sideways it is drawn where its world position projects.
+  FrameSettings s = test::settings(64, 48, {0, 0, 5});
+  Mesh behind = test::sphere(8, 8, 1.0f), right = test::sphere(8, 8, 0.5f);
+  behind.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 9));
+  right.model = glm::translate(glm::mat4(1.0f), glm::vec3(1.2f, 0, 0));
+  Frame f = build_frame({behind, right}, s);
+  EXPECT_EQ(f.stats.culled_box, behind.triangles.size());
+  FrameImages im = render_cpu(f);
+  uint64_t left_half = 0, right_half = 0;
+  for (size_t p = 0; p < im.zbuf.size(); ++p)
+    if (im.zbuf[p]) (int(p % 64) < 32 ? left_half : right_half)++;
+  EXPECT_EQ(left_half, 0u);
+  EXPECT_GT(right_half, 50u);
 }
 
 TEST(Viewing, DefaultCameraFramesTheBox) {
