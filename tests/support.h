@@ -52,7 +52,9 @@ class GpuTest : public ::testing::Test {
     messages_before = gpu->validation_messages();
   }
   void TearDown() override {
-    if (gpu) EXPECT_EQ(gpu->validation_messages(), messages_before) << "validation messages";
+    if (gpu) {
+      EXPECT_EQ(gpu->validation_messages(), messages_before) << "validation messages";
+    }
   }
   Gpu* gpu = nullptr;
   uint64_t messages_before = 0;

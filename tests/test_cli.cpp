@@ -88,8 +88,9 @@ TEST_F(Cli, RendersWithAovsOnBothBackends) {
     fs::remove(out);
   }
   // Both backends produce the same ids.
-  if (fs::exists(dir / "gpu_ids.pfm"))
+  if (fs::exists(dir / "gpu_ids.pfm")) {
     EXPECT_EQ(read_pfm((dir / "gpu_ids.pfm").string()).pixels, read_pfm((dir / "cpu_ids.pfm").string()).pixels);
+  }
 }
 
 TEST_F(Cli, PfmRowsAreStoredBottomToTop) {
