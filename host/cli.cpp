@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -26,15 +27,16 @@ void to_glm(const std::vector<float>& v, const char* flag, std::optional<glm::ve
 bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code) {
   CLI::App app{"vkscan: the classic rendering pipeline as Vulkan compute kernels"};
   app.require_subcommand(1);
-  CLI::App* render = app.add_subcommand("render", "render a mesh (.obj) to a PNG");
+  CLI::App* render = app.add_subcommand("render", "render a scene (.json) or a mesh (.obj) to a PNG");
   std::vector<float> eye, target, up, window;
-  float fovy = 0, near = 0, far = 0;
-  std::string projection, cull = "back", backend = "gpu";
+  float fovy = 0, near = 0, far = 0, exposure = 0;
+  int width = 0, height = 0;
+  std::string projection, cull, backend = "gpu", shading, tonemap;
   std::vector<std::string> aovs;
-  render->add_option("scene", o.scene, "the mesh (.obj) to render")->required();
+  render->add_option("scene", o.scene, "the scene (.json) or mesh (.obj) to render")->required();
   render->add_option("-o,--output", o.output, "output PNG (default out.png)");
-  render->add_option("--width", o.width, "image width in pixels (default 800)");
-  render->add_option("--height", o.height, "image height in pixels (default 600)");
+  auto* width_opt = render->add_option("--width", width, "image width in pixels (default: the scene's, or 800)");
+  auto* height_opt = render->add_option("--height", height, "image height in pixels (default: the scene's, or 600)");
   auto* eye_opt = render->add_option("--eye", eye, "camera position x,y,z")->delimiter(',');
   auto* target_opt = render->add_option("--target", target, "point looked at x,y,z")->delimiter(',');
   auto* up_opt = render->add_option("--up", up, "up vector x,y,z (default 0,1,0)")->delimiter(',');
@@ -45,6 +47,11 @@ bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code)
       ->check(CLI::IsMember({"perspective", "parallel"}));
   render->add_option("--window", window, "parallel view window w,h in world units")->delimiter(',');
   render->add_option("--cull", cull, "back (default) or none")->check(CLI::IsMember({"back", "none"}));
+  render->add_option("--shading", shading, "flat, gouraud or phong, for every object")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  auto* exposure_opt = render->add_option("--exposure", exposure, "exposure in EV: color x 2^EV before the tone map");
+  render->add_option("--tonemap", tonemap, "clamp (default) or reinhard: c / (1 + c)")
+      ->check(CLI::IsMember({"clamp", "reinhard"}));
   render->add_option("--backend", backend, "gpu (default) or cpu (the scalar reference)")
       ->check(CLI::IsMember({"gpu", "cpu"}));
   render->add_option("--device", o.device, "Vulkan device index (default: the best one)")
@@ -58,19 +65,29 @@ bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code)
     exit_code = app.exit(e);
     return false;
   }
-  to_glm<3>(eye, "--eye", o.eye);
-  to_glm<3>(target, "--target", o.target);
-  to_glm<3>(up, "--up", o.up);
-  to_glm<2>(window, "--window", o.window);
+  CameraSpec& c = o.camera;
+  to_glm<3>(eye, "--eye", c.eye);
+  to_glm<3>(target, "--target", c.target);
+  to_glm<3>(up, "--up", c.up);
+  to_glm<2>(window, "--window", c.window);
   if (eye_opt->count() && eye.empty()) throw std::invalid_argument("--eye: expected x,y,z");
   if (target_opt->count() && target.empty()) throw std::invalid_argument("--target: expected x,y,z");
   if (up_opt->count() && up.empty()) throw std::invalid_argument("--up: expected x,y,z");
-  if (fovy_opt->count()) o.fovy = fovy;
-  if (near_opt->count()) o.near = near;
-  if (far_opt->count()) o.far = far;
+  if (fovy_opt->count()) c.fovy = fovy;
+  if (near_opt->count()) c.near = near;
+  if (far_opt->count()) c.far = far;
   if (!projection.empty())
-    o.projection = projection == "parallel" ? Projection::parallel : Projection::perspective;
-  o.cull = cull == "none" ? Cull::none : Cull::back;
+    c.projection = projection == "parallel" ? Projection::parallel : Projection::perspective;
+  if (width_opt->count()) o.width = width;
+  if (height_opt->count()) o.height = height;
+  if (!cull.empty()) o.cull = cull == "none" ? Cull::none : Cull::back;
+  if (!shading.empty())
+    o.shading = shading == "flat" ? Shading::flat : shading == "gouraud" ? Shading::gouraud : Shading::phong;
+  if (exposure_opt->count()) {
+    if (!std::isfinite(exposure)) throw std::invalid_argument("--exposure must be a finite number");
+    o.exposure = exposure;
+  }
+  if (!tonemap.empty()) o.tonemap = tonemap == "reinhard" ? TONEMAP_REINHARD : TONEMAP_CLAMP;
   o.backend = backend == "cpu" ? Backend::cpu : Backend::gpu;
   for (const std::string& a : aovs) {
     size_t eq = a.find('=');

@@ -25,7 +25,29 @@ void for_each_fragment(const Frame& f, Fn&& fn) {
 
 }  // namespace
 
-FrameImages render_cpu(const Frame& f) {
+// light_corners.comp, one triangle at a time.
+static std::vector<Corners> light_corners(const Frame& f) {
+  std::vector<Corners> corners(f.shade.size());
+  const uint light_count = uint(f.lights.size());
+  for (size_t t = 0; t < f.shade.size(); ++t) {
+    const TriShade& tri = f.shade[t];
+    if (tri.shading == SHADING_PHONG) continue;
+    const Vertex v[3] = {f.vertices[tri.v0], f.vertices[tri.v1], f.vertices[tri.v2]};
+    const Material& m = f.materials[tri.material];
+    const glm::vec3 face = face_normal(v[0], v[1], v[2]);
+    for (int i = 0; i < 3; ++i) {
+      glm::vec3 p = vertex_position(v[i]);
+      glm::vec3 a = direction_to_eye(f.eye, p);
+      glm::vec3 n = facing_normal(m, vertex_normal(v[i], face), a);
+      glm::vec3 c;
+      SUM_LIGHTS(c, f.lights, light_count, m, p, n, a);
+      for (int k = 0; k < 3; ++k) corners[t].c[3 * i + k] = c[k];
+    }
+  }
+  return corners;
+}
+
+FrameImages render_cpu(const Frame& f, bool aovs) {
   FrameImages out;
   out.width = f.width, out.height = f.height;
   const size_t n = size_t(f.width) * size_t(f.height);
@@ -42,20 +64,44 @@ FrameImages render_cpu(const Frame& f) {
   double t_raster = ms_since(t1);
 
   auto t2 = Clock::now();
+  std::vector<Corners> corners;
+  if (f.needs_corners) corners = light_corners(f);
+  double t_corners = ms_since(t2);
+
+  // shade.comp, one pixel at a time.
+  auto t3 = Clock::now();
   out.color.resize(n);
+  if (aovs) out.aovs.assign(n, AovTexel{});
+  const uint light_count = uint(f.lights.size());
   for (size_t p = 0; p < n; ++p) {
     uint id = key_id(out.zbuf[p]);
     out.covered += id != 0;
-    glm::vec2 ndc = pixel_ndc(int(p % f.width), int(p / f.width), f.width, f.height);
-    glm::vec3 c = id ? headlight(f.shade[id - 1], ndc, f.eye) : f.background;
+    glm::vec3 c = f.background;
+    if (id != 0) {
+      const TriShade& t = f.shade[id - 1];
+      glm::vec2 ndc = pixel_ndc(int(p % f.width), int(p / f.width), f.width, f.height);
+      glm::vec3 w = perspective_barycentrics(t, ndc);
+      const Material& m = f.materials[t.material];
+      SurfacePoint s = surface_point(f.vertices[t.v0], f.vertices[t.v1], f.vertices[t.v2], w);
+      glm::vec3 a = direction_to_eye(f.eye, s.p);
+      glm::vec3 nf = facing_normal(m, s.n, a);
+      if (t.shading == SHADING_PHONG) {
+        SUM_LIGHTS(c, f.lights, light_count, m, s.p, nf, a);
+      } else {
+        c = corner_shading(t.shading, corners[id - 1], w);
+      }
+      if (aovs) out.aovs[p] = AovTexel{nf.x, nf.y, nf.z, m.odr, m.odg, m.odb};
+    }
     out.color[p] = glm::vec4(c, 1.0f);
   }
-  double t_shade = ms_since(t2);
+  double t_shade = ms_since(t3);
 
-  auto t3 = Clock::now();
+  auto t4 = Clock::now();
   out.rgba8.resize(n);
-  for (size_t p = 0; p < n; ++p) out.rgba8[p] = pack_srgb8(glm::vec3(out.color[p]));
-  out.times = {{"clear", t_clear}, {"raster", t_raster}, {"shade", t_shade}, {"resolve", ms_since(t3)}};
+  for (size_t p = 0; p < n; ++p)
+    out.rgba8[p] = pack_srgb8(tone_map(glm::vec3(out.color[p]), f.exposure, f.tonemap));
+  out.times = {{"clear", t_clear}, {"raster", t_raster}, {"corners", t_corners},
+               {"shade", t_shade}, {"resolve", ms_since(t4)}};
   return out;
 }
 

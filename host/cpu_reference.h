@@ -5,7 +5,8 @@
 
 namespace vks {
 
-FrameImages render_cpu(const Frame& frame);
+// With `aovs` the normal and albedo AOVs are filled too.
+FrameImages render_cpu(const Frame& frame, bool aovs = false);
 
 // Number of triangles (or pieces) covering each pixel, for coverage tests:
 // a closed mesh has no holes and no pixel drawn twice on a shared edge.

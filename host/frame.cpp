@@ -30,12 +30,8 @@ BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
 }
 
 // The shading record of one triangle (see TriShade in shaders/shared/shade.h).
-TriShade shade_record(const std::vector<glm::dvec3>& world, const std::vector<glm::dvec4>& clip,
-                      glm::uvec3 tri) {
-  const glm::dvec3 p[3] = {world[tri.x], world[tri.y], world[tri.z]};
-  glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
-  double len = glm::length(n);
-  n = len > 0 ? n / len : glm::dvec3(0);
+TriShade shade_record(const std::vector<glm::dvec4>& clip, glm::uvec3 tri, uint vertex_offset,
+                      uint material, Shading shading) {
   glm::dvec3 v[3];
   for (int i = 0; i < 3; ++i) {
     const glm::dvec4& c = clip[tri[i]];
@@ -46,19 +42,32 @@ TriShade shade_record(const std::vector<glm::dvec3>& world, const std::vector<gl
   double scale = 0;
   for (auto& r : e) scale = std::max({scale, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
   for (auto& r : e) r = scale > 0 ? r / scale : r;
-  return {float(n.x), float(n.y), float(n.z),
-          float(p[0].x), float(p[0].y), float(p[0].z), float(p[1].x), float(p[1].y), float(p[1].z),
-          float(p[2].x), float(p[2].y), float(p[2].z),
+  const uint mode = shading == Shading::flat ? SHADING_FLAT
+                    : shading == Shading::gouraud ? SHADING_GOURAUD : SHADING_PHONG;
+  return {vertex_offset + tri.x, vertex_offset + tri.y, vertex_offset + tri.z, material, mode,
           float(e[0].x), float(e[0].y), float(e[0].z), float(e[1].x), float(e[1].y), float(e[1].z),
           float(e[2].x), float(e[2].y), float(e[2].z)};
 }
 
 }  // namespace
 
+// Seed 17.1: with vertex normals a face is a back face only if all of them face
+// away (faces with mixed normals are drawn); without, its plane decides.
+static bool is_back_face(glm::uvec3 tri, const std::vector<glm::dvec3>& world,
+                         const std::vector<glm::dvec3>& normals, const glm::dvec4& eye_npc) {
+  if (normals.empty()) return backface_e(world[tri.x], world[tri.y], world[tri.z], eye_npc) < 0;
+  for (unsigned v : {tri.x, tri.y, tri.z})
+    if (backface_e(normals[v], world[v], eye_npc) >= 0) return false;
+  return true;
+}
+
+double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc) {
+  return glm::dot(glm::dvec4(n, -glm::dot(n, a)), eye_npc_in_wc);
+}
+
 double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                   const glm::dvec4& eye_npc_in_wc) {
-  glm::dvec3 n = glm::cross(b - a, c - a);
-  return glm::dot(glm::dvec4(n, -glm::dot(n, a)), eye_npc_in_wc);
+  return backface_e(glm::cross(b - a, c - a), a, eye_npc_in_wc);
 }
 
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
@@ -66,6 +75,10 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   f.width = s.width, f.height = s.height;
   f.background = s.background;
   f.eye = glm::vec4(eye_homogeneous(s.camera));
+  f.materials = s.materials;
+  f.lights = s.lights;
+  f.exposure = s.exposure;
+  f.tonemap = s.tonemap;
   const glm::dmat4 clip_from_world =
       projection_matrix(s.camera, double(s.width) / double(s.height)) * view_matrix(s.camera);
   const glm::dvec4 eye_npc = glm::inverse(clip_from_world) * glm::dvec4(0, 0, 1, 0);
@@ -82,7 +95,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   // is measured once (and can later be spread over threads).
   double t_transform = 0, t_cull = 0;
   uint id = 1;
-  std::vector<glm::dvec3> world;
+  std::vector<glm::dvec3> world, world_n;
   std::vector<glm::dvec4> clip;
   for (const Mesh& mesh : meshes) {
     auto t0 = Clock::now();
@@ -99,13 +112,30 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
       continue;
     }
     auto t1 = Clock::now();
+    const bool has_normals = !mesh.normals.empty();
+    const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
     world.resize(mesh.positions.size());
+    world_n.resize(has_normals ? mesh.positions.size() : 0);
     clip.resize(mesh.positions.size());
+    const uint vertex_offset = uint(f.vertices.size());
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
       world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
       clip[i] = clip_from_world * glm::dvec4(world[i], 1.0);
+      glm::dvec3 n(0.0);
+      if (has_normals) {
+        n = normal_matrix * glm::dvec3(mesh.normals[i]);
+        double len = glm::length(n);
+        world_n[i] = n = len > 0 ? n / len : n;
+      }
+      f.vertices.push_back({float(world[i].x), float(world[i].y), float(world[i].z),
+                            float(n.x), float(n.y), float(n.z)});
     }
-    for (auto& tri : mesh.triangles) f.shade.push_back(shade_record(world, clip, tri));
+    const Shading shading = s.force_shading ? s.shading : mesh.shading.value_or(s.shading);
+    f.needs_corners |= shading != Shading::phong;
+    for (size_t k = 0; k < mesh.triangles.size(); ++k) {
+      uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
+      f.shade.push_back(shade_record(clip, mesh.triangles[k], vertex_offset, material, shading));
+    }
     auto t2 = Clock::now();
     t_cull += std::chrono::duration<double, std::milli>(t1 - t0).count();
     t_transform += std::chrono::duration<double, std::milli>(t2 - t1).count();
@@ -113,7 +143,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
     const bool cull = s.cull == Cull::back && mesh.cull;
     for (size_t k = 0; k < mesh.triangles.size(); ++k) {
       const glm::uvec3 tri = mesh.triangles[k];
-      if (cull && backface_e(world[tri.x], world[tri.y], world[tri.z], eye_npc) < 0) {
+      if (cull && is_back_face(tri, world, world_n, eye_npc)) {
         ++st.culled_backface;
         continue;
       }

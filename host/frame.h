@@ -22,6 +22,17 @@ struct FrameSettings {
   Camera camera;
   Cull cull = Cull::back;
   glm::vec3 background{0.1f, 0.1f, 0.12f};
+  Shading shading = Shading::phong;  // for objects without their own mode
+  bool force_shading = false;        // --shading: every object in `shading`
+  std::vector<Material> materials{default_material()};
+  std::vector<Light> lights;
+  float exposure = 1.0f;             // linear scale before the tone map
+  uint tonemap = TONEMAP_CLAMP;
+
+  static Material default_material() {
+    // SCENE_FORMAT.md's defaults: ka 0.1, kd 0.7, ks 0.2, Od 0.8, Os 1, Oe 20.
+    return Material{0.1f, 0.7f, 0.2f, 0.8f, 0.8f, 0.8f, 1.0f, 1.0f, 1.0f, 20.0f, 0u, 0u};
+  }
 };
 
 struct StageTime {
@@ -47,17 +58,24 @@ struct Frame {
   glm::vec4 eye{0.0f};             // homogeneous WC eye (w = 0: parallel camera)
   std::vector<RasterTri> tris;     // after setup, possibly several per original triangle
   std::vector<RasterJob> jobs;     // bands of rows of `tris`
+  std::vector<Vertex> vertices;    // WC, of every object not culled by its box
   std::vector<TriShade> shade;     // per original triangle, indexed by id - 1
+  std::vector<Material> materials;
+  std::vector<Light> lights;
+  bool needs_corners = false;      // some triangle is shaded flat or Gouraud
+  float exposure = 1.0f;
+  uint tonemap = TONEMAP_CLAMP;
   FrameStats stats;
 };
 
 // What a backend produces for a frame: the z-buffer (depth|inverted id keys),
-// the linear color, the 8-bit sRGB image, the covered-pixel count, and the
-// backend's stage times.
+// the linear color, the normal and albedo AOVs (if asked for), the 8-bit sRGB
+// image, the covered-pixel count, and the backend's stage times.
 struct FrameImages {
   int width = 0, height = 0;
   std::vector<uint64_t> zbuf;
   std::vector<glm::vec4> color;
+  std::vector<AovTexel> aovs;
   std::vector<uint32_t> rgba8;
   uint64_t covered = 0;
   std::vector<StageTime> times;
@@ -65,9 +83,10 @@ struct FrameImages {
 
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings);
 
-// The seed's back-face test (17.1): the face plane (n, -n.a) dotted with the eye,
+// The seed's back-face test (17.1): the plane (n, -n.a) dotted with the eye,
 // which in NPC is (0, 0, 1, 0); pulled back to WC that is the column
 // inverse(P V) * (0, 0, 1, 0). e >= 0 is a front face.
+double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc);
 double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                   const glm::dvec4& eye_npc_in_wc);
 

@@ -1,5 +1,7 @@
 // Triangle meshes in model coordinates, as both backends' front end sees them.
 #pragma once
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -7,22 +9,28 @@
 
 namespace vks {
 
+enum class Shading { flat, gouraud, phong };
+
 struct Mesh {
   std::string name;
   std::vector<glm::vec3> positions;  // MC
-  glm::mat4 model{1.0f};             // MC -> WC
+  std::vector<glm::vec3> normals;    // MC unit vertex normals, or empty: face normals
   // Triangles in scene order: a polygon with k vertices becomes the k - 2
   // triangles (v0, vi, vi+1) in place, so triangle ids follow the file.
   std::vector<glm::uvec3> triangles;
-  bool cull = true;  // back-face culling for this object (off: two-sided)
+  uint32_t material = 0;                 // index into the scene's materials
+  std::vector<uint32_t> tri_materials;   // per triangle (OBJ usemtl), or empty: `material`
+  glm::mat4 model{1.0f};                 // MC -> WC
+  bool cull = true;                      // back-face culling for this object (off: two-sided)
+  std::optional<Shading> shading;        // this object's shading mode, else the scene's
 };
 
 // Appends the fan (v0, vi, vi+1) of a convex polygon.
 void fan(const std::vector<unsigned>& polygon, std::vector<glm::uvec3>& out);
 
-// Loads an OBJ file (positions and faces). Every malformed statement, face with
-// fewer than three vertices, out-of-range index or non-finite coordinate is an
-// error "FILE:LINE: message" (std::runtime_error).
-Mesh load_obj(const std::string& path);
+// Area-weighted vertex normals, split where adjacent faces meet at more than
+// `crease_degrees`: vertices on a crease are duplicated, one per smooth side.
+// Replaces positions/normals/triangles in place; triangle order is kept.
+void compute_normals(Mesh& mesh, float crease_degrees);
 
 }  // namespace vks

@@ -5,14 +5,16 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 
 #include <tiny_obj_loader.h>
 
-#include "mesh.h"
+#include "scene.h"
 
 namespace vks {
 namespace {
@@ -97,12 +99,29 @@ void check_obj(const std::string& path, std::istream& in) {
 
 }  // namespace
 
-void fan(const std::vector<unsigned>& polygon, std::vector<glm::uvec3>& out) {
-  for (size_t i = 1; i + 1 < polygon.size(); ++i)
-    out.push_back({polygon[0], polygon[i], polygon[i + 1]});
+namespace {
+
+float max3(const float* v) { return std::max({v[0], v[1], v[2], 0.0f}); }
+
+MaterialDef from_mtl(const tinyobj::material_t& t) {
+  MaterialDef d;
+  d.name = t.name;
+  Material& m = d.m;
+  m = FrameSettings::default_material();
+  m.ka = std::min(max3(t.ambient), 1.0f);
+  m.kd = max3(t.diffuse);
+  m.ks = max3(t.specular);
+  if (m.kd > 0) m.odr = t.diffuse[0] / m.kd, m.odg = t.diffuse[1] / m.kd, m.odb = t.diffuse[2] / m.kd;
+  if (m.ks > 0) m.osr = t.specular[0] / m.ks, m.osg = t.specular[1] / m.ks, m.osb = t.specular[2] / m.ks;
+  m.oe = std::max(t.shininess, 0.0f);
+  d.emission = {t.emission[0], t.emission[1], t.emission[2]};
+  return d;
 }
 
-Mesh load_obj(const std::string& path) {
+}  // namespace
+
+Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint32_t fallback,
+              float crease_degrees) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error(path + ": cannot open file");
   std::stringstream text;
@@ -113,27 +132,55 @@ Mesh load_obj(const std::string& path) {
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
-  std::vector<tinyobj::material_t> materials;
+  std::vector<tinyobj::material_t> mtl;
   std::string warn, err;
-  tinyobj::MaterialFileReader mtl(path.substr(0, path.find_last_of('/') + 1));
-  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text, &mtl, false))
+  tinyobj::MaterialFileReader reader(path.substr(0, path.find_last_of('/') + 1));
+  if (!tinyobj::LoadObj(&attrib, &shapes, &mtl, &warn, &err, &text, &reader, false))
     throw std::runtime_error(path + ": " + (err.empty() ? "cannot parse" : err));
+
+  const uint32_t first = uint32_t(materials.size());
+  for (auto& t : mtl) materials.push_back(from_mtl(t));
+
+  // One vertex per distinct (position, normal) pair of the file; if any corner
+  // lacks a normal, all are computed instead.
+  bool file_normals = !attrib.normals.empty();
+  for (auto& shape : shapes)
+    for (auto& idx : shape.mesh.indices) file_normals &= idx.normal_index >= 0;
 
   Mesh mesh;
   mesh.name = path;
-  for (size_t i = 0; i + 2 < attrib.vertices.size(); i += 3)
-    mesh.positions.push_back({attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]});
+  std::map<std::pair<int, int>, unsigned> vertex_of;
   std::vector<unsigned> polygon;
   for (auto& shape : shapes) {
     size_t at = 0;
-    for (unsigned n : shape.mesh.num_face_vertices) {
+    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+      const unsigned n = shape.mesh.num_face_vertices[f];
       polygon.clear();
-      for (unsigned k = 0; k < n; ++k) polygon.push_back(unsigned(shape.mesh.indices[at + k].vertex_index));
+      for (unsigned k = 0; k < n; ++k) {
+        const tinyobj::index_t idx = shape.mesh.indices[at + k];
+        const int normal = file_normals ? idx.normal_index : -1;
+        auto [it, fresh] = vertex_of.try_emplace({idx.vertex_index, normal}, unsigned(mesh.positions.size()));
+        if (fresh) {
+          const float* v = &attrib.vertices[3 * size_t(idx.vertex_index)];
+          mesh.positions.push_back({v[0], v[1], v[2]});
+          if (file_normals) {
+            const float* vn = &attrib.normals[3 * size_t(normal)];
+            glm::vec3 nn(vn[0], vn[1], vn[2]);
+            float len = glm::length(nn);
+            mesh.normals.push_back(len > 0 ? nn / len : nn);
+          }
+        }
+        polygon.push_back(it->second);
+      }
       at += n;
+      const int id = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
+      const uint32_t material = id >= 0 ? first + uint32_t(id) : fallback;
+      for (unsigned k = 2; k < n; ++k) mesh.tri_materials.push_back(material);
       fan(polygon, mesh.triangles);
     }
   }
   if (mesh.triangles.empty()) throw std::runtime_error(path + ": no faces");
+  if (!file_normals) compute_normals(mesh, crease_degrees);
   return mesh;
 }
 

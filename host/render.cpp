@@ -1,6 +1,7 @@
 #include "render.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -36,6 +37,12 @@ void check_output(const std::string& what, const std::string& path,
     throw std::invalid_argument(what + " " + path + ": folder " + dir.string() + " does not exist");
 }
 
+// Bytes without the sRGB curve: a normal map stores the numbers themselves.
+uint32_t pack_unorm8(glm::vec3 c) {
+  glm::uvec3 b = glm::uvec3(glm::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f);
+  return b.x | (b.y << 8) | (b.z << 16) | (255u << 24);
+}
+
 void write_aov(const std::string& name, const std::string& path, const FrameImages& im) {
   const size_t n = im.zbuf.size();
   std::vector<float> v;
@@ -44,32 +51,39 @@ void write_aov(const std::string& name, const std::string& path, const FrameImag
     v.resize(n);
     for (size_t p = 0; p < n; ++p)
       v[p] = name == "depth" ? key_depth(im.zbuf[p]) : float(key_id(im.zbuf[p]));
-  } else {  // color: linear RGB before the sRGB curve
+  } else {  // color: linear RGB before the tone map; normal: WC xyz; albedo: Od
     channels = 3;
     v.resize(n * 3);
-    for (size_t p = 0; p < n; ++p)
-      for (int c = 0; c < 3; ++c) v[p * 3 + c] = im.color[p][c];
+    for (size_t p = 0; p < n; ++p) {
+      const AovTexel& a = name == "color" ? AovTexel{} : im.aovs[p];
+      glm::vec3 c = name == "color" ? glm::vec3(im.color[p]) : name == "normal" ? glm::vec3(a.nx, a.ny, a.nz)
+                                                                                : glm::vec3(a.ar, a.ag, a.ab);
+      for (int k = 0; k < 3; ++k) v[p * 3 + k] = c[k];
+    }
   }
   if (extension(path) == ".pfm") return write_pfm(path, im.width, im.height, channels, v);
-  // A PNG for a human view: depth and ids scaled to the largest value.
+  // A PNG for a human view: depth and ids scaled to the largest value, normals
+  // mapped from [-1, 1] to [0, 1].
+  if (name == "normal")
+    for (float& x : v) x = x * 0.5f + 0.5f;
   float top = 0;
   for (float x : v) top = std::max(top, x);
   std::vector<uint32_t> rgba(n);
   for (size_t p = 0; p < n; ++p) {
     glm::vec3 c = channels == 3 ? glm::vec3(v[p * 3], v[p * 3 + 1], v[p * 3 + 2])
                                 : glm::vec3(top > 0 ? v[p] / top : 0.0f);
-    rgba[p] = pack_srgb8(c);
+    rgba[p] = name == "normal" ? pack_unorm8(c) : pack_srgb8(c);
   }
   write_png(path, im.width, im.height, rgba);
 }
 
-void print_stats(const RenderOptions& o, const std::string& device, const FrameStats& st,
-                 const FrameImages& im, double load_ms) {
+void print_stats(const RenderOptions& o, const std::string& device, const FrameSettings& fs,
+                 const FrameStats& st, const FrameImages& im, double load_ms) {
   if (o.json) {
     nlohmann::ordered_json j;
     j["scene"] = o.scene;
-    j["width"] = o.width;
-    j["height"] = o.height;
+    j["width"] = fs.width;
+    j["height"] = fs.height;
     j["backend"] = o.backend == Backend::gpu ? "gpu" : "cpu";
     j["device"] = device;
     j["triangles_in"] = st.triangles_in;
@@ -106,8 +120,13 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
 
 }  // namespace
 
-Camera resolve_camera(const RenderOptions& o, const Bounds& bounds) {
-  const double aspect = double(o.width) / double(o.height);
+Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds,
+                      double aspect) {
+  CameraSpec o = scene;  // the command line's parts override the scene's
+  auto take = [](auto& to, const auto& from) { if (from) to = from; };
+  take(o.eye, flags.eye), take(o.target, flags.target), take(o.up, flags.up);
+  take(o.projection, flags.projection), take(o.fovy, flags.fovy), take(o.window, flags.window);
+  take(o.near, flags.near), take(o.far, flags.far);
   if (o.fovy && !(*o.fovy > 0.0f && *o.fovy < 180.0f))
     throw std::invalid_argument("--fovy " + std::to_string(*o.fovy) + ": must lie in (0, 180)");
   Camera c = frame_bounds(bounds, aspect, o.fovy.value_or(45.0f));
@@ -136,29 +155,41 @@ Camera resolve_camera(const RenderOptions& o, const Bounds& bounds) {
 }
 
 int run_render(const RenderOptions& o) {
-  if (o.width <= 0 || o.height <= 0)
-    throw std::invalid_argument("--width/--height must be positive (got " + std::to_string(o.width) +
-                                " x " + std::to_string(o.height) + ")");
+  if ((o.width && *o.width <= 0) || (o.height && *o.height <= 0))
+    throw std::invalid_argument("--width/--height must be positive (got " +
+                                std::to_string(o.width.value_or(1)) + " x " +
+                                std::to_string(o.height.value_or(1)) + ")");
   check_output("-o", o.output, {".png"});
   for (auto& [name, path] : o.aovs) {
-    if (name != "depth" && name != "ids" && name != "color")
-      throw std::invalid_argument("--aov " + name + "=" + path + ": unknown AOV (depth, ids, color)");
+    if (name != "depth" && name != "ids" && name != "color" && name != "normal" && name != "albedo")
+      throw std::invalid_argument("--aov " + name + "=" + path +
+                                  ": unknown AOV (depth, ids, color, normal, albedo)");
     check_output("--aov " + name + "=", path, {".pfm", ".png"});
   }
-  if (extension(o.scene) != ".obj")
-    throw std::invalid_argument(o.scene + ": unsupported scene type (vkscan reads .obj meshes)");
 
   auto t0 = std::chrono::steady_clock::now();
-  std::vector<Mesh> meshes{load_obj(o.scene)};
+  Scene scene = load_scene(o.scene);
+  for (const std::string& w : material_warnings(scene.materials))
+    std::fprintf(stderr, "vkscan: warning: %s: %s\n", o.scene.c_str(), w.c_str());
   double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   Bounds bounds;
-  for (auto& m : meshes)
-    for (auto& p : m.positions) bounds.add(p);
+  for (auto& m : scene.meshes)
+    for (auto& p : m.positions) bounds.add(glm::vec3(m.model * glm::vec4(p, 1.0f)));
 
   FrameSettings settings;
-  settings.width = o.width, settings.height = o.height;
-  settings.cull = o.cull;
-  settings.camera = resolve_camera(o, bounds);
+  settings.width = o.width.value_or(scene.width);
+  settings.height = o.height.value_or(scene.height);
+  settings.cull = o.cull.value_or(scene.cull);
+  settings.background = scene.background;
+  settings.shading = o.shading.value_or(scene.shading);
+  settings.force_shading = o.shading.has_value();
+  settings.exposure = std::exp2(o.exposure.value_or(scene.exposure));
+  settings.tonemap = o.tonemap.value_or(scene.tonemap);
+  settings.camera = resolve_camera(scene.camera, o.camera, bounds,
+                                   double(settings.width) / double(settings.height));
+  settings.materials.clear();
+  for (auto& d : scene.materials) settings.materials.push_back(d.m);
+  settings.lights = scene.headlight ? headlight(settings.camera) : scene.lights;
 
   std::unique_ptr<Gpu> gpu;
   int limit = kCpuMaxDimension;
@@ -166,17 +197,20 @@ int run_render(const RenderOptions& o) {
     gpu = std::make_unique<Gpu>(GpuOptions{o.device, o.validation});
     limit = int(gpu->max_image_dimension());
   }
-  if (o.width > limit || o.height > limit)
-    throw std::invalid_argument("--width/--height " + std::to_string(o.width) + " x " +
-                                std::to_string(o.height) + ": the device allows at most " +
+  if (settings.width > limit || settings.height > limit)
+    throw std::invalid_argument("--width/--height " + std::to_string(settings.width) + " x " +
+                                std::to_string(settings.height) + ": the device allows at most " +
                                 std::to_string(limit) + " per side");
 
-  Frame frame = build_frame(meshes, settings);
-  FrameImages images = gpu ? GpuRenderer(*gpu).render(frame) : render_cpu(frame);
+  Frame frame = build_frame(scene.meshes, settings);
+  bool aovs = false;
+  for (auto& a : o.aovs) aovs |= a.first == "normal" || a.first == "albedo";
+  FrameImages images = gpu ? GpuRenderer(*gpu).render(frame, aovs) : render_cpu(frame, aovs);
 
   write_png(o.output, images.width, images.height, images.rgba8);
   for (auto& [name, path] : o.aovs) write_aov(name, path, images);
-  if (o.stats) print_stats(o, gpu ? gpu->device_name() : "cpu reference", frame.stats, images, load_ms);
+  if (o.stats)
+    print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, load_ms);
   if (gpu && gpu->validation_messages() > 0) {
     std::fprintf(stderr, "vkscan: error: %llu validation message(s)\n",
                  (unsigned long long)gpu->validation_messages());

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "frame.h"
+#include "scene.h"
 
 namespace vks {
 
@@ -16,12 +17,12 @@ enum class Backend { gpu, cpu };
 struct RenderOptions {
   std::string scene;
   std::string output = "out.png";
-  int width = 800, height = 600;
-  std::optional<glm::vec3> eye, target, up;
-  std::optional<float> fovy, near, far;
-  std::optional<Projection> projection;
-  std::optional<glm::vec2> window;
-  Cull cull = Cull::back;
+  std::optional<int> width, height;
+  CameraSpec camera;
+  std::optional<Shading> shading;
+  std::optional<Cull> cull;
+  std::optional<float> exposure;
+  std::optional<uint> tonemap;
   Backend backend = Backend::gpu;
   int device = -1;
   bool stats = false, json = false;
@@ -29,9 +30,10 @@ struct RenderOptions {
   std::vector<std::pair<std::string, std::string>> aovs;  // name, file
 };
 
-// The camera the options describe: a default that frames `bounds`, with every
-// given flag overriding its part. Throws std::invalid_argument on bad values.
-Camera resolve_camera(const RenderOptions& o, const Bounds& bounds);
+// The camera: a default that frames `bounds`, overridden part by part by the
+// scene's camera and then by the command line's. Throws std::invalid_argument.
+Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds,
+                      double aspect);
 
 // Renders and writes every requested file; returns the process exit code.
 // Throws std::invalid_argument for bad options, std::runtime_error otherwise.

@@ -1,5 +1,5 @@
 #version 460
-// Linear color -> 8-bit sRGB image.
+// Linear color -> exposure and tone map -> 8-bit sRGB image.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/shade.h"
 
@@ -13,5 +13,5 @@ layout(push_constant) uniform Push { ResolvePush pc; };
 void main() {
   uint p = LINEAR_INVOCATION;
   if (p >= pc.width * pc.height) return;
-  image[p] = pack_srgb8(color[p].rgb);
+  image[p] = pack_srgb8(tone_map(color[p].rgb, pc.exposure, pc.tonemap));
 }

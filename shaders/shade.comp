@@ -1,6 +1,7 @@
 #version 460
-// Shading from the visibility buffer: each pixel looks up the triangle that
-// won its z-buffer entry and shades it (a headlight for now).
+// Shading from the visibility buffer (seed 18.2): each pixel looks up the
+// triangle that won its z-buffer entry, recomputes that triangle's
+// perspective-correct barycentrics, and shades it flat, Gouraud or Phong.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/shade.h"
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -9,7 +10,12 @@ layout(local_size_x = SHADE_GROUP_SIZE) in;
 
 layout(std430, binding = SHADE_BINDING_ZBUF) readonly buffer ZBuf { uint64_t zbuf[]; };
 layout(std430, binding = SHADE_BINDING_TRIS) readonly buffer Tris { TriShade tris[]; };
+layout(std430, binding = SHADE_BINDING_VERTICES) readonly buffer Vertices { Vertex vertices[]; };
+layout(std430, binding = SHADE_BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
+layout(std430, binding = SHADE_BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
+layout(std430, binding = SHADE_BINDING_CORNERS) readonly buffer CornerColors { Corners corners[]; };
 layout(std430, binding = SHADE_BINDING_COLOR) writeonly buffer Color { vec4 color[]; };
+layout(std430, binding = SHADE_BINDING_AOVS) writeonly buffer Aovs { AovTexel aovs[]; };
 layout(std430, binding = SHADE_BINDING_COUNTERS) buffer Counters { uint covered; };
 
 layout(push_constant) uniform Push { ShadePush pc; };
@@ -23,9 +29,22 @@ void main() {
   if (subgroupElect() && n != 0u) atomicAdd(covered, n);
   if (!inside) return;
   vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
+  AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   if (id != 0u) {
+    TriShade t = tris[id - 1u];
     vec2 ndc = pixel_ndc(int(p % pc.width), int(p / pc.width), pc.width, pc.height);
-    c = headlight(tris[id - 1u], ndc, vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w));
+    vec3 w = perspective_barycentrics(t, ndc);
+    Material m = materials[t.material];
+    SurfacePoint s = surface_point(vertices[t.v0], vertices[t.v1], vertices[t.v2], w);
+    vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), s.p);
+    vec3 nf = facing_normal(m, s.n, a);
+    if (t.shading == SHADING_PHONG) {
+      SUM_LIGHTS(c, lights, pc.light_count, m, s.p, nf, a);
+    } else {
+      c = corner_shading(t.shading, corners[id - 1u], w);
+    }
+    aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
   }
   color[p] = vec4(c, 1.0);
+  if (pc.write_aovs != 0u) aovs[p] = aov;
 }

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "cpu_reference.h"
+#include "scene.h"
 #include "support.h"
 
 namespace vks {
@@ -76,7 +77,11 @@ TEST_F(Peer, StanfordBunnyFullHd) {
     if (test::in_ci()) FAIL() << VKSCAN_BUNNY << " missing (package glmark2-data)";
     GTEST_SKIP() << VKSCAN_BUNNY << " missing (package glmark2-data)";
   }
-  Mesh bunny = load_obj(VKSCAN_BUNNY);
+  std::vector<MaterialDef> materials;
+  Mesh bunny = load_obj(VKSCAN_BUNNY, materials, 0);
+  // The peer culls by winding; vkscan culls a face only if all its vertex
+  // normals face away (seed 17.1). Compare like with like: face normals.
+  bunny.normals.clear();
   Bounds b;
   for (auto& p : bunny.positions) b.add(p);
   FrameSettings s;

@@ -138,7 +138,8 @@ TEST(Viewing, ClippedPiecesLieInTheViewVolumeAndKeepTheirId) {
     glm::vec2 ndc = pixel_ndc(int(p % s.width), int(p / s.width), s.width, s.height);
     glm::vec3 b = perspective_barycentrics(f.shade[0], ndc);
     EXPECT_GE(std::min({b.x, b.y, b.z}), -1e-4f);
-    glm::vec3 pos = interpolate_position(f.shade[0], b);
+    const TriShade& t = f.shade[0];
+    glm::vec3 pos = surface_point(f.vertices[t.v0], f.vertices[t.v1], f.vertices[t.v2], b).p;
     EXPECT_NEAR(pos.y, -1.0f, 1e-4f);
     double d = -pos.z;  // view distance: the camera looks down -z from the origin
     double d_zbuf = n * far / (double(key_depth(key)) * (far - n) + n);
@@ -168,9 +169,7 @@ TEST(Viewing, DefaultCameraFramesTheBox) {
   Bounds b;
   b.add({-3, 0, 1}), b.add({5, 2, 4});
   for (auto [w, h] : {std::pair{800, 600}, std::pair{300, 900}}) {
-    RenderOptions o;
-    o.width = w, o.height = h;
-    Camera c = resolve_camera(o, b);
+    Camera c = resolve_camera({}, {}, b, double(w) / h);
     glm::dmat4 m = projection_matrix(c, double(w) / h) * view_matrix(c);
     for (int i = 0; i < 8; ++i) {
       glm::dvec4 q = m * glm::dvec4(i & 1 ? b.hi.x : b.lo.x, i & 2 ? b.hi.y : b.lo.y, i & 4 ? b.hi.z : b.lo.z, 1);

@@ -34,12 +34,13 @@ class Gpu {
   std::unique_ptr<Context> ctx_;
 };
 
-// The compute path: clear, raster, shade, resolve; one submit, timestamps per stage.
+// The compute path: clear, raster, light corners, shade, resolve; one submit,
+// timestamps per stage. With `aovs` the normal and albedo AOVs are read back too.
 class GpuRenderer {
  public:
   explicit GpuRenderer(Gpu& gpu);
   ~GpuRenderer();
-  FrameImages render(const Frame& frame);
+  FrameImages render(const Frame& frame, bool aovs = false);
 
  private:
   struct Kernels;

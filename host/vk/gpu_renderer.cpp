@@ -22,13 +22,15 @@ uint32_t Gpu::max_image_dimension() const { return ctx_->props.limits.maxImageDi
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
-  Kernel raster, shade, resolve;
+  Kernel raster, corners, shade, resolve;
 };
 
 GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) {
   Context& ctx = gpu.context();
   k_->raster = create_kernel(ctx, "raster", spirv::raster(), RASTER_BINDING_COUNT,
                              sizeof(RasterPush), RASTER_GROUP_SIZE);
+  k_->corners = create_kernel(ctx, "light_corners", spirv::light_corners(), CORNERS_BINDING_COUNT,
+                              sizeof(CornersPush), SHADE_GROUP_SIZE);
   k_->shade = create_kernel(ctx, "shade", spirv::shade(), SHADE_BINDING_COUNT, sizeof(ShadePush),
                             SHADE_GROUP_SIZE);
   k_->resolve = create_kernel(ctx, "resolve", spirv::resolve(), RESOLVE_BINDING_COUNT,
@@ -38,36 +40,48 @@ GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) 
 GpuRenderer::~GpuRenderer() {
   Context& ctx = gpu_.context();
   destroy_kernel(ctx, k_->raster);
+  destroy_kernel(ctx, k_->corners);
   destroy_kernel(ctx, k_->shade);
   destroy_kernel(ctx, k_->resolve);
 }
 
-FrameImages GpuRenderer::render(const Frame& f) {
+FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   Context& ctx = gpu_.context();
   const uint64_t pixels = uint64_t(f.width) * uint64_t(f.height);
   BufferSet buffers(ctx);
   Buffer& tris = buffers.add(f.tris.size() * sizeof(RasterTri));
   Buffer& jobs = buffers.add(f.jobs.size() * sizeof(RasterJob));
   Buffer& shade = buffers.add(f.shade.size() * sizeof(TriShade));
+  Buffer& vertices = buffers.add(f.vertices.size() * sizeof(Vertex));
+  Buffer& materials = buffers.add(f.materials.size() * sizeof(Material));
+  Buffer& lights = buffers.add(f.lights.size() * sizeof(Light));
+  Buffer& corners = buffers.add(f.needs_corners ? f.shade.size() * sizeof(Corners) : 0);
   Buffer& zbuf = buffers.add(pixels * sizeof(uint64_t));
   Buffer& color = buffers.add(pixels * sizeof(glm::vec4));
+  Buffer& aov = buffers.add(aovs ? pixels * sizeof(AovTexel) : 0);
   Buffer& image = buffers.add(pixels * sizeof(uint32_t));
   Buffer& counters = buffers.add(sizeof(uint32_t));
   upload(ctx, tris, f.tris);
   upload(ctx, jobs, f.jobs);
   upload(ctx, shade, f.shade);
+  upload(ctx, vertices, f.vertices);
+  upload(ctx, materials, f.materials);
+  upload(ctx, lights, f.lights);
 
-  constexpr uint32_t kStamps = 5;
+  constexpr uint32_t kStamps = 6;
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
   qpi.queryCount = kStamps;
   VkQueryPool queries;
   VK_CHECK(vkCreateQueryPool(ctx.device, &qpi, nullptr, &queries));
 
+  const uint light_count = uint(f.lights.size());
   const RasterPush rp{uint(f.width), uint(f.height), uint(f.jobs.size()), 0};
-  const ShadePush sp{uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+  const CornersPush cp{uint(f.shade.size()), light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, 0, 0};
+  const ShadePush sp{uint(f.width), uint(f.height), light_count, aovs ? 1u : 0u,
+                     f.eye.x, f.eye.y, f.eye.z, f.eye.w,
                      f.background.r, f.background.g, f.background.b, 0};
-  const ResolvePush vp{uint(f.width), uint(f.height)};
+  const ResolvePush vp{uint(f.width), uint(f.height), f.exposure, f.tonemap};
   try {
     submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
       vkCmdResetQueryPool(cmd, queries, 0, kStamps);
@@ -80,14 +94,20 @@ FrameImages GpuRenderer::render(const Frame& f) {
       barrier(cmd);
       stamp(1);
       dispatch(ctx, cmd, k_->raster, {&tris, &jobs, &zbuf}, rp, f.jobs.size());
-      barrier(cmd);
       stamp(2);
-      dispatch(ctx, cmd, k_->shade, {&zbuf, &shade, &color, &counters}, sp, pixels);
+      if (f.needs_corners)
+        dispatch(ctx, cmd, k_->corners, {&shade, &vertices, &materials, &lights, &corners}, cp,
+                 f.shade.size());
       barrier(cmd);
       stamp(3);
-      dispatch(ctx, cmd, k_->resolve, {&color, &image}, vp, pixels);
+      dispatch(ctx, cmd, k_->shade,
+               {&zbuf, &shade, &vertices, &materials, &lights, &corners, &color, &aov, &counters}, sp,
+               pixels);
       barrier(cmd);
       stamp(4);
+      dispatch(ctx, cmd, k_->resolve, {&color, &image}, vp, pixels);
+      barrier(cmd);
+      stamp(5);
     });
   } catch (...) {
     vkDestroyQueryPool(ctx.device, queries, nullptr);
@@ -110,9 +130,13 @@ FrameImages GpuRenderer::render(const Frame& f) {
   download(ctx, color, out.color.data(), pixels * sizeof(glm::vec4));
   download(ctx, image, out.rgba8.data(), pixels * sizeof(uint32_t));
   download(ctx, counters, &covered, sizeof(covered));
+  if (aovs) {
+    out.aovs.resize(pixels);
+    download(ctx, aov, out.aovs.data(), pixels * sizeof(AovTexel));
+  }
   out.covered = covered;
   const double ms = ctx.props.limits.timestampPeriod * 1e-6;
-  const char* names[] = {"clear", "raster", "shade", "resolve"};
+  const char* names[] = {"clear", "raster", "corners", "shade", "resolve"};
   for (uint32_t i = 0; i + 1 < kStamps; ++i)
     out.times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
   return out;

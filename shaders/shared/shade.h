@@ -1,51 +1,99 @@
-// The shading and resolve passes, shared by shade.comp / resolve.comp and the
-// CPU reference. For now the shading is a headlight on the visible triangle's
-// face normal; the lighting issue replaces it with the seed's Phong model.
+// The shading and resolve passes (seed 18.2), shared by light_corners.comp,
+// shade.comp, resolve.comp and the CPU reference. Shading reads the visibility
+// buffer: each pixel knows its original triangle, recomputes the perspective-
+// correct barycentrics of that triangle and shades flat, Gouraud or Phong.
 #ifndef VKSCAN_SHADE_H
 #define VKSCAN_SHADE_H
 #include "bridge.h"
+#include "lighting.h"
 #include "raster.h"
+
+#define SHADING_FLAT 0u
+#define SHADING_GOURAUD 1u
+#define SHADING_PHONG 2u
+
+#define CORNERS_BINDING_TRIS 0
+#define CORNERS_BINDING_VERTICES 1
+#define CORNERS_BINDING_MATERIALS 2
+#define CORNERS_BINDING_LIGHTS 3
+#define CORNERS_BINDING_CORNERS 4
+#define CORNERS_BINDING_COUNT 5
 
 #define SHADE_BINDING_ZBUF 0
 #define SHADE_BINDING_TRIS 1
-#define SHADE_BINDING_COLOR 2
-#define SHADE_BINDING_COUNTERS 3
-#define SHADE_BINDING_COUNT 4
+#define SHADE_BINDING_VERTICES 2
+#define SHADE_BINDING_MATERIALS 3
+#define SHADE_BINDING_LIGHTS 4
+#define SHADE_BINDING_CORNERS 5
+#define SHADE_BINDING_COLOR 6
+#define SHADE_BINDING_AOVS 7
+#define SHADE_BINDING_COUNTERS 8
+#define SHADE_BINDING_COUNT 9
 #define SHADE_GROUP_SIZE 64
 
 #define RESOLVE_BINDING_COLOR 0
 #define RESOLVE_BINDING_IMAGE 1
 #define RESOLVE_BINDING_COUNT 2
 
-// Per original triangle (indexed by id - 1): its world-space face normal and
-// vertices, and what perspective-correct interpolation needs: with V_i the
-// clip-space (x, y, w) of vertex i, e_i are the rows of adj[V0 V1 V2], so
-// e_i . (x_ndc, y_ndc, 1) is proportional to the barycentric weight of vertex
-// i of the point seen through that pixel (2D homogeneous rasterization, Olano
-// and Greer 1997). It holds for any visible part, so clipped pieces share
-// their original's record and get correctly interpolated attributes.
-struct TriShade {
+#define TONEMAP_CLAMP 0u
+#define TONEMAP_REINHARD 1u
+
+// A vertex in WC. A zero normal means "none": the face normal is used.
+struct Vertex {
+  float px, py, pz;
   float nx, ny, nz;
-  float p0x, p0y, p0z, p1x, p1y, p1z, p2x, p2y, p2z;
+};
+SHARED_STRUCT(Vertex, 24);
+
+// Per original triangle (indexed by id - 1). With V_i the clip-space (x, y, w)
+// of vertex i, e_i are the rows of adj[V0 V1 V2], so e_i . (x_ndc, y_ndc, 1) is
+// proportional to the barycentric weight of vertex i of the point seen through
+// that pixel (2D homogeneous rasterization, Olano and Greer 1997). That holds
+// for any visible part, so clipped pieces share their original's record and
+// get correctly interpolated attributes.
+struct TriShade {
+  uint v0, v1, v2;
+  uint material;
+  uint shading;  // SHADING_*
   float e0x, e0y, e0z, e1x, e1y, e1z, e2x, e2y, e2z;
 };
-SHARED_STRUCT(TriShade, 84);
+SHARED_STRUCT(TriShade, 56);
+
+// The three vertex colors of a flat or Gouraud triangle, lit in WC.
+struct Corners {
+  float c[9];
+};
+SHARED_STRUCT(Corners, 36);
+
+// The normal and albedo AOVs of one pixel.
+struct AovTexel {
+  float nx, ny, nz;
+  float ar, ag, ab;
+};
+SHARED_STRUCT(AovTexel, 24);
+
+struct CornersPush {
+  uint tri_count, light_count;
+  float eye_x, eye_y, eye_z, eye_w;  // homogeneous eye: w = 0 for a parallel camera
+  uint pad0, pad1;
+};
+SHARED_STRUCT(CornersPush, 32);
 
 struct ShadePush {
   uint width, height;
-  float eye_x, eye_y, eye_z, eye_w;  // homogeneous eye: w = 0 for a parallel camera
+  uint light_count, write_aovs;
+  float eye_x, eye_y, eye_z, eye_w;
   float bg_r, bg_g, bg_b;
   uint pad;
 };
-SHARED_STRUCT(ShadePush, 40);
+SHARED_STRUCT(ShadePush, 48);
 
 struct ResolvePush {
   uint width, height;
+  float exposure;  // linear scale, 2^EV
+  uint tonemap;    // TONEMAP_*
 };
-SHARED_STRUCT(ResolvePush, 8);
-
-CONST float HEADLIGHT_ALBEDO = 0.8f;
-CONST float HEADLIGHT_AMBIENT = 0.15f;
+SHARED_STRUCT(ResolvePush, 16);
 
 // NDC of the centre of pixel (x, y); row 0 is the top, NDC y points up.
 SHARED_FN vec2 pixel_ndc(int x, int y, uint width, uint height) {
@@ -63,26 +111,59 @@ SHARED_FN vec3 perspective_barycentrics(TriShade t, vec2 ndc) {
   return sum != 0.0f ? u / sum : vec3(1.0f / 3.0f);
 }
 
-SHARED_FN vec3 interpolate_position(TriShade t, vec3 b) {
-  return vec3(t.p0x, t.p0y, t.p0z) * b.x + vec3(t.p1x, t.p1y, t.p1z) * b.y +
-         vec3(t.p2x, t.p2y, t.p2z) * b.z;
+SHARED_FN vec3 vertex_position(Vertex v) { return vec3(v.px, v.py, v.pz); }
+
+SHARED_FN vec3 face_normal(Vertex a, Vertex b, Vertex c) {
+  vec3 n = cross(vertex_position(b) - vertex_position(a), vertex_position(c) - vertex_position(a));
+  float len = length(n);
+  return len > 0.0f ? n / len : vec3(0.0f);
 }
 
-// Lambert under a light at the eye, per pixel from the interpolated position:
-// |cos| so that faces seen from behind (with culling off) stay visible.
-SHARED_FN vec3 headlight(TriShade t, vec2 ndc, vec4 eye) {
-  vec3 n = vec3(t.nx, t.ny, t.nz);
-  vec3 p = interpolate_position(t, perspective_barycentrics(t, ndc));
-  vec3 to_eye = normalize(vec3(eye.x, eye.y, eye.z) - p * eye.w);
-  precise float lambert = abs(dot(n, to_eye));
-  precise float k = HEADLIGHT_ALBEDO * (HEADLIGHT_AMBIENT + (1.0f - HEADLIGHT_AMBIENT) * lambert);
-  return vec3(k, k, k);
+// The vertex's own normal, or the face normal where it has none.
+SHARED_FN vec3 vertex_normal(Vertex v, vec3 face) {
+  vec3 n = vec3(v.nx, v.ny, v.nz);
+  return dot(n, n) > 0.0f ? n : face;
 }
+
+SHARED_FN vec3 corner_color(Corners c, int i) { return vec3(c.c[3 * i], c.c[3 * i + 1], c.c[3 * i + 2]); }
+
+// A point of the original triangle seen through a pixel: WC position and the
+// interpolated unit normal (Phong shading interpolates both, seed 18.2).
+struct SurfacePoint {
+  vec3 p;
+  vec3 n;
+};
+
+SHARED_FN SurfacePoint surface_point(Vertex a, Vertex b, Vertex c, vec3 w) {
+  vec3 face = face_normal(a, b, c);
+  SurfacePoint s;
+  s.p = vertex_position(a) * w.x + vertex_position(b) * w.y + vertex_position(c) * w.z;
+  vec3 n = vertex_normal(a, face) * w.x + vertex_normal(b, face) * w.y + vertex_normal(c, face) * w.z;
+  float len = length(n);
+  s.n = len > 0.0f ? n / len : face;
+  return s;
+}
+
+// Flat: the mean of the three vertex colors; Gouraud: the vertex colors
+// interpolated (perspective-correct). Phong shading is lit per pixel instead.
+SHARED_FN vec3 corner_shading(uint shading, Corners c, vec3 w) {
+  if (shading == SHADING_FLAT)
+    return (corner_color(c, 0) + corner_color(c, 1) + corner_color(c, 2)) / 3.0f;
+  return corner_color(c, 0) * w.x + corner_color(c, 1) * w.y + corner_color(c, 2) * w.z;
+}
+
+SHARED_FN vec3 albedo(Material m) { return vec3(m.odr, m.odg, m.odb); }
 
 // The exact sRGB transfer curve (IEC 61966-2-1) after clamping to [0, 1].
 SHARED_FN float linear_to_srgb(float c) {
   c = clamp(c, 0.0f, 1.0f);
   return c <= 0.0031308f ? 12.92f * c : 1.055f * pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+// Exposure, then the tone map (clamp, or Reinhard's c / (1 + c) per channel).
+SHARED_FN vec3 tone_map(vec3 c, float exposure, uint tonemap) {
+  c = c * exposure;
+  return tonemap == TONEMAP_REINHARD ? c / (vec3(1.0f) + c) : c;
 }
 
 // Linear RGB -> 8-bit sRGB packed as RGBA in little-endian byte order.

@@ -1,0 +1,75 @@
+// A scene as both backends see it: meshes, materials, lights, camera parts and
+// render settings, loaded from a vkscan scene file (.json, SCENE_FORMAT.md) or
+// a bare mesh (.obj) lit by a headlight. This is the only place where the
+// scene's strings become enums.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "camera.h"
+#include "frame.h"
+#include "mesh.h"
+
+namespace vks {
+
+// Camera settings as far as they are given; the rest comes from framing the scene.
+struct CameraSpec {
+  std::optional<glm::vec3> eye, target, up;
+  std::optional<Projection> projection;
+  std::optional<float> fovy, near, far;
+  std::optional<glm::vec2> window;
+};
+
+struct MaterialDef {
+  std::string name;
+  Material m;
+  glm::vec3 emission{0.0f};                // radiosity: E
+  std::optional<glm::vec3> reflectance;    // radiosity: rho (default kd Od)
+};
+
+struct RadiositySettings {
+  float max_patch_area = 0.05f;
+  int hemicube = 256;
+  std::string solver = "shooting";
+  float tolerance = 0.01f;
+};
+
+struct Scene {
+  std::string path;
+  CameraSpec camera;
+  int width = 800, height = 600;
+  glm::vec3 background{0.1f, 0.1f, 0.12f};
+  Shading shading = Shading::phong;
+  bool shadows = true;
+  Cull cull = Cull::back;
+  float exposure = 0.0f;  // EV: the linear color is scaled by 2^exposure
+  uint tonemap = TONEMAP_CLAMP;
+  std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
+  std::vector<Light> lights;
+  bool headlight = false;  // a bare mesh: lit from the camera once it is known
+  std::vector<Mesh> meshes;
+  RadiositySettings radiosity;
+};
+
+// Throws std::runtime_error with "FILE: /json/path: message" or "FILE:LINE: message".
+// Warnings (materials outside the physically sensible range) go to stderr.
+Scene load_scene(const std::string& path);
+Scene load_scene_json(const std::string& path);
+
+// The OBJ's materials (from its MTL files) mapped onto the seed's model:
+// kd = max(Kd), Od = Kd / kd; ks = max(Ks), Os = Ks / ks; ka = max(Ka); Oe = Ns;
+// Ke -> emission. Appends them to `materials` and points the mesh's triangles
+// at them (triangles without a material get `fallback`).
+Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint32_t fallback,
+              float crease_degrees = 40.0f);
+
+// The headlight of a bare mesh: ambient 0.1 and a directional light along the view.
+std::vector<Light> headlight(const Camera& camera);
+
+// Materials outside 0 <= ka, kd, ks <= 1 or with kd + ks > 1, one line each.
+std::vector<std::string> material_warnings(const std::vector<MaterialDef>& materials);
+
+}  // namespace vks
