@@ -137,6 +137,11 @@ inline FrameSettings settings(int w, int h, glm::vec3 eye, glm::vec3 target = {0
   s.camera.eye = eye, s.camera.target = target;
   s.camera.near = 0.5f, s.camera.far = 20.0f;
   s.cull = cull;
+  // One light of each type, so that colors exercise the whole reflection model.
+  s.lights = {Light{LIGHT_AMBIENT, 0.1f, 0.1f, 0.1f},
+              Light{LIGHT_DIRECTIONAL, 0.5f, 0.5f, 0.5f, 0, 0, 0, -0.48f, -0.6f, -0.64f, 1, 0},
+              Light{LIGHT_POINT, 1.0f, 0.8f, 0.6f, 1, 2, 3, 0, 0, 0, 1, 0.2f},
+              Light{LIGHT_SPOT, 0.8f, 0.8f, 1.0f, 0, 3, 1, 0, -0.949f, -0.316f, 1, 0, 0.8f, 4}};
   return s;
 }
 

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
 
 #include "cpu_reference.h"
+#include "render.h"
 #include "support.h"
 
 namespace vks {
@@ -86,6 +88,43 @@ TEST_F(GpuVsCpu, LargeDispatchUsesTwoDimensionalGrid) {
   FrameImages g = GpuRenderer(*gpu).render(f), r = render_cpu(f);
   EXPECT_TRUE(g.zbuf == r.zbuf);
   EXPECT_EQ(g.rgba8.back(), r.rgba8.back());
+}
+
+// Every scenes/ file in every shading mode: the same picture from both.
+TEST_F(GpuVsCpu, EveryScenesFileInEveryShadingMode) {
+  int scenes = 0;
+  GpuRenderer renderer(*gpu);
+  for (auto& entry : std::filesystem::directory_iterator(VKSCAN_SCENES)) {
+    if (entry.path().extension() != ".json") continue;
+    Scene scene = load_scene(entry.path().string());
+    ++scenes;
+    for (Shading mode : {Shading::flat, Shading::gouraud, Shading::phong}) {
+      SCOPED_TRACE(entry.path().filename().string() + " mode " + std::to_string(int(mode)));
+      FrameSettings s;
+      s.width = scene.width / 2, s.height = scene.height / 2;  // half size keeps the suite quick
+      Bounds b;
+      for (auto& m : scene.meshes)
+        for (auto& p : m.positions) b.add(glm::vec3(m.model * glm::vec4(p, 1)));
+      s.camera = resolve_camera(scene.camera, {}, b, double(s.width) / s.height);
+      s.background = scene.background;
+      s.shading = mode, s.force_shading = true;
+      s.materials.clear();
+      for (auto& d : scene.materials) s.materials.push_back(d.m);
+      s.lights = scene.lights;
+      Frame f = build_frame(scene.meshes, s);
+      FrameImages g = renderer.render(f), r = render_cpu(f);
+      int worst = 0;
+      size_t ids = 0;
+      for (size_t p = 0; p < r.rgba8.size(); ++p) {
+        ids += key_id(g.zbuf[p]) != key_id(r.zbuf[p]);
+        for (int k = 0; k < 24; k += 8)
+          worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+      }
+      EXPECT_EQ(ids, 0u);
+      EXPECT_LE(worst, 1) << "8-bit channels";
+    }
+  }
+  EXPECT_GE(scenes, 6);
 }
 
 }  // namespace
