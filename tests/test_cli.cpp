@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 
 #include "image_io.h"
@@ -151,6 +152,50 @@ TEST_F(Cli, BadFlagsNameTheFlag) {
   expect_error(obj + " --aov depth=" + (dir / "d.exr").string(), "file type");
   expect_error(obj + " --aov depth=" + (dir / "nowhere/d.pfm").string(), "does not exist");
   expect_error(obj + " --device 99", "--device 99");
+}
+
+TEST_F(Cli, SceneAovsHoldTheLinearColorNormalAndAlbedo) {
+  // A plane facing +z under one directional light, seen head-on by a parallel
+  // camera: C = ka Ia Od + kd I Od cos + ks I Os cos(R, A)^Oe (seed 18.1).
+  std::string scene = write("plane.json", R"({
+    "camera": { "eye": [0, 0, 5], "target": [0, 0, 0], "projection": "parallel", "window": [2, 2] },
+    "image": { "width": 16, "height": 16 },
+    "materials": { "m": { "ka": 0.5, "kd": 0.4, "ks": 0.5, "Od": [0.5, 0.25, 1], "Os": [1, 1, 1], "Oe": 3 },
+                   "hot": { "kd": 0.9, "ks": 0.5 } },
+    "lights": [ { "type": "ambient", "intensity": 0.2 },
+                { "type": "directional", "intensity": 2, "direction": [0, -0.6, -0.8] } ],
+    "objects": [ { "polygons": [ [[-5, -5, 0], [5, -5, 0], [5, 5, 0], [-5, 5, 0]] ], "material": "m" } ]
+  })");
+  const float cos_ln = 0.8f, cos_ra = 2 * cos_ln * 1.0f - 0.8f;  // R = 2 (N.L) N - L; A = N = +z
+  const glm::vec3 od(0.5f, 0.25f, 1), want = 0.5f * 0.2f * od + 0.4f * 2 * od * cos_ln +
+                                             glm::vec3(0.5f * 2 * std::pow(cos_ra, 3.0f));
+  for (const char* backend : {"cpu", "gpu"}) {
+    if (std::string(backend) == "gpu" && !test::shared_gpu().gpu && !test::in_ci()) continue;
+    std::string c = (dir / "c.pfm").string(), n = (dir / "n.pfm").string(), a = (dir / "a.pfm").string();
+    Outcome r = run("render " + scene + " -o " + out + " --backend " + backend + " --aov color=" + c +
+                    " --aov normal=" + n + " --aov albedo=" + a);
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("warning"), std::string::npos) << "material 'hot' has kd + ks > 1";
+    EXPECT_NE(r.output.find("'hot'"), std::string::npos) << r.output;
+    PfmImage color = read_pfm(c), normal = read_pfm(n), albedo = read_pfm(a);
+    ASSERT_EQ(color.channels, 3);
+    for (size_t p = 0; p < 16 * 16; ++p)
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(color.pixels[p * 3 + k], want[k], 1e-5) << backend;
+        EXPECT_NEAR(normal.pixels[p * 3 + k], k == 2 ? 1.0f : 0.0f, 1e-6);
+        EXPECT_NEAR(albedo.pixels[p * 3 + k], od[k], 1e-6);
+      }
+  }
+}
+
+TEST_F(Cli, BadSceneFilesFailWithTheirPath) {
+  expect_error(write("syntax.json", "{ \"objects\": [ }"), "syntax.json:1:");
+  expect_error(write("key.json", R"({ "objects": [ { "prototype": "cube", "colour": 1 } ] })"),
+               "key.json: /objects/0/colour: unknown key");
+  expect_error(write("type.json", R"({ "objects": [ { "prototype": 3 } ] })"), "/objects/0/prototype: expected a string");
+  expect_error(write("spread.json", R"({ "lights": [ { "type": "spot", "position": [0, 1, 0],
+      "direction": [0, -1, 0], "spread": 120 } ], "objects": [ { "prototype": "cube" } ] })"),
+               "/lights/0/spread");
 }
 
 TEST_F(Cli, BadOutputNamesTheFile) {
