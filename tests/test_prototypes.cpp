@@ -25,7 +25,9 @@ TEST(Prototypes, NormalsAreExactAndOutward) {
     for (size_t i = 0; i < m.positions.size(); ++i) {
       glm::dvec3 x(m.positions[i]), n(m.normals[i]);
       EXPECT_NEAR(glm::length(n), 1.0, 1e-6);
-      if (kind == PrototypeKind::sphere) EXPECT_LT(glm::length(n - x / 1.0), 1e-6);
+      if (kind == PrototypeKind::sphere) {
+        EXPECT_LT(glm::length(n - x / 1.0), 1e-6);
+      }
       if (kind == PrototypeKind::torus) {  // from the tube's centre circle
         glm::dvec3 ring = glm::normalize(glm::dvec3(x.x, 0, x.z)) * double(p.radii.x);
         EXPECT_LT(glm::length(n - (x - ring) / double(p.radii.y)), 1e-5);
@@ -57,7 +59,9 @@ TEST(Prototypes, ClosedSurfacesHaveNoHoles) {
     uint64_t inside = 0;
     for (size_t i = 0; i < both.size(); ++i) {
       ASSERT_EQ(both[i] % 2, 0u) << "pixel " << i;
-      if (kind != PrototypeKind::torus) ASSERT_EQ(front[i] * 2, both[i]) << "pixel " << i;
+      if (kind != PrototypeKind::torus) {
+        ASSERT_EQ(front[i] * 2, both[i]) << "pixel " << i;
+      }
       inside += front[i] != 0;
     }
     EXPECT_GT(inside, 1000u);
