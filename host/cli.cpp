@@ -31,7 +31,9 @@ bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code)
   std::vector<float> eye, target, up, window;
   float fovy = 0, near = 0, far = 0, exposure = 0;
   int width = 0, height = 0;
-  std::string projection, cull, backend = "gpu", shading, tonemap;
+  std::string projection, cull, backend = "gpu", shading, tonemap, wireframe;
+  std::vector<float> line_color;
+  int line_width = 1;
   std::vector<std::string> aovs;
   render->add_option("scene", o.scene, "the scene (.json) or mesh (.obj) to render")->required();
   render->add_option("-o,--output", o.output, "output PNG (default out.png)");
@@ -52,6 +54,11 @@ bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code)
   auto* exposure_opt = render->add_option("--exposure", exposure, "exposure in EV: color x 2^EV before the tone map");
   render->add_option("--tonemap", tonemap, "clamp (default) or reinhard: c / (1 + c)")
       ->check(CLI::IsMember({"clamp", "reinhard"}));
+  render->add_option("--wireframe", wireframe, "off (default), lines, hidden or overlay")
+      ->check(CLI::IsMember({"off", "lines", "hidden", "overlay"}));
+  render->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
+  auto* width_lines = render->add_option("--line-width", line_width, "line width in pixels (default 1)")
+                          ->check(CLI::Range(1, 64));
   render->add_option("--backend", backend, "gpu (default) or cpu (the scalar reference)")
       ->check(CLI::IsMember({"gpu", "cpu"}));
   render->add_option("--device", o.device, "Vulkan device index (default: the best one)")
@@ -88,6 +95,16 @@ bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code)
     o.exposure = exposure;
   }
   if (!tonemap.empty()) o.tonemap = tonemap == "reinhard" ? TONEMAP_REINHARD : TONEMAP_CLAMP;
+  if (!wireframe.empty())
+    o.wireframe = wireframe == "lines"    ? Wireframe::lines
+                  : wireframe == "hidden" ? Wireframe::hidden
+                  : wireframe == "overlay" ? Wireframe::overlay : Wireframe::off;
+  std::optional<glm::vec3> lc;
+  to_glm<3>(line_color, "--line-color", lc);
+  if (lc && (!(lc->x >= 0 && lc->y >= 0 && lc->z >= 0) || !std::isfinite(lc->x + lc->y + lc->z)))
+    throw std::invalid_argument("--line-color: channels must be finite and not negative");
+  o.line_color = lc;
+  if (width_lines->count()) o.line_width = line_width;
   o.backend = backend == "cpu" ? Backend::cpu : Backend::gpu;
   for (const std::string& a : aovs) {
     size_t eq = a.find('=');

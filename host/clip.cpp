@@ -1,5 +1,7 @@
 #include "clip.h"
 
+#include <algorithm>
+
 namespace vks {
 namespace {
 
@@ -47,6 +49,21 @@ std::vector<glm::dvec4> clip_triangle(const glm::dvec4& a, const glm::dvec4& b, 
   }
   if (poly.size() < 3) poly.clear();
   return poly;
+}
+
+bool clip_segment(glm::dvec4& a, glm::dvec4& b) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int plane = 0; plane < 6; ++plane) {
+    double da = plane_distance(plane, a), db = plane_distance(plane, b);
+    if (da < 0 && db < 0) return false;
+    if (da < 0) t0 = std::max(t0, da / (da - db));
+    if (db < 0) t1 = std::min(t1, da / (da - db));
+  }
+  if (t0 > t1) return false;
+  glm::dvec4 a0 = a, d = b - a;
+  a = a0 + d * t0;
+  b = a0 + d * t1;
+  return true;
 }
 
 }  // namespace vks

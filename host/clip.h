@@ -31,4 +31,8 @@ unsigned outcode(const glm::dvec4& v);
 // resulting convex polygon (empty if nothing is left).
 std::vector<glm::dvec4> clip_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c);
 
+// Clips the segment a-b to the same planes (Liang-Barsky in clip space);
+// false if nothing is left.
+bool clip_segment(glm::dvec4& a, glm::dvec4& b);
+
 }  // namespace vks

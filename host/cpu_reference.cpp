@@ -23,6 +23,35 @@ void for_each_fragment(const Frame& f, Fn&& fn) {
   }
 }
 
+// raster_lines.comp, one step at a time: the line buffer (1 where a line is drawn).
+std::vector<uint32_t> raster_lines(const Frame& f, const std::vector<uint64_t>& zbuf) {
+  std::vector<uint32_t> lbuf(size_t(f.width) * f.height, 0);
+  const bool hidden = f.wireframe != Wireframe::lines;
+  for (const LineJob& job : f.line_jobs) {
+    const LineSeg& s = f.segs[job.seg];
+    const bool xm = line_x_major(s);
+    int first, steps;
+    line_range(s, first, steps);
+    for (uint i = job.first; i < job.first + job.count; ++i) {
+      int x, y;
+      float z;
+      line_pixel(s, first, int(i), x, y, z);
+      for (int k = 0; k < f.line_width; ++k) {
+        int off = k - (f.line_width - 1) / 2;
+        int px = xm ? x : x + off, py = xm ? y + off : y;
+        if (px < 0 || py < 0 || px >= f.width || py >= f.height) continue;
+        size_t p = size_t(py) * f.width + px;
+        if (hidden) {
+          uint id = key_id(zbuf[p]);
+          if (!line_visible(z, zbuf[p], id ? f.tri_faces[id - 1] : 0u, f.edges[s.edge])) continue;
+        }
+        lbuf[p] = 1;
+      }
+    }
+  }
+  return lbuf;
+}
+
 }  // namespace
 
 // light_corners.comp, one triangle at a time.
@@ -63,6 +92,11 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   });
   double t_raster = ms_since(t1);
 
+  auto tl = Clock::now();
+  std::vector<uint32_t> lbuf;
+  if (f.wireframe != Wireframe::off) lbuf = raster_lines(f, out.zbuf);
+  double t_lines = ms_since(tl);
+
   auto t2 = Clock::now();
   std::vector<Corners> corners;
   if (f.needs_corners) corners = light_corners(f);
@@ -77,7 +111,8 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
     uint id = key_id(out.zbuf[p]);
     out.covered += id != 0;
     glm::vec3 c = f.background;
-    if (id != 0) {
+    const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
+    if (id != 0 && show_solid) {
       const TriShade& t = f.shade[id - 1];
       glm::vec2 ndc = pixel_ndc(int(p % f.width), int(p / f.width), f.width, f.height);
       glm::vec3 w = perspective_barycentrics(t, ndc);
@@ -92,6 +127,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
       }
       if (aovs) out.aovs[p] = AovTexel{nf.x, nf.y, nf.z, m.odr, m.odg, m.odb};
     }
+    if (!lbuf.empty() && lbuf[p]) c = f.line_color;
     out.color[p] = glm::vec4(c, 1.0f);
   }
   double t_shade = ms_since(t3);
@@ -100,7 +136,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   out.rgba8.resize(n);
   for (size_t p = 0; p < n; ++p)
     out.rgba8[p] = pack_srgb8(tone_map(glm::vec3(out.color[p]), f.exposure, f.tonemap));
-  out.times = {{"clear", t_clear}, {"raster", t_raster}, {"corners", t_corners},
+  out.times = {{"clear", t_clear}, {"raster", t_raster}, {"lines", t_lines}, {"corners", t_corners},
                {"shade", t_shade}, {"resolve", ms_since(t4)}};
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include "clip.h"
 #include "setup.h"
+#include "wireframe.h"
 
 namespace vks {
 namespace {
@@ -79,6 +80,11 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   f.lights = s.lights;
   f.exposure = s.exposure;
   f.tonemap = s.tonemap;
+  f.wireframe = s.wireframe;
+  f.line_color = s.line_color;
+  f.line_width = s.line_width;
+  const bool solid = s.wireframe != Wireframe::lines;  // lines alone need no faces
+  uint first_face = 1;
   const glm::dmat4 clip_from_world =
       projection_matrix(s.camera, double(s.width) / double(s.height)) * view_matrix(s.camera);
   const glm::dvec4 eye_npc = glm::inverse(clip_from_world) * glm::dvec4(0, 0, 1, 0);
@@ -104,9 +110,12 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
     Bounds box;  // in MC; its corners go through the model matrix in classify_box
     for (auto& p : mesh.positions) box.add(p);
     const BoxClass where = classify_box(box, clip_from_world * model);
+    const uint faces = mesh.tri_faces.empty() ? uint(mesh.triangles.size()) : mesh.face_count;
     if (where == BoxClass::outside) {  // skipped whole; its shading records are never read
       st.culled_box += mesh.triangles.size();
       f.shade.resize(f.shade.size() + mesh.triangles.size(), TriShade{});
+      f.tri_faces.resize(f.tri_faces.size() + mesh.triangles.size(), 0);
+      first_face += faces;
       id += uint(mesh.triangles.size());
       t_cull += ms_since(t0);
       continue;
@@ -135,13 +144,17 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
     for (size_t k = 0; k < mesh.triangles.size(); ++k) {
       uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
       f.shade.push_back(shade_record(clip, mesh.triangles[k], vertex_offset, material, shading));
+      f.tri_faces.push_back(first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]));
     }
+    const bool cull = s.cull == Cull::back && mesh.cull;
+    if (s.wireframe != Wireframe::off)
+      add_edges(mesh, world, world_n, clip, cull, eye_npc, first_face, f);
+    first_face += faces;
     auto t2 = Clock::now();
     t_cull += std::chrono::duration<double, std::milli>(t1 - t0).count();
     t_transform += std::chrono::duration<double, std::milli>(t2 - t1).count();
 
-    const bool cull = s.cull == Cull::back && mesh.cull;
-    for (size_t k = 0; k < mesh.triangles.size(); ++k) {
+    for (size_t k = 0; k < mesh.triangles.size() && solid; ++k) {
       const glm::uvec3 tri = mesh.triangles[k];
       if (cull && is_back_face(tri, world, world_n, eye_npc)) {
         ++st.culled_backface;
@@ -180,6 +193,8 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   for (size_t i = 0; i < f.tris.size(); ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, f.jobs);
   st.rasterized = f.tris.size();
   st.jobs = f.jobs.size();
+  st.edges = f.edges.size();
+  st.line_segments = f.segs.size();
   st.host = {{"transform", t_transform}, {"cull", t_cull}, {"clip", t_clip}, {"setup", ms_since(t4)}};
   return f;
 }

@@ -10,12 +10,18 @@
 
 #include "camera.h"
 #include "mesh.h"
+#include "../shaders/shared/lines.h"
 #include "../shaders/shared/raster.h"
 #include "../shaders/shared/shade.h"
 
 namespace vks {
 
 enum class Cull { back, none };
+
+// Seed 17.3: off (solid only), lines (all edges by the back-face rule, no
+// depth test), hidden (hidden-line removal against the solid faces, which are
+// not shown), overlay (the visible edges over the shaded picture).
+enum class Wireframe { off, lines, hidden, overlay };
 
 struct FrameSettings {
   int width = 800, height = 600;
@@ -28,6 +34,9 @@ struct FrameSettings {
   std::vector<Light> lights;
   float exposure = 1.0f;             // linear scale before the tone map
   uint tonemap = TONEMAP_CLAMP;
+  Wireframe wireframe = Wireframe::off;
+  glm::vec3 line_color{1.0f};        // linear RGB
+  int line_width = 1;                // pixels across (1 is exact)
 
   static Material default_material() {
     // SCENE_FORMAT.md's defaults: ka 0.1, kd 0.7, ks 0.2, Od 0.8, Os 1, Oe 20.
@@ -49,6 +58,8 @@ struct FrameStats {
   uint64_t pieces = 0;            // triangles the clipped ones became
   uint64_t rasterized = 0;        // triangles and pieces sent to the rasterizer
   uint64_t jobs = 0;              // raster jobs (bands of rows)
+  uint64_t edges = 0;             // edges drawn (wireframe)
+  uint64_t line_segments = 0;     // after clipping
   std::vector<StageTime> host;    // host stage times
 };
 
@@ -65,6 +76,15 @@ struct Frame {
   bool needs_corners = false;      // some triangle is shaded flat or Gouraud
   float exposure = 1.0f;
   uint tonemap = TONEMAP_CLAMP;
+  // Wireframe: segments and their jobs, the faces beside each edge, and the
+  // face of every original triangle (indexed by id - 1; 0 where culled by box).
+  Wireframe wireframe = Wireframe::off;
+  std::vector<LineSeg> segs;
+  std::vector<LineJob> line_jobs;
+  std::vector<EdgeFaces> edges;
+  std::vector<uint> tri_faces;
+  glm::vec3 line_color{1.0f};
+  int line_width = 1;
   FrameStats stats;
 };
 

@@ -18,6 +18,10 @@ struct Mesh {
   // Triangles in scene order: a polygon with k vertices becomes the k - 2
   // triangles (v0, vi, vi+1) in place, so triangle ids follow the file.
   std::vector<glm::uvec3> triangles;
+  // The polygon (face) each triangle came from, so that wireframes draw polygon
+  // edges and not the diagonals of fanning; empty: every triangle is a face.
+  std::vector<uint32_t> tri_faces;
+  uint32_t face_count = 0;
   uint32_t material = 0;                 // index into the scene's materials
   std::vector<uint32_t> tri_materials;   // per triangle (OBJ usemtl), or empty: `material`
   glm::mat4 model{1.0f};                 // MC -> WC
@@ -25,8 +29,8 @@ struct Mesh {
   std::optional<Shading> shading;        // this object's shading mode, else the scene's
 };
 
-// Appends the fan (v0, vi, vi+1) of a convex polygon.
-void fan(const std::vector<unsigned>& polygon, std::vector<glm::uvec3>& out);
+// Appends a convex polygon as the fan (v0, vi, vi+1), recording its face.
+void add_polygon(Mesh& mesh, const std::vector<unsigned>& polygon);
 
 // Area-weighted vertex normals, split where adjacent faces meet at more than
 // `crease_degrees`: vertices on a crease are duplicated, one per smooth side.

@@ -10,9 +10,12 @@
 
 namespace vks {
 
-void fan(const std::vector<unsigned>& polygon, std::vector<glm::uvec3>& out) {
-  for (size_t i = 1; i + 1 < polygon.size(); ++i)
-    out.push_back({polygon[0], polygon[i], polygon[i + 1]});
+void add_polygon(Mesh& m, const std::vector<unsigned>& polygon) {
+  for (size_t i = 1; i + 1 < polygon.size(); ++i) {
+    m.triangles.push_back({polygon[0], polygon[i], polygon[i + 1]});
+    m.tri_faces.push_back(m.face_count);
+  }
+  ++m.face_count;
 }
 
 void compute_normals(Mesh& m, float crease_degrees) {

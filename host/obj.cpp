@@ -176,7 +176,7 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
       const int id = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
       const uint32_t material = id >= 0 ? first + uint32_t(id) : fallback;
       for (unsigned k = 2; k < n; ++k) mesh.tri_materials.push_back(material);
-      fan(polygon, mesh.triangles);
+      add_polygon(mesh, polygon);
     }
   }
   if (mesh.triangles.empty()) throw std::runtime_error(path + ": no faces");

@@ -24,10 +24,11 @@ void add_grid(Mesh& m, int cols, int rows, F&& f) {
   auto at = [&](int i, int j) { return base + unsigned(j * (cols + 1) + i); };
   auto same = [&](unsigned a, unsigned b) { return m.positions[a] == m.positions[b]; };
   for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < cols; ++i) {
+    for (int i = 0; i < cols; ++i) {  // each cell is one face (a quad, or a triangle at a pole)
       unsigned a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-      if (!same(a, b)) m.triangles.push_back({a, b, c});
-      if (!same(c, d)) m.triangles.push_back({a, c, d});
+      if (!same(a, b)) m.triangles.push_back({a, b, c}), m.tri_faces.push_back(m.face_count);
+      if (!same(c, d)) m.triangles.push_back({a, c, d}), m.tri_faces.push_back(m.face_count);
+      ++m.face_count;
     }
 }
 

@@ -94,6 +94,8 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
     j["pieces"] = st.pieces;
     j["rasterized"] = st.rasterized;
     j["raster_jobs"] = st.jobs;
+    j["edges"] = st.edges;
+    j["line_segments"] = st.line_segments;
     j["pixels_covered"] = im.covered;
     j["ms"]["load"] = load_ms;
     for (auto& t : st.host) j["ms"][t.name] = t.ms;
@@ -110,6 +112,9 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
               (unsigned long long)st.pieces);
   std::printf("rasterized        %llu (%llu jobs)\n", (unsigned long long)st.rasterized,
               (unsigned long long)st.jobs);
+  if (fs.wireframe != Wireframe::off)
+    std::printf("edges drawn       %llu (%llu segments after clipping)\n", (unsigned long long)st.edges,
+                (unsigned long long)st.line_segments);
   std::printf("pixels covered    %llu\n", (unsigned long long)im.covered);
   std::printf("time load         %.3f ms\n", load_ms);
   for (auto& t : st.host) std::printf("time %-12s %.3f ms (host)\n", t.name.c_str(), t.ms);
@@ -185,6 +190,9 @@ int run_render(const RenderOptions& o) {
   settings.force_shading = o.shading.has_value();
   settings.exposure = std::exp2(o.exposure.value_or(scene.exposure));
   settings.tonemap = o.tonemap.value_or(scene.tonemap);
+  settings.wireframe = o.wireframe.value_or(scene.wireframe);
+  settings.line_color = o.line_color.value_or(scene.line_color);
+  settings.line_width = o.line_width.value_or(scene.line_width);
   settings.camera = resolve_camera(scene.camera, o.camera, bounds,
                                    double(settings.width) / double(settings.height));
   settings.materials.clear();

@@ -23,6 +23,9 @@ struct RenderOptions {
   std::optional<Cull> cull;
   std::optional<float> exposure;
   std::optional<uint> tonemap;
+  std::optional<Wireframe> wireframe;
+  std::optional<glm::vec3> line_color;
+  std::optional<int> line_width;
   Backend backend = Backend::gpu;
   int device = -1;
   bool stats = false, json = false;

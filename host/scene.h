@@ -46,6 +46,9 @@ struct Scene {
   bool shadows = true;
   Cull cull = Cull::back;
   float exposure = 0.0f;  // EV: the linear color is scaled by 2^exposure
+  Wireframe wireframe = Wireframe::off;
+  glm::vec3 line_color{1.0f};
+  int line_width = 1;
   uint tonemap = TONEMAP_CLAMP;
   std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
   std::vector<Light> lights;

@@ -146,8 +146,10 @@ void read_camera(Obj o, CameraSpec& c) {
 void read_render(Obj o, Scene& s) {
   if (o.has("shading")) s.shading = Shading(o.choice("shading", {"flat", "gouraud", "phong"}));
   s.shadows = o.boolean("shadows", s.shadows);
-  if (o.has("wireframe") && o.choice("wireframe", {"off", "lines", "hidden", "overlay"}) != 0)
-    o.fail(o.sub("wireframe"), "wireframe display is not supported yet");
+  if (o.has("wireframe")) s.wireframe = Wireframe(o.choice("wireframe", {"off", "lines", "hidden", "overlay"}));
+  s.line_color = o.color("line_color", s.line_color);
+  if (o.has("line_width")) s.line_width = o.integer(o.at("line_width"), o.sub("line_width"), 1);
+  if (s.line_width > 64) o.fail(o.sub("line_width"), "at most 64 pixels");
   if (o.has("cull")) s.cull = o.choice("cull", {"back", "none"}) ? Cull::none : Cull::back;
   s.exposure = o.number("exposure", 0, -50, 50);
   if (o.has("tonemap")) s.tonemap = o.choice("tonemap", {"clamp", "reinhard"}) ? TONEMAP_REINHARD : TONEMAP_CLAMP;
@@ -296,7 +298,7 @@ Mesh read_polygons(Obj& o) {
       poly.push_back(unsigned(m.positions.size()));
       m.positions.push_back(o.vec3(polys[i][k], where + "/" + std::to_string(k)));
     }
-    fan(poly, m.triangles);
+    add_polygon(m, poly);
   }
   return m;
 }

@@ -17,6 +17,7 @@ layout(std430, binding = SHADE_BINDING_CORNERS) readonly buffer CornerColors { C
 layout(std430, binding = SHADE_BINDING_COLOR) writeonly buffer Color { vec4 color[]; };
 layout(std430, binding = SHADE_BINDING_AOVS) writeonly buffer Aovs { AovTexel aovs[]; };
 layout(std430, binding = SHADE_BINDING_COUNTERS) buffer Counters { uint covered; };
+layout(std430, binding = SHADE_BINDING_LBUF) readonly buffer LBuf { uint lbuf[]; };
 
 layout(push_constant) uniform Push { ShadePush pc; };
 
@@ -30,7 +31,7 @@ void main() {
   if (!inside) return;
   vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
   AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-  if (id != 0u) {
+  if (id != 0u && pc.show_solid != 0u) {
     TriShade t = tris[id - 1u];
     vec2 ndc = pixel_ndc(int(p % pc.width), int(p / pc.width), pc.width, pc.height);
     vec3 w = perspective_barycentrics(t, ndc);
@@ -45,6 +46,7 @@ void main() {
     }
     aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
   }
+  if (pc.show_lines != 0u && lbuf[p] != 0u) c = vec3(pc.line_r, pc.line_g, pc.line_b);
   color[p] = vec4(c, 1.0);
   if (pc.write_aovs != 0u) aovs[p] = aov;
 }

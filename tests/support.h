@@ -91,7 +91,7 @@ inline Mesh polygon_fan(int k, float r) {
     m.positions.push_back({r * std::cos(a), r * std::sin(a), 0});
     poly.push_back(i);
   }
-  fan(poly, m.triangles);
+  add_polygon(m, poly);
   return m;
 }
 

@@ -16,7 +16,7 @@ namespace {
 Mesh square() {
   Mesh m;
   m.positions = {{-3, -3, 0}, {3, -3, 0}, {3, 3, 0}, {-3, 3, 0}};
-  fan({0, 1, 2, 3}, m.triangles);
+  add_polygon(m, {0, 1, 2, 3});
   return m;
 }
 

@@ -19,7 +19,7 @@ namespace {
 Mesh facing_square(float d, float half) {
   Mesh m;
   m.positions = {{-half, -half, -d}, {half, -half, -d}, {half, half, -d}, {-half, half, -d}};
-  fan({0, 1, 2, 3}, m.triangles);
+  add_polygon(m, {0, 1, 2, 3});
   return m;
 }
 

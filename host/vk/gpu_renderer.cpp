@@ -22,13 +22,15 @@ uint32_t Gpu::max_image_dimension() const { return ctx_->props.limits.maxImageDi
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
-  Kernel raster, corners, shade, resolve;
+  Kernel raster, lines, corners, shade, resolve;
 };
 
 GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) {
   Context& ctx = gpu.context();
   k_->raster = create_kernel(ctx, "raster", spirv::raster(), RASTER_BINDING_COUNT,
                              sizeof(RasterPush), RASTER_GROUP_SIZE);
+  k_->lines = create_kernel(ctx, "raster_lines", spirv::raster_lines(), LINES_BINDING_COUNT,
+                            sizeof(LinePush), LINES_GROUP_SIZE);
   k_->corners = create_kernel(ctx, "light_corners", spirv::light_corners(), CORNERS_BINDING_COUNT,
                               sizeof(CornersPush), SHADE_GROUP_SIZE);
   k_->shade = create_kernel(ctx, "shade", spirv::shade(), SHADE_BINDING_COUNT, sizeof(ShadePush),
@@ -40,6 +42,7 @@ GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) 
 GpuRenderer::~GpuRenderer() {
   Context& ctx = gpu_.context();
   destroy_kernel(ctx, k_->raster);
+  destroy_kernel(ctx, k_->lines);
   destroy_kernel(ctx, k_->corners);
   destroy_kernel(ctx, k_->shade);
   destroy_kernel(ctx, k_->resolve);
@@ -61,6 +64,16 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   Buffer& aov = buffers.add(aovs ? pixels * sizeof(AovTexel) : 0);
   Buffer& image = buffers.add(pixels * sizeof(uint32_t));
   Buffer& counters = buffers.add(sizeof(uint32_t));
+  const bool wire = f.wireframe != Wireframe::off;
+  Buffer& segs = buffers.add(f.segs.size() * sizeof(LineSeg));
+  Buffer& line_jobs = buffers.add(f.line_jobs.size() * sizeof(LineJob));
+  Buffer& edges = buffers.add(f.edges.size() * sizeof(EdgeFaces));
+  Buffer& tri_faces = buffers.add(wire ? f.tri_faces.size() * sizeof(uint) : 0);
+  Buffer& lbuf = buffers.add(wire ? pixels * sizeof(uint32_t) : 0);
+  upload(ctx, segs, f.segs);
+  upload(ctx, line_jobs, f.line_jobs);
+  upload(ctx, edges, f.edges);
+  if (wire) upload(ctx, tri_faces, f.tri_faces);
   upload(ctx, tris, f.tris);
   upload(ctx, jobs, f.jobs);
   upload(ctx, shade, f.shade);
@@ -68,7 +81,7 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   upload(ctx, materials, f.materials);
   upload(ctx, lights, f.lights);
 
-  constexpr uint32_t kStamps = 6;
+  constexpr uint32_t kStamps = 7;
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
   qpi.queryCount = kStamps;
@@ -78,9 +91,13 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   const uint light_count = uint(f.lights.size());
   const RasterPush rp{uint(f.width), uint(f.height), uint(f.jobs.size()), 0};
   const CornersPush cp{uint(f.shade.size()), light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, 0, 0};
+  const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   const ShadePush sp{uint(f.width), uint(f.height), light_count, aovs ? 1u : 0u,
                      f.eye.x, f.eye.y, f.eye.z, f.eye.w,
-                     f.background.r, f.background.g, f.background.b, 0};
+                     f.background.r, f.background.g, f.background.b, show_solid ? 1u : 0u,
+                     f.line_color.r, f.line_color.g, f.line_color.b, wire ? 1u : 0u};
+  const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
+                    f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, 0, 0, 0};
   const ResolvePush vp{uint(f.width), uint(f.height), f.exposure, f.tonemap};
   try {
     submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
@@ -91,23 +108,29 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
       stamp(0);
       vkCmdFillBuffer(cmd, zbuf.buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
       vkCmdFillBuffer(cmd, counters.buffer, 0, VK_WHOLE_SIZE, 0);
+      vkCmdFillBuffer(cmd, lbuf.buffer, 0, VK_WHOLE_SIZE, 0);
       barrier(cmd);
       stamp(1);
       dispatch(ctx, cmd, k_->raster, {&tris, &jobs, &zbuf}, rp, f.jobs.size());
+      barrier(cmd);
       stamp(2);
+      if (wire)
+        dispatch(ctx, cmd, k_->lines, {&segs, &line_jobs, &zbuf, &tri_faces, &edges, &lbuf}, lp,
+                 f.line_jobs.size());
+      stamp(3);
       if (f.needs_corners)
         dispatch(ctx, cmd, k_->corners, {&shade, &vertices, &materials, &lights, &corners}, cp,
                  f.shade.size());
       barrier(cmd);
-      stamp(3);
-      dispatch(ctx, cmd, k_->shade,
-               {&zbuf, &shade, &vertices, &materials, &lights, &corners, &color, &aov, &counters}, sp,
-               pixels);
-      barrier(cmd);
       stamp(4);
-      dispatch(ctx, cmd, k_->resolve, {&color, &image}, vp, pixels);
+      dispatch(ctx, cmd, k_->shade,
+               {&zbuf, &shade, &vertices, &materials, &lights, &corners, &color, &aov, &counters, &lbuf},
+               sp, pixels);
       barrier(cmd);
       stamp(5);
+      dispatch(ctx, cmd, k_->resolve, {&color, &image}, vp, pixels);
+      barrier(cmd);
+      stamp(6);
     });
   } catch (...) {
     vkDestroyQueryPool(ctx.device, queries, nullptr);
@@ -136,7 +159,7 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   }
   out.covered = covered;
   const double ms = ctx.props.limits.timestampPeriod * 1e-6;
-  const char* names[] = {"clear", "raster", "corners", "shade", "resolve"};
+  const char* names[] = {"clear", "raster", "lines", "corners", "shade", "resolve"};
   for (uint32_t i = 0; i + 1 < kStamps; ++i)
     out.times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
   return out;

@@ -5,6 +5,7 @@
 
 namespace vks::spirv {
 std::span<const uint32_t> raster();
+std::span<const uint32_t> raster_lines();
 std::span<const uint32_t> light_corners();
 std::span<const uint32_t> shade();
 std::span<const uint32_t> resolve();

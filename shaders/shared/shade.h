@@ -28,7 +28,8 @@
 #define SHADE_BINDING_COLOR 6
 #define SHADE_BINDING_AOVS 7
 #define SHADE_BINDING_COUNTERS 8
-#define SHADE_BINDING_COUNT 9
+#define SHADE_BINDING_LBUF 9
+#define SHADE_BINDING_COUNT 10
 #define SHADE_GROUP_SIZE 64
 
 #define RESOLVE_BINDING_COLOR 0
@@ -84,9 +85,11 @@ struct ShadePush {
   uint light_count, write_aovs;
   float eye_x, eye_y, eye_z, eye_w;
   float bg_r, bg_g, bg_b;
-  uint pad;
+  uint show_solid;  // 0: the faces only hide lines (wireframe lines, hidden)
+  float line_r, line_g, line_b;
+  uint show_lines;  // 1: composite the line buffer
 };
-SHARED_STRUCT(ShadePush, 48);
+SHARED_STRUCT(ShadePush, 64);
 
 struct ResolvePush {
   uint width, height;
