@@ -95,6 +95,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   auto tl = Clock::now();
   std::vector<uint32_t> lbuf;
   if (f.wireframe != Wireframe::off) lbuf = raster_lines(f, out.zbuf);
+  out.lines = lbuf;
   double t_lines = ms_since(tl);
 
   auto t2 = Clock::now();

@@ -96,6 +96,7 @@ struct FrameImages {
   std::vector<uint64_t> zbuf;
   std::vector<glm::vec4> color;
   std::vector<AovTexel> aovs;
+  std::vector<uint32_t> lines;  // the line buffer (1 = line pixel), in wireframe modes
   std::vector<uint32_t> rgba8;
   uint64_t covered = 0;
   std::vector<StageTime> times;

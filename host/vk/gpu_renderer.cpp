@@ -153,6 +153,10 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   download(ctx, color, out.color.data(), pixels * sizeof(glm::vec4));
   download(ctx, image, out.rgba8.data(), pixels * sizeof(uint32_t));
   download(ctx, counters, &covered, sizeof(covered));
+  if (wire) {
+    out.lines.resize(pixels);
+    download(ctx, lbuf, out.lines.data(), pixels * sizeof(uint32_t));
+  }
   if (aovs) {
     out.aovs.resize(pixels);
     download(ctx, aov, out.aovs.data(), pixels * sizeof(AovTexel));
