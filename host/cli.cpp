@@ -24,30 +24,69 @@ void to_glm(const std::vector<float>& v, const char* flag, std::optional<glm::ve
 
 }  // namespace
 
-bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code) {
+// The scene, output, camera, size and device flags both commands take.
+struct ViewFlags {
+  std::vector<float> eye, target, up, window;
+  float fovy = 0, near = 0, far = 0;
+  int width = 0, height = 0;
+  std::string projection, backend = "gpu";
+  CLI::Option *eye_opt, *target_opt, *up_opt, *fovy_opt, *near_opt, *far_opt, *width_opt, *height_opt;
+
+  void add(CLI::App* app, RenderOptions& o) {
+    app->add_option("scene", o.scene, "the scene (.json) or mesh (.obj)")->required();
+    app->add_option("-o,--output", o.output, "output PNG (default out.png)");
+    width_opt = app->add_option("--width", width, "image width in pixels (default: the scene's, or 800)");
+    height_opt = app->add_option("--height", height, "image height in pixels (default: the scene's, or 600)");
+    eye_opt = app->add_option("--eye", eye, "camera position x,y,z")->delimiter(',');
+    target_opt = app->add_option("--target", target, "point looked at x,y,z")->delimiter(',');
+    up_opt = app->add_option("--up", up, "up vector x,y,z (default 0,1,0)")->delimiter(',');
+    fovy_opt = app->add_option("--fovy", fovy, "vertical field of view, degrees (default 45)");
+    near_opt = app->add_option("--near", near, "near plane distance");
+    far_opt = app->add_option("--far", far, "far plane distance");
+    app->add_option("--projection", projection, "perspective (default) or parallel")
+        ->check(CLI::IsMember({"perspective", "parallel"}));
+    app->add_option("--window", window, "parallel view window w,h in world units")->delimiter(',');
+    app->add_option("--backend", backend, "gpu (default) or cpu (the scalar reference)")
+        ->check(CLI::IsMember({"gpu", "cpu"}));
+    app->add_option("--device", o.device, "Vulkan device index (default: the best one)")
+        ->check(CLI::NonNegativeNumber);
+  }
+
+  void apply(RenderOptions& o) const {
+    CameraSpec& c = o.camera;
+    to_glm<3>(eye, "--eye", c.eye);
+    to_glm<3>(target, "--target", c.target);
+    to_glm<3>(up, "--up", c.up);
+    to_glm<2>(window, "--window", c.window);
+    if (eye_opt->count() && eye.empty()) throw std::invalid_argument("--eye: expected x,y,z");
+    if (target_opt->count() && target.empty()) throw std::invalid_argument("--target: expected x,y,z");
+    if (up_opt->count() && up.empty()) throw std::invalid_argument("--up: expected x,y,z");
+    if (fovy_opt->count()) c.fovy = fovy;
+    if (near_opt->count()) c.near = near;
+    if (far_opt->count()) c.far = far;
+    if (!projection.empty())
+      c.projection = projection == "parallel" ? Projection::parallel : Projection::perspective;
+    if (width_opt->count()) o.width = width;
+    if (height_opt->count()) o.height = height;
+    o.backend = backend == "cpu" ? Backend::cpu : Backend::gpu;
+    const char* v = std::getenv("VKSCAN_VALIDATION");
+    o.validation = v && std::strcmp(v, "0") != 0;
+  }
+};
+
+bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   CLI::App app{"vkscan: the classic rendering pipeline as Vulkan compute kernels"};
   app.require_subcommand(1);
+  RenderOptions& o = cmd.view;
+
   CLI::App* render = app.add_subcommand("render", "render a scene (.json) or a mesh (.obj) to a PNG");
-  std::vector<float> eye, target, up, window;
-  float fovy = 0, near = 0, far = 0, exposure = 0;
-  int width = 0, height = 0;
-  std::string projection, cull, backend = "gpu", shading, tonemap, wireframe;
+  ViewFlags view, rview;
+  view.add(render, o);
+  float exposure = 0;
+  std::string cull, shading, tonemap, wireframe;
   std::vector<float> line_color;
   int line_width = 1;
   std::vector<std::string> aovs;
-  render->add_option("scene", o.scene, "the scene (.json) or mesh (.obj) to render")->required();
-  render->add_option("-o,--output", o.output, "output PNG (default out.png)");
-  auto* width_opt = render->add_option("--width", width, "image width in pixels (default: the scene's, or 800)");
-  auto* height_opt = render->add_option("--height", height, "image height in pixels (default: the scene's, or 600)");
-  auto* eye_opt = render->add_option("--eye", eye, "camera position x,y,z")->delimiter(',');
-  auto* target_opt = render->add_option("--target", target, "point looked at x,y,z")->delimiter(',');
-  auto* up_opt = render->add_option("--up", up, "up vector x,y,z (default 0,1,0)")->delimiter(',');
-  auto* fovy_opt = render->add_option("--fovy", fovy, "vertical field of view, degrees (default 45)");
-  auto* near_opt = render->add_option("--near", near, "near plane distance");
-  auto* far_opt = render->add_option("--far", far, "far plane distance");
-  render->add_option("--projection", projection, "perspective (default) or parallel")
-      ->check(CLI::IsMember({"perspective", "parallel"}));
-  render->add_option("--window", window, "parallel view window w,h in world units")->delimiter(',');
   render->add_option("--cull", cull, "back (default) or none")->check(CLI::IsMember({"back", "none"}));
   render->add_option("--shading", shading, "flat, gouraud or phong, for every object")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
@@ -59,34 +98,46 @@ bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code)
   render->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
   auto* width_lines = render->add_option("--line-width", line_width, "line width in pixels (default 1)")
                           ->check(CLI::Range(1, 64));
-  render->add_option("--backend", backend, "gpu (default) or cpu (the scalar reference)")
-      ->check(CLI::IsMember({"gpu", "cpu"}));
-  render->add_option("--device", o.device, "Vulkan device index (default: the best one)")
-      ->check(CLI::NonNegativeNumber);
-  render->add_option("--aov", aovs, "extra output NAME=FILE (depth, ids, color; .pfm or .png)");
+  render->add_option("--aov", aovs, "extra output NAME=FILE (depth, ids, color, normal, albedo; .pfm or .png)");
   render->add_flag("--stats", o.stats, "print per-stage counts and times");
   render->add_flag("--json", o.json, "with --stats: one JSON object");
+
+  CLI::App* rad = app.add_subcommand("radiosity", "solve a scene's radiosity and render it to a PNG");
+  RadiosityOptions& r = cmd.radiosity;
+  rview.add(rad, o);
+  std::string ambient = "on";
+  auto given = [&](CLI::Option* opt, const char* name) {
+    opt->each([&cmd, name](const std::string&) { cmd.radiosity_given.push_back(name); });
+  };
+  given(rad->add_option("--hemicube", r.hemicube, "hemicube resolution N (even; default: the scene's, or 256)"), "hemicube");
+  given(rad->add_option("--solver", r.solver, "shooting (default) or gauss-seidel")
+            ->check(CLI::IsMember({"shooting", "gauss-seidel"})), "solver");
+  given(rad->add_option("--max-patch-area", r.max_patch_area, "largest patch area (default: the scene's, or 0.05)"),
+        "max_patch_area");
+  given(rad->add_option("--tolerance", r.tolerance, "stop at this unshot fraction or residual (default 0.01)"),
+        "tolerance");
+  rad->add_option("--max-shots", r.max_shots, "stop shooting after this many shots (default 100 x patches)");
+  rad->add_option("--ambient", ambient, "on (default) or off: Cohen et al. 1988's ambient term in the image")
+      ->check(CLI::IsMember({"on", "off"}));
+  rad->add_option("--progress", r.progress_dir, "write an image every --progress-every shots into this folder");
+  rad->add_option("--progress-every", r.progress_every, "shots between progress images (default 10)")
+      ->check(CLI::PositiveNumber);
+  rad->add_option("--export-patches", r.export_patches, "write one CSV row per patch");
+  rad->add_option("--save", r.save, "write the solution as a scene file (.json) to render again");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     exit_code = app.exit(e);
     return false;
   }
-  CameraSpec& c = o.camera;
-  to_glm<3>(eye, "--eye", c.eye);
-  to_glm<3>(target, "--target", c.target);
-  to_glm<3>(up, "--up", c.up);
-  to_glm<2>(window, "--window", c.window);
-  if (eye_opt->count() && eye.empty()) throw std::invalid_argument("--eye: expected x,y,z");
-  if (target_opt->count() && target.empty()) throw std::invalid_argument("--target: expected x,y,z");
-  if (up_opt->count() && up.empty()) throw std::invalid_argument("--up: expected x,y,z");
-  if (fovy_opt->count()) c.fovy = fovy;
-  if (near_opt->count()) c.near = near;
-  if (far_opt->count()) c.far = far;
-  if (!projection.empty())
-    c.projection = projection == "parallel" ? Projection::parallel : Projection::perspective;
-  if (width_opt->count()) o.width = width;
-  if (height_opt->count()) o.height = height;
+  if (rad->parsed()) {
+    cmd.kind = Command::Kind::radiosity;
+    rview.apply(o);
+    r.ambient = ambient == "on";
+    return true;
+  }
+  view.apply(o);
   if (!cull.empty()) o.cull = cull == "none" ? Cull::none : Cull::back;
   if (!shading.empty())
     o.shading = shading == "flat" ? Shading::flat : shading == "gouraud" ? Shading::gouraud : Shading::phong;
@@ -105,15 +156,12 @@ bool parse_command_line(int argc, char** argv, RenderOptions& o, int& exit_code)
     throw std::invalid_argument("--line-color: channels must be finite and not negative");
   o.line_color = lc;
   if (width_lines->count()) o.line_width = line_width;
-  o.backend = backend == "cpu" ? Backend::cpu : Backend::gpu;
   for (const std::string& a : aovs) {
     size_t eq = a.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == a.size())
       throw std::invalid_argument("--aov " + a + ": expected NAME=FILE");
     o.aovs.emplace_back(a.substr(0, eq), a.substr(eq + 1));
   }
-  const char* v = std::getenv("VKSCAN_VALIDATION");
-  o.validation = v && std::strcmp(v, "0") != 0;
   return true;
 }
 

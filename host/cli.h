@@ -1,11 +1,22 @@
 // The command line (DESIGN.md's contract), parsed by CLI11.
 #pragma once
+#include "radiosity_run.h"
 #include "render.h"
 
 namespace vks {
 
+struct Command {
+  enum class Kind { render, radiosity } kind = Kind::render;
+  RenderOptions view;          // the scene, outputs, camera, size, backend
+  RadiosityOptions radiosity;  // with `radiosity`: what was given on the command line
+  std::vector<std::string> radiosity_given;  // which radiosity flags were given
+};
+
 // Parses argv; on --help or a parse error prints CLI11's message and returns
-// its exit code in `exit_code` (and false).
-bool parse_command_line(int argc, char** argv, RenderOptions& options, int& exit_code);
+// false with its exit code in `exit_code`.
+bool parse_command_line(int argc, char** argv, Command& command, int& exit_code);
+
+// `vkscan radiosity`: the scene's radiosity settings, overridden by the flags given.
+int run_radiosity_command(const Command& command);
 
 }  // namespace vks

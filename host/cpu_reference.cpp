@@ -56,11 +56,12 @@ std::vector<uint32_t> raster_lines(const Frame& f, const std::vector<uint64_t>& 
 
 // light_corners.comp, one triangle at a time.
 static std::vector<Corners> light_corners(const Frame& f) {
-  std::vector<Corners> corners(f.shade.size());
+  std::vector<Corners> corners = f.given_corners;
+  corners.resize(f.shade.size());
   const uint light_count = uint(f.lights.size());
   for (size_t t = 0; t < f.shade.size(); ++t) {
     const TriShade& tri = f.shade[t];
-    if (tri.shading == SHADING_PHONG) continue;
+    if (tri.shading == SHADING_PHONG || tri.shading == SHADING_GIVEN) continue;
     const Vertex v[3] = {f.vertices[tri.v0], f.vertices[tri.v1], f.vertices[tri.v2]};
     const Material& m = f.materials[tri.material];
     const glm::vec3 face = face_normal(v[0], v[1], v[2]);
@@ -81,15 +82,8 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   out.width = f.width, out.height = f.height;
   const size_t n = size_t(f.width) * size_t(f.height);
 
-  auto t0 = Clock::now();
-  out.zbuf.assign(n, 0);
-  double t_clear = ms_since(t0);
-
   auto t1 = Clock::now();
-  for_each_fragment(f, [&](int x, int y, const RasterTri& t) {
-    uint64_t& z = out.zbuf[size_t(y) * f.width + x];
-    z = std::max(z, depth_key(depth_at(t, x, y), t.id));
-  });
+  out.zbuf = rasterize(f);
   double t_raster = ms_since(t1);
 
   auto tl = Clock::now();
@@ -100,7 +94,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
 
   auto t2 = Clock::now();
   std::vector<Corners> corners;
-  if (f.needs_corners) corners = light_corners(f);
+  if (f.needs_corners || !f.given_corners.empty()) corners = light_corners(f);
   double t_corners = ms_since(t2);
 
   // shade.comp, one pixel at a time.
@@ -137,9 +131,18 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   out.rgba8.resize(n);
   for (size_t p = 0; p < n; ++p)
     out.rgba8[p] = pack_srgb8(tone_map(glm::vec3(out.color[p]), f.exposure, f.tonemap));
-  out.times = {{"clear", t_clear}, {"raster", t_raster}, {"lines", t_lines}, {"corners", t_corners},
+  out.times = {{"raster", t_raster}, {"lines", t_lines}, {"corners", t_corners},
                {"shade", t_shade}, {"resolve", ms_since(t4)}};
   return out;
+}
+
+std::vector<uint64_t> rasterize(const Frame& f) {
+  std::vector<uint64_t> zbuf(size_t(f.width) * size_t(f.height), 0);
+  for_each_fragment(f, [&](int x, int y, const RasterTri& t) {
+    uint64_t& z = zbuf[size_t(y) * f.width + x];
+    z = std::max(z, depth_key(depth_at(t, x, y), t.id));
+  });
+  return zbuf;
 }
 
 std::vector<uint32_t> coverage_count(const Frame& f) {

@@ -31,8 +31,9 @@ BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
 }
 
 // The shading record of one triangle (see TriShade in shaders/shared/shade.h).
+// `shading` empty: the corner colors are given (SHADING_GIVEN).
 TriShade shade_record(const std::vector<glm::dvec4>& clip, glm::uvec3 tri, uint vertex_offset,
-                      uint material, Shading shading) {
+                      uint material, std::optional<Shading> shading) {
   glm::dvec3 v[3];
   for (int i = 0; i < 3; ++i) {
     const glm::dvec4& c = clip[tri[i]];
@@ -43,8 +44,10 @@ TriShade shade_record(const std::vector<glm::dvec4>& clip, glm::uvec3 tri, uint 
   double scale = 0;
   for (auto& r : e) scale = std::max({scale, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
   for (auto& r : e) r = scale > 0 ? r / scale : r;
-  const uint mode = shading == Shading::flat ? SHADING_FLAT
-                    : shading == Shading::gouraud ? SHADING_GOURAUD : SHADING_PHONG;
+  const uint mode = !shading                     ? SHADING_GIVEN
+                    : *shading == Shading::flat    ? SHADING_FLAT
+                    : *shading == Shading::gouraud ? SHADING_GOURAUD
+                                                   : SHADING_PHONG;
   return {vertex_offset + tri.x, vertex_offset + tri.y, vertex_offset + tri.z, material, mode,
           float(e[0].x), float(e[0].y), float(e[0].z), float(e[1].x), float(e[1].y), float(e[1].z),
           float(e[2].x), float(e[2].y), float(e[2].z)};
@@ -75,7 +78,11 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   Frame f;
   f.width = s.width, f.height = s.height;
   f.background = s.background;
-  f.eye = glm::vec4(eye_homogeneous(s.camera));
+  const glm::dmat4 clip_from_world = s.clip_from_world.value_or(
+      projection_matrix(s.camera, double(s.width) / double(s.height)) * view_matrix(s.camera));
+  const glm::dvec4 eye_npc = glm::inverse(clip_from_world) * glm::dvec4(0, 0, 1, 0);
+  f.eye = s.clip_from_world ? glm::vec4(eye_npc.w != 0 ? eye_npc / eye_npc.w : eye_npc)
+                            : glm::vec4(eye_homogeneous(s.camera));
   f.materials = s.materials;
   f.lights = s.lights;
   f.exposure = s.exposure;
@@ -85,9 +92,6 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   f.line_width = s.line_width;
   const bool solid = s.wireframe != Wireframe::lines;  // lines alone need no faces
   uint first_face = 1;
-  const glm::dmat4 clip_from_world =
-      projection_matrix(s.camera, double(s.width) / double(s.height)) * view_matrix(s.camera);
-  const glm::dvec4 eye_npc = glm::inverse(clip_from_world) * glm::dvec4(0, 0, 1, 0);
   FrameStats& st = f.stats;
 
   // A triangle that survived culling: its clip-space vertices and id.
@@ -124,12 +128,13 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
     const bool has_normals = !mesh.normals.empty();
     const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
     world.resize(mesh.positions.size());
-    world_n.resize(has_normals ? mesh.positions.size() : 0);
+    world_n.resize(has_normals && !s.raster_only ? mesh.positions.size() : 0);
     clip.resize(mesh.positions.size());
     const uint vertex_offset = uint(f.vertices.size());
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
       world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
       clip[i] = clip_from_world * glm::dvec4(world[i], 1.0);
+      if (s.raster_only) continue;
       glm::dvec3 n(0.0);
       if (has_normals) {
         n = normal_matrix * glm::dvec3(mesh.normals[i]);
@@ -140,10 +145,21 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
                             float(n.x), float(n.y), float(n.z)});
     }
     const Shading shading = s.force_shading ? s.shading : mesh.shading.value_or(s.shading);
-    f.needs_corners |= shading != Shading::phong;
-    for (size_t k = 0; k < mesh.triangles.size(); ++k) {
+    const bool given = !mesh.colors.empty();  // displayed as given, unlit (radiosity)
+    f.needs_corners |= !s.raster_only && !given && shading != Shading::phong;
+    if (given && !s.raster_only) {
+      f.given_corners.resize(f.shade.size());
+      for (const glm::uvec3& t : mesh.triangles) {
+        Corners c;
+        for (int i = 0; i < 3; ++i)
+          for (int k = 0; k < 3; ++k) c.c[3 * i + k] = mesh.colors[t[i]][k];
+        f.given_corners.push_back(c);
+      }
+    }
+    for (size_t k = 0; k < mesh.triangles.size() && !s.raster_only; ++k) {
       uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
-      f.shade.push_back(shade_record(clip, mesh.triangles[k], vertex_offset, material, shading));
+      f.shade.push_back(shade_record(clip, mesh.triangles[k], vertex_offset, material,
+                                     given ? std::nullopt : std::optional<Shading>(shading)));
       f.tri_faces.push_back(first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]));
     }
     const bool cull = s.cull == Cull::back && mesh.cull;
@@ -191,6 +207,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
       if (setup_triangle(c.v, c.id, s.width, s.height, rt)) f.tris.push_back(rt);
     }
   for (size_t i = 0; i < f.tris.size(); ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, f.jobs);
+  if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());
   st.rasterized = f.tris.size();
   st.jobs = f.jobs.size();
   st.edges = f.edges.size();

@@ -3,6 +3,7 @@
 // culling by the seed's NPC test, homogeneous clipping, snapping and setup.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct FrameSettings {
   Wireframe wireframe = Wireframe::off;
   glm::vec3 line_color{1.0f};        // linear RGB
   int line_width = 1;                // pixels across (1 is exact)
+  // Radiosity's hemicube faces: a projection of their own instead of the
+  // camera's, and only the z-buffer (no shading records).
+  std::optional<glm::dmat4> clip_from_world;
+  bool raster_only = false;
 
   static Material default_material() {
     // SCENE_FORMAT.md's defaults: ka 0.1, kd 0.7, ks 0.2, Od 0.8, Os 1, Oe 20.
@@ -74,6 +79,8 @@ struct Frame {
   std::vector<Material> materials;
   std::vector<Light> lights;
   bool needs_corners = false;      // some triangle is shaded flat or Gouraud
+  // Corner colors given by the host (SHADING_GIVEN: radiosity), else empty.
+  std::vector<Corners> given_corners;
   float exposure = 1.0f;
   uint tonemap = TONEMAP_CLAMP;
   // Wireframe: segments and their jobs, the faces beside each edge, and the

@@ -1,4 +1,4 @@
-// vkscan: parse the command line, render, report errors in one line each.
+// vkscan: parse the command line, run the command, report errors in one line each.
 #include <cstdio>
 #include <stdexcept>
 
@@ -6,10 +6,11 @@
 
 int main(int argc, char** argv) {
   try {
-    vks::RenderOptions options;
+    vks::Command command;
     int exit_code = 0;
-    if (!vks::parse_command_line(argc, argv, options, exit_code)) return exit_code;
-    return vks::run_render(options);
+    if (!vks::parse_command_line(argc, argv, command, exit_code)) return exit_code;
+    if (command.kind == vks::Command::Kind::radiosity) return vks::run_radiosity_command(command);
+    return vks::run_render(command.view);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "vkscan: error: %s\n", e.what());
     return 2;

@@ -21,21 +21,6 @@ std::string extension(const std::string& path) {
   return std::filesystem::path(path).extension().string();
 }
 
-// Fails before any work if a file could not be written, so that no output
-// exists at all rather than some of them.
-void check_output(const std::string& what, const std::string& path,
-                  std::initializer_list<const char*> allowed) {
-  bool ok = false;
-  for (const char* ext : allowed) ok |= extension(path) == ext;
-  if (!ok) {
-    std::string list;
-    for (const char* ext : allowed) list += std::string(list.empty() ? "" : ", ") + ext;
-    throw std::invalid_argument(what + " " + path + ": the file type must be one of " + list);
-  }
-  auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw std::invalid_argument(what + " " + path + ": folder " + dir.string() + " does not exist");
-}
 
 // Bytes without the sRGB curve: a normal map stores the numbers themselves.
 uint32_t pack_unorm8(glm::vec3 c) {
@@ -125,6 +110,22 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
 
 }  // namespace
 
+// Fails before any work if a file could not be written, so that no output
+// exists at all rather than some of them.
+void check_output(const std::string& what, const std::string& path,
+                  std::initializer_list<const char*> allowed) {
+  bool ok = false;
+  for (const char* ext : allowed) ok |= extension(path) == ext;
+  if (!ok) {
+    std::string list;
+    for (const char* ext : allowed) list += std::string(list.empty() ? "" : ", ") + ext;
+    throw std::invalid_argument(what + " " + path + ": the file type must be one of " + list);
+  }
+  auto dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw std::invalid_argument(what + " " + path + ": folder " + dir.string() + " does not exist");
+}
+
 Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds,
                       double aspect) {
   CameraSpec o = scene;  // the command line's parts override the scene's
@@ -159,28 +160,22 @@ Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bo
   return c;
 }
 
-int run_render(const RenderOptions& o) {
+void check_size(const FrameSettings& s, int limit) {
+  if (s.width > limit || s.height > limit)
+    throw std::invalid_argument("--width/--height " + std::to_string(s.width) + " x " + std::to_string(s.height) +
+                                ": the device allows at most " + std::to_string(limit) + " per side");
+}
+
+int device_limit(const Gpu* gpu) { return gpu ? int(gpu->max_image_dimension()) : kCpuMaxDimension; }
+
+FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
   if ((o.width && *o.width <= 0) || (o.height && *o.height <= 0))
     throw std::invalid_argument("--width/--height must be positive (got " +
                                 std::to_string(o.width.value_or(1)) + " x " +
                                 std::to_string(o.height.value_or(1)) + ")");
-  check_output("-o", o.output, {".png"});
-  for (auto& [name, path] : o.aovs) {
-    if (name != "depth" && name != "ids" && name != "color" && name != "normal" && name != "albedo")
-      throw std::invalid_argument("--aov " + name + "=" + path +
-                                  ": unknown AOV (depth, ids, color, normal, albedo)");
-    check_output("--aov " + name + "=", path, {".pfm", ".png"});
-  }
-
-  auto t0 = std::chrono::steady_clock::now();
-  Scene scene = load_scene(o.scene);
-  for (const std::string& w : material_warnings(scene.materials))
-    std::fprintf(stderr, "vkscan: warning: %s: %s\n", o.scene.c_str(), w.c_str());
-  double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   Bounds bounds;
   for (auto& m : scene.meshes)
     for (auto& p : m.positions) bounds.add(glm::vec3(m.model * glm::vec4(p, 1.0f)));
-
   FrameSettings settings;
   settings.width = o.width.value_or(scene.width);
   settings.height = o.height.value_or(scene.height);
@@ -198,17 +193,28 @@ int run_render(const RenderOptions& o) {
   settings.materials.clear();
   for (auto& d : scene.materials) settings.materials.push_back(d.m);
   settings.lights = scene.headlight ? headlight(settings.camera) : scene.lights;
+  return settings;
+}
+
+int run_render(const RenderOptions& o) {
+  check_output("-o", o.output, {".png"});
+  for (auto& [name, path] : o.aovs) {
+    if (name != "depth" && name != "ids" && name != "color" && name != "normal" && name != "albedo")
+      throw std::invalid_argument("--aov " + name + "=" + path +
+                                  ": unknown AOV (depth, ids, color, normal, albedo)");
+    check_output("--aov " + name + "=", path, {".pfm", ".png"});
+  }
+
+  auto t0 = std::chrono::steady_clock::now();
+  Scene scene = load_scene(o.scene);
+  for (const std::string& w : material_warnings(scene.materials))
+    std::fprintf(stderr, "vkscan: warning: %s: %s\n", o.scene.c_str(), w.c_str());
+  double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  FrameSettings settings = frame_settings(o, scene);
 
   std::unique_ptr<Gpu> gpu;
-  int limit = kCpuMaxDimension;
-  if (o.backend == Backend::gpu) {
-    gpu = std::make_unique<Gpu>(GpuOptions{o.device, o.validation});
-    limit = int(gpu->max_image_dimension());
-  }
-  if (settings.width > limit || settings.height > limit)
-    throw std::invalid_argument("--width/--height " + std::to_string(settings.width) + " x " +
-                                std::to_string(settings.height) + ": the device allows at most " +
-                                std::to_string(limit) + " per side");
+  if (o.backend == Backend::gpu) gpu = std::make_unique<Gpu>(GpuOptions{o.device, o.validation});
+  check_size(settings, device_limit(gpu.get()));
 
   Frame frame = build_frame(scene.meshes, settings);
   bool aovs = false;

@@ -38,6 +38,19 @@ struct RenderOptions {
 Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds,
                       double aspect);
 
+// The frame settings the options and the scene describe (flags win).
+FrameSettings frame_settings(const RenderOptions& o, const Scene& scene);
+
+class Gpu;
+// The largest image side: the device's, or the CPU reference's 16384.
+int device_limit(const Gpu* gpu);
+void check_size(const FrameSettings& s, int limit);
+
+// Fails before any work if `path` could not be written as one of the allowed
+// file types (a missing folder, a wrong extension).
+void check_output(const std::string& what, const std::string& path,
+                  std::initializer_list<const char*> allowed);
+
 // Renders and writes every requested file; returns the process exit code.
 // Throws std::invalid_argument for bad options, std::runtime_error otherwise.
 int run_render(const RenderOptions& o);

@@ -303,6 +303,42 @@ Mesh read_polygons(Obj& o) {
   return m;
 }
 
+// A solved radiosity mesh (`vkscan radiosity --save`): flat arrays of
+// positions, vertex colors (displayed unlit, interpolated) and triangles.
+Mesh read_radiosity_mesh(Obj& parent) {
+  Obj o(parent.at("radiosity_mesh"), parent.sub("radiosity_mesh"), parent.file);
+  auto floats = [&](const char* key) {
+    const json& a = o.at(key);
+    if (!a.is_array() || a.size() % 3) o.fail(o.sub(key), "expected a list of numbers, three per vertex");
+    std::vector<float> v;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].is_number()) o.fail(o.sub(key) + "/" + std::to_string(i), "expected a number");
+      v.push_back(a[i].get<float>());
+    }
+    return v;
+  };
+  std::vector<float> pos = floats("positions"), col = floats("colors");
+  if (pos.size() != col.size()) o.fail(o.sub("colors"), "one color per position");
+  Mesh m;
+  for (size_t i = 0; i < pos.size(); i += 3) {
+    m.positions.push_back({pos[i], pos[i + 1], pos[i + 2]});
+    m.colors.push_back({col[i], col[i + 1], col[i + 2]});
+  }
+  const json& t = o.at("triangles");
+  if (!t.is_array() || t.size() % 3) o.fail(o.sub("triangles"), "expected vertex indices, three per triangle");
+  for (size_t i = 0; i < t.size(); i += 3) {
+    glm::uvec3 tri;
+    for (int k = 0; k < 3; ++k) {
+      const std::string where = o.sub("triangles") + "/" + std::to_string(i + k);
+      tri[k] = unsigned(o.integer(t[i + k], where, 0));
+      if (tri[k] >= m.positions.size()) o.fail(where, "vertex index out of range");
+    }
+    m.triangles.push_back(tri);
+  }
+  o.done();
+  return m;
+}
+
 uint32_t material_index(Obj& o, const std::string& key, const std::vector<MaterialDef>& materials) {
   std::string name = o.string(key);
   for (size_t i = 0; i < materials.size(); ++i)
@@ -311,8 +347,8 @@ uint32_t material_index(Obj& o, const std::string& key, const std::vector<Materi
 }
 
 Mesh read_object(Obj o, Scene& s, const std::filesystem::path& folder) {
-  int kinds = int(o.has("mesh")) + int(o.has("prototype")) + int(o.has("polygons"));
-  if (kinds != 1) o.fail(o.path, "an object has exactly one of mesh, prototype, polygons");
+  int kinds = int(o.has("mesh")) + int(o.has("prototype")) + int(o.has("polygons")) + int(o.has("radiosity_mesh"));
+  if (kinds != 1) o.fail(o.path, "an object has exactly one of mesh, prototype, polygons, radiosity_mesh");
   std::optional<uint32_t> material;
   if (o.has("material")) material = material_index(o, "material", s.materials);
   Mesh m;
@@ -327,6 +363,8 @@ Mesh read_object(Obj o, Scene& s, const std::filesystem::path& folder) {
     }
   } else if (o.has("prototype")) {
     m = read_prototype(o);
+  } else if (o.has("radiosity_mesh")) {
+    m = read_radiosity_mesh(o);
   } else {
     m = read_polygons(o);
   }

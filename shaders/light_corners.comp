@@ -18,7 +18,7 @@ void main() {
   uint t = LINEAR_INVOCATION;
   if (t >= pc.tri_count) return;
   TriShade tri = tris[t];
-  if (tri.shading == SHADING_PHONG) return;
+  if (tri.shading == SHADING_PHONG || tri.shading == SHADING_GIVEN) return;
   Vertex v[3] = Vertex[3](vertices[tri.v0], vertices[tri.v1], vertices[tri.v2]);
   Material m = materials[tri.material];
   vec3 face = face_normal(v[0], v[1], v[2]);

@@ -42,6 +42,12 @@ class GpuRenderer {
   ~GpuRenderer();
   FrameImages render(const Frame& frame, bool aovs = false);
 
+  // A hemicube's form-factor row: the five item-buffer frames rasterized, each
+  // cell's fixed-point delta form factor (`weights`: top N x N, then a side
+  // N x N/2) added to the patch of the triangle it sees.
+  std::vector<uint64_t> hemicube(const std::vector<Frame>& faces, const std::vector<uint32_t>& tri_patch,
+                                 const std::vector<uint64_t>& weights, uint32_t patches);
+
  private:
   struct Kernels;
   Gpu& gpu_;

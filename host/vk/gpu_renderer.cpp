@@ -5,6 +5,7 @@
 #include "vk/gpu.h"
 #include "vk/kernel.h"
 #include "vk/spirv.h"
+#include "../shaders/shared/hemicube.h"
 
 namespace vks {
 
@@ -22,7 +23,7 @@ uint32_t Gpu::max_image_dimension() const { return ctx_->props.limits.maxImageDi
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
-  Kernel raster, lines, corners, shade, resolve;
+  Kernel raster, lines, corners, shade, resolve, hemicube;
 };
 
 GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) {
@@ -31,6 +32,8 @@ GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) 
                              sizeof(RasterPush), RASTER_GROUP_SIZE);
   k_->lines = create_kernel(ctx, "raster_lines", spirv::raster_lines(), LINES_BINDING_COUNT,
                             sizeof(LinePush), LINES_GROUP_SIZE);
+  k_->hemicube = create_kernel(ctx, "hemicube_sum", spirv::hemicube_sum(), HEMICUBE_BINDING_COUNT,
+                               sizeof(HemicubePush), HEMICUBE_GROUP_SIZE);
   k_->corners = create_kernel(ctx, "light_corners", spirv::light_corners(), CORNERS_BINDING_COUNT,
                               sizeof(CornersPush), SHADE_GROUP_SIZE);
   k_->shade = create_kernel(ctx, "shade", spirv::shade(), SHADE_BINDING_COUNT, sizeof(ShadePush),
@@ -43,6 +46,7 @@ GpuRenderer::~GpuRenderer() {
   Context& ctx = gpu_.context();
   destroy_kernel(ctx, k_->raster);
   destroy_kernel(ctx, k_->lines);
+  destroy_kernel(ctx, k_->hemicube);
   destroy_kernel(ctx, k_->corners);
   destroy_kernel(ctx, k_->shade);
   destroy_kernel(ctx, k_->resolve);
@@ -58,7 +62,8 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   Buffer& vertices = buffers.add(f.vertices.size() * sizeof(Vertex));
   Buffer& materials = buffers.add(f.materials.size() * sizeof(Material));
   Buffer& lights = buffers.add(f.lights.size() * sizeof(Light));
-  Buffer& corners = buffers.add(f.needs_corners ? f.shade.size() * sizeof(Corners) : 0);
+  const bool any_corners = f.needs_corners || !f.given_corners.empty();
+  Buffer& corners = buffers.add(any_corners ? f.shade.size() * sizeof(Corners) : 0);
   Buffer& zbuf = buffers.add(pixels * sizeof(uint64_t));
   Buffer& color = buffers.add(pixels * sizeof(glm::vec4));
   Buffer& aov = buffers.add(aovs ? pixels * sizeof(AovTexel) : 0);
@@ -80,6 +85,7 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   upload(ctx, vertices, f.vertices);
   upload(ctx, materials, f.materials);
   upload(ctx, lights, f.lights);
+  upload(ctx, corners, f.given_corners);  // light_corners.comp fills in the lit ones
 
   constexpr uint32_t kStamps = 7;
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -166,6 +172,45 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
   const char* names[] = {"clear", "raster", "lines", "corners", "shade", "resolve"};
   for (uint32_t i = 0; i + 1 < kStamps; ++i)
     out.times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
+  return out;
+}
+
+std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces,
+                                             const std::vector<uint32_t>& tri_patch,
+                                             const std::vector<uint64_t>& weights, uint32_t patches) {
+  Context& ctx = gpu_.context();
+  BufferSet buffers(ctx);
+  Buffer& patch_of = buffers.add(tri_patch.size() * sizeof(uint32_t));
+  Buffer& cells = buffers.add(weights.size() * sizeof(uint64_t));
+  Buffer& row = buffers.add(size_t(patches) * sizeof(uint64_t));
+  Buffer& zbuf = buffers.add(size_t(faces[0].width) * faces[0].height * sizeof(uint64_t));
+  upload(ctx, patch_of, tri_patch);
+  upload(ctx, cells, weights);
+  std::vector<Buffer*> tris, jobs;
+  for (const Frame& f : faces) {
+    tris.push_back(&buffers.add(f.tris.size() * sizeof(RasterTri)));
+    jobs.push_back(&buffers.add(f.jobs.size() * sizeof(RasterJob)));
+    upload(ctx, *tris.back(), f.tris);
+    upload(ctx, *jobs.back(), f.jobs);
+  }
+  submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+    vkCmdFillBuffer(cmd, row.buffer, 0, VK_WHOLE_SIZE, 0);
+    for (size_t k = 0; k < faces.size(); ++k) {
+      const Frame& f = faces[k];
+      const uint cells_in_face = uint(f.width) * uint(f.height);
+      vkCmdFillBuffer(cmd, zbuf.buffer, 0, VK_WHOLE_SIZE, 0);
+      barrier(cmd);
+      dispatch(ctx, cmd, k_->raster, {tris[k], jobs[k], &zbuf},
+               RasterPush{uint(f.width), uint(f.height), uint(f.jobs.size()), 0}, f.jobs.size());
+      barrier(cmd);
+      const uint offset = k == 0 ? 0u : uint(faces[0].width) * uint(faces[0].height);
+      dispatch(ctx, cmd, k_->hemicube, {&zbuf, &patch_of, &cells, &row},
+               HemicubePush{uint(f.width), uint(f.height), offset, 0}, cells_in_face);
+      barrier(cmd);
+    }
+  });
+  std::vector<uint64_t> out(patches);
+  download(ctx, row, out.data(), out.size() * sizeof(uint64_t));
   return out;
 }
 

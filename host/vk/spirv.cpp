@@ -9,6 +9,9 @@ const uint32_t raster_words[] = {
 const uint32_t raster_lines_words[] = {
 #include "raster_lines.comp.inc"
 };
+const uint32_t hemicube_sum_words[] = {
+#include "hemicube_sum.comp.inc"
+};
 const uint32_t light_corners_words[] = {
 #include "light_corners.comp.inc"
 };
@@ -28,6 +31,7 @@ const uint32_t peer_frag_words[] = {
 
 std::span<const uint32_t> raster() { return raster_words; }
 std::span<const uint32_t> raster_lines() { return raster_lines_words; }
+std::span<const uint32_t> hemicube_sum() { return hemicube_sum_words; }
 std::span<const uint32_t> light_corners() { return light_corners_words; }
 std::span<const uint32_t> shade() { return shade_words; }
 std::span<const uint32_t> resolve() { return resolve_words; }

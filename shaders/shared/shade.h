@@ -11,6 +11,7 @@
 #define SHADING_FLAT 0u
 #define SHADING_GOURAUD 1u
 #define SHADING_PHONG 2u
+#define SHADING_GIVEN 3u  // corner colors given by the host (radiosity), interpolated
 
 #define CORNERS_BINDING_TRIS 0
 #define CORNERS_BINDING_VERTICES 1
@@ -147,8 +148,8 @@ SHARED_FN SurfacePoint surface_point(Vertex a, Vertex b, Vertex c, vec3 w) {
   return s;
 }
 
-// Flat: the mean of the three vertex colors; Gouraud: the vertex colors
-// interpolated (perspective-correct). Phong shading is lit per pixel instead.
+// Flat: the mean of the three vertex colors; Gouraud (and given colors): the
+// vertex colors interpolated (perspective-correct). Phong is lit per pixel.
 SHARED_FN vec3 corner_shading(uint shading, Corners c, vec3 w) {
   if (shading == SHADING_FLAT)
     return (corner_color(c, 0) + corner_color(c, 1) + corner_color(c, 2)) / 3.0f;
