@@ -22,17 +22,18 @@ HemicubeScene hemicube_scene(const PatchScene& p) {
 double luminance(const glm::dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 
 // F(centroid of patch i -> patch j) for all j; F_ii = 0 (a planar patch cannot see itself).
-static std::vector<double> row_of(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
-                                  GpuRenderer* gpu, uint32_t i) {
-  std::vector<uint64_t> fixed = hemicube_row(h, w, p.patches[i].centroid, p.patches[i].normal, gpu);
-  std::vector<double> row(fixed.size());
-  for (size_t j = 0; j < fixed.size(); ++j) row[j] = double(fixed[j]) / HEMICUBE_UNIT_SCALE;
-  row[i] = 0;
-  return row;
+FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
+                            GpuRenderer* gpu) {
+  return [&p, &h, &w, gpu](uint32_t i) {
+    std::vector<uint64_t> fixed = hemicube_row(h, w, p.patches[i].centroid, p.patches[i].normal, gpu);
+    std::vector<double> row(fixed.size());
+    for (size_t j = 0; j < fixed.size(); ++j) row[j] = double(fixed[j]) / HEMICUBE_UNIT_SCALE;
+    row[i] = 0;
+    return row;
+  };
 }
 
-ShootingState solve_shooting(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
-                             GpuRenderer* gpu, const ShootingOptions& o) {
+ShootingState solve_shooting(const PatchScene& p, const FormFactorRow& rows, const ShootingOptions& o) {
   const size_t n = p.patches.size();
   ShootingState s;
   s.received.assign(n, glm::dvec3(0.0));
@@ -50,7 +51,7 @@ ShootingState solve_shooting(const PatchScene& p, const HemicubeScene& h, const 
       double power = luminance(s.dB[k]) * p.patches[k].area;
       if (power > best) best = power, i = uint32_t(k);
     }
-    const std::vector<double> row = row_of(p, h, w, gpu, i);
+    const std::vector<double> row = rows(i);
     const glm::dvec3 shot = s.dB[i];
     const double ai = p.patches[i].area;
     double seen = 0;
@@ -72,8 +73,7 @@ ShootingState solve_shooting(const PatchScene& p, const HemicubeScene& h, const 
   return s;
 }
 
-std::vector<double> form_factor_matrix(const PatchScene& p, const HemicubeScene& h,
-                                       const HemicubeWeights& w, GpuRenderer* gpu,
+std::vector<double> form_factor_matrix(const PatchScene& p, const FormFactorRow& rows,
                                        const std::function<void(size_t)>& progress) {
   const size_t n = p.patches.size();
   if (n > kGaussSeidelMaxPatches)
@@ -83,7 +83,7 @@ std::vector<double> form_factor_matrix(const PatchScene& p, const HemicubeScene&
                                 " patches (2 GiB); use --solver shooting or a larger --max-patch-area");
   std::vector<double> F(n * n);
   for (uint32_t i = 0; i < n; ++i) {
-    std::vector<double> row = row_of(p, h, w, gpu, i);
+    std::vector<double> row = rows(i);
     std::copy(row.begin(), row.end(), F.begin() + ptrdiff_t(i * n));
     if (progress) progress(i + 1);
   }

@@ -37,18 +37,23 @@ struct ShootingOptions {
   std::function<bool(const ShootingState&, uint32_t shooter, const std::vector<double>& row)> on_shot;
 };
 
+// The form factors F_ij of patch i to every patch j (F_ii = 0).
+using FormFactorRow = std::function<std::vector<double>(uint32_t i)>;
+
+// Rows by one hemicube at the patch's centroid, rendered by `gpu` or the CPU reference.
+FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
+                            GpuRenderer* gpu);
+
 // Progressive refinement: B = dB = E; repeatedly shoot from the patch with the
 // largest unshot power lum(dB_i) A_i: dR = rho_j dB_i F_ij A_i / A_j into dB_j
-// and B_j, then dB_i = 0.
-ShootingState solve_shooting(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
-                             GpuRenderer* gpu, const ShootingOptions& options);
+// and B_j, then dB_i = 0. Only one row exists at a time.
+ShootingState solve_shooting(const PatchScene& p, const FormFactorRow& rows, const ShootingOptions& options);
 
 // The largest n whose n x n form factors (doubles) Gauss-Seidel keeps in memory.
 constexpr size_t kGaussSeidelMaxPatches = 16384;
 
 // The full matrix of form factors, one hemicube per patch (row i: F_ij).
-std::vector<double> form_factor_matrix(const PatchScene& p, const HemicubeScene& h,
-                                       const HemicubeWeights& w, GpuRenderer* gpu,
+std::vector<double> form_factor_matrix(const PatchScene& p, const FormFactorRow& rows,
                                        const std::function<void(size_t)>& progress = {});
 
 // Gauss-Seidel on (I - rho F) B = E per channel, until max |E - (I - rho F) B|

@@ -113,7 +113,7 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   uint64_t shots = 0;
   double unshot_fraction = 0;
   if (o.solver == "gauss-seidel") {
-    std::vector<double> F = form_factor_matrix(patches, hs, w, gpu.get(), [&](size_t done) {
+    std::vector<double> F = form_factor_matrix(patches, hemicube_rows(patches, hs, w, gpu.get()), [&](size_t done) {
       if (tty) std::fprintf(stderr, "\rform factors %zu / %zu", done, patches.patches.size());
     });
     if (tty) std::fprintf(stderr, "\n");
@@ -143,7 +143,7 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
       }
       return true;
     };
-    ShootingState s = solve_shooting(patches, hs, w, gpu.get(), so);
+    ShootingState s = solve_shooting(patches, hemicube_rows(patches, hs, w, gpu.get()), so);
     if (tty) std::fprintf(stderr, "\n");
     B = displayed(patches, s, o.ambient);
     shots = s.shots;

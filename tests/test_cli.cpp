@@ -198,6 +198,51 @@ TEST_F(Cli, BadSceneFilesFailWithTheirPath) {
                "/lights/0/spread");
 }
 
+TEST_F(Cli, RadiositySolvesSavesAndRendersAgain) {
+  std::string csv = (dir / "p.csv").string(), saved = (dir / "s.json").string(), again = (dir / "again.png").string();
+  for (const char* solver : {"shooting", "gauss-seidel"}) {
+    Outcome r = run("radiosity " VKSCAN_SCENES "/cornell.json -o " + out + " --backend cpu --hemicube 32 "
+                    "--max-patch-area 20000 --width 64 --height 64 --solver " + solver + " --export-patches " + csv +
+                    " --save " + saved);
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+    std::ifstream rows(csv);
+    std::string header, line;
+    std::getline(rows, header);
+    EXPECT_EQ(header, "id,object,area,cx,cy,cz,nx,ny,nz,E_r,E_g,E_b,rho_r,rho_g,rho_b,B_r,B_g,B_b");
+    int n = 0;
+    while (std::getline(rows, line)) ++n;
+    EXPECT_GT(n, 50);
+    Outcome re = run("render " + saved + " -o " + again + " --backend cpu --eye 100,400,-300");
+    ASSERT_EQ(re.code, 0) << re.output;
+    EXPECT_TRUE(fs::exists(again));
+  }
+}
+
+TEST_F(Cli, BadRadiosityInput) {
+  std::string dark = write("dark.json", R"({ "objects": [ { "prototype": "cube" } ] })");
+  Outcome r = run("radiosity " + dark + " -o " + out + " --backend cpu --hemicube 16");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("emits no light"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  std::string lit = write("lit.json", R"({ "materials": { "lamp": { "emission": 1 } },
+    "objects": [ { "prototype": "cube", "material": "lamp" },
+                 { "polygons": [ [[0, 0, 0], [1, 0, 0], [2, 0, 0]] ] } ] })");
+  for (auto [flags, fragment] : {std::pair{"--hemicube 51", "--hemicube 51: must be even"},
+                                 std::pair{"--hemicube 100000", "in [8, 4096]"},
+                                 std::pair{"--max-patch-area 1e-12", "makes more than"},
+                                 std::pair{"--max-patch-area -1", "--max-patch-area must be a positive number"},
+                                 std::pair{"--tolerance 2", "--tolerance must lie in (0, 1)"}}) {
+    Outcome b = run("radiosity " + lit + " -o " + out + " --backend cpu " + flags);
+    EXPECT_NE(b.code, 0) << flags;
+    EXPECT_NE(b.output.find(fragment), std::string::npos) << flags << ": " << b.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  Outcome ok = run("radiosity " + lit + " -o " + out + " --backend cpu --hemicube 16 --max-patch-area 1");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("zero-area patches skipped"), std::string::npos) << ok.output;
+}
+
 TEST_F(Cli, BadOutputNamesTheFile) {
   std::string obj = write("quad.obj", kQuad);
   Outcome r = run("render " + obj + " -o " + (dir / "out.jpg").string());
