@@ -42,6 +42,13 @@ class GpuRenderer {
   ~GpuRenderer();
   FrameImages render(const Frame& frame, bool aovs = false);
 
+  // The same in three steps, for benchmarks: upload once, run many frames
+  // (returning the GPU stage times from timestamp queries), read back once.
+  struct Prepared;
+  std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false);
+  std::vector<StageTime> run(Prepared& prepared);
+  FrameImages read(Prepared& prepared);
+
   // A hemicube's form-factor row: the five item-buffer frames rasterized, each
   // cell's fixed-point delta form factor (`weights`: top N x N, then a side
   // N x N/2) added to the patch of the triangle it sees.

@@ -52,126 +52,152 @@ GpuRenderer::~GpuRenderer() {
   destroy_kernel(ctx, k_->resolve);
 }
 
-FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
-  Context& ctx = gpu_.context();
-  const uint64_t pixels = uint64_t(f.width) * uint64_t(f.height);
-  BufferSet buffers(ctx);
-  Buffer& tris = buffers.add(f.tris.size() * sizeof(RasterTri));
-  Buffer& jobs = buffers.add(f.jobs.size() * sizeof(RasterJob));
-  Buffer& shade = buffers.add(f.shade.size() * sizeof(TriShade));
-  Buffer& vertices = buffers.add(f.vertices.size() * sizeof(Vertex));
-  Buffer& materials = buffers.add(f.materials.size() * sizeof(Material));
-  Buffer& lights = buffers.add(f.lights.size() * sizeof(Light));
-  const bool any_corners = f.needs_corners || !f.given_corners.empty();
-  Buffer& corners = buffers.add(any_corners ? f.shade.size() * sizeof(Corners) : 0);
-  Buffer& zbuf = buffers.add(pixels * sizeof(uint64_t));
-  Buffer& color = buffers.add(pixels * sizeof(glm::vec4));
-  Buffer& aov = buffers.add(aovs ? pixels * sizeof(AovTexel) : 0);
-  Buffer& image = buffers.add(pixels * sizeof(uint32_t));
-  Buffer& counters = buffers.add(sizeof(uint32_t));
-  const bool wire = f.wireframe != Wireframe::off;
-  Buffer& segs = buffers.add(f.segs.size() * sizeof(LineSeg));
-  Buffer& line_jobs = buffers.add(f.line_jobs.size() * sizeof(LineJob));
-  Buffer& edges = buffers.add(f.edges.size() * sizeof(EdgeFaces));
-  Buffer& tri_faces = buffers.add(wire ? f.tri_faces.size() * sizeof(uint) : 0);
-  Buffer& lbuf = buffers.add(wire ? pixels * sizeof(uint32_t) : 0);
-  upload(ctx, segs, f.segs);
-  upload(ctx, line_jobs, f.line_jobs);
-  upload(ctx, edges, f.edges);
-  if (wire) upload(ctx, tri_faces, f.tri_faces);
-  upload(ctx, tris, f.tris);
-  upload(ctx, jobs, f.jobs);
-  upload(ctx, shade, f.shade);
-  upload(ctx, vertices, f.vertices);
-  upload(ctx, materials, f.materials);
-  upload(ctx, lights, f.lights);
-  upload(ctx, corners, f.given_corners);  // light_corners.comp fills in the lit ones
+// A frame's device buffers and timestamp queries: uploaded once, run any number of times.
+struct GpuRenderer::Prepared {
+  Context& ctx;
+  const Frame& f;
+  bool aovs, wire, any_corners;
+  uint64_t pixels;
+  BufferSet buffers;
+  Buffer *tris, *jobs, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
+      *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf;
+  static constexpr uint32_t kStamps = 7;
+  VkQueryPool queries = VK_NULL_HANDLE;
+  Prepared(Context& c, const Frame& frame, bool a) : ctx(c), f(frame), aovs(a), buffers(c) {}
+  ~Prepared() {
+    if (queries) vkDestroyQueryPool(ctx.device, queries, nullptr);
+  }
+};
 
-  constexpr uint32_t kStamps = 7;
+std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs) {
+  Context& ctx = gpu_.context();
+  auto p = std::make_shared<Prepared>(ctx, f, aovs);
+  p->pixels = uint64_t(f.width) * uint64_t(f.height);
+  p->wire = f.wireframe != Wireframe::off;
+  p->any_corners = f.needs_corners || !f.given_corners.empty();
+  BufferSet& b = p->buffers;
+  const uint64_t px = p->pixels;
+  p->tris = &b.add(f.tris.size() * sizeof(RasterTri));
+  p->jobs = &b.add(f.jobs.size() * sizeof(RasterJob));
+  p->shade = &b.add(f.shade.size() * sizeof(TriShade));
+  p->vertices = &b.add(f.vertices.size() * sizeof(Vertex));
+  p->materials = &b.add(f.materials.size() * sizeof(Material));
+  p->lights = &b.add(f.lights.size() * sizeof(Light));
+  p->corners = &b.add(p->any_corners ? f.shade.size() * sizeof(Corners) : 0);
+  p->zbuf = &b.add(px * sizeof(uint64_t));
+  p->color = &b.add(px * sizeof(glm::vec4));
+  p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
+  p->image = &b.add(px * sizeof(uint32_t));
+  p->counters = &b.add(sizeof(uint32_t));
+  p->segs = &b.add(f.segs.size() * sizeof(LineSeg));
+  p->line_jobs = &b.add(f.line_jobs.size() * sizeof(LineJob));
+  p->edges = &b.add(f.edges.size() * sizeof(EdgeFaces));
+  p->tri_faces = &b.add(p->wire ? f.tri_faces.size() * sizeof(uint) : 0);
+  p->lbuf = &b.add(p->wire ? px * sizeof(uint32_t) : 0);
+  upload(ctx, *p->segs, f.segs);
+  upload(ctx, *p->line_jobs, f.line_jobs);
+  upload(ctx, *p->edges, f.edges);
+  if (p->wire) upload(ctx, *p->tri_faces, f.tri_faces);
+  upload(ctx, *p->tris, f.tris);
+  upload(ctx, *p->jobs, f.jobs);
+  upload(ctx, *p->shade, f.shade);
+  upload(ctx, *p->vertices, f.vertices);
+  upload(ctx, *p->materials, f.materials);
+  upload(ctx, *p->lights, f.lights);
+  upload(ctx, *p->corners, f.given_corners);  // light_corners.comp fills in the lit ones
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
-  qpi.queryCount = kStamps;
-  VkQueryPool queries;
-  VK_CHECK(vkCreateQueryPool(ctx.device, &qpi, nullptr, &queries));
+  qpi.queryCount = Prepared::kStamps;
+  VK_CHECK(vkCreateQueryPool(ctx.device, &qpi, nullptr, &p->queries));
+  return p;
+}
 
+std::vector<StageTime> GpuRenderer::run(Prepared& p) {
+  Context& ctx = gpu_.context();
+  const Frame& f = p.f;
   const uint light_count = uint(f.lights.size());
   const RasterPush rp{uint(f.width), uint(f.height), uint(f.jobs.size()), 0};
   const CornersPush cp{uint(f.shade.size()), light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, 0, 0};
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
-  const ShadePush sp{uint(f.width), uint(f.height), light_count, aovs ? 1u : 0u,
+  const ShadePush sp{uint(f.width), uint(f.height), light_count, p.aovs ? 1u : 0u,
                      f.eye.x, f.eye.y, f.eye.z, f.eye.w,
                      f.background.r, f.background.g, f.background.b, show_solid ? 1u : 0u,
-                     f.line_color.r, f.line_color.g, f.line_color.b, wire ? 1u : 0u};
+                     f.line_color.r, f.line_color.g, f.line_color.b, p.wire ? 1u : 0u};
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, 0, 0, 0};
   const ResolvePush vp{uint(f.width), uint(f.height), f.exposure, f.tonemap};
-  try {
-    submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
-      vkCmdResetQueryPool(cmd, queries, 0, kStamps);
-      auto stamp = [&](uint32_t i) {
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, i);
-      };
-      stamp(0);
-      vkCmdFillBuffer(cmd, zbuf.buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
-      vkCmdFillBuffer(cmd, counters.buffer, 0, VK_WHOLE_SIZE, 0);
-      vkCmdFillBuffer(cmd, lbuf.buffer, 0, VK_WHOLE_SIZE, 0);
-      barrier(cmd);
-      stamp(1);
-      dispatch(ctx, cmd, k_->raster, {&tris, &jobs, &zbuf}, rp, f.jobs.size());
-      barrier(cmd);
-      stamp(2);
-      if (wire)
-        dispatch(ctx, cmd, k_->lines, {&segs, &line_jobs, &zbuf, &tri_faces, &edges, &lbuf}, lp,
-                 f.line_jobs.size());
-      stamp(3);
-      if (f.needs_corners)
-        dispatch(ctx, cmd, k_->corners, {&shade, &vertices, &materials, &lights, &corners}, cp,
-                 f.shade.size());
-      barrier(cmd);
-      stamp(4);
-      dispatch(ctx, cmd, k_->shade,
-               {&zbuf, &shade, &vertices, &materials, &lights, &corners, &color, &aov, &counters, &lbuf},
-               sp, pixels);
-      barrier(cmd);
-      stamp(5);
-      dispatch(ctx, cmd, k_->resolve, {&color, &image}, vp, pixels);
-      barrier(cmd);
-      stamp(6);
-    });
-  } catch (...) {
-    vkDestroyQueryPool(ctx.device, queries, nullptr);
-    throw;
-  }
-  uint64_t ticks[kStamps];
-  VkResult r = vkGetQueryPoolResults(ctx.device, queries, 0, kStamps, sizeof(ticks), ticks,
-                                     sizeof(uint64_t),
-                                     VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-  vkDestroyQueryPool(ctx.device, queries, nullptr);
-  VK_CHECK(r);
-
-  FrameImages out;
-  out.width = f.width, out.height = f.height;
-  out.zbuf.resize(pixels);
-  out.color.resize(pixels);
-  out.rgba8.resize(pixels);
-  uint32_t covered = 0;
-  download(ctx, zbuf, out.zbuf.data(), pixels * sizeof(uint64_t));
-  download(ctx, color, out.color.data(), pixels * sizeof(glm::vec4));
-  download(ctx, image, out.rgba8.data(), pixels * sizeof(uint32_t));
-  download(ctx, counters, &covered, sizeof(covered));
-  if (wire) {
-    out.lines.resize(pixels);
-    download(ctx, lbuf, out.lines.data(), pixels * sizeof(uint32_t));
-  }
-  if (aovs) {
-    out.aovs.resize(pixels);
-    download(ctx, aov, out.aovs.data(), pixels * sizeof(AovTexel));
-  }
-  out.covered = covered;
+  submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+    vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
+    auto stamp = [&](uint32_t i) {
+      vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
+    };
+    stamp(0);
+    vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
+    vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+    barrier(cmd);
+    stamp(1);
+    dispatch(ctx, cmd, k_->raster, {p.tris, p.jobs, p.zbuf}, rp, f.jobs.size());
+    barrier(cmd);
+    stamp(2);
+    if (p.wire)
+      dispatch(ctx, cmd, k_->lines, {p.segs, p.line_jobs, p.zbuf, p.tri_faces, p.edges, p.lbuf}, lp,
+               f.line_jobs.size());
+    stamp(3);
+    if (f.needs_corners)
+      dispatch(ctx, cmd, k_->corners, {p.shade, p.vertices, p.materials, p.lights, p.corners}, cp,
+               f.shade.size());
+    barrier(cmd);
+    stamp(4);
+    dispatch(ctx, cmd, k_->shade,
+             {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf},
+             sp, p.pixels);
+    barrier(cmd);
+    stamp(5);
+    dispatch(ctx, cmd, k_->resolve, {p.color, p.image}, vp, p.pixels);
+    barrier(cmd);
+    stamp(6);
+  });
+  uint64_t ticks[Prepared::kStamps];
+  VK_CHECK(vkGetQueryPoolResults(ctx.device, p.queries, 0, Prepared::kStamps, sizeof(ticks), ticks,
+                                 sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
   const double ms = ctx.props.limits.timestampPeriod * 1e-6;
   const char* names[] = {"clear", "raster", "lines", "corners", "shade", "resolve"};
-  for (uint32_t i = 0; i + 1 < kStamps; ++i)
-    out.times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
+  std::vector<StageTime> times;
+  for (uint32_t i = 0; i + 1 < Prepared::kStamps; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
+  return times;
+}
+
+FrameImages GpuRenderer::read(Prepared& p) {
+  Context& ctx = gpu_.context();
+  const uint64_t px = p.pixels;
+  FrameImages out;
+  out.width = p.f.width, out.height = p.f.height;
+  out.zbuf.resize(px);
+  out.color.resize(px);
+  out.rgba8.resize(px);
+  uint32_t covered = 0;
+  download(ctx, *p.zbuf, out.zbuf.data(), px * sizeof(uint64_t));
+  download(ctx, *p.color, out.color.data(), px * sizeof(glm::vec4));
+  download(ctx, *p.image, out.rgba8.data(), px * sizeof(uint32_t));
+  download(ctx, *p.counters, &covered, sizeof(covered));
+  if (p.wire) {
+    out.lines.resize(px);
+    download(ctx, *p.lbuf, out.lines.data(), px * sizeof(uint32_t));
+  }
+  if (p.aovs) {
+    out.aovs.resize(px);
+    download(ctx, *p.aov, out.aovs.data(), px * sizeof(AovTexel));
+  }
+  out.covered = covered;
+  return out;
+}
+
+FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
+  std::shared_ptr<Prepared> p = prepare(f, aovs);
+  std::vector<StageTime> times = run(*p);
+  FrameImages out = read(*p);
+  out.times = std::move(times);
   return out;
 }
 

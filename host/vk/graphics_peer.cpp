@@ -1,151 +1,14 @@
-// The peer rasterizer: Vulkan's own graphics pipeline (vertex + fragment shader,
-// hardware depth test) drawing the same clip-space triangles, used by the tests
-// as an independent check of coverage, and later as the benchmark baseline.
+// The peer rasterizer: Vulkan's own graphics pipeline (vertex + fragment shader
+// writing gl_PrimitiveID, hardware depth test) drawing the same clip-space
+// triangles, used by the tests as an independent check of coverage.
 #include <stdexcept>
 
 #include "vk/buffer.h"
-#include "vk/check.h"
 #include "vk/gpu.h"
+#include "vk/raster_pipeline.h"
 #include "vk/spirv.h"
 
 namespace vks {
-namespace {
-
-struct Image {
-  VkImage image = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VkImageView view = VK_NULL_HANDLE;
-};
-
-Image create_image(Context& ctx, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                   int width, int height) {
-  Image im;
-  VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  ici.imageType = VK_IMAGE_TYPE_2D;
-  ici.format = format;
-  ici.extent = {uint32_t(width), uint32_t(height), 1};
-  ici.mipLevels = ici.arrayLayers = 1;
-  ici.samples = VK_SAMPLE_COUNT_1_BIT;
-  ici.usage = usage | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  VK_CHECK(vkCreateImage(ctx.device, &ici, nullptr, &im.image));
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(ctx.device, im.image, &req);
-  VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  mai.allocationSize = req.size;
-  for (uint32_t i = 0; i < ctx.memory.memoryTypeCount; ++i)
-    if (req.memoryTypeBits & (1u << i)) {
-      mai.memoryTypeIndex = i;
-      if (ctx.memory.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) break;
-    }
-  VK_CHECK(vkAllocateMemory(ctx.device, &mai, nullptr, &im.memory));
-  VK_CHECK(vkBindImageMemory(ctx.device, im.image, im.memory, 0));
-  VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  vci.image = im.image;
-  vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  vci.format = format;
-  vci.subresourceRange = {aspect, 0, 1, 0, 1};
-  VK_CHECK(vkCreateImageView(ctx.device, &vci, nullptr, &im.view));
-  return im;
-}
-
-void destroy_image(Context& ctx, Image& im) {
-  vkDestroyImageView(ctx.device, im.view, nullptr);
-  vkDestroyImage(ctx.device, im.image, nullptr);
-  vkFreeMemory(ctx.device, im.memory, nullptr);
-}
-
-VkShaderModule module(Context& ctx, std::span<const uint32_t> code) {
-  VkShaderModuleCreateInfo smi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  smi.codeSize = code.size_bytes();
-  smi.pCode = code.data();
-  VkShaderModule m;
-  VK_CHECK(vkCreateShaderModule(ctx.device, &smi, nullptr, &m));
-  return m;
-}
-
-struct Pipeline {
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-};
-
-Pipeline create_pipeline(Context& ctx, int width, int height, bool cull_back) {
-  Pipeline p;
-  VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  VK_CHECK(vkCreatePipelineLayout(ctx.device, &pli, nullptr, &p.layout));
-  VkShaderModule vs = module(ctx, spirv::peer_vert()), fs = module(ctx, spirv::peer_frag());
-  VkPipelineShaderStageCreateInfo stages[2] = {
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"},
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"}};
-  VkVertexInputBindingDescription binding{0, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX};
-  VkVertexInputAttributeDescription attr{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0};
-  VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vin.vertexBindingDescriptionCount = 1;
-  vin.pVertexBindingDescriptions = &binding;
-  vin.vertexAttributeDescriptionCount = 1;
-  vin.pVertexAttributeDescriptions = &attr;
-  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkViewport viewport{0, 0, float(width), float(height), 0, 1};
-  VkRect2D scissor{{0, 0}, {uint32_t(width), uint32_t(height)}};
-  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  vp.viewportCount = vp.scissorCount = 1;
-  vp.pViewports = &viewport;
-  vp.pScissors = &scissor;
-  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  rs.polygonMode = VK_POLYGON_MODE_FILL;
-  rs.cullMode = cull_back ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
-  // vkscan's front faces are counter-clockwise in y-up NDC; after the y flip
-  // in peer.vert that is Vulkan's counter-clockwise (its area formula has y down).
-  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  rs.lineWidth = 1;
-  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  ds.depthTestEnable = ds.depthWriteEnable = VK_TRUE;
-  ds.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth, as the seed's z-buffer
-  VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT;
-  VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  cb.attachmentCount = 1;
-  cb.pAttachments = &blend;
-  VkFormat color_format = VK_FORMAT_R32_UINT;
-  VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  ri.colorAttachmentCount = 1;
-  ri.pColorAttachmentFormats = &color_format;
-  ri.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
-  VkGraphicsPipelineCreateInfo gpi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-  gpi.stageCount = 2;
-  gpi.pStages = stages;
-  gpi.pVertexInputState = &vin;
-  gpi.pInputAssemblyState = &ia;
-  gpi.pViewportState = &vp;
-  gpi.pRasterizationState = &rs;
-  gpi.pMultisampleState = &ms;
-  gpi.pDepthStencilState = &ds;
-  gpi.pColorBlendState = &cb;
-  gpi.layout = p.layout;
-  VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &gpi, nullptr, &p.pipeline);
-  vkDestroyShaderModule(ctx.device, vs, nullptr);
-  vkDestroyShaderModule(ctx.device, fs, nullptr);
-  VK_CHECK(r);
-  return p;
-}
-
-void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                VkImageLayout to, VkAccessFlags src_access, VkAccessFlags dst_access,
-                VkPipelineStageFlags src, VkPipelineStageFlags dst) {
-  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  b.srcAccessMask = src_access;
-  b.dstAccessMask = dst_access;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &b);
-}
-
-}  // namespace
 
 PeerImages render_peer(Gpu& gpu, const std::vector<glm::vec4>& clip, int width, int height,
                        bool cull_back) {
@@ -159,71 +22,28 @@ PeerImages render_peer(Gpu& gpu, const std::vector<glm::vec4>& clip, int width, 
   Buffer& ids_out = buffers.add(pixels * 4);
   Buffer& depth_out = buffers.add(pixels * 4);
   upload(ctx, vertices, clip);
-  Image color = create_image(ctx, VK_FORMAT_R32_UINT, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                             VK_IMAGE_ASPECT_COLOR_BIT, width, height);
-  Image depth = create_image(ctx, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                             VK_IMAGE_ASPECT_DEPTH_BIT, width, height);
-  Pipeline pipe = create_pipeline(ctx, width, height, cull_back);
-
+  RenderTarget target = create_target(ctx, width, height, VK_FORMAT_R32_UINT);
+  GraphicsPipelineDesc d;
+  d.vert = spirv::peer_vert(), d.frag = spirv::peer_frag();
+  d.vertex_stride = sizeof(glm::vec4);
+  d.attributes = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
+  d.cull_back = cull_back;
+  GraphicsPipeline pipe = create_graphics_pipeline(ctx, target, d);
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
-    transition(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, 0, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-               VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT);
-    transition(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, 0,
-               VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-               VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
-               VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT);
-    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    ca.imageView = color.view;
-    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    ca.clearValue.color.uint32[0] = 0;
-    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    da.imageView = depth.view;
-    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    da.clearValue.depthStencil.depth = 0.0f;
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {uint32_t(width), uint32_t(height)}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &ca;
-    ri.pDepthAttachment = &da;
-    vkCmdBeginRendering(cmd, &ri);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe.pipeline);
-    VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.buffer, &offset);
-    vkCmdDraw(cmd, uint32_t(clip.size()), 1, 0, 0);
-    vkCmdEndRendering(cmd);
-    transition(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-               VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-               VK_PIPELINE_STAGE_TRANSFER_BIT);
-    transition(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-               VK_ACCESS_TRANSFER_READ_BIT,
-               VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
-               VK_PIPELINE_STAGE_TRANSFER_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {uint32_t(width), uint32_t(height), 1};
-    vkCmdCopyImageToBuffer(cmd, color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ids_out.buffer, 1, &region);
-    region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
-    vkCmdCopyImageToBuffer(cmd, depth.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth_out.buffer, 1, &region);
-    barrier(cmd);
+    record_pass(cmd, target, VkClearColorValue{}, [&](VkCommandBuffer c) {
+      vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe.pipeline);
+      VkDeviceSize offset = 0;
+      vkCmdBindVertexBuffers(c, 0, 1, &vertices.buffer, &offset);
+      vkCmdDraw(c, uint32_t(clip.size()), 1, 0, 0);
+    }, &ids_out, &depth_out);
   });
   PeerImages out;
   out.ids.resize(pixels);
   out.depth.resize(pixels);
   download(ctx, ids_out, out.ids.data(), pixels * 4);
   download(ctx, depth_out, out.depth.data(), pixels * 4);
-  vkDestroyPipeline(ctx.device, pipe.pipeline, nullptr);
-  vkDestroyPipelineLayout(ctx.device, pipe.layout, nullptr);
-  destroy_image(ctx, color);
-  destroy_image(ctx, depth);
+  destroy_graphics_pipeline(ctx, pipe);
+  destroy_target(ctx, target);
   return out;
 }
 

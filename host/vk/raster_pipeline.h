@@ -1,0 +1,54 @@
+// Vulkan's own graphics pipeline as vkscan uses it: the peer rasterizer of the
+// tests and the benchmark baseline. Offscreen color + depth targets, a pipeline
+// from a description, and one recorded pass (clear, draw, copy out).
+#pragma once
+#include <functional>
+#include <span>
+#include <vector>
+#include <vulkan/vulkan.h>
+
+#include "vk/buffer.h"
+#include "vk/context.h"
+
+namespace vks {
+
+struct Image {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+};
+
+struct RenderTarget {
+  int width = 0, height = 0;
+  VkFormat color_format = VK_FORMAT_UNDEFINED;
+  Image color, depth;  // depth: D32_SFLOAT, cleared to 0 (reversed depth), GREATER wins
+};
+
+RenderTarget create_target(Context& ctx, int width, int height, VkFormat color_format);
+void destroy_target(Context& ctx, RenderTarget& t);
+
+struct GraphicsPipelineDesc {
+  std::span<const uint32_t> vert, frag;
+  uint32_t vertex_stride = 0;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  bool cull_back = true;           // counter-clockwise front faces, as vkscan's
+  uint32_t storage_buffers = 0;    // bindings 0.. for the fragment stage (push descriptors)
+  uint32_t push_size = 0;          // push constants for both stages
+};
+
+struct GraphicsPipeline {
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& target, const GraphicsPipelineDesc& d);
+void destroy_graphics_pipeline(Context& ctx, GraphicsPipeline& p);
+
+// Clears the target (color `clear`, depth 0), records `draw` inside dynamic
+// rendering, and copies the color (and the depth, if `depth_out`) into buffers.
+void record_pass(VkCommandBuffer cmd, const RenderTarget& t, VkClearColorValue clear,
+                 const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out,
+                 const Buffer* depth_out);
+
+}  // namespace vks
