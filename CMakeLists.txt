@@ -21,7 +21,7 @@ find_program(GLSLANG glslangValidator REQUIRED)
 # Kernels: GLSL -> SPIR-V words (glslang's -x: a comma-separated list) that
 # host/vk/spirv.cpp includes. The depfile makes a change to a shaders/shared/
 # header rebuild the kernels that include it.
-set(SHADERS raster.comp raster_lines.comp light_corners.comp hemicube_sum.comp shade.comp resolve.comp peer.vert peer.frag)
+set(SHADERS raster.comp raster_lines.comp light_corners.comp hemicube_sum.comp shade.comp resolve.comp peer.vert peer.frag baseline.vert baseline.frag)
 set(SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${SPIRV_DIR})
 set(SPIRV_INCS)
@@ -39,11 +39,11 @@ foreach(shader ${SHADERS})
 endforeach()
 
 add_library(vkscan_core STATIC
-  host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/frame.cpp
+  host/bench.cpp host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/frame.cpp
   host/image_io.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp
   host/hemicube.cpp host/patches.cpp host/radiosity.cpp host/radiosity_run.cpp host/scene.cpp
   host/scene_json.cpp host/setup.cpp host/wireframe.cpp
-  host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/graphics_peer.cpp
+  host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/graphics_baseline.cpp host/vk/graphics_peer.cpp
   host/vk/gpu_renderer.cpp host/vk/kernel.cpp host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})
 target_include_directories(vkscan_core PUBLIC host PRIVATE ${SPIRV_DIR})

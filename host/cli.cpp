@@ -125,11 +125,32 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   rad->add_option("--export-patches", r.export_patches, "write one CSV row per patch");
   rad->add_option("--save", r.save, "write the solution as a scene file (.json) to render again");
 
+  CLI::App* bench = app.add_subcommand("bench", "time the compute path against Vulkan's graphics pipeline");
+  ViewFlags bview;
+  bview.add(bench, o);
+  std::string bshading, bcull;
+  bench->add_option("--shading", bshading, "flat, gouraud or phong, for every object")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  bench->add_option("--cull", bcull, "back (default) or none")->check(CLI::IsMember({"back", "none"}));
+  bench->add_option("--frames", cmd.bench_frames, "timed frames after the warm-up (default 20)")
+      ->check(CLI::Range(1, 100000));
+  bench->add_option("--baseline", cmd.bench_baseline, "graphics (default), cpu or none")
+      ->check(CLI::IsMember({"graphics", "cpu", "none"}));
+  bench->add_flag("--json", cmd.bench_json, "one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     exit_code = app.exit(e);
     return false;
+  }
+  if (bench->parsed()) {
+    cmd.kind = Command::Kind::bench;
+    bview.apply(o);
+    if (!bcull.empty()) o.cull = bcull == "none" ? Cull::none : Cull::back;
+    if (!bshading.empty())
+      o.shading = bshading == "flat" ? Shading::flat : bshading == "gouraud" ? Shading::gouraud : Shading::phong;
+    return true;
   }
   if (rad->parsed()) {
     cmd.kind = Command::Kind::radiosity;

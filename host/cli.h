@@ -6,10 +6,13 @@
 namespace vks {
 
 struct Command {
-  enum class Kind { render, radiosity } kind = Kind::render;
+  enum class Kind { render, radiosity, bench } kind = Kind::render;
   RenderOptions view;          // the scene, outputs, camera, size, backend
   RadiosityOptions radiosity;  // with `radiosity`: what was given on the command line
   std::vector<std::string> radiosity_given;  // which radiosity flags were given
+  int bench_frames = 20;
+  std::string bench_baseline = "graphics";   // graphics, cpu or none
+  bool bench_json = false;
 };
 
 // Parses argv; on --help or a parse error prints CLI11's message and returns
@@ -18,5 +21,8 @@ bool parse_command_line(int argc, char** argv, Command& command, int& exit_code)
 
 // `vkscan radiosity`: the scene's radiosity settings, overridden by the flags given.
 int run_radiosity_command(const Command& command);
+
+// `vkscan bench`: the compute path against a baseline on the same frames.
+int run_bench(const Command& command);
 
 }  // namespace vks

@@ -83,6 +83,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   const glm::dvec4 eye_npc = glm::inverse(clip_from_world) * glm::dvec4(0, 0, 1, 0);
   f.eye = s.clip_from_world ? glm::vec4(eye_npc.w != 0 ? eye_npc / eye_npc.w : eye_npc)
                             : glm::vec4(eye_homogeneous(s.camera));
+  f.clip_from_world = glm::mat4(clip_from_world);
   f.materials = s.materials;
   f.lights = s.lights;
   f.exposure = s.exposure;

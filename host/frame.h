@@ -72,6 +72,7 @@ struct Frame {
   int width = 0, height = 0;
   glm::vec3 background{0.0f};
   glm::vec4 eye{0.0f};             // homogeneous WC eye (w = 0: parallel camera)
+  glm::mat4 clip_from_world{1.0f};
   std::vector<RasterTri> tris;     // after setup, possibly several per original triangle
   std::vector<RasterJob> jobs;     // bands of rows of `tris`
   std::vector<Vertex> vertices;    // WC, of every object not culled by its box

@@ -26,6 +26,7 @@ class Gpu {
   Gpu& operator=(const Gpu&) = delete;
 
   std::string device_name() const;
+  std::string driver() const;  // driver name and version string
   uint32_t max_image_dimension() const;
   uint64_t validation_messages() const;
   Context& context() { return *ctx_; }
@@ -48,6 +49,8 @@ class GpuRenderer {
   std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false);
   std::vector<StageTime> run(Prepared& prepared);
   FrameImages read(Prepared& prepared);
+  // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines).
+  double bytes_per_pixel(const Prepared& prepared) const;
 
   // A hemicube's form-factor row: the five item-buffer frames rasterized, each
   // cell's fixed-point delta form factor (`weights`: top N x N, then a side
@@ -59,6 +62,23 @@ class GpuRenderer {
   struct Kernels;
   Gpu& gpu_;
   std::unique_ptr<Kernels> k_;
+};
+
+// The benchmark baseline: the frame's triangles (all of them, culled and
+// clipped by the hardware) drawn by the graphics pipeline with the same Phong
+// shading in a fragment shader and the hardware depth test.
+class GraphicsBaseline {
+ public:
+  GraphicsBaseline(Gpu& gpu, const Frame& frame);
+  ~GraphicsBaseline();
+  void run();                      // one frame: clear, draw
+  std::vector<uint32_t> image();   // one more frame, read back as RGBA8 (sRGB)
+
+ private:
+  void draw(bool copy_out);
+  struct State;
+  Gpu& gpu_;
+  std::unique_ptr<State> s_;
 };
 
 // The peer rasterizer no one here wrote: the same clip-space triangles drawn by

@@ -19,6 +19,12 @@ Gpu::Gpu(const GpuOptions& options) : ctx_(std::make_unique<Context>()) {
 }
 Gpu::~Gpu() { destroy_context(*ctx_); }
 std::string Gpu::device_name() const { return ctx_->props.deviceName; }
+std::string Gpu::driver() const {
+  VkPhysicalDeviceDriverProperties d{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceProperties2 p{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &d};
+  vkGetPhysicalDeviceProperties2(ctx_->physical, &p);
+  return std::string(d.driverName) + " " + d.driverInfo;
+}
 uint32_t Gpu::max_image_dimension() const { return ctx_->props.limits.maxImageDimension2D; }
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
@@ -191,6 +197,13 @@ FrameImages GpuRenderer::read(Prepared& p) {
   }
   out.covered = covered;
   return out;
+}
+
+double GpuRenderer::bytes_per_pixel(const Prepared& p) const {
+  double bytes = 0;
+  for (const Buffer* b : {p.zbuf, p.color, p.image, p.aov, p.lbuf})
+    if (b->size > 4) bytes += double(b->size);
+  return bytes / double(p.pixels);
 }
 
 FrameImages GpuRenderer::render(const Frame& f, bool aovs) {

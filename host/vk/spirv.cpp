@@ -21,6 +21,12 @@ const uint32_t shade_words[] = {
 const uint32_t resolve_words[] = {
 #include "resolve.comp.inc"
 };
+const uint32_t baseline_vert_words[] = {
+#include "baseline.vert.inc"
+};
+const uint32_t baseline_frag_words[] = {
+#include "baseline.frag.inc"
+};
 const uint32_t peer_vert_words[] = {
 #include "peer.vert.inc"
 };
@@ -35,6 +41,8 @@ std::span<const uint32_t> hemicube_sum() { return hemicube_sum_words; }
 std::span<const uint32_t> light_corners() { return light_corners_words; }
 std::span<const uint32_t> shade() { return shade_words; }
 std::span<const uint32_t> resolve() { return resolve_words; }
+std::span<const uint32_t> baseline_vert() { return baseline_vert_words; }
+std::span<const uint32_t> baseline_frag() { return baseline_frag_words; }
 std::span<const uint32_t> peer_vert() { return peer_vert_words; }
 std::span<const uint32_t> peer_frag() { return peer_frag_words; }
 }  // namespace vks::spirv

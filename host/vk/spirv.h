@@ -11,5 +11,7 @@ std::span<const uint32_t> hemicube_sum();
 std::span<const uint32_t> shade();
 std::span<const uint32_t> resolve();
 std::span<const uint32_t> peer_vert();
+std::span<const uint32_t> baseline_vert();
+std::span<const uint32_t> baseline_frag();
 std::span<const uint32_t> peer_frag();
 }  // namespace vks::spirv

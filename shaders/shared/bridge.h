@@ -19,6 +19,7 @@ using glm::pow;
 using glm::dot;
 using glm::ivec2;
 using glm::length;
+using glm::mat4;
 using glm::max;
 using glm::min;
 using glm::normalize;

@@ -1,0 +1,104 @@
+#include <stdexcept>
+
+#include "../shaders/shared/baseline.h"
+#include "vk/buffer.h"
+#include "vk/gpu.h"
+#include "vk/raster_pipeline.h"
+#include "vk/spirv.h"
+
+namespace vks {
+
+struct GraphicsBaseline::State {
+  Context& ctx;
+  const Frame& f;
+  BufferSet buffers;
+  Buffer *vertices, *indices, *materials, *lights, *tri_material, *image;
+  uint32_t index_count = 0;
+  RenderTarget target;
+  GraphicsPipeline pipe;
+  State(Context& c, const Frame& frame) : ctx(c), f(frame), buffers(c) {}
+};
+
+GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) : gpu_(gpu) {
+  Context& ctx = gpu.context();
+  if (!ctx.has_peer_features)
+    throw std::runtime_error(gpu.device_name() + ": the graphics baseline needs Vulkan 1.3 dynamic rendering "
+                             "and the geometryShader feature (gl_PrimitiveID)");
+  s_ = std::make_unique<State>(ctx, f);
+  std::vector<uint32_t> indices, tri_material;
+  for (const TriShade& t : f.shade) {
+    indices.insert(indices.end(), {t.v0, t.v1, t.v2});
+    tri_material.push_back(t.material);
+  }
+  s_->index_count = uint32_t(indices.size());
+  BufferSet& b = s_->buffers;
+  s_->vertices = &b.add(f.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  s_->indices = &b.add(indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  s_->materials = &b.add(f.materials.size() * sizeof(Material));
+  s_->lights = &b.add(f.lights.size() * sizeof(Light));
+  s_->tri_material = &b.add(tri_material.size() * sizeof(uint32_t));
+  s_->image = &b.add(size_t(f.width) * f.height * 4);
+  upload(ctx, *s_->vertices, f.vertices);
+  upload(ctx, *s_->indices, indices);
+  upload(ctx, *s_->materials, f.materials);
+  upload(ctx, *s_->lights, f.lights);
+  upload(ctx, *s_->tri_material, tri_material);
+  s_->target = create_target(ctx, f.width, f.height, VK_FORMAT_R8G8B8A8_SRGB);
+  GraphicsPipelineDesc d;
+  d.vert = spirv::baseline_vert(), d.frag = spirv::baseline_frag();
+  d.vertex_stride = sizeof(Vertex);
+  d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}};
+  d.cull_back = true;
+  d.storage_buffers = BASELINE_BINDING_COUNT;
+  d.push_size = sizeof(BaselinePush);
+  s_->pipe = create_graphics_pipeline(ctx, s_->target, d);
+}
+
+GraphicsBaseline::~GraphicsBaseline() {
+  destroy_graphics_pipeline(s_->ctx, s_->pipe);
+  destroy_target(s_->ctx, s_->target);
+}
+
+void GraphicsBaseline::run() { draw(false); }
+
+void GraphicsBaseline::draw(bool copy_out) {
+  State& s = *s_;
+  const Frame& f = s.f;
+  const BaselinePush push{f.clip_from_world, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+                          uint(f.lights.size()), f.exposure, f.tonemap, 0};
+  submit_and_wait(s.ctx, [&](VkCommandBuffer cmd) {
+    VkClearColorValue clear{};
+    clear.float32[0] = f.background.r, clear.float32[1] = f.background.g, clear.float32[2] = f.background.b;
+    clear.float32[3] = 1;
+    record_pass(cmd, s.target, clear, [&](VkCommandBuffer c) {
+      vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
+      VkDescriptorBufferInfo infos[3] = {{s.materials->buffer, 0, VK_WHOLE_SIZE},
+                                         {s.lights->buffer, 0, VK_WHOLE_SIZE},
+                                         {s.tri_material->buffer, 0, VK_WHOLE_SIZE}};
+      VkWriteDescriptorSet writes[3];
+      for (uint32_t i = 0; i < 3; ++i) {
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstBinding = i;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        writes[i].pBufferInfo = &infos[i];
+      }
+      s.ctx.push_descriptors(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, 0, 3, writes);
+      vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(push), &push);
+      VkDeviceSize offset = 0;
+      vkCmdBindVertexBuffers(c, 0, 1, &s.vertices->buffer, &offset);
+      vkCmdBindIndexBuffer(c, s.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(c, s.index_count, 1, 0, 0, 0);
+    }, copy_out ? s.image : nullptr, nullptr);
+  });
+}
+
+std::vector<uint32_t> GraphicsBaseline::image() {
+  draw(true);
+  std::vector<uint32_t> out(size_t(s_->f.width) * s_->f.height);
+  download(s_->ctx, *s_->image, out.data(), out.size() * 4);
+  return out;
+}
+
+}  // namespace vks

@@ -1,0 +1,25 @@
+#version 460
+// Baseline fragment stage: Phong shading per pixel, the same formulas as shade.comp.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/baseline.h"
+#include "shared/shade.h"
+
+layout(location = 0) in vec3 world_position;
+layout(location = 1) in vec3 world_normal;
+layout(location = 0) out vec4 color;
+
+layout(std430, binding = BASELINE_BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
+layout(std430, binding = BASELINE_BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
+layout(std430, binding = BASELINE_BINDING_TRI_MATERIAL) readonly buffer TriMaterial { uint tri_material[]; };
+
+layout(push_constant) uniform Push { BaselinePush pc; };
+
+void main() {
+  Material m = materials[tri_material[gl_PrimitiveID]];
+  vec3 n = normalize(world_normal);
+  vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), world_position);
+  vec3 nf = facing_normal(m, n, a);
+  vec3 c;
+  SUM_LIGHTS(c, lights, pc.light_count, m, world_position, nf, a);
+  color = vec4(tone_map(c, pc.exposure, pc.tonemap), 1.0);  // the sRGB attachment encodes
+}

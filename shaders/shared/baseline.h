@@ -1,0 +1,23 @@
+// The benchmark baseline: the same triangles drawn by Vulkan's graphics
+// pipeline with the same Phong shading (seed 18.1-18.2, lighting.h) in a
+// fragment shader, the hardware depth test and an sRGB attachment.
+#ifndef VKSCAN_BASELINE_H
+#define VKSCAN_BASELINE_H
+#include "bridge.h"
+
+#define BASELINE_BINDING_MATERIALS 0
+#define BASELINE_BINDING_LIGHTS 1
+#define BASELINE_BINDING_TRI_MATERIAL 2
+#define BASELINE_BINDING_COUNT 3
+
+struct BaselinePush {
+  mat4 clip_from_world;
+  float eye_x, eye_y, eye_z, eye_w;
+  uint light_count;
+  float exposure;
+  uint tonemap;
+  uint pad;
+};
+SHARED_STRUCT(BaselinePush, 96);
+
+#endif
