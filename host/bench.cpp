@@ -1,5 +1,5 @@
 // `vkscan bench` (DESIGN.md): after a warm-up, K frames of the compute path
-// (clear, raster, shade, resolve; buffers uploaded once, no readback inside the
+// (clear, raster, shade; buffers uploaded once, no readback inside the
 // timed frame), then the same frames through the baseline in the same process
 // on the same device; medians and extremes, the ratio, per-stage GPU times
 // from timestamp queries, host stage times and device bytes per pixel.
@@ -67,7 +67,7 @@ int run_bench(const Command& c) {
   }
 
   GpuRenderer renderer(gpu);
-  auto prepared = renderer.prepare(frame);
+  auto prepared = renderer.prepare(frame, false, false);  // the image only, as a real frame
   std::map<std::string, std::vector<double>> stages;
   for (int i = 0; i < 2; ++i) renderer.run(*prepared);  // warm-up
   std::vector<double> compute = time_frames(frames, [&] {

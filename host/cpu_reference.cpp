@@ -100,6 +100,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   // shade.comp, one pixel at a time.
   auto t3 = Clock::now();
   out.color.resize(n);
+  out.rgba8.resize(n);
   if (aovs) out.aovs.assign(n, AovTexel{});
   const uint light_count = uint(f.lights.size());
   for (size_t p = 0; p < n; ++p) {
@@ -124,15 +125,9 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
     }
     if (!lbuf.empty() && lbuf[p]) c = f.line_color;
     out.color[p] = glm::vec4(c, 1.0f);
+    out.rgba8[p] = pack_srgb8(tone_map(c, f.exposure, f.tonemap));
   }
-  double t_shade = ms_since(t3);
-
-  auto t4 = Clock::now();
-  out.rgba8.resize(n);
-  for (size_t p = 0; p < n; ++p)
-    out.rgba8[p] = pack_srgb8(tone_map(glm::vec3(out.color[p]), f.exposure, f.tonemap));
-  out.times = {{"raster", t_raster}, {"lines", t_lines}, {"corners", t_corners},
-               {"shade", t_shade}, {"resolve", ms_since(t4)}};
+  out.times = {{"raster", t_raster}, {"lines", t_lines}, {"corners", t_corners}, {"shade", ms_since(t3)}};
   return out;
 }
 

@@ -1,7 +1,9 @@
 #version 460
 // Shading from the visibility buffer (seed 18.2): each pixel looks up the
 // triangle that won its z-buffer entry, recomputes that triangle's
-// perspective-correct barycentrics, and shades it flat, Gouraud or Phong.
+// perspective-correct barycentrics, shades it flat, Gouraud or Phong, and
+// writes the 8-bit sRGB pixel (after exposure and tone map) and, if asked,
+// the linear color and the normal and albedo AOVs.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/shade.h"
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -18,6 +20,7 @@ layout(std430, binding = SHADE_BINDING_COLOR) writeonly buffer Color { vec4 colo
 layout(std430, binding = SHADE_BINDING_AOVS) writeonly buffer Aovs { AovTexel aovs[]; };
 layout(std430, binding = SHADE_BINDING_COUNTERS) buffer Counters { uint covered; };
 layout(std430, binding = SHADE_BINDING_LBUF) readonly buffer LBuf { uint lbuf[]; };
+layout(std430, binding = SHADE_BINDING_IMAGE) writeonly buffer Image { uint image[]; };
 
 layout(push_constant) uniform Push { ShadePush pc; };
 
@@ -31,7 +34,7 @@ void main() {
   if (!inside) return;
   vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
   AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-  if (id != 0u && pc.show_solid != 0u) {
+  if (id != 0u && (pc.outputs & SHADE_SHOW_SOLID) != 0u) {
     TriShade t = tris[id - 1u];
     vec2 ndc = pixel_ndc(int(p % pc.width), int(p / pc.width), pc.width, pc.height);
     vec3 w = perspective_barycentrics(t, ndc);
@@ -46,7 +49,8 @@ void main() {
     }
     aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
   }
-  if (pc.show_lines != 0u && lbuf[p] != 0u) c = vec3(pc.line_r, pc.line_g, pc.line_b);
-  color[p] = vec4(c, 1.0);
-  if (pc.write_aovs != 0u) aovs[p] = aov;
+  if ((pc.outputs & SHADE_SHOW_LINES) != 0u && lbuf[p] != 0u) c = vec3(pc.line_r, pc.line_g, pc.line_b);
+  image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));
+  if ((pc.outputs & SHADE_WRITE_COLOR) != 0u) color[p] = vec4(c, 1.0);
+  if ((pc.outputs & SHADE_WRITE_AOVS) != 0u) aovs[p] = aov;
 }

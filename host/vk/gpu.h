@@ -35,7 +35,7 @@ class Gpu {
   std::unique_ptr<Context> ctx_;
 };
 
-// The compute path: clear, raster, light corners, shade, resolve; one submit,
+// The compute path: clear, raster, lines, light corners, shade; one submit,
 // timestamps per stage. With `aovs` the normal and albedo AOVs are read back too.
 class GpuRenderer {
  public:
@@ -46,7 +46,8 @@ class GpuRenderer {
   // The same in three steps, for benchmarks: upload once, run many frames
   // (returning the GPU stage times from timestamp queries), read back once.
   struct Prepared;
-  std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false);
+  // `color`: keep the linear color too (render() always does).
+  std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false, bool color = true);
   std::vector<StageTime> run(Prepared& prepared);
   FrameImages read(Prepared& prepared);
   // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines).

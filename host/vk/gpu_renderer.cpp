@@ -29,7 +29,7 @@ uint32_t Gpu::max_image_dimension() const { return ctx_->props.limits.maxImageDi
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
-  Kernel raster, lines, corners, shade, resolve, hemicube;
+  Kernel raster, lines, corners, shade, hemicube;
 };
 
 GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) {
@@ -44,8 +44,6 @@ GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) 
                               sizeof(CornersPush), SHADE_GROUP_SIZE);
   k_->shade = create_kernel(ctx, "shade", spirv::shade(), SHADE_BINDING_COUNT, sizeof(ShadePush),
                             SHADE_GROUP_SIZE);
-  k_->resolve = create_kernel(ctx, "resolve", spirv::resolve(), RESOLVE_BINDING_COUNT,
-                              sizeof(ResolvePush), SHADE_GROUP_SIZE);
 }
 
 GpuRenderer::~GpuRenderer() {
@@ -55,29 +53,28 @@ GpuRenderer::~GpuRenderer() {
   destroy_kernel(ctx, k_->hemicube);
   destroy_kernel(ctx, k_->corners);
   destroy_kernel(ctx, k_->shade);
-  destroy_kernel(ctx, k_->resolve);
 }
 
 // A frame's device buffers and timestamp queries: uploaded once, run any number of times.
 struct GpuRenderer::Prepared {
   Context& ctx;
   const Frame& f;
-  bool aovs, wire, any_corners;
+  bool aovs, write_color, wire, any_corners;
   uint64_t pixels;
   BufferSet buffers;
   Buffer *tris, *jobs, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
       *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf;
-  static constexpr uint32_t kStamps = 7;
+  static constexpr uint32_t kStamps = 6;
   VkQueryPool queries = VK_NULL_HANDLE;
-  Prepared(Context& c, const Frame& frame, bool a) : ctx(c), f(frame), aovs(a), buffers(c) {}
+  Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
   ~Prepared() {
     if (queries) vkDestroyQueryPool(ctx.device, queries, nullptr);
   }
 };
 
-std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs) {
+std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color) {
   Context& ctx = gpu_.context();
-  auto p = std::make_shared<Prepared>(ctx, f, aovs);
+  auto p = std::make_shared<Prepared>(ctx, f, aovs, color);
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = f.wireframe != Wireframe::off;
   p->any_corners = f.needs_corners || !f.given_corners.empty();
@@ -91,7 +88,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->lights = &b.add(f.lights.size() * sizeof(Light));
   p->corners = &b.add(p->any_corners ? f.shade.size() * sizeof(Corners) : 0);
   p->zbuf = &b.add(px * sizeof(uint64_t));
-  p->color = &b.add(px * sizeof(glm::vec4));
+  p->color = &b.add(color ? px * sizeof(glm::vec4) : 0);
   p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
   p->image = &b.add(px * sizeof(uint32_t));
   p->counters = &b.add(sizeof(uint32_t));
@@ -125,13 +122,13 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
   const RasterPush rp{uint(f.width), uint(f.height), uint(f.jobs.size()), 0};
   const CornersPush cp{uint(f.shade.size()), light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, 0, 0};
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
-  const ShadePush sp{uint(f.width), uint(f.height), light_count, p.aovs ? 1u : 0u,
-                     f.eye.x, f.eye.y, f.eye.z, f.eye.w,
-                     f.background.r, f.background.g, f.background.b, show_solid ? 1u : 0u,
-                     f.line_color.r, f.line_color.g, f.line_color.b, p.wire ? 1u : 0u};
+  const uint outputs = (p.aovs ? SHADE_WRITE_AOVS : 0u) | (p.write_color ? SHADE_WRITE_COLOR : 0u) |
+                       (show_solid ? SHADE_SHOW_SOLID : 0u) | (p.wire ? SHADE_SHOW_LINES : 0u);
+  const ShadePush sp{uint(f.width), uint(f.height), light_count, outputs, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+                     f.background.r, f.background.g, f.background.b, f.exposure,
+                     f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap};
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, 0, 0, 0};
-  const ResolvePush vp{uint(f.width), uint(f.height), f.exposure, f.tonemap};
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
     auto stamp = [&](uint32_t i) {
@@ -156,19 +153,17 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
     barrier(cmd);
     stamp(4);
     dispatch(ctx, cmd, k_->shade,
-             {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf},
+             {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf,
+              p.image},
              sp, p.pixels);
     barrier(cmd);
     stamp(5);
-    dispatch(ctx, cmd, k_->resolve, {p.color, p.image}, vp, p.pixels);
-    barrier(cmd);
-    stamp(6);
   });
   uint64_t ticks[Prepared::kStamps];
   VK_CHECK(vkGetQueryPoolResults(ctx.device, p.queries, 0, Prepared::kStamps, sizeof(ticks), ticks,
                                  sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
   const double ms = ctx.props.limits.timestampPeriod * 1e-6;
-  const char* names[] = {"clear", "raster", "lines", "corners", "shade", "resolve"};
+  const char* names[] = {"clear", "raster", "lines", "corners", "shade"};
   std::vector<StageTime> times;
   for (uint32_t i = 0; i + 1 < Prepared::kStamps; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
   return times;
@@ -180,11 +175,13 @@ FrameImages GpuRenderer::read(Prepared& p) {
   FrameImages out;
   out.width = p.f.width, out.height = p.f.height;
   out.zbuf.resize(px);
-  out.color.resize(px);
   out.rgba8.resize(px);
   uint32_t covered = 0;
   download(ctx, *p.zbuf, out.zbuf.data(), px * sizeof(uint64_t));
-  download(ctx, *p.color, out.color.data(), px * sizeof(glm::vec4));
+  if (p.write_color) {
+    out.color.resize(px);
+    download(ctx, *p.color, out.color.data(), px * sizeof(glm::vec4));
+  }
   download(ctx, *p.image, out.rgba8.data(), px * sizeof(uint32_t));
   download(ctx, *p.counters, &covered, sizeof(covered));
   if (p.wire) {

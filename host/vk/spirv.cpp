@@ -18,9 +18,6 @@ const uint32_t light_corners_words[] = {
 const uint32_t shade_words[] = {
 #include "shade.comp.inc"
 };
-const uint32_t resolve_words[] = {
-#include "resolve.comp.inc"
-};
 const uint32_t baseline_vert_words[] = {
 #include "baseline.vert.inc"
 };
@@ -40,7 +37,6 @@ std::span<const uint32_t> raster_lines() { return raster_lines_words; }
 std::span<const uint32_t> hemicube_sum() { return hemicube_sum_words; }
 std::span<const uint32_t> light_corners() { return light_corners_words; }
 std::span<const uint32_t> shade() { return shade_words; }
-std::span<const uint32_t> resolve() { return resolve_words; }
 std::span<const uint32_t> baseline_vert() { return baseline_vert_words; }
 std::span<const uint32_t> baseline_frag() { return baseline_frag_words; }
 std::span<const uint32_t> peer_vert() { return peer_vert_words; }

@@ -9,7 +9,6 @@ std::span<const uint32_t> raster_lines();
 std::span<const uint32_t> light_corners();
 std::span<const uint32_t> hemicube_sum();
 std::span<const uint32_t> shade();
-std::span<const uint32_t> resolve();
 std::span<const uint32_t> peer_vert();
 std::span<const uint32_t> baseline_vert();
 std::span<const uint32_t> baseline_frag();

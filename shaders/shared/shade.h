@@ -30,12 +30,10 @@
 #define SHADE_BINDING_AOVS 7
 #define SHADE_BINDING_COUNTERS 8
 #define SHADE_BINDING_LBUF 9
-#define SHADE_BINDING_COUNT 10
+#define SHADE_BINDING_IMAGE 10
+#define SHADE_BINDING_COUNT 11
 #define SHADE_GROUP_SIZE 64
 
-#define RESOLVE_BINDING_COLOR 0
-#define RESOLVE_BINDING_IMAGE 1
-#define RESOLVE_BINDING_COUNT 2
 
 #define TONEMAP_CLAMP 0u
 #define TONEMAP_REINHARD 1u
@@ -81,23 +79,22 @@ struct CornersPush {
 };
 SHARED_STRUCT(CornersPush, 32);
 
+// Bits of ShadePush.outputs.
+#define SHADE_WRITE_AOVS 1u
+#define SHADE_WRITE_COLOR 2u   // the linear color (an AOV); the image is always written
+#define SHADE_SHOW_SOLID 4u    // 0: the faces only hide lines (wireframe lines, hidden)
+#define SHADE_SHOW_LINES 8u    // composite the line buffer
+
 struct ShadePush {
   uint width, height;
-  uint light_count, write_aovs;
+  uint light_count, outputs;
   float eye_x, eye_y, eye_z, eye_w;
   float bg_r, bg_g, bg_b;
-  uint show_solid;  // 0: the faces only hide lines (wireframe lines, hidden)
-  float line_r, line_g, line_b;
-  uint show_lines;  // 1: composite the line buffer
-};
-SHARED_STRUCT(ShadePush, 64);
-
-struct ResolvePush {
-  uint width, height;
   float exposure;  // linear scale, 2^EV
+  float line_r, line_g, line_b;
   uint tonemap;    // TONEMAP_*
 };
-SHARED_STRUCT(ResolvePush, 16);
+SHARED_STRUCT(ShadePush, 64);
 
 // NDC of the centre of pixel (x, y); row 0 is the top, NDC y points up.
 SHARED_FN vec2 pixel_ndc(int x, int y, uint width, uint height) {
