@@ -16,8 +16,15 @@ layout(push_constant) uniform Push { BaselinePush pc; };
 
 void main() {
   Material m = materials[tri_material[gl_PrimitiveID]];
-  vec3 n = normalize(world_normal);
   vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), world_position);
+  // Vertices without normals (zero) use the face normal, as shade.comp does;
+  // only front faces get here, so it is the one facing the eye.
+  vec3 n = world_normal;
+  if (dot(n, n) == 0.0) {
+    n = cross(dFdx(world_position), dFdy(world_position));
+    if (dot(n, a) < 0.0) n = -n;
+  }
+  n = normalize(n);
   vec3 nf = facing_normal(m, n, a);
   vec3 c;
   SUM_LIGHTS(c, lights, pc.light_count, m, world_position, nf, a);

@@ -243,6 +243,20 @@ TEST_F(Cli, BadRadiosityInput) {
   EXPECT_NE(ok.output.find("zero-area patches skipped"), std::string::npos) << ok.output;
 }
 
+TEST_F(Cli, BenchPrintsTheContractedJson) {
+  if (!test::shared_gpu().gpu && !test::in_ci()) GTEST_SKIP() << "no Vulkan device";
+  Outcome r = run("bench " VKSCAN_SCENES "/bench/bunny.json --frames 2 --width 320 --height 180 --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* key : {"\"scene\"", "\"width\":320", "\"height\":180", "\"triangles\":69666", "\"frames\":2",
+                          "\"compute_ms\":{\"median\"", "\"baseline\":\"graphics\"", "\"baseline_ms\":{\"median\"",
+                          "\"ratio\"", "\"device\"", "\"gpu_stage_ms\"", "\"host_stage_ms\"", "\"bytes_per_pixel\":12"})
+    EXPECT_NE(r.output.find(key), std::string::npos) << key << " in " << r.output;
+  // The graphics baseline draws the same picture: at least 99.9% of pixels within 1/255.
+  size_t at = r.output.find("\"image_match\":");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GE(std::stod(r.output.substr(at + 14)), 0.999);
+}
+
 TEST_F(Cli, BadOutputNamesTheFile) {
   std::string obj = write("quad.obj", kQuad);
   Outcome r = run("render " + obj + " -o " + (dir / "out.jpg").string());
