@@ -93,6 +93,9 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   auto* exposure_opt = render->add_option("--exposure", exposure, "exposure in EV: color x 2^EV before the tone map");
   render->add_option("--tonemap", tonemap, "clamp (default) or reinhard: c / (1 + c)")
       ->check(CLI::IsMember({"clamp", "reinhard"}));
+  std::string shadows;
+  render->add_option("--shadows", shadows, "on (default) or off: shadow maps for the lights that cast them")
+      ->check(CLI::IsMember({"on", "off"}));
   render->add_option("--wireframe", wireframe, "off (default), lines, hidden or overlay")
       ->check(CLI::IsMember({"off", "lines", "hidden", "overlay"}));
   render->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
@@ -167,6 +170,7 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
     o.exposure = exposure;
   }
   if (!tonemap.empty()) o.tonemap = tonemap == "reinhard" ? TONEMAP_REINHARD : TONEMAP_CLAMP;
+  if (!shadows.empty()) o.shadows = shadows == "on";
   if (!wireframe.empty())
     o.wireframe = wireframe == "lines"    ? Wireframe::lines
                   : wireframe == "hidden" ? Wireframe::hidden

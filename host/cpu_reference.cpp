@@ -97,6 +97,25 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   if (f.needs_corners || !f.given_corners.empty()) corners = light_corners(f);
   double t_corners = ms_since(t2);
 
+  // Pass 1 of the shadows: every map rasterized into one buffer.
+  auto ts = Clock::now();
+  std::vector<uint64_t> shadow_texels;
+  for (const Frame& sf : f.shadow_frames) {
+    std::vector<uint64_t> z = rasterize(sf);
+    shadow_texels.insert(shadow_texels.end(), z.begin(), z.end());
+  }
+  double t_shadows = ms_since(ts);
+  auto fetch = [&](uint i) { return shadow_texels[i]; };
+  auto visibility = [&](uint li, glm::vec3 p, glm::vec3 n) {
+    const Light& l = f.lights[li];
+    const ShadowMap& m = f.shadow_maps[shadow_map_of(l.shadow_map - 1, l.shadow_maps, glm::vec3(l.px, l.py, l.pz), p)];
+    glm::vec3 to_light;
+    incident_light(l, p, to_light);
+    float v;
+    SHADOW_VISIBILITY(v, m, p, glm::dot(n, to_light), fetch);
+    return v;
+  };
+
   // shade.comp, one pixel at a time.
   auto t3 = Clock::now();
   out.color.resize(n);
@@ -117,7 +136,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
       glm::vec3 a = direction_to_eye(f.eye, s.p);
       glm::vec3 nf = facing_normal(m, s.n, a);
       if (t.shading == SHADING_PHONG) {
-        SUM_LIGHTS(c, f.lights, light_count, m, s.p, nf, a);
+        SUM_LIGHTS_VIS(c, f.lights, light_count, m, s.p, nf, a, visibility);
       } else {
         c = corner_shading(t.shading, corners[id - 1], w);
       }
@@ -127,7 +146,8 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
     out.color[p] = glm::vec4(c, 1.0f);
     out.rgba8[p] = pack_srgb8(tone_map(c, f.exposure, f.tonemap));
   }
-  out.times = {{"raster", t_raster}, {"lines", t_lines}, {"corners", t_corners}, {"shade", ms_since(t3)}};
+  out.times = {{"raster", t_raster}, {"shadows", t_shadows}, {"lines", t_lines}, {"corners", t_corners},
+               {"shade", ms_since(t3)}};
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include "clip.h"
 #include "setup.h"
+#include "shadows.h"
 #include "wireframe.h"
 
 namespace vks {
@@ -214,6 +215,11 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   st.edges = f.edges.size();
   st.line_segments = f.segs.size();
   st.host = {{"transform", t_transform}, {"cull", t_cull}, {"clip", t_clip}, {"setup", ms_since(t4)}};
+  if (!s.raster_only) {
+    auto t5 = Clock::now();
+    add_shadow_maps(meshes, s.shadows, f);
+    st.host.push_back({"shadows", ms_since(t5)});
+  }
   return f;
 }
 

@@ -14,6 +14,7 @@
 #include "../shaders/shared/lines.h"
 #include "../shaders/shared/raster.h"
 #include "../shaders/shared/shade.h"
+#include "../shaders/shared/shadow.h"
 
 namespace vks {
 
@@ -23,6 +24,14 @@ enum class Cull { back, none };
 // depth test), hidden (hidden-line removal against the solid faces, which are
 // not shown), overlay (the visible edges over the shaded picture).
 enum class Wireframe { off, lines, hidden, overlay };
+
+struct ShadowSettings {
+  bool enabled = true;
+  int resolution = 2048;        // texels per side (each of a point light's six faces too)
+  float bias_constant = 1.5f;   // texels
+  float bias_slope = 1.5f;      // texels times tan(angle of incidence)
+  int pcf = 1;                  // (2 pcf + 1)^2 samples
+};
 
 struct FrameSettings {
   int width = 800, height = 600;
@@ -42,6 +51,7 @@ struct FrameSettings {
   // camera's, and only the z-buffer (no shading records).
   std::optional<glm::dmat4> clip_from_world;
   bool raster_only = false;
+  ShadowSettings shadows;
 
   static Material default_material() {
     // SCENE_FORMAT.md's defaults: ka 0.1, kd 0.7, ks 0.2, Od 0.8, Os 1, Oe 20.
@@ -93,6 +103,10 @@ struct Frame {
   std::vector<uint> tri_faces;
   glm::vec3 line_color{1.0f};
   int line_width = 1;
+  // Shadow maps (seed 18.3): one raster-only frame each, their texels one
+  // buffer of z-buffer keys in map order.
+  std::vector<ShadowMap> shadow_maps;
+  std::vector<Frame> shadow_frames;
   FrameStats stats;
 };
 

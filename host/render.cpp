@@ -186,6 +186,8 @@ FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
   settings.exposure = std::exp2(o.exposure.value_or(scene.exposure));
   settings.tonemap = o.tonemap.value_or(scene.tonemap);
   settings.wireframe = o.wireframe.value_or(scene.wireframe);
+  settings.shadows = scene.shadows;
+  if (o.shadows) settings.shadows.enabled = *o.shadows;
   settings.line_color = o.line_color.value_or(scene.line_color);
   settings.line_width = o.line_width.value_or(scene.line_width);
   settings.camera = resolve_camera(scene.camera, o.camera, bounds,

@@ -24,6 +24,7 @@ struct RenderOptions {
   std::optional<float> exposure;
   std::optional<uint> tonemap;
   std::optional<Wireframe> wireframe;
+  std::optional<bool> shadows;
   std::optional<glm::vec3> line_color;
   std::optional<int> line_width;
   Backend backend = Backend::gpu;

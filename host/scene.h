@@ -43,7 +43,7 @@ struct Scene {
   int width = 800, height = 600;
   glm::vec3 background{0.1f, 0.1f, 0.12f};
   Shading shading = Shading::phong;
-  bool shadows = true;
+  ShadowSettings shadows;
   Cull cull = Cull::back;
   float exposure = 0.0f;  // EV: the linear color is scaled by 2^exposure
   Wireframe wireframe = Wireframe::off;

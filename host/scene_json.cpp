@@ -145,7 +145,20 @@ void read_camera(Obj o, CameraSpec& c) {
 
 void read_render(Obj o, Scene& s) {
   if (o.has("shading")) s.shading = Shading(o.choice("shading", {"flat", "gouraud", "phong"}));
-  s.shadows = o.boolean("shadows", s.shadows);
+  s.shadows.enabled = o.boolean("shadows", s.shadows.enabled);
+  if (o.has("shadow_resolution")) {
+    s.shadows.resolution = o.integer(o.at("shadow_resolution"), o.sub("shadow_resolution"), 16);
+    if (s.shadows.resolution > 8192) o.fail(o.sub("shadow_resolution"), "at most 8192");
+  }
+  if (o.has("shadow_bias")) {
+    glm::vec2 b = o.vec2("shadow_bias");
+    if (b.x < 0 || b.y < 0) o.fail(o.sub("shadow_bias"), "[constant, slope] in texels, not negative");
+    s.shadows.bias_constant = b.x, s.shadows.bias_slope = b.y;
+  }
+  if (o.has("shadow_pcf")) {
+    s.shadows.pcf = o.integer(o.at("shadow_pcf"), o.sub("shadow_pcf"), 0);
+    if (s.shadows.pcf > 8) o.fail(o.sub("shadow_pcf"), "at most 8");
+  }
   if (o.has("wireframe")) s.wireframe = Wireframe(o.choice("wireframe", {"off", "lines", "hidden", "overlay"}));
   s.line_color = o.color("line_color", s.line_color);
   if (o.has("line_width")) s.line_width = o.integer(o.at("line_width"), o.sub("line_width"), 1);
@@ -198,6 +211,7 @@ Light read_light(Obj o) {
       l.c1 = a.x, l.c2 = a.y;
     }
   }
+  l.shadow_maps = type != LIGHT_AMBIENT && o.boolean("shadows", true) ? 1u : 0u;  // asks for shadows
   if (type == LIGHT_SPOT) {
     if (!o.has("spread")) o.fail(o.path, "a spot light needs 'spread' (degrees, (0, 90])");
     l.cos_spread = std::cos(glm::radians(o.number("spread", 0, 0, 90, true)));

@@ -22,7 +22,7 @@ void main() {
   for (int y = job.row_begin; y <= job.row_end; ++y) {
     int xl, xr;
     triangle_span(t, y, job.col_begin, job.col_end, xl, xr);
-    uint row = uint(y) * pc.width;
+    uint row = pc.zbuf_offset + uint(y) * pc.width;
     for (int x = xl; x <= xr; ++x) {
       atomicMax(zbuf[row + uint(x)], depth_key(depth_at(t, x, y), t.id));
     }

@@ -21,8 +21,23 @@ layout(std430, binding = SHADE_BINDING_AOVS) writeonly buffer Aovs { AovTexel ao
 layout(std430, binding = SHADE_BINDING_COUNTERS) buffer Counters { uint covered; };
 layout(std430, binding = SHADE_BINDING_LBUF) readonly buffer LBuf { uint lbuf[]; };
 layout(std430, binding = SHADE_BINDING_IMAGE) writeonly buffer Image { uint image[]; };
+layout(std430, binding = SHADE_BINDING_SHADOW_MAPS) readonly buffer ShadowMaps { ShadowMap shadow_maps[]; };
+layout(std430, binding = SHADE_BINDING_SHADOW_TEXELS) readonly buffer ShadowTexels { uint64_t shadow_texels[]; };
 
 layout(push_constant) uniform Push { ShadePush pc; };
+
+#define FETCH_SHADOW(i) shadow_texels[i]
+
+// The fraction of light li that reaches p (pass 2 of seed 18.3).
+float light_visibility(uint li, vec3 p, vec3 n) {
+  Light l = lights[li];
+  ShadowMap m = shadow_maps[shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p)];
+  vec3 to_light;
+  incident_light(l, p, to_light);
+  float v;
+  SHADOW_VISIBILITY(v, m, p, dot(n, to_light), FETCH_SHADOW);
+  return v;
+}
 
 void main() {
   uint p = LINEAR_INVOCATION;
@@ -43,7 +58,7 @@ void main() {
     vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), s.p);
     vec3 nf = facing_normal(m, s.n, a);
     if (t.shading == SHADING_PHONG) {
-      SUM_LIGHTS(c, lights, pc.light_count, m, s.p, nf, a);
+      SUM_LIGHTS_VIS(c, lights, pc.light_count, m, s.p, nf, a, light_visibility);
     } else {
       c = corner_shading(t.shading, corners[id - 1u], w);
     }

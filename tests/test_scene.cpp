@@ -69,7 +69,7 @@ TEST_F(SceneFile, ReadsEveryPartOfTheFormat) {
   EXPECT_EQ(s.width, 320);
   EXPECT_EQ(s.background, glm::vec3(0.25f));
   EXPECT_EQ(s.shading, Shading::gouraud);
-  EXPECT_FALSE(s.shadows);
+  EXPECT_FALSE(s.shadows.enabled);
   EXPECT_EQ(s.cull, Cull::none);
   EXPECT_EQ(s.tonemap, TONEMAP_REINHARD);
   ASSERT_EQ(s.materials.size(), 2u);

@@ -63,7 +63,8 @@ struct GpuRenderer::Prepared {
   uint64_t pixels;
   BufferSet buffers;
   Buffer *tris, *jobs, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
-      *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf;
+      *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels;
+  std::vector<Buffer*> shadow_tris, shadow_jobs;
   static constexpr uint32_t kStamps = 6;
   VkQueryPool queries = VK_NULL_HANDLE;
   Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
@@ -97,6 +98,17 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->edges = &b.add(f.edges.size() * sizeof(EdgeFaces));
   p->tri_faces = &b.add(p->wire ? f.tri_faces.size() * sizeof(uint) : 0);
   p->lbuf = &b.add(p->wire ? px * sizeof(uint32_t) : 0);
+  uint64_t texels = 0;
+  for (const Frame& sf : f.shadow_frames) {
+    texels += uint64_t(sf.width) * sf.height;
+    p->shadow_tris.push_back(&b.add(sf.tris.size() * sizeof(RasterTri)));
+    p->shadow_jobs.push_back(&b.add(sf.jobs.size() * sizeof(RasterJob)));
+    upload(ctx, *p->shadow_tris.back(), sf.tris);
+    upload(ctx, *p->shadow_jobs.back(), sf.jobs);
+  }
+  p->shadow_maps = &b.add(f.shadow_maps.size() * sizeof(ShadowMap));
+  p->shadow_texels = &b.add(texels * sizeof(uint64_t));
+  upload(ctx, *p->shadow_maps, f.shadow_maps);
   upload(ctx, *p->segs, f.segs);
   upload(ctx, *p->line_jobs, f.line_jobs);
   upload(ctx, *p->edges, f.edges);
@@ -138,9 +150,16 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
     vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
     vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
     vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
     barrier(cmd);
     stamp(1);
     dispatch(ctx, cmd, k_->raster, {p.tris, p.jobs, p.zbuf}, rp, f.jobs.size());
+    for (size_t k = 0; k < f.shadow_frames.size(); ++k) {  // pass 1 of the shadows
+      const Frame& sf = f.shadow_frames[k];
+      dispatch(ctx, cmd, k_->raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
+               RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), f.shadow_maps[k].offset},
+               sf.jobs.size());
+    }
     barrier(cmd);
     stamp(2);
     if (p.wire)
@@ -154,7 +173,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
     stamp(4);
     dispatch(ctx, cmd, k_->shade,
              {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf,
-              p.image},
+              p.image, p.shadow_maps, p.shadow_texels},
              sp, p.pixels);
     barrier(cmd);
     stamp(5);

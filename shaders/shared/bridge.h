@@ -17,6 +17,8 @@ using glm::clamp;
 using glm::cross;
 using glm::pow;
 using glm::dot;
+using glm::floor;
+using glm::sqrt;
 using glm::ivec2;
 using glm::length;
 using glm::mat4;

@@ -18,7 +18,8 @@ struct Light {
   float c1, c2;       // attenuation I(r) = I0 / (C1 + C2 r)
   float cos_spread;   // cos(alpha_s): zero intensity outside the cone
   float concentration;  // Le: I ~ cos(r, l_d)^Le inside the cone
-  float pad0, pad1;
+  uint shadow_map;     // 1 + index of its first shadow map, 0: casts no shadows
+  uint shadow_maps;    // 1 (directional, spot) or 6 (point: the faces of a cube)
 };
 SHARED_STRUCT(Light, 64);
 
@@ -85,12 +86,20 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 }
 
 // C = sum over the lights of phong_term, written once for both sides: LIGHTS
-// is the kernels' storage buffer or the reference's std::vector.
-#define SUM_LIGHTS(result, LIGHTS, count, m, p, n, to_eye)            \
+// is the kernels' storage buffer or the reference's std::vector; VIS(i, p, n)
+// is the fraction of light i that reaches p (its shadow test, seed 18.3):
+// a shadowed point keeps only the ambient terms.
+#define SUM_LIGHTS_VIS(result, LIGHTS, count, m, p, n, to_eye, VIS)   \
   {                                                                   \
     result = vec3(0.0f);                                              \
-    for (uint li_ = 0u; li_ < (count); ++li_)                         \
-      result += phong_term(LIGHTS[li_], m, p, n, to_eye);             \
+    for (uint li_ = 0u; li_ < (count); ++li_) {                       \
+      vec3 term_ = phong_term(LIGHTS[li_], m, p, n, to_eye);          \
+      if (LIGHTS[li_].shadow_map != 0u) term_ *= VIS(li_, p, n);      \
+      result += term_;                                                \
+    }                                                                 \
   }
+#define SUM_LIGHTS(result, LIGHTS, count, m, p, n, to_eye) \
+  SUM_LIGHTS_VIS(result, LIGHTS, count, m, p, n, to_eye, NO_SHADOWS)
+#define NO_SHADOWS(i, p, n) 1.0f
 
 #endif

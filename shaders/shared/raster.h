@@ -44,7 +44,8 @@ SHARED_STRUCT(RasterJob, 20);
 
 struct RasterPush {
   uint width, height;
-  uint job_count, pad;
+  uint job_count;
+  uint zbuf_offset;  // first entry of this image in the z-buffer (shadow maps share one buffer)
 };
 SHARED_STRUCT(RasterPush, 16);
 

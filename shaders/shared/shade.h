@@ -7,6 +7,7 @@
 #include "bridge.h"
 #include "lighting.h"
 #include "raster.h"
+#include "shadow.h"
 
 #define SHADING_FLAT 0u
 #define SHADING_GOURAUD 1u
@@ -31,7 +32,9 @@
 #define SHADE_BINDING_COUNTERS 8
 #define SHADE_BINDING_LBUF 9
 #define SHADE_BINDING_IMAGE 10
-#define SHADE_BINDING_COUNT 11
+#define SHADE_BINDING_SHADOW_MAPS 11
+#define SHADE_BINDING_SHADOW_TEXELS 12
+#define SHADE_BINDING_COUNT 13
 #define SHADE_GROUP_SIZE 64
 
 

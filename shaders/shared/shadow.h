@@ -1,0 +1,87 @@
+// Shadow maps (seed 18.3): pass 1 renders the scene from each shadow-casting
+// light into a depth buffer with the ordinary rasterizer; pass 2, in the
+// shading kernel, takes each visible point into the light's space and
+// compares. Directional lights get an orthographic map fitted to the scene's
+// bounds, spots a perspective map over their cone, point lights six faces.
+#ifndef VKSCAN_SHADOW_H
+#define VKSCAN_SHADOW_H
+#include "bridge.h"
+#include "raster.h"
+
+#define SHADOW_ORTHO 0u
+#define SHADOW_PERSPECTIVE 1u
+
+struct ShadowMap {
+  mat4 clip_from_world;
+  uint offset;   // its first texel in the shadow buffer
+  uint size;     // size x size texels
+  uint kind;     // SHADOW_*
+  uint pcf;      // percentage-closer filtering over (2 pcf + 1)^2 texels
+  float near, far;
+  float texel;   // a texel's world size: absolute (ortho) or per unit distance (perspective)
+  float bias_constant, bias_slope;  // in texels: constant, and times tan(angle of incidence)
+  float pad0, pad1, pad2;
+};
+SHARED_STRUCT(ShadowMap, 112);
+
+// Distance from the light's plane (ortho) or position (perspective, along its
+// axis) for a reversed depth in [0, 1] (near 1, far 0).
+SHARED_FN float shadow_distance(ShadowMap m, float depth) {
+  if (m.kind == SHADOW_ORTHO) return m.far - depth * (m.far - m.near);
+  return m.near * m.far / (depth * (m.far - m.near) + m.near);
+}
+
+// Texel coordinates (x, y, row 0 at the top) and reversed depth of p in the map.
+SHARED_FN vec3 shadow_project(ShadowMap m, vec3 p) {
+  vec4 c = m.clip_from_world * vec4(p, 1.0f);
+  float s = float(m.size);
+  return vec3((c.x / c.w * 0.5f + 0.5f) * s, (0.5f - c.y / c.w * 0.5f) * s, c.z / c.w);
+}
+
+// Constant and slope-scaled bias in world units at distance d.
+SHARED_FN float shadow_bias(ShadowMap m, float d, float cos_ln) {
+  float texel = m.kind == SHADOW_ORTHO ? m.texel : m.texel * d;
+  float c = clamp(cos_ln, 0.05f, 1.0f);
+  float tan_angle = min(sqrt(1.0f - c * c) / c, 10.0f);
+  return texel * (m.bias_constant + m.bias_slope * tan_angle);
+}
+
+// Lit if nothing nearer the light was drawn there, or the occluder is not
+// nearer than the point by more than the bias.
+SHARED_FN bool shadow_lit(ShadowMap m, uint64_t stored, float point_distance, float bias) {
+  if (stored == uint64_t(0)) return true;
+  return point_distance <= shadow_distance(m, key_depth(stored)) + bias;
+}
+
+// Which of a point light's six maps (+x, -x, +y, -y, +z, -z) sees direction d.
+SHARED_FN uint cube_face(vec3 d) {
+  vec3 a = abs(d);
+  if (a.x >= a.y && a.x >= a.z) return d.x > 0.0f ? 0u : 1u;
+  if (a.y >= a.z) return d.y > 0.0f ? 2u : 3u;
+  return d.z > 0.0f ? 4u : 5u;
+}
+
+// The map of light l that sees p.
+SHARED_FN uint shadow_map_of(uint first, uint count, vec3 light_position, vec3 p) {
+  return count == 6u ? first + cube_face(p - light_position) : first;
+}
+
+// The (2 pcf + 1)^2 samples around p's texel, as a fraction lit; FETCH(i) is
+// the shadow buffer entry i (the kernel's buffer or the reference's vector).
+#define SHADOW_VISIBILITY(result, MAP, p, cos_ln, FETCH)                                    \
+  {                                                                                         \
+    vec3 q_ = shadow_project(MAP, p);                                                       \
+    float d_ = shadow_distance(MAP, q_.z);                                                  \
+    float bias_ = shadow_bias(MAP, d_, cos_ln);                                             \
+    int r_ = int(MAP.pcf), n_ = int(MAP.size);                                              \
+    int cx_ = int(floor(q_.x)), cy_ = int(floor(q_.y));                                     \
+    float lit_ = 0.0f;                                                                      \
+    for (int dy_ = -r_; dy_ <= r_; ++dy_)                                                   \
+      for (int dx_ = -r_; dx_ <= r_; ++dx_) {                                               \
+        int x_ = clamp(cx_ + dx_, 0, n_ - 1), y_ = clamp(cy_ + dy_, 0, n_ - 1);             \
+        if (shadow_lit(MAP, FETCH(MAP.offset + uint(y_ * n_ + x_)), d_, bias_)) lit_ += 1.0f; \
+      }                                                                                     \
+    result = lit_ / float((2 * r_ + 1) * (2 * r_ + 1));                                     \
+  }
+
+#endif
