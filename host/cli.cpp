@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "vk/gpu.h"
+
 namespace vks {
 namespace {
 
@@ -141,11 +143,17 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
       ->check(CLI::IsMember({"graphics", "cpu", "none"}));
   bench->add_flag("--json", cmd.bench_json, "one JSON object");
 
+  CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices and the one vkscan picks");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     exit_code = app.exit(e);
     return false;
+  }
+  if (devices->parsed()) {
+    cmd.kind = Command::Kind::devices;
+    return true;
   }
   if (bench->parsed()) {
     cmd.kind = Command::Kind::bench;
@@ -188,6 +196,23 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
     o.aovs.emplace_back(a.substr(0, eq), a.substr(eq + 1));
   }
   return true;
+}
+
+int run_devices() {
+  std::vector<DeviceInfo> all = list_devices();
+  if (all.empty()) std::printf("no Vulkan device found\n");
+  for (const DeviceInfo& d : all) {
+    std::printf("%s %d: %s (%s)\n", d.chosen ? "*" : " ", d.index, d.name.c_str(), d.type.c_str());
+    std::printf("    driver %s, Vulkan %s\n", d.driver.c_str(), d.api.c_str());
+    std::printf("    subgroup size %u, 64-bit buffer atomics %s, max workgroups per dimension %u\n", d.subgroup_size,
+                d.int64_atomics ? "yes" : "no", d.max_groups_x);
+    std::printf("    max image %u, storage buffer binding %.0f MiB, device-local memory %.1f GiB\n", d.max_image,
+                double(d.max_storage_buffer) / (1 << 20), double(d.device_local_bytes) / (1 << 30));
+    if (!d.missing.empty()) std::printf("    cannot run vkscan: lacks %s\n", d.missing.c_str());
+  }
+  for (const DeviceInfo& d : all)
+    if (d.chosen) std::printf("vkscan picks device %d (--device N picks another)\n", d.index);
+  return 0;
 }
 
 }  // namespace vks

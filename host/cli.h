@@ -6,7 +6,7 @@
 namespace vks {
 
 struct Command {
-  enum class Kind { render, radiosity, bench } kind = Kind::render;
+  enum class Kind { render, radiosity, bench, devices } kind = Kind::render;
   RenderOptions view;          // the scene, outputs, camera, size, backend
   RadiosityOptions radiosity;  // with `radiosity`: what was given on the command line
   std::vector<std::string> radiosity_given;  // which radiosity flags were given
@@ -24,5 +24,8 @@ int run_radiosity_command(const Command& command);
 
 // `vkscan bench`: the compute path against a baseline on the same frames.
 int run_bench(const Command& command);
+
+// `vkscan devices`: every Vulkan device and the one vkscan would pick.
+int run_devices();
 
 }  // namespace vks

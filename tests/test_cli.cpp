@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "image_io.h"
 #include "support.h"
@@ -21,8 +22,8 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-Outcome run(const std::string& args) {
-  std::string cmd = "VKSCAN_VALIDATION=1 " VKSCAN_EXE " " + args + " 2>&1";
+Outcome run(const std::string& args, const std::string& env = "") {
+  std::string cmd = env + " VKSCAN_VALIDATION=1 " VKSCAN_EXE " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   Outcome r{-1, ""};
   std::array<char, 4096> buf;
@@ -255,6 +256,44 @@ TEST_F(Cli, BenchPrintsTheContractedJson) {
   size_t at = r.output.find("\"image_match\":");
   ASSERT_NE(at, std::string::npos);
   EXPECT_GE(std::stod(r.output.substr(at + 14)), 0.999);
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST_F(Cli, BitIdenticalAcrossThreadCountsAndVectorWidths) {
+  if (!test::shared_gpu().gpu && !test::in_ci()) GTEST_SKIP() << "no Vulkan device";
+  // The z-buffer's atomics resolve ties by id and the shading is per pixel, so
+  // the order lavapipe's threads run in cannot change a bit of the outputs.
+  std::string first_png, first_ids, first_csv;
+  for (const char* env : {"LP_NUM_THREADS=1", "LP_NUM_THREADS=2", "LP_NATIVE_VECTOR_WIDTH=128",
+                          "LP_NATIVE_VECTOR_WIDTH=256"}) {
+    std::string png = (dir / "d.png").string(), ids = (dir / "d.pfm").string(), csv = (dir / "p.csv").string();
+    Outcome r = run("render " VKSCAN_SCENES "/showcase.json -o " + png + " --width 240 --height 135 --aov ids=" + ids, env);
+    ASSERT_EQ(r.code, 0) << env << "\n" << r.output;
+    Outcome q = run("radiosity " VKSCAN_SCENES "/cornell.json -o " + out + " --hemicube 16 --max-patch-area 40000 "
+                    "--width 32 --height 32 --export-patches " + csv, env);
+    ASSERT_EQ(q.code, 0) << env << "\n" << q.output;
+    if (first_png.empty()) {
+      first_png = file_bytes(png), first_ids = file_bytes(ids), first_csv = file_bytes(csv);
+      continue;
+    }
+    EXPECT_TRUE(file_bytes(png) == first_png) << env;
+    EXPECT_TRUE(file_bytes(ids) == first_ids) << env;
+    EXPECT_TRUE(file_bytes(csv) == first_csv) << env << ": radiosity";
+  }
+}
+
+TEST_F(Cli, DevicesListsThePickedDevice) {
+  if (!test::shared_gpu().gpu && !test::in_ci()) GTEST_SKIP() << "no Vulkan device";
+  Outcome r = run("devices");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("* 0: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("subgroup size"), std::string::npos);
+  EXPECT_NE(r.output.find("64-bit buffer atomics yes"), std::string::npos);
+  EXPECT_NE(r.output.find("vkscan picks device"), std::string::npos);
 }
 
 TEST_F(Cli, BadOutputNamesTheFile) {

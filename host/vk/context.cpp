@@ -32,40 +32,6 @@ bool has_layer(const char* name) {
   return false;
 }
 
-// What the compute path needs: 64-bit integers and 64-bit buffer atomics for
-// the z-buffer, push descriptors, and subgroup ballots in compute shaders.
-std::string missing_features(VkPhysicalDevice pd) {
-  VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
-  VkPhysicalDeviceFeatures2 f{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
-  vkGetPhysicalDeviceFeatures2(pd, &f);
-  VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
-  VkPhysicalDeviceProperties2 p{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &sub};
-  vkGetPhysicalDeviceProperties2(pd, &p);
-  if (p.properties.apiVersion < VK_API_VERSION_1_2) return "Vulkan 1.2";
-  if (!f.features.shaderInt64) return "shaderInt64";
-  if (!f12.shaderBufferInt64Atomics) return "shaderBufferInt64Atomics";
-  if (!(sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
-      !(sub.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT))
-    return "subgroup ballot in compute shaders";
-  uint32_t n = 0;
-  vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
-  std::vector<VkExtensionProperties> ext(n);
-  vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, ext.data());
-  for (auto& e : ext)
-    if (std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0) return "";
-  return VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME;
-}
-
-int type_rank(VkPhysicalDeviceType t) {
-  switch (t) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
-    default: return 0;
-  }
-}
-
 VkPhysicalDevice choose_device(VkInstance instance, int index) {
   uint32_t n = 0;
   VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
@@ -99,6 +65,40 @@ VkPhysicalDevice choose_device(VkInstance instance, int index) {
 }
 
 }  // namespace
+
+// What the compute path needs: 64-bit integers and 64-bit buffer atomics for
+// the z-buffer, push descriptors, and subgroup ballots in compute shaders.
+std::string missing_features(VkPhysicalDevice pd) {
+  VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceFeatures2 f{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
+  vkGetPhysicalDeviceFeatures2(pd, &f);
+  VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 p{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &sub};
+  vkGetPhysicalDeviceProperties2(pd, &p);
+  if (p.properties.apiVersion < VK_API_VERSION_1_2) return "Vulkan 1.2";
+  if (!f.features.shaderInt64) return "shaderInt64";
+  if (!f12.shaderBufferInt64Atomics) return "shaderBufferInt64Atomics";
+  if (!(sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+      !(sub.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT))
+    return "subgroup ballot in compute shaders";
+  uint32_t n = 0;
+  vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
+  std::vector<VkExtensionProperties> ext(n);
+  vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, ext.data());
+  for (auto& e : ext)
+    if (std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0) return "";
+  return VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME;
+}
+
+int type_rank(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+    default: return 0;
+  }
+}
 
 void create_context(Context& ctx, const ContextOptions& options) {
   std::vector<const char*> layers, extensions;

@@ -30,6 +30,10 @@ struct Context {
 };
 
 void create_context(Context& ctx, const ContextOptions& options);
+
+// Why the device cannot run vkscan ("" if it can), and its rank for the choice.
+std::string missing_features(VkPhysicalDevice pd);
+int type_rank(VkPhysicalDeviceType t);
 void destroy_context(Context& ctx);
 
 // Records commands with `record`, submits them and waits for completion.

@@ -18,6 +18,17 @@ struct GpuOptions {
   bool validation = false;  // enable VK_LAYER_KHRONOS_validation and count its messages
 };
 
+// What `vkscan devices` prints about each Vulkan device.
+struct DeviceInfo {
+  int index = 0;
+  std::string name, type, driver, api, missing;  // missing: what vkscan needs and it lacks
+  uint32_t subgroup_size = 0, max_groups_x = 0, max_image = 0;
+  uint64_t max_storage_buffer = 0, device_local_bytes = 0;
+  bool int64_atomics = false;
+  bool chosen = false;  // the one vkscan picks without --device
+};
+std::vector<DeviceInfo> list_devices();
+
 class Gpu {
  public:
   explicit Gpu(const GpuOptions& options);
