@@ -144,12 +144,25 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   bench->add_flag("--json", cmd.bench_json, "one JSON object");
 
   CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices and the one vkscan picks");
+  CLI::App* diff = app.add_subcommand("diff", "compare two images (.png or .pfm) for golden-image checks");
+  diff->add_option("a", cmd.diff_a, "the first image")->required();
+  diff->add_option("b", cmd.diff_b, "the second image")->required();
+  diff->add_option("--tolerance", cmd.diff_tolerance, "largest difference per value that passes (PNG: 8-bit steps)")
+      ->check(CLI::NonNegativeNumber);
+  diff->add_option("--max-fraction", cmd.diff_max_fraction, "fraction of values allowed over it (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  diff->add_option("--heatmap", cmd.diff_heatmap, "write the differences as a PNG");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     exit_code = app.exit(e);
     return false;
+  }
+  if (diff->parsed()) {
+    cmd.kind = Command::Kind::diff;
+    if (!cmd.diff_heatmap.empty()) check_output("--heatmap", cmd.diff_heatmap, {".png"});
+    return true;
   }
   if (devices->parsed()) {
     cmd.kind = Command::Kind::devices;

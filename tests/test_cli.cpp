@@ -296,6 +296,27 @@ TEST_F(Cli, DevicesListsThePickedDevice) {
   EXPECT_NE(r.output.find("vkscan picks device"), std::string::npos);
 }
 
+TEST_F(Cli, DiffComparesImagesForGoldenChecks) {
+  std::string obj = write("quad.obj", kQuad), a = (dir / "a.png").string(), b = (dir / "b.png").string();
+  ASSERT_EQ(run("render " + obj + " -o " + a + " --backend cpu --width 40 --height 30").code, 0);
+  ASSERT_EQ(run("render " + obj + " -o " + b + " --backend cpu --width 40 --height 30 --exposure 0.05").code, 0);
+  Outcome same = run("diff " + a + " " + a);
+  EXPECT_EQ(same.code, 0) << same.output;
+  EXPECT_NE(same.output.find("max 0,"), std::string::npos) << same.output;
+  std::string heat = (dir / "heat.png").string();
+  Outcome differ = run("diff " + a + " " + b + " --heatmap " + heat);
+  EXPECT_EQ(differ.code, 1) << differ.output;
+  EXPECT_TRUE(fs::exists(heat));
+  EXPECT_EQ(run("diff " + a + " " + b + " --tolerance 255").code, 0) << "within a generous tolerance";
+  ASSERT_EQ(run("render " + obj + " -o " + b + " --backend cpu --width 41 --height 30").code, 0);
+  Outcome size = run("diff " + a + " " + b);
+  EXPECT_NE(size.code, 0);
+  EXPECT_NE(size.output.find("is 40x30"), std::string::npos) << size.output;
+  Outcome kind = run("diff " + a + " " + obj);
+  EXPECT_NE(kind.code, 0);
+  EXPECT_NE(kind.output.find("diff reads .png and .pfm"), std::string::npos) << kind.output;
+}
+
 TEST_F(Cli, BadOutputNamesTheFile) {
   std::string obj = write("quad.obj", kQuad);
   Outcome r = run("render " + obj + " -o " + (dir / "out.jpg").string());
