@@ -105,6 +105,7 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
                           ->check(CLI::Range(1, 64));
   render->add_option("--aov", aovs, "extra output NAME=FILE (depth, ids, color, normal, albedo; .pfm or .png)");
   render->add_flag("--stats", o.stats, "print per-stage counts and times");
+  render->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");
   render->add_flag("--json", o.json, "with --stats: one JSON object");
 
   CLI::App* rad = app.add_subcommand("radiosity", "solve a scene's radiosity and render it to a PNG");

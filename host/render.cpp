@@ -1,6 +1,8 @@
 #include "render.h"
 
 #include <chrono>
+#include <cstdlib>
+#include <fstream>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include "cpu_reference.h"
 #include "image_io.h"
 #include "vk/gpu.h"
+#include "vk/spirv.h"
 
 namespace vks {
 namespace {
@@ -198,8 +201,22 @@ FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
   return settings;
 }
 
+// Writes every embedded module, and its disassembly where spirv-dis is installed.
+void dump_spirv(const std::string& folder) {
+  if (!std::filesystem::is_directory(folder)) throw std::invalid_argument("--dump-spirv " + folder + ": not a folder");
+  const bool dis = std::system("command -v spirv-dis > /dev/null 2>&1") == 0;
+  for (auto& [name, words] : spirv::all()) {
+    const std::string path = (std::filesystem::path(folder) / name).string();
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(words.data()),
+                                                std::streamsize(words.size_bytes()));
+    if (dis && std::system(("spirv-dis '" + path + "' -o '" + path + "asm'").c_str()) != 0)
+      std::fprintf(stderr, "vkscan: warning: spirv-dis failed on %s\n", path.c_str());
+  }
+}
+
 int run_render(const RenderOptions& o) {
   check_output("-o", o.output, {".png"});
+  if (!o.dump_spirv.empty()) dump_spirv(o.dump_spirv);
   for (auto& [name, path] : o.aovs) {
     if (name != "depth" && name != "ids" && name != "color" && name != "normal" && name != "albedo")
       throw std::invalid_argument("--aov " + name + "=" + path +

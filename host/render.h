@@ -32,6 +32,7 @@ struct RenderOptions {
   bool stats = false, json = false;
   bool validation = false;  // VKSCAN_VALIDATION=1: fail on any validation message
   std::vector<std::pair<std::string, std::string>> aovs;  // name, file
+  std::string dump_spirv;   // a folder for the kernels' SPIR-V (and disassembly)
 };
 
 // The camera: a default that frames `bounds`, overridden part by part by the

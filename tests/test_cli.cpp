@@ -317,6 +317,24 @@ TEST_F(Cli, DiffComparesImagesForGoldenChecks) {
   EXPECT_NE(kind.output.find("diff reads .png and .pfm"), std::string::npos) << kind.output;
 }
 
+TEST_F(Cli, DumpSpirvWritesEveryModule) {
+  std::string obj = write("quad.obj", kQuad), spv = (dir / "spv").string();
+  fs::create_directories(spv);
+  Outcome r = run("render " + obj + " -o " + out + " --backend cpu --width 8 --height 8 --dump-spirv " + spv);
+  ASSERT_EQ(r.code, 0) << r.output;
+  int modules = 0;
+  for (auto& e : fs::directory_iterator(spv)) {
+    if (e.path().extension() != ".spv") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    uint32_t magic = 0;
+    in.read(reinterpret_cast<char*>(&magic), 4);
+    EXPECT_EQ(magic, 0x07230203u) << e.path();
+    ++modules;
+  }
+  EXPECT_EQ(modules, 9);
+  expect_error(obj + " --dump-spirv " + (dir / "nowhere").string(), "--dump-spirv");
+}
+
 TEST_F(Cli, BadOutputNamesTheFile) {
   std::string obj = write("quad.obj", kQuad);
   Outcome r = run("render " + obj + " -o " + (dir / "out.jpg").string());

@@ -3,7 +3,13 @@
 #include <cstdint>
 #include <span>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace vks::spirv {
+// Every embedded module with a file name (raster.comp.spv, ...).
+std::vector<std::pair<std::string, std::span<const uint32_t>>> all();
 std::span<const uint32_t> raster();
 std::span<const uint32_t> raster_lines();
 std::span<const uint32_t> light_corners();
