@@ -332,6 +332,7 @@ TEST_F(Cli, DumpSpirvWritesEveryModule) {
     ++modules;
   }
   EXPECT_EQ(modules, 9);
+  fs::remove(out);
   expect_error(obj + " --dump-spirv " + (dir / "nowhere").string(), "--dump-spirv");
 }
 
