@@ -42,11 +42,9 @@ std::vector<glm::dvec3> displayed(const PatchScene& p, const ShootingState& s, b
   return B;
 }
 
-void render_to(const std::string& path, const Mesh& mesh, const Scene& scene, const RadiosityOptions& o,
-               GpuRenderer* gpu) {
+void render_to(const std::string& path, const Mesh& mesh, const RadiosityOptions& o, GpuRenderer* gpu) {
   FrameImages im = gpu ? gpu->render(build_frame({mesh}, o.frame)) : render_cpu(build_frame({mesh}, o.frame));
   write_png(path, im.width, im.height, im.rgba8);
-  (void)scene;
 }
 
 void write_patches_csv(const std::string& path, const PatchScene& p, const std::vector<glm::dvec3>& B) {
@@ -139,7 +137,7 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
         char name[64];
         std::snprintf(name, sizeof name, "shot_%06llu.png", (unsigned long long)s.shots);
         render_to((std::filesystem::path(o.progress_dir) / name).string(),
-                  display_mesh(patches, displayed(patches, s, o.ambient)), scene, o, gpu.get());
+                  display_mesh(patches, displayed(patches, s, o.ambient)), o, gpu.get());
       }
       return true;
     };
@@ -152,7 +150,7 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
                  patches.patches.size(), (unsigned long long)shots, 100 * unshot_fraction);
   }
   const Mesh mesh = display_mesh(patches, B);
-  render_to(o.output, mesh, scene, o, gpu.get());
+  render_to(o.output, mesh, o, gpu.get());
   if (!o.export_patches.empty()) write_patches_csv(o.export_patches, patches, B);
   if (!o.save.empty()) save_solution(o.save, mesh, o);
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -184,6 +182,8 @@ int run_radiosity_command(const Command& c) {
   if (!given("tolerance")) o.tolerance = scene.radiosity.tolerance;
   if (!(o.tolerance > 0 && o.tolerance < 1)) throw std::invalid_argument("--tolerance must lie in (0, 1)");
   o.frame = frame_settings(v, scene);
+  o.frame.lights.clear();  // the solution is displayed as it is: vertex radiosities, unlit
+  o.frame.shadows.enabled = false;
   o.gpu = v.backend == Backend::gpu;
   o.device = v.device;
   o.validation = v.validation;
