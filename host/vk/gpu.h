@@ -89,7 +89,6 @@ class GraphicsBaseline {
  private:
   void draw(bool copy_out);
   struct State;
-  Gpu& gpu_;
   std::unique_ptr<State> s_;
 };
 

@@ -19,7 +19,7 @@ struct GraphicsBaseline::State {
   State(Context& c, const Frame& frame) : ctx(c), f(frame), buffers(c) {}
 };
 
-GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) : gpu_(gpu) {
+GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   Context& ctx = gpu.context();
   if (!ctx.has_peer_features)
     throw std::runtime_error(gpu.device_name() + ": the graphics baseline needs Vulkan 1.3 dynamic rendering "
