@@ -56,7 +56,9 @@ void check_line(const LineSeg& s) {
     double c = (xm ? x : y) + 0.5, t = (c - a0) / (a1 - a0);
     double bx = x0 + t * (x1 - x0), by = y0 + t * (y1 - y0);
     EXPECT_TRUE(xm ? (by >= y && by <= y + 1) : (bx >= x && bx <= x + 1)) << "pixel " << x << "," << y;
-    if (i) EXPECT_LE(std::max(std::abs(x - px[i - 1].first), std::abs(y - px[i - 1].second)), 1);
+    if (i) {
+      EXPECT_LE(std::max(std::abs(x - px[i - 1].first), std::abs(y - px[i - 1].second)), 1);
+    }
   }
 }
 
