@@ -75,7 +75,9 @@ TEST(Hemicube, DeltaFormFactorsSumToOne) {
         if (r < 4) sum_side += side(u, 1 - (r + (j + 0.5) / m) * 0.25);
       }
     EXPECT_NEAR(w.top[cell], sum_top * 0.0625 / (m * m), 1e-8);
-    if (r < 4) EXPECT_NEAR(w.side[cell], sum_side * 0.0625 / (m * m), 1e-8);
+    if (r < 4) {
+      EXPECT_NEAR(w.side[cell], sum_side * 0.0625 / (m * m), 1e-8);
+    }
   }
 }
 
