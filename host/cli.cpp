@@ -95,7 +95,9 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   auto* exposure_opt = render->add_option("--exposure", exposure, "exposure in EV: color x 2^EV before the tone map");
   render->add_option("--tonemap", tonemap, "clamp (default) or reinhard: c / (1 + c)")
       ->check(CLI::IsMember({"clamp", "reinhard"}));
-  std::string shadows;
+  std::string shadows, texture_filter;
+  render->add_option("--texture-filter", texture_filter, "trilinear (default) or anisotropic (up to 8 probes)")
+      ->check(CLI::IsMember({"trilinear", "anisotropic"}));
   render->add_option("--shadows", shadows, "on (default) or off: shadow maps for the lights that cast them")
       ->check(CLI::IsMember({"on", "off"}));
   render->add_option("--wireframe", wireframe, "off (default), lines, hidden or overlay")
@@ -103,7 +105,7 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   render->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
   auto* width_lines = render->add_option("--line-width", line_width, "line width in pixels (default 1)")
                           ->check(CLI::Range(1, 64));
-  render->add_option("--aov", aovs, "extra output NAME=FILE (depth, ids, color, normal, albedo; .pfm or .png)");
+  render->add_option("--aov", aovs, "extra output NAME=FILE (depth, ids, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
   render->add_flag("--stats", o.stats, "print per-stage counts and times");
   render->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");
   render->add_flag("--json", o.json, "with --stats: one JSON object");
@@ -193,6 +195,7 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   }
   if (!tonemap.empty()) o.tonemap = tonemap == "reinhard" ? TONEMAP_REINHARD : TONEMAP_CLAMP;
   if (!shadows.empty()) o.shadows = shadows == "on";
+  if (!texture_filter.empty()) o.max_anisotropy = texture_filter == "anisotropic" ? 8 : 1;
   if (!wireframe.empty())
     o.wireframe = wireframe == "lines"    ? Wireframe::lines
                   : wireframe == "hidden" ? Wireframe::hidden

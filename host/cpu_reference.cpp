@@ -1,5 +1,7 @@
 #include "cpu_reference.h"
 
+#include "../shaders/shared/texture_sample.h"
+
 #include <chrono>
 
 namespace vks {
@@ -63,7 +65,7 @@ static std::vector<Corners> light_corners(const Frame& f) {
     const TriShade& tri = f.shade[t];
     if (tri.shading == SHADING_PHONG || tri.shading == SHADING_GIVEN) continue;
     const Vertex v[3] = {f.vertices[tri.v0], f.vertices[tri.v1], f.vertices[tri.v2]};
-    const Material& m = f.materials[tri.material];
+    const Material m = corner_material(f.materials[tri.material]);
     const glm::vec3 face = face_normal(v[0], v[1], v[2]);
     for (int i = 0; i < 3; ++i) {
       glm::vec3 p = vertex_position(v[i]);
@@ -122,6 +124,8 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   out.rgba8.resize(n);
   if (aovs) out.aovs.assign(n, AovTexel{});
   const uint light_count = uint(f.lights.size());
+  const TextureInfo* textures = f.textures.data();
+  const uint* texels = f.texels ? f.texels->data() : nullptr;
   for (size_t p = 0; p < n; ++p) {
     uint id = key_id(out.zbuf[p]);
     out.covered += id != 0;
@@ -131,14 +135,20 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
       const TriShade& t = f.shade[id - 1];
       glm::vec2 ndc = pixel_ndc(int(p % f.width), int(p / f.width), f.width, f.height);
       glm::vec3 w = perspective_barycentrics(t, ndc);
-      const Material& m = f.materials[t.material];
-      SurfacePoint s = surface_point(f.vertices[t.v0], f.vertices[t.v1], f.vertices[t.v2], w);
+      Material m = f.materials[t.material];
+      const Vertex &v0 = f.vertices[t.v0], &v1 = f.vertices[t.v1], &v2 = f.vertices[t.v2];
+      SurfacePoint s = surface_point(v0, v1, v2, w);
+      if (has_maps(m)) {
+        glm::vec3 dw_dx, dw_dy;
+        barycentric_steps(t, ndc, uint(f.width), uint(f.height), dw_dx, dw_dy);
+        apply_maps(m, s.n, v0, v1, v2, w, dw_dx, dw_dy, textures, texels);
+      }
       glm::vec3 a = direction_to_eye(f.eye, s.p);
       glm::vec3 nf = facing_normal(m, s.n, a);
       if (t.shading == SHADING_PHONG) {
         SUM_LIGHTS_VIS(c, f.lights, light_count, m, s.p, nf, a, visibility);
       } else {
-        c = corner_shading(t.shading, corners[id - 1], w);
+        c = corner_shading(t.shading, corners[id - 1], w) * corner_modulation(m);
       }
       if (aovs) out.aovs[p] = AovTexel{nf.x, nf.y, nf.z, m.odr, m.odg, m.odb};
     }
@@ -146,6 +156,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
     out.color[p] = glm::vec4(c, 1.0f);
     out.rgba8[p] = pack_srgb8(tone_map(c, f.exposure, f.tonemap));
   }
+  out.shadow_texels = std::move(shadow_texels);
   out.times = {{"raster", t_raster}, {"shadows", t_shadows}, {"lines", t_lines}, {"corners", t_corners},
                {"shade", ms_since(t3)}};
   return out;

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <stdexcept>
 
-#define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
 
 #include "cli.h"

@@ -143,8 +143,10 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
         double len = glm::length(n);
         world_n[i] = n = len > 0 ? n / len : n;
       }
+      const glm::vec2 st = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i];
+      const glm::vec3 mc = mesh.positions[i];
       f.vertices.push_back({float(world[i].x), float(world[i].y), float(world[i].z),
-                            float(n.x), float(n.y), float(n.z)});
+                            float(n.x), float(n.y), float(n.z), st.x, st.y, mc.x, mc.y, mc.z, 0.0f});
     }
     const Shading shading = s.force_shading ? s.shading : mesh.shading.value_or(s.shading);
     const bool given = !mesh.colors.empty();  // displayed as given, unlit (radiosity)
@@ -215,6 +217,11 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   st.edges = f.edges.size();
   st.line_segments = f.segs.size();
   st.host = {{"transform", t_transform}, {"cull", t_cull}, {"clip", t_clip}, {"setup", ms_since(t4)}};
+  if (!s.raster_only && s.textures) {
+    f.textures = s.textures->infos;
+    for (TextureInfo& t : f.textures) t.max_aniso = uint(s.max_anisotropy);
+    f.texels = std::shared_ptr<const std::vector<uint32_t>>(s.textures, &s.textures->texels);
+  }
   if (!s.raster_only) {
     auto t5 = Clock::now();
     add_shadow_maps(meshes, s.shadows, f);

@@ -3,6 +3,7 @@
 // culling by the seed's NPC test, homogeneous clipping, snapping and setup.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include "camera.h"
 #include "mesh.h"
+#include "texture.h"
 #include "../shaders/shared/lines.h"
 #include "../shaders/shared/raster.h"
 #include "../shaders/shared/shade.h"
@@ -52,10 +54,14 @@ struct FrameSettings {
   std::optional<glm::dmat4> clip_from_world;
   bool raster_only = false;
   ShadowSettings shadows;
+  std::shared_ptr<const TextureSet> textures;  // what the materials' texture indices point at
+  int max_anisotropy = 1;            // 1: trilinear filtering; more: anisotropic probes
 
   static Material default_material() {
     // SCENE_FORMAT.md's defaults: ka 0.1, kd 0.7, ks 0.2, Od 0.8, Os 1, Oe 20.
-    return Material{0.1f, 0.7f, 0.2f, 0.8f, 0.8f, 0.8f, 1.0f, 1.0f, 1.0f, 20.0f, 0u, 0u};
+    Material m{0.1f, 0.7f, 0.2f, 0.8f, 0.8f, 0.8f, 1.0f, 1.0f, 1.0f, 20.0f};
+    m.bump_scale = m.proc_scale = m.uv_scale_s = m.uv_scale_t = 1.0f;
+    return m;
   }
 };
 
@@ -107,6 +113,9 @@ struct Frame {
   // buffer of z-buffer keys in map order.
   std::vector<ShadowMap> shadow_maps;
   std::vector<Frame> shadow_frames;
+  // Textures (seed 18.4): their records and the texel buffer they index.
+  std::vector<TextureInfo> textures;
+  std::shared_ptr<const std::vector<uint32_t>> texels;
   FrameStats stats;
 };
 
@@ -120,6 +129,7 @@ struct FrameImages {
   std::vector<AovTexel> aovs;
   std::vector<uint32_t> lines;  // the line buffer (1 = line pixel), in wireframe modes
   std::vector<uint32_t> rgba8;
+  std::vector<uint64_t> shadow_texels;  // the shadow maps' z-buffers, if asked for
   uint64_t covered = 0;
   std::vector<StageTime> times;
 };

@@ -8,8 +8,12 @@
 #include <system_error>
 #include <unistd.h>
 
+// stb's implementations live here, once: the writer, and the reader diff and texture use.
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_FAILURE_USERMSG
+#include <stb/stb_image.h>
 
 namespace vks {
 namespace {

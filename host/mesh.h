@@ -16,6 +16,7 @@ struct Mesh {
   std::vector<glm::vec3> positions;  // MC
   std::vector<glm::vec3> normals;    // MC unit vertex normals, or empty: face normals
   std::vector<glm::vec3> colors;     // displayed vertex colors (radiosity), or empty: lit
+  std::vector<glm::vec2> uvs;        // texture coordinates (s, t), t = 0 at an image's top, or empty
   // Triangles in scene order: a polygon with k vertices becomes the k - 2
   // triangles (v0, vi, vi+1) in place, so triangle ids follow the file.
   std::vector<glm::uvec3> triangles;

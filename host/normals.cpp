@@ -30,6 +30,7 @@ void compute_normals(Mesh& m, float crease_degrees) {
   }
   const double cos_crease = std::cos(glm::radians(double(crease_degrees)));
   std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> uvs;
   std::map<std::tuple<unsigned, float, float, float>, unsigned> shared;
   for (size_t t = 0; t < nt; ++t) {
     glm::dvec3 own = area_normal[t];
@@ -47,12 +48,16 @@ void compute_normals(Mesh& m, float crease_degrees) {
       glm::vec3 n = len > 0 ? glm::vec3(sum / len) : glm::vec3(0.0f);  // zero: the face normal is used
       auto key = std::make_tuple(v, n.x, n.y, n.z);
       auto [it, fresh] = shared.try_emplace(key, unsigned(positions.size()));
-      if (fresh) positions.push_back(m.positions[v]), normals.push_back(n);
+      if (fresh) {
+        positions.push_back(m.positions[v]), normals.push_back(n);
+        if (!m.uvs.empty()) uvs.push_back(m.uvs[v]);
+      }
       m.triangles[t][k] = it->second;
     }
   }
   m.positions = std::move(positions);
   m.normals = std::move(normals);
+  if (!m.uvs.empty()) m.uvs = std::move(uvs);
 }
 
 }  // namespace vks

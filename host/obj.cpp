@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <tuple>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -103,7 +105,20 @@ namespace {
 
 float max3(const float* v) { return std::max({v[0], v[1], v[2], 0.0f}); }
 
-MaterialDef from_mtl(const tinyobj::material_t& t) {
+// A texture an MTL statement names; a file that is missing or cannot be decoded
+// is a warning, not an error: models are often passed around without their maps.
+uint32_t mtl_texture(const std::string& folder, const std::string& name, const char* statement,
+                     TextureKind kind, TextureSet* textures) {
+  if (name.empty() || !textures) return 0;
+  try {
+    return add_texture(*textures, folder + name, kind, TEX_ADDRESS_REPEAT);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "vkscan: warning: %s %s: %s; drawn without it\n", statement, name.c_str(), e.what());
+    return 0;
+  }
+}
+
+MaterialDef from_mtl(const tinyobj::material_t& t, const std::string& folder, TextureSet* textures) {
   MaterialDef d;
   d.name = t.name;
   Material& m = d.m;
@@ -115,13 +130,17 @@ MaterialDef from_mtl(const tinyobj::material_t& t) {
   if (m.ks > 0) m.osr = t.specular[0] / m.ks, m.osg = t.specular[1] / m.ks, m.osb = t.specular[2] / m.ks;
   m.oe = std::max(t.shininess, 0.0f);
   d.emission = {t.emission[0], t.emission[1], t.emission[2]};
+  // map_Kd replaces Od (Kd's strength stays in kd); map_bump / bump is a height map.
+  m.texture = mtl_texture(folder, t.diffuse_texname, "map_Kd", TextureKind::color, textures);
+  m.bump = mtl_texture(folder, t.bump_texname, "map_bump", TextureKind::height, textures);
+  if (m.bump) m.bump_scale = t.bump_texopt.bump_multiplier * 0.01f;
   return d;
 }
 
 }  // namespace
 
 Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint32_t fallback,
-              float crease_degrees) {
+              float crease_degrees, TextureSet* textures) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error(path + ": cannot open file");
   std::stringstream text;
@@ -134,22 +153,24 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> mtl;
   std::string warn, err;
-  tinyobj::MaterialFileReader reader(path.substr(0, path.find_last_of('/') + 1));
+  const std::string folder = path.substr(0, path.find_last_of('/') + 1);
+  tinyobj::MaterialFileReader reader(folder);
   if (!tinyobj::LoadObj(&attrib, &shapes, &mtl, &warn, &err, &text, &reader, false))
     throw std::runtime_error(path + ": " + (err.empty() ? "cannot parse" : err));
 
   const uint32_t first = uint32_t(materials.size());
-  for (auto& t : mtl) materials.push_back(from_mtl(t));
+  for (auto& t : mtl) materials.push_back(from_mtl(t, folder, textures));
 
-  // One vertex per distinct (position, normal) pair of the file; if any corner
-  // lacks a normal, all are computed instead.
+  // One vertex per distinct (position, normal, texture coordinate) of the file;
+  // if any corner lacks a normal, all are computed instead.
   bool file_normals = !attrib.normals.empty();
+  const bool file_uvs = !attrib.texcoords.empty();
   for (auto& shape : shapes)
     for (auto& idx : shape.mesh.indices) file_normals &= idx.normal_index >= 0;
 
   Mesh mesh;
   mesh.name = path;
-  std::map<std::pair<int, int>, unsigned> vertex_of;
+  std::map<std::tuple<int, int, int>, unsigned> vertex_of;
   std::vector<unsigned> polygon;
   for (auto& shape : shapes) {
     size_t at = 0;
@@ -159,7 +180,8 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
       for (unsigned k = 0; k < n; ++k) {
         const tinyobj::index_t idx = shape.mesh.indices[at + k];
         const int normal = file_normals ? idx.normal_index : -1;
-        auto [it, fresh] = vertex_of.try_emplace({idx.vertex_index, normal}, unsigned(mesh.positions.size()));
+        const int uv = file_uvs ? idx.texcoord_index : -1;
+        auto [it, fresh] = vertex_of.try_emplace({idx.vertex_index, normal, uv}, unsigned(mesh.positions.size()));
         if (fresh) {
           const float* v = &attrib.vertices[3 * size_t(idx.vertex_index)];
           mesh.positions.push_back({v[0], v[1], v[2]});
@@ -168,6 +190,10 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
             glm::vec3 nn(vn[0], vn[1], vn[2]);
             float len = glm::length(nn);
             mesh.normals.push_back(len > 0 ? nn / len : nn);
+          }
+          if (file_uvs) {  // OBJ's v points up the image; vkscan's t points down
+            const float* vt = uv >= 0 ? &attrib.texcoords[2 * size_t(uv)] : nullptr;
+            mesh.uvs.push_back(vt ? glm::vec2(vt[0], 1.0f - vt[1]) : glm::vec2(0.0f));
           }
         }
         polygon.push_back(it->second);

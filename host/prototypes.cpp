@@ -20,6 +20,7 @@ void add_grid(Mesh& m, int cols, int rows, F&& f) {
       auto [p, n] = f(double(i) / cols, double(j) / rows);
       m.positions.push_back(glm::vec3(p));
       m.normals.push_back(glm::vec3(glm::normalize(n)));
+      m.uvs.push_back({float(i) / cols, 1.0f - float(j) / rows});  // the image upright along v
     }
   auto at = [&](int i, int j) { return base + unsigned(j * (cols + 1) + i); };
   auto same = [&](unsigned a, unsigned b) { return m.positions[a] == m.positions[b]; };

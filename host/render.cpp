@@ -198,6 +198,8 @@ FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
   settings.materials.clear();
   for (auto& d : scene.materials) settings.materials.push_back(d.m);
   settings.lights = scene.headlight ? headlight(settings.camera) : scene.lights;
+  settings.textures = scene.textures;
+  settings.max_anisotropy = o.max_anisotropy.value_or(scene.max_anisotropy);
   return settings;
 }
 

@@ -25,6 +25,7 @@ struct RenderOptions {
   std::optional<uint> tonemap;
   std::optional<Wireframe> wireframe;
   std::optional<bool> shadows;
+  std::optional<int> max_anisotropy;  // --texture-filter
   std::optional<glm::vec3> line_color;
   std::optional<int> line_width;
   Backend backend = Backend::gpu;

@@ -12,7 +12,7 @@ Scene load_scene(const std::string& path) {
     throw std::invalid_argument(path + ": unsupported scene type (vkscan reads .json scenes and .obj meshes)");
   Scene s;
   s.path = path;
-  s.meshes.push_back(load_obj(path, s.materials, 0));
+  s.meshes.push_back(load_obj(path, s.materials, 0, 40.0f, s.textures.get()));
   s.headlight = true;
   return s;
 }

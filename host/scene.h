@@ -3,6 +3,7 @@
 // a bare mesh (.obj) lit by a headlight. This is the only place where the
 // scene's strings become enums.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,8 @@ struct Scene {
   std::vector<Light> lights;
   bool headlight = false;  // a bare mesh: lit from the camera once it is known
   std::vector<Mesh> meshes;
+  std::shared_ptr<TextureSet> textures = std::make_shared<TextureSet>();
+  int max_anisotropy = 1;  // render.texture_filter: "trilinear" (1) or "anisotropic" (8)
   RadiositySettings radiosity;
 };
 
@@ -66,8 +69,10 @@ Scene load_scene_json(const std::string& path);
 // kd = max(Kd), Od = Kd / kd; ks = max(Ks), Os = Ks / ks; ka = max(Ka); Oe = Ns;
 // Ke -> emission. Appends them to `materials` and points the mesh's triangles
 // at them (triangles without a material get `fallback`).
+// map_Kd and map_bump / bump (its -bm multiplier in hundredths of a scene
+// unit) load into `textures` where given.
 Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint32_t fallback,
-              float crease_degrees = 40.0f);
+              float crease_degrees = 40.0f, TextureSet* textures = nullptr);
 
 // The headlight of a bare mesh: ambient 0.1 and a directional light along the view.
 std::vector<Light> headlight(const Camera& camera);

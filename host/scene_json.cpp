@@ -55,11 +55,51 @@ void read_render(Obj o, Scene& s) {
   if (s.line_width > 64) o.fail(o.sub("line_width"), "at most 64 pixels");
   if (o.has("cull")) s.cull = o.choice("cull", {"back", "none"}) ? Cull::none : Cull::back;
   s.exposure = o.number("exposure", 0, -50, 50);
+  if (o.has("texture_filter")) s.max_anisotropy = o.choice("texture_filter", {"trilinear", "anisotropic"}) ? 8 : 1;
   if (o.has("tonemap")) s.tonemap = o.choice("tonemap", {"clamp", "reinhard"}) ? TONEMAP_REINHARD : TONEMAP_CLAMP;
   o.done();
 }
 
-MaterialDef read_material(Obj o, const std::string& name) {
+// A map: "file.png" or {"map": "file.png", "address": "repeat" | "clamp", ...};
+// returns 1 + its texture index.
+uint32_t read_map(Obj& o, const std::string& key, TextureKind kind, Scene& s, const std::filesystem::path& folder,
+                  float* scale) {
+  const json& v = o.at(key);
+  std::string file;
+  uint address = TEX_ADDRESS_REPEAT;
+  if (v.is_string()) {
+    file = v.get<std::string>();
+  } else {
+    Obj m(v, o.sub(key), o.file);
+    file = m.string("map");
+    if (m.has("address")) address = m.choice("address", {"repeat", "clamp"}) ? TEX_ADDRESS_CLAMP : TEX_ADDRESS_REPEAT;
+    if (scale) *scale = m.number("scale", *scale, -1e6, 1e6);
+    m.done();
+  }
+  std::filesystem::path path = file;
+  if (path.is_relative()) path = folder / path;
+  try {
+    return add_texture(*s.textures, path.string(), kind, address);
+  } catch (const std::runtime_error& e) {
+    o.fail(o.sub(key), e.what());
+  }
+}
+
+// {"type": "wood" | "marble" | "checker", "scale", "color", "turbulence"}: Od
+// is the first color, `color` the second (rings, veins, the other squares).
+void read_procedural(Obj o, Material& m) {
+  m.procedural = PROC_CHECKER + uint(o.choice("type", {"checker", "wood", "marble"}));
+  m.proc_scale = o.number("scale", 1, 0, 1e6, true);
+  const glm::vec3 od(m.odr, m.odg, m.odb);
+  const glm::vec3 second = m.procedural == PROC_WOOD ? od * 0.45f : m.procedural == PROC_MARBLE ? glm::vec3(0.15f, 0.15f, 0.2f)
+                                                                                           : glm::vec3(0.1f);
+  glm::vec3 c = o.color("color", second);
+  m.od2r = c.x, m.od2g = c.y, m.od2b = c.z;
+  m.turbulence = m.procedural == PROC_CHECKER ? 0.0f : o.number("turbulence", m.procedural == PROC_WOOD ? 0.15 : 1.0, 0, 100);
+  o.done();
+}
+
+MaterialDef read_material(Obj o, const std::string& name, Scene& scene, const std::filesystem::path& folder) {
   MaterialDef d;
   d.name = name;
   Material& m = d.m;
@@ -75,8 +115,15 @@ MaterialDef read_material(Obj o, const std::string& name) {
   m.two_sided = o.boolean("two_sided", false) ? 1u : 0u;
   d.emission = o.color("emission", d.emission);
   if (o.has("reflectance")) d.reflectance = o.color("reflectance", {});
-  for (const char* later : {"texture", "bump", "procedural"})
-    if (o.has(later)) o.fail(o.sub(later), "texture, bump and procedural maps are not supported yet");
+  if (o.has("texture") && o.has("procedural")) o.fail(o.sub("procedural"), "texture and procedural both replace Od: give one");
+  if (o.has("texture")) m.texture = read_map(o, "texture", TextureKind::color, scene, folder, nullptr);
+  if (o.has("bump")) m.bump = read_map(o, "bump", TextureKind::height, scene, folder, &m.bump_scale);
+  if (o.has("procedural")) read_procedural(Obj(o.at("procedural"), o.sub("procedural"), o.file), m);
+  if (o.has("uv_scale")) {
+    glm::vec2 t = o.at("uv_scale").is_number() ? glm::vec2(float(o.number("uv_scale"))) : o.vec2("uv_scale");
+    if (!(t.x > 0 && t.y > 0)) o.fail(o.sub("uv_scale"), "must be positive");
+    m.uv_scale_s = t.x, m.uv_scale_t = t.y;
+  }
   o.done();
   return d;
 }
@@ -148,6 +195,7 @@ Scene load_scene_json(const std::string& path) {
   }
   Scene s;
   s.path = path;
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   Obj root(doc, "", path);
   if (root.has("camera")) read_camera(Obj(root.at("camera"), "/camera", path), s.camera);
   if (root.has("image")) {
@@ -163,7 +211,7 @@ Scene load_scene_json(const std::string& path) {
     for (auto& [name, value] : mats.j.items()) {
       mats.read.insert(name);
       if (name == "default") mats.fail(mats.sub(name), "'default' is the built-in material's name");
-      s.materials.push_back(read_material(Obj(value, mats.sub(name), path), name));
+      s.materials.push_back(read_material(Obj(value, mats.sub(name), path), name, s, folder));
     }
   }
   if (root.has("lights")) {
@@ -172,7 +220,6 @@ Scene load_scene_json(const std::string& path) {
     for (size_t i = 0; i < lights.size(); ++i)
       s.lights.push_back(read_light(Obj(lights[i], "/lights/" + std::to_string(i), path)));
   }
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   const json& objects = root.at("objects");
   if (!objects.is_array() || objects.empty()) root.fail("/objects", "expected a list of objects");
   for (size_t i = 0; i < objects.size(); ++i)

@@ -1,9 +1,10 @@
 #version 460
 // Shading from the visibility buffer (seed 18.2): each pixel looks up the
 // triangle that won its z-buffer entry, recomputes that triangle's
-// perspective-correct barycentrics, shades it flat, Gouraud or Phong, and
-// writes the 8-bit sRGB pixel (after exposure and tone map) and, if asked,
-// the linear color and the normal and albedo AOVs.
+// perspective-correct barycentrics, applies its texture, procedural and bump
+// maps (seed 18.4), shades it flat, Gouraud or Phong, and writes the 8-bit
+// sRGB pixel (after exposure and tone map) and, if asked, the linear color
+// and the normal and albedo AOVs.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/shade.h"
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -23,6 +24,9 @@ layout(std430, binding = SHADE_BINDING_LBUF) readonly buffer LBuf { uint lbuf[];
 layout(std430, binding = SHADE_BINDING_IMAGE) writeonly buffer Image { uint image[]; };
 layout(std430, binding = SHADE_BINDING_SHADOW_MAPS) readonly buffer ShadowMaps { ShadowMap shadow_maps[]; };
 layout(std430, binding = SHADE_BINDING_SHADOW_TEXELS) readonly buffer ShadowTexels { uint64_t shadow_texels[]; };
+layout(std430, binding = SHADE_BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
+layout(std430, binding = SHADE_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+#include "shared/texture_sample.h"
 
 layout(push_constant) uniform Push { ShadePush pc; };
 
@@ -54,13 +58,19 @@ void main() {
     vec2 ndc = pixel_ndc(int(p % pc.width), int(p / pc.width), pc.width, pc.height);
     vec3 w = perspective_barycentrics(t, ndc);
     Material m = materials[t.material];
-    SurfacePoint s = surface_point(vertices[t.v0], vertices[t.v1], vertices[t.v2], w);
+    Vertex v0 = vertices[t.v0], v1 = vertices[t.v1], v2 = vertices[t.v2];
+    SurfacePoint s = surface_point(v0, v1, v2, w);
+    if (has_maps(m)) {
+      vec3 dw_dx, dw_dy;
+      barycentric_steps(t, ndc, pc.width, pc.height, dw_dx, dw_dy);
+      apply_maps(m, s.n, v0, v1, v2, w, dw_dx, dw_dy);
+    }
     vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), s.p);
     vec3 nf = facing_normal(m, s.n, a);
     if (t.shading == SHADING_PHONG) {
       SUM_LIGHTS_VIS(c, lights, pc.light_count, m, s.p, nf, a, light_visibility);
     } else {
-      c = corner_shading(t.shading, corners[id - 1u], w);
+      c = corner_shading(t.shading, corners[id - 1u], w) * corner_modulation(m);
     }
     aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
   }

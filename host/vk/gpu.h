@@ -47,12 +47,13 @@ class Gpu {
 };
 
 // The compute path: clear, raster, lines, light corners, shade; one submit,
-// timestamps per stage. With `aovs` the normal and albedo AOVs are read back too.
+// timestamps per stage. With `aovs` the normal and albedo AOVs are read back
+// too, with `shadow_maps` the shadow maps' z-buffers.
 class GpuRenderer {
  public:
   explicit GpuRenderer(Gpu& gpu);
   ~GpuRenderer();
-  FrameImages render(const Frame& frame, bool aovs = false);
+  FrameImages render(const Frame& frame, bool aovs = false, bool shadow_maps = false);
 
   // The same in three steps, for benchmarks: upload once, run many frames
   // (returning the GPU stage times from timestamp queries), read back once.

@@ -63,7 +63,7 @@ struct GpuRenderer::Prepared {
   uint64_t pixels;
   BufferSet buffers;
   Buffer *tris, *jobs, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
-      *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels;
+      *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
   std::vector<Buffer*> shadow_tris, shadow_jobs;
   static constexpr uint32_t kStamps = 6;
   VkQueryPool queries = VK_NULL_HANDLE;
@@ -109,6 +109,10 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->shadow_maps = &b.add(f.shadow_maps.size() * sizeof(ShadowMap));
   p->shadow_texels = &b.add(texels * sizeof(uint64_t));
   upload(ctx, *p->shadow_maps, f.shadow_maps);
+  p->textures = &b.add(f.textures.size() * sizeof(TextureInfo));
+  p->texels = &b.add(f.texels ? f.texels->size() * sizeof(uint32_t) : 0);
+  upload(ctx, *p->textures, f.textures);
+  if (f.texels) upload(ctx, *p->texels, *f.texels);
   upload(ctx, *p->segs, f.segs);
   upload(ctx, *p->line_jobs, f.line_jobs);
   upload(ctx, *p->edges, f.edges);
@@ -173,7 +177,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
     stamp(4);
     dispatch(ctx, cmd, k_->shade,
              {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf,
-              p.image, p.shadow_maps, p.shadow_texels},
+              p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
              sp, p.pixels);
     barrier(cmd);
     stamp(5);
@@ -222,10 +226,14 @@ double GpuRenderer::bytes_per_pixel(const Prepared& p) const {
   return bytes / double(p.pixels);
 }
 
-FrameImages GpuRenderer::render(const Frame& f, bool aovs) {
+FrameImages GpuRenderer::render(const Frame& f, bool aovs, bool shadow_maps) {
   std::shared_ptr<Prepared> p = prepare(f, aovs);
   std::vector<StageTime> times = run(*p);
   FrameImages out = read(*p);
+  if (shadow_maps) {
+    out.shadow_texels.resize(p->shadow_texels->size / sizeof(uint64_t));
+    download(gpu_.context(), *p->shadow_texels, out.shadow_texels.data(), out.shadow_texels.size() * sizeof(uint64_t));
+  }
   out.times = std::move(times);
   return out;
 }

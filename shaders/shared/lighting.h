@@ -29,9 +29,20 @@ struct Material {
   float osr, osg, osb;  // specular color Os
   float oe;             // specular exponent Oe
   uint two_sided;       // light the back side with the flipped normal
-  uint pad;
+  // Maps (seed 18.4, texture.h): 1 + index of a texture, 0 for none.
+  uint texture;         // replaces Od
+  uint bump;            // a height map that tilts the normal
+  float bump_scale;     // heights in scene units per unit of the map
+  uint procedural;      // PROC_*: replaces Od by a blend of Od and od2
+  float proc_scale;     // texture space per model unit (checker: squares per unit of s, t)
+  float od2r, od2g, od2b;  // the procedural texture's second color
+  float turbulence;     // how strongly noise perturbs wood rings and marble veins
+  float uv_scale_s, uv_scale_t;  // texture coordinates are scaled (tiled) by these
 };
-SHARED_STRUCT(Material, 48);
+SHARED_STRUCT(Material, 88);
+
+// A material whose color or normal comes from a map, per pixel.
+SHARED_FN bool has_maps(Material m) { return m.texture != 0u || m.bump != 0u || m.procedural != 0u; }
 
 // What light i delivers at point p: its intensity Ie and the unit direction L
 // towards it. Ambient light has no direction (L = 0).

@@ -8,6 +8,7 @@
 #include "lighting.h"
 #include "raster.h"
 #include "shadow.h"
+#include "texture.h"
 
 #define SHADING_FLAT 0u
 #define SHADING_GOURAUD 1u
@@ -34,19 +35,26 @@
 #define SHADE_BINDING_IMAGE 10
 #define SHADE_BINDING_SHADOW_MAPS 11
 #define SHADE_BINDING_SHADOW_TEXELS 12
-#define SHADE_BINDING_COUNT 13
+#define SHADE_BINDING_TEXTURES 13
+#define SHADE_BINDING_TEXELS 14
+#define SHADE_BINDING_COUNT 15
 #define SHADE_GROUP_SIZE 64
 
 
 #define TONEMAP_CLAMP 0u
 #define TONEMAP_REINHARD 1u
 
-// A vertex in WC. A zero normal means "none": the face normal is used.
+// A vertex in WC. A zero normal means "none": the face normal is used. (s, t)
+// are its texture coordinates (t = 0 at an image's top row) and (mx, my, mz)
+// its model coordinates, where solid procedural textures are evaluated.
 struct Vertex {
   float px, py, pz;
   float nx, ny, nz;
+  float s, t;
+  float mx, my, mz;
+  float pad;
 };
-SHARED_STRUCT(Vertex, 24);
+SHARED_STRUCT(Vertex, 48);
 
 // Per original triangle (indexed by id - 1). With V_i the clip-space (x, y, w)
 // of vertex i, e_i are the rows of adj[V0 V1 V2], so e_i . (x_ndc, y_ndc, 1) is
@@ -116,6 +124,25 @@ SHARED_FN vec3 perspective_barycentrics(TriShade t, vec2 ndc) {
 }
 
 SHARED_FN vec3 vertex_position(Vertex v) { return vec3(v.px, v.py, v.pz); }
+SHARED_FN vec2 vertex_st(Vertex v) { return vec2(v.s, v.t); }
+SHARED_FN vec3 vertex_model(Vertex v) { return vec3(v.mx, v.my, v.mz); }
+
+// The exact change of the perspective-correct barycentrics per pixel step in x
+// and y: the derivatives of u / sum(u) with u = E (x_ndc, y_ndc, 1), times the
+// NDC size of a pixel (2 / width across, -2 / height down). A compute kernel
+// has no 2x2 quads to difference, and needs none.
+SHARED_FN void barycentric_steps(TriShade t, vec2 ndc, uint width, uint height, OUT(vec3) dx, OUT(vec3) dy) {
+  vec3 u = vec3(t.e0x * ndc.x + t.e0y * ndc.y + t.e0z, t.e1x * ndc.x + t.e1y * ndc.y + t.e1z,
+                t.e2x * ndc.x + t.e2y * ndc.y + t.e2z);
+  float sum = u.x + u.y + u.z;
+  vec3 ex = vec3(t.e0x, t.e1x, t.e2x), ey = vec3(t.e0y, t.e1y, t.e2y);
+  float sx = ex.x + ex.y + ex.z, sy = ey.x + ey.y + ey.z;
+  dx = vec3(0.0f);
+  dy = vec3(0.0f);
+  if (sum == 0.0f) return;
+  dx = (ex * sum - u * sx) / (sum * sum) * (2.0f / float(width));
+  dy = (ey * sum - u * sy) / (sum * sum) * (-2.0f / float(height));
+}
 
 SHARED_FN vec3 face_normal(Vertex a, Vertex b, Vertex c) {
   vec3 n = cross(vertex_position(b) - vertex_position(a), vertex_position(c) - vertex_position(a));
@@ -157,6 +184,16 @@ SHARED_FN vec3 corner_shading(uint shading, Corners c, vec3 w) {
 }
 
 SHARED_FN vec3 albedo(Material m) { return vec3(m.odr, m.odg, m.odb); }
+
+// Flat and Gouraud shading of a textured (or procedural) material light the
+// corners with Od = 1 and multiply the pixel's texture color in afterwards
+// (OpenGL's GL_MODULATE): the texture is not sampled only at the corners.
+SHARED_FN bool colored_by_map(Material m) { return m.texture != 0u || m.procedural != PROC_NONE; }
+SHARED_FN Material corner_material(Material m) {
+  if (colored_by_map(m)) m.odr = m.odg = m.odb = 1.0f;
+  return m;
+}
+SHARED_FN vec3 corner_modulation(Material m) { return colored_by_map(m) ? albedo(m) : vec3(1.0f); }
 
 // The exact sRGB transfer curve (IEC 61966-2-1) after clamping to [0, 1].
 SHARED_FN float linear_to_srgb(float c) {

@@ -1,0 +1,119 @@
+// Texture lookups (seed 18.4): the pixel's color is the weighted average of the
+// texels its footprint covers, approximated by trilinear filtering between mip
+// levels (or several trilinear probes along an anisotropic footprint). Shared
+// by shade.comp, which declares the buffers `textures` and `texels` before it
+// includes this, and the CPU reference, which passes them (TEXTURE_ARGS).
+#ifndef VKSCAN_TEXTURE_SAMPLE_H
+#define VKSCAN_TEXTURE_SAMPLE_H
+#include "texture.h"
+#include "shade.h"
+
+#ifdef __cplusplus
+#define TEXTURE_PARAMS , const TextureInfo *textures, const uint *texels
+#define TEXTURE_ARGS , textures, texels
+#include <glm/gtc/packing.hpp>
+using glm::unpackHalf2x16;
+#else
+#define TEXTURE_PARAMS
+#define TEXTURE_ARGS
+#endif
+
+SHARED_FN vec4 fetch_texel(uint tex, uint level, int x, int y TEXTURE_PARAMS) {
+  int w = level_size(textures[tex].width, level), h = level_size(textures[tex].height, level);
+  x = address_texel(x, w, textures[tex].address);
+  y = address_texel(y, h, textures[tex].address);
+  uint i = uint(y * w + x);
+  uint base = textures[tex].level_offset[level];
+  if (textures[tex].format == TEX_FORMAT_R32F) {
+    float v = uintBitsToFloat(texels[base + i]);
+    return vec4(v, v, v, 1.0f);
+  }
+  vec2 rg = unpackHalf2x16(texels[base + 2u * i]), ba = unpackHalf2x16(texels[base + 2u * i + 1u]);
+  return vec4(rg.x, rg.y, ba.x, ba.y);
+}
+
+// Bilinear at texture coordinates st (texel centres at (i + 1/2) / size).
+SHARED_FN vec4 bilinear(uint tex, uint level, vec2 st TEXTURE_PARAMS) {
+  float w = float(level_size(textures[tex].width, level)), h = float(level_size(textures[tex].height, level));
+  float x = st.x * w - 0.5f, y = st.y * h - 0.5f;
+  float x0 = floor(x), y0 = floor(y);
+  float fx = x - x0, fy = y - y0;
+  int ix = int(x0), iy = int(y0);
+  vec4 a = fetch_texel(tex, level, ix, iy TEXTURE_ARGS), b = fetch_texel(tex, level, ix + 1, iy TEXTURE_ARGS);
+  vec4 c = fetch_texel(tex, level, ix, iy + 1 TEXTURE_ARGS), d = fetch_texel(tex, level, ix + 1, iy + 1 TEXTURE_ARGS);
+  vec4 top = a + (b - a) * fx, bottom = c + (d - c) * fx;
+  return top + (bottom - top) * fy;
+}
+
+// Trilinear: bilinear in the two levels around lod, blended.
+SHARED_FN vec4 trilinear(uint tex, vec2 st, float lod TEXTURE_PARAMS) {
+  float top = float(textures[tex].levels - 1u);
+  lod = clamp(lod, 0.0f, top);
+  float l0 = floor(lod), f = lod - l0;
+  vec4 a = bilinear(tex, uint(l0), st TEXTURE_ARGS);
+  if (f == 0.0f) return a;
+  vec4 b = bilinear(tex, uint(l0) + 1u, st TEXTURE_ARGS);
+  return a + (b - a) * f;
+}
+
+// The filtered texture at st whose pixel steps are dst_dx and dst_dy (in
+// texture coordinates): trilinear, or the mean of N trilinear probes spread
+// along the footprint's major axis (EXT_texture_filter_anisotropic).
+SHARED_FN vec4 sample_texture(uint tex, vec2 st, vec2 dst_dx, vec2 dst_dy TEXTURE_PARAMS) {
+  vec2 size = vec2(float(textures[tex].width), float(textures[tex].height));
+  uint probes;
+  float lod = footprint_lod(dst_dx * size, dst_dy * size, textures[tex].max_aniso, probes);
+  if (probes <= 1u) return trilinear(tex, st, lod TEXTURE_ARGS);
+  vec2 major = dot(dst_dx * size, dst_dx * size) >= dot(dst_dy * size, dst_dy * size) ? dst_dx : dst_dy;
+  vec4 sum = vec4(0.0f);
+  for (uint i = 0u; i < probes; ++i)
+    sum += trilinear(tex, st + major * ((float(i) + 0.5f) / float(probes) - 0.5f), lod TEXTURE_ARGS);
+  return sum / float(probes);
+}
+
+// What a pixel of a textured, procedural or bump-mapped material sees: w and
+// its pixel steps dw_dx, dw_dy are the perspective-correct barycentrics.
+// Od becomes the texture's (or the procedural texture's) color, and the
+// normal n is tilted by the height map's gradient (Blinn's bump mapping).
+SHARED_FN void apply_maps(INOUT(Material) m, INOUT(vec3) n, Vertex a, Vertex b, Vertex c, vec3 w, vec3 dw_dx,
+                          vec3 dw_dy TEXTURE_PARAMS) {
+  vec2 scale = vec2(m.uv_scale_s, m.uv_scale_t);
+  vec2 t0 = vertex_st(a) * scale, t1 = vertex_st(b) * scale, t2 = vertex_st(c) * scale;
+  vec2 st = t0 * w.x + t1 * w.y + t2 * w.z;
+  vec2 st_dx = t0 * dw_dx.x + t1 * dw_dx.y + t2 * dw_dx.z, st_dy = t0 * dw_dy.x + t1 * dw_dy.y + t2 * dw_dy.z;
+  if (m.texture != 0u) {
+    vec4 t = sample_texture(m.texture - 1u, st, st_dx, st_dy TEXTURE_ARGS);
+    m.odr = t.x, m.odg = t.y, m.odb = t.z;
+  } else if (m.procedural != PROC_NONE) {
+    vec3 q, q_dx, q_dy;
+    if (m.procedural == PROC_CHECKER) {
+      q = vec3(st, 0.0f) * m.proc_scale;
+      q_dx = vec3(st_dx, 0.0f) * m.proc_scale, q_dy = vec3(st_dy, 0.0f) * m.proc_scale;
+    } else {
+      vec3 o0 = vertex_model(a), o1 = vertex_model(b), o2 = vertex_model(c);
+      q = (o0 * w.x + o1 * w.y + o2 * w.z) * m.proc_scale;
+      q_dx = (o0 * dw_dx.x + o1 * dw_dx.y + o2 * dw_dx.z) * m.proc_scale;
+      q_dy = (o0 * dw_dy.x + o1 * dw_dy.y + o2 * dw_dy.z) * m.proc_scale;
+    }
+    float k = procedural_weight(m.procedural, q, abs(q_dx) + abs(q_dy), m.turbulence);
+    m.odr += (m.od2r - m.odr) * k, m.odg += (m.od2g - m.odg) * k, m.odb += (m.od2b - m.odb) * k;
+  }
+  if (m.bump != 0u) {
+    // Central differences of the filtered height one texel of the pixel's level apart.
+    uint tex = m.bump - 1u;
+    vec2 size = vec2(float(textures[tex].width), float(textures[tex].height));
+    uint probes;
+    float lod = clamp(footprint_lod(st_dx * size, st_dy * size, 1u, probes), 0.0f,
+                      float(textures[tex].levels - 1u));
+    vec2 step = exp2(floor(lod)) / size;
+    float hs = trilinear(tex, st + vec2(step.x, 0.0f), lod TEXTURE_ARGS).x -
+               trilinear(tex, st - vec2(step.x, 0.0f), lod TEXTURE_ARGS).x;
+    float ht = trilinear(tex, st + vec2(0.0f, step.y), lod TEXTURE_ARGS).x -
+               trilinear(tex, st - vec2(0.0f, step.y), lod TEXTURE_ARGS).x;
+    vec3 ps, pt;
+    triangle_tangents(vertex_position(a), vertex_position(b), vertex_position(c), t0, t1, t2, ps, pt);
+    n = bumped_normal(n, ps, pt, m.bump_scale * hs / (2.0f * step.x), m.bump_scale * ht / (2.0f * step.y));
+  }
+}
+
+#endif
