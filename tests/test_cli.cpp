@@ -9,55 +9,12 @@
 #include <fstream>
 #include <iterator>
 
+#include "cli_support.h"
 #include "image_io.h"
 #include "support.h"
 
-namespace fs = std::filesystem;
-
 namespace vks {
 namespace {
-
-struct Outcome {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Outcome run(const std::string& args, const std::string& env = "") {
-  std::string cmd = env + " VKSCAN_VALIDATION=1 " VKSCAN_EXE " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  Outcome r{-1, ""};
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("vkscan_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    out = (dir / "out.png").string();
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir / name) << text;
-    return (dir / name).string();
-  }
-  // Expects failure with `fragment` in the message and no output left behind.
-  void expect_error(const std::string& args, const std::string& fragment) {
-    Outcome r = run("render " + args + " -o " + out);
-    EXPECT_NE(r.code, 0) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find(fragment), std::string::npos) << "expected '" << fragment << "' in:\n" << r.output;
-    EXPECT_FALSE(fs::exists(out)) << args;
-    for (auto& e : fs::directory_iterator(dir))
-      EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
-  }
-  fs::path dir;
-  std::string out;
-};
 
 const char* kQuad = "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n";
 
