@@ -40,7 +40,7 @@ endforeach()
 
 add_library(vkscan_core STATIC
   host/bench.cpp host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/diff.cpp host/frame.cpp
-  host/image_io.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp
+  host/aovs.cpp host/image_io.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp
   host/hemicube.cpp host/patches.cpp host/radiosity.cpp host/radiosity_run.cpp host/scene.cpp
   host/scene_json.cpp host/scene_objects.cpp host/setup.cpp host/shadows.cpp host/wireframe.cpp
   host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/graphics_peer.cpp

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cpu_reference.h"
+#include "aovs.h"
 #include "image_io.h"
 #include "vk/gpu.h"
 #include "vk/spirv.h"
@@ -24,46 +25,6 @@ std::string extension(const std::string& path) {
   return std::filesystem::path(path).extension().string();
 }
 
-
-// Bytes without the sRGB curve: a normal map stores the numbers themselves.
-uint32_t pack_unorm8(glm::vec3 c) {
-  glm::uvec3 b = glm::uvec3(glm::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f);
-  return b.x | (b.y << 8) | (b.z << 16) | (255u << 24);
-}
-
-void write_aov(const std::string& name, const std::string& path, const FrameImages& im) {
-  const size_t n = im.zbuf.size();
-  std::vector<float> v;
-  int channels = 1;
-  if (name == "depth" || name == "ids") {
-    v.resize(n);
-    for (size_t p = 0; p < n; ++p)
-      v[p] = name == "depth" ? key_depth(im.zbuf[p]) : float(key_id(im.zbuf[p]));
-  } else {  // color: linear RGB before the tone map; normal: WC xyz; albedo: Od
-    channels = 3;
-    v.resize(n * 3);
-    for (size_t p = 0; p < n; ++p) {
-      const AovTexel& a = name == "color" ? AovTexel{} : im.aovs[p];
-      glm::vec3 c = name == "color" ? glm::vec3(im.color[p]) : name == "normal" ? glm::vec3(a.nx, a.ny, a.nz)
-                                                                                : glm::vec3(a.ar, a.ag, a.ab);
-      for (int k = 0; k < 3; ++k) v[p * 3 + k] = c[k];
-    }
-  }
-  if (extension(path) == ".pfm") return write_pfm(path, im.width, im.height, channels, v);
-  // A PNG for a human view: depth and ids scaled to the largest value, normals
-  // mapped from [-1, 1] to [0, 1].
-  if (name == "normal")
-    for (float& x : v) x = x * 0.5f + 0.5f;
-  float top = 0;
-  for (float x : v) top = std::max(top, x);
-  std::vector<uint32_t> rgba(n);
-  for (size_t p = 0; p < n; ++p) {
-    glm::vec3 c = channels == 3 ? glm::vec3(v[p * 3], v[p * 3 + 1], v[p * 3 + 2])
-                                : glm::vec3(top > 0 ? v[p] / top : 0.0f);
-    rgba[p] = name == "normal" ? pack_unorm8(c) : pack_srgb8(c);
-  }
-  write_png(path, im.width, im.height, rgba);
-}
 
 void print_stats(const RenderOptions& o, const std::string& device, const FrameSettings& fs,
                  const FrameStats& st, const FrameImages& im, double load_ms) {
@@ -169,6 +130,23 @@ void check_size(const FrameSettings& s, int limit) {
                                 ": the device allows at most " + std::to_string(limit) + " per side");
 }
 
+// Textures as the device would take them: no side beyond its maxImageDimension2D
+// (like an image), and every texel within one storage buffer binding.
+static void check_textures(const Scene& scene, const Frame& f, const Gpu* gpu) {
+  const TextureSet& t = *scene.textures;
+  const int limit = device_limit(gpu);
+  for (size_t i = 0; i < t.infos.size(); ++i)
+    if (int(t.infos[i].width) > limit || int(t.infos[i].height) > limit)
+      throw std::runtime_error(t.keys[i].substr(0, t.keys[i].find('|')) + ": the texture is " +
+                               std::to_string(t.infos[i].width) + " x " + std::to_string(t.infos[i].height) +
+                               " texels; the device allows at most " + std::to_string(limit) + " per side");
+  const uint64_t bytes = f.texels ? f.texels->size() * sizeof(uint32_t) : 0;
+  if (gpu && bytes > gpu->max_storage_buffer_range())
+    throw std::runtime_error(scene.path + ": the textures need " + std::to_string(bytes >> 20) +
+                             " MiB, more than the device's largest storage buffer (" +
+                             std::to_string(gpu->max_storage_buffer_range() >> 20) + " MiB)");
+}
+
 int device_limit(const Gpu* gpu) { return gpu ? int(gpu->max_image_dimension()) : kCpuMaxDimension; }
 
 FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
@@ -220,9 +198,7 @@ int run_render(const RenderOptions& o) {
   check_output("-o", o.output, {".png"});
   if (!o.dump_spirv.empty()) dump_spirv(o.dump_spirv);
   for (auto& [name, path] : o.aovs) {
-    if (name != "depth" && name != "ids" && name != "color" && name != "normal" && name != "albedo")
-      throw std::invalid_argument("--aov " + name + "=" + path +
-                                  ": unknown AOV (depth, ids, color, normal, albedo)");
+    check_aov_name(name, path);
     check_output("--aov " + name + "=", path, {".pfm", ".png"});
   }
 
@@ -238,12 +214,16 @@ int run_render(const RenderOptions& o) {
   check_size(settings, device_limit(gpu.get()));
 
   Frame frame = build_frame(scene.meshes, settings);
-  bool aovs = false;
-  for (auto& a : o.aovs) aovs |= a.first == "normal" || a.first == "albedo";
-  FrameImages images = gpu ? GpuRenderer(*gpu).render(frame, aovs) : render_cpu(frame, aovs);
+  check_textures(scene, frame, gpu.get());
+  bool aovs = false, shadow_maps = false;
+  for (auto& [name, path] : o.aovs) {
+    aovs |= name == "normal" || name == "albedo";
+    if (name.rfind("shadow", 0) == 0) shadow_light(name, path, frame), shadow_maps = true;
+  }
+  FrameImages images = gpu ? GpuRenderer(*gpu).render(frame, aovs, shadow_maps) : render_cpu(frame, aovs);
 
   write_png(o.output, images.width, images.height, images.rgba8);
-  for (auto& [name, path] : o.aovs) write_aov(name, path, images);
+  for (auto& [name, path] : o.aovs) write_aov(name, path, frame, images);
   if (o.stats)
     print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, load_ms);
   if (gpu && gpu->validation_messages() > 0) {

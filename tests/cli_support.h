@@ -19,7 +19,7 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-Outcome run(const std::string& args, const std::string& env = "") {
+inline Outcome run(const std::string& args, const std::string& env = "") {
   std::string cmd = env + " VKSCAN_VALIDATION=1 " VKSCAN_EXE " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   Outcome r{-1, ""};

@@ -39,6 +39,7 @@ class Gpu {
   std::string device_name() const;
   std::string driver() const;  // driver name and version string
   uint32_t max_image_dimension() const;
+  uint64_t max_storage_buffer_range() const;
   uint64_t validation_messages() const;
   Context& context() { return *ctx_; }
 

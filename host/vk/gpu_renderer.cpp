@@ -26,6 +26,7 @@ std::string Gpu::driver() const {
   return std::string(d.driverName) + " " + d.driverInfo;
 }
 uint32_t Gpu::max_image_dimension() const { return ctx_->props.limits.maxImageDimension2D; }
+uint64_t Gpu::max_storage_buffer_range() const { return ctx_->props.limits.maxStorageBufferRange; }
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
