@@ -217,6 +217,11 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   st.edges = f.edges.size();
   st.line_segments = f.segs.size();
   st.host = {{"transform", t_transform}, {"cull", t_cull}, {"clip", t_clip}, {"setup", ms_since(t4)}};
+  const size_t texture_count = s.textures ? s.textures->infos.size() : 0;
+  for (const Material& m : s.materials)  // the kernels must never index past the texture records
+    if (m.texture > texture_count || m.bump > texture_count)
+      throw std::invalid_argument("a material names texture " + std::to_string(std::max(m.texture, m.bump)) +
+                                  " of " + std::to_string(texture_count));
   if (!s.raster_only && s.textures) {
     f.textures = s.textures->infos;
     for (TextureInfo& t : f.textures) t.max_aniso = uint(s.max_anisotropy);

@@ -111,6 +111,7 @@ TEST_F(GpuVsCpu, EveryScenesFileInEveryShadingMode) {
       s.materials.clear();
       for (auto& d : scene.materials) s.materials.push_back(d.m);
       s.lights = scene.lights;
+      s.textures = scene.textures;
       Frame f = build_frame(scene.meshes, s);
       FrameImages g = renderer.render(f), r = render_cpu(f);
       int worst = 0;
