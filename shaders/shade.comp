@@ -29,6 +29,7 @@ layout(std430, binding = SHADE_BINDING_TEXELS) readonly buffer Texels { uint tex
 #include "shared/texture_sample.h"
 
 layout(push_constant) uniform Push { ShadePush pc; };
+layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
 
 #define FETCH_SHADOW(i) shadow_texels[i]
 
@@ -60,7 +61,7 @@ void main() {
     Material m = materials[t.material];
     Vertex v0 = vertices[t.v0], v1 = vertices[t.v1], v2 = vertices[t.v2];
     SurfacePoint s = surface_point(v0, v1, v2, w);
-    if (has_maps(m)) {
+    if ((kFeatures & SHADE_FEATURE_MAPS) != 0u && has_maps(m)) {
       vec3 dw_dx, dw_dy;
       barycentric_steps(t, ndc, pc.width, pc.height, dw_dx, dw_dy);
       apply_maps(m, s.n, v0, v1, v2, w, dw_dx, dw_dy);
@@ -68,7 +69,11 @@ void main() {
     vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), s.p);
     vec3 nf = facing_normal(m, s.n, a);
     if (t.shading == SHADING_PHONG) {
-      SUM_LIGHTS_VIS(c, lights, pc.light_count, m, s.p, nf, a, light_visibility);
+      if ((kFeatures & SHADE_FEATURE_SHADOWS) != 0u) {
+        SUM_LIGHTS_VIS(c, lights, pc.light_count, m, s.p, nf, a, light_visibility);
+      } else {
+        SUM_LIGHTS(c, lights, pc.light_count, m, s.p, nf, a);
+      }
     } else {
       c = corner_shading(t.shading, corners[id - 1u], w) * corner_modulation(m);
     }

@@ -74,6 +74,7 @@ class GpuRenderer {
 
  private:
   struct Kernels;
+  const struct Kernel& shade_kernel(const Frame& frame);
   Gpu& gpu_;
   std::unique_ptr<Kernels> k_;
 };

@@ -30,8 +30,23 @@ uint64_t Gpu::max_storage_buffer_range() const { return ctx_->props.limits.maxSt
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
-  Kernel raster, lines, corners, shade, hemicube;
+  Kernel raster, lines, corners, hemicube;
+  Kernel shade[SHADE_FEATURE_COUNT];  // made when a frame first needs them
 };
+
+// The shading kernel specialized for what the frame uses (shadows, maps).
+const Kernel& GpuRenderer::shade_kernel(const Frame& f) {
+  bool maps = false;
+  for (const Material& m : f.materials) maps |= has_maps(m);
+  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (maps ? SHADE_FEATURE_MAPS : 0u);
+  Kernel& k = k_->shade[features];
+  if (!k.pipeline) {
+    const uint32_t constants[] = {features};
+    k = create_kernel(gpu_.context(), "shade", spirv::shade(), SHADE_BINDING_COUNT, sizeof(ShadePush),
+                      SHADE_GROUP_SIZE, constants);
+  }
+  return k;
+}
 
 GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) {
   Context& ctx = gpu.context();
@@ -43,8 +58,6 @@ GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) 
                                sizeof(HemicubePush), HEMICUBE_GROUP_SIZE);
   k_->corners = create_kernel(ctx, "light_corners", spirv::light_corners(), CORNERS_BINDING_COUNT,
                               sizeof(CornersPush), SHADE_GROUP_SIZE);
-  k_->shade = create_kernel(ctx, "shade", spirv::shade(), SHADE_BINDING_COUNT, sizeof(ShadePush),
-                            SHADE_GROUP_SIZE);
 }
 
 GpuRenderer::~GpuRenderer() {
@@ -53,7 +66,7 @@ GpuRenderer::~GpuRenderer() {
   destroy_kernel(ctx, k_->lines);
   destroy_kernel(ctx, k_->hemicube);
   destroy_kernel(ctx, k_->corners);
-  destroy_kernel(ctx, k_->shade);
+  for (Kernel& k : k_->shade) destroy_kernel(ctx, k);
 }
 
 // A frame's device buffers and timestamp queries: uploaded once, run any number of times.
@@ -146,6 +159,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
                      f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap};
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, 0, 0, 0};
+  const Kernel& shade = shade_kernel(f);
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
     auto stamp = [&](uint32_t i) {
@@ -176,7 +190,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
                f.shade.size());
     barrier(cmd);
     stamp(4);
-    dispatch(ctx, cmd, k_->shade,
+    dispatch(ctx, cmd, shade,
              {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf,
               p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
              sp, p.pixels);

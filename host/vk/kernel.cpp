@@ -8,7 +8,8 @@
 namespace vks {
 
 Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-                     uint32_t bindings, uint32_t push_size, uint32_t group_size) {
+                     uint32_t bindings, uint32_t push_size, uint32_t group_size,
+                     std::span<const uint32_t> constants) {
   Kernel k;
   k.name = std::move(name);
   k.bindings = bindings;
@@ -42,6 +43,10 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
   cpi.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   cpi.stage.module = module;
   cpi.stage.pName = "main";
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < constants.size(); ++i) entries.push_back({i, i * 4u, 4});
+  VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), constants.size_bytes(), constants.data()};
+  if (!constants.empty()) cpi.stage.pSpecializationInfo = &spec;
   cpi.layout = k.layout;
   VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &cpi, nullptr, &k.pipeline);
   vkDestroyShaderModule(ctx.device, module, nullptr);

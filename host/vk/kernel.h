@@ -23,8 +23,12 @@ struct Kernel {
   VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
+// `constants` are the kernel's uint specialization constants, constant_id 0, 1, ...:
+// the driver folds them, so code they switch off costs nothing (lavapipe runs
+// both sides of a branch otherwise).
 Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-                     uint32_t bindings, uint32_t push_size, uint32_t group_size);
+                     uint32_t bindings, uint32_t push_size, uint32_t group_size,
+                     std::span<const uint32_t> constants = {});
 void destroy_kernel(Context& ctx, Kernel& k);
 
 // Records one dispatch of `invocations` threads (spread over a 2D grid of groups

@@ -40,6 +40,12 @@
 #define SHADE_BINDING_COUNT 15
 #define SHADE_GROUP_SIZE 64
 
+// The shading kernel's specialization constant (constant_id 0): what a frame
+// needs of it. A pipeline per combination, so that unused code costs nothing.
+#define SHADE_FEATURE_SHADOWS 1u
+#define SHADE_FEATURE_MAPS 2u
+#define SHADE_FEATURE_COUNT 4u
+
 
 #define TONEMAP_CLAMP 0u
 #define TONEMAP_REINHARD 1u
