@@ -35,7 +35,8 @@ struct ViewFlags {
   CLI::Option *eye_opt, *target_opt, *up_opt, *fovy_opt, *near_opt, *far_opt, *width_opt, *height_opt;
 
   void add(CLI::App* app, RenderOptions& o) {
-    app->add_option("scene", o.scene, "the scene (.json) or mesh (.obj)")->required();
+    app->add_option("scene", o.scene, "the scene (.json), a mesh (.obj) or a glTF file (.gltf, .glb)")->required();
+    app->add_option("--camera", o.camera_name, "a camera of a glTF file, by name or index");
     app->add_option("-o,--output", o.output, "output PNG (default out.png)");
     width_opt = app->add_option("--width", width, "image width in pixels (default: the scene's, or 800)");
     height_opt = app->add_option("--height", height, "image height in pixels (default: the scene's, or 600)");

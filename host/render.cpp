@@ -149,6 +149,20 @@ static void check_textures(const Scene& scene, const Frame& f, const Gpu* gpu) {
 
 int device_limit(const Gpu* gpu) { return gpu ? int(gpu->max_image_dimension()) : kCpuMaxDimension; }
 
+// --camera NAME or INDEX among the cameras the scene's file brings.
+static CameraSpec named_camera(const Scene& scene, const std::string& name) {
+  for (const NamedCamera& c : scene.cameras)
+    if (c.name == name) return c.spec;
+  if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos && name.size() < 9 &&
+      std::stoul(name) < scene.cameras.size())
+    return scene.cameras[std::stoul(name)].spec;
+  std::string list;
+  for (size_t i = 0; i < scene.cameras.size(); ++i)
+    list += (i ? ", " : "") + std::to_string(i) + (scene.cameras[i].name.empty() ? "" : " '" + scene.cameras[i].name + "'");
+  throw std::invalid_argument("--camera " + name + ": " +
+                              (list.empty() ? "the scene brings no cameras" : "not one of the scene's cameras (" + list + ")"));
+}
+
 FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
   if ((o.width && *o.width <= 0) || (o.height && *o.height <= 0))
     throw std::invalid_argument("--width/--height must be positive (got " +
@@ -171,8 +185,8 @@ FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
   if (o.shadows) settings.shadows.enabled = *o.shadows;
   settings.line_color = o.line_color.value_or(scene.line_color);
   settings.line_width = o.line_width.value_or(scene.line_width);
-  settings.camera = resolve_camera(scene.camera, o.camera, bounds,
-                                   double(settings.width) / double(settings.height));
+  settings.camera = resolve_camera(o.camera_name.empty() ? scene.camera : named_camera(scene, o.camera_name),
+                                   o.camera, bounds, double(settings.width) / double(settings.height));
   settings.materials.clear();
   for (auto& d : scene.materials) settings.materials.push_back(d.m);
   settings.lights = scene.headlight ? headlight(settings.camera) : scene.lights;

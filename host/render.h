@@ -19,6 +19,7 @@ struct RenderOptions {
   std::string output = "out.png";
   std::optional<int> width, height;
   CameraSpec camera;
+  std::string camera_name;  // --camera: one of the scene's named cameras (glTF)
   std::optional<Shading> shading;
   std::optional<Cull> cull;
   std::optional<float> exposure;

@@ -8,10 +8,21 @@ namespace vks {
 Scene load_scene(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".json") return load_scene_json(path);
-  if (ext != ".obj")
-    throw std::invalid_argument(path + ": unsupported scene type (vkscan reads .json scenes and .obj meshes)");
   Scene s;
   s.path = path;
+  if (ext == ".gltf" || ext == ".glb") {
+    // The file's lights with a little ambient light (glTF has none), or the headlight.
+    GltfImport g = load_gltf(path, s.materials, *s.textures);
+    s.meshes.push_back(std::move(g.mesh));
+    s.cameras = std::move(g.cameras);
+    s.headlight = g.lights.empty();
+    if (!s.headlight) s.lights.push_back(Light{LIGHT_AMBIENT, 0.1f, 0.1f, 0.1f});
+    s.lights.insert(s.lights.end(), g.lights.begin(), g.lights.end());
+    return s;
+  }
+  if (ext != ".obj")
+    throw std::invalid_argument(path + ": unsupported scene type (vkscan reads .json scenes, .obj meshes and "
+                                "glTF .gltf/.glb files)");
   s.meshes.push_back(load_obj(path, s.materials, 0, 40.0f, s.textures.get()));
   s.headlight = true;
   return s;

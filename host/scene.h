@@ -38,6 +38,12 @@ struct RadiositySettings {
   float tolerance = 0.01f;
 };
 
+// A camera a file brings (glTF), by name, as camera settings in the scene's space.
+struct NamedCamera {
+  std::string name;
+  CameraSpec spec;
+};
+
 struct Scene {
   std::string path;
   CameraSpec camera;
@@ -54,6 +60,7 @@ struct Scene {
   std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
   std::vector<Light> lights;
   bool headlight = false;  // a bare mesh: lit from the camera once it is known
+  std::vector<NamedCamera> cameras;  // a bare glTF file's, for --camera NAME|INDEX
   std::vector<Mesh> meshes;
   std::shared_ptr<TextureSet> textures = std::make_shared<TextureSet>();
   int max_anisotropy = 1;  // render.texture_filter: "trilinear" (1) or "anisotropic" (8)
@@ -73,6 +80,18 @@ Scene load_scene_json(const std::string& path);
 // unit) load into `textures` where given.
 Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint32_t fallback,
               float crease_degrees = 40.0f, TextureSet* textures = nullptr);
+
+// glTF 2.0 (.gltf, .glb): the default scene's nodes flattened into one mesh
+// (node transforms applied, mirrored nodes' winding flipped, missing normals
+// made flat as the specification asks), its materials appended to
+// `materials` (metallic-roughness mapped onto Phong, README), its base color
+// textures added to `textures`, KHR_lights_punctual lights and the cameras.
+struct GltfImport {
+  Mesh mesh;
+  std::vector<Light> lights;
+  std::vector<NamedCamera> cameras;
+};
+GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures);
 
 // The headlight of a bare mesh: ambient 0.1 and a directional light along the view.
 std::vector<Light> headlight(const Camera& camera);

@@ -160,7 +160,10 @@ Mesh read_object(Obj o, Scene& s, const std::filesystem::path& folder) {
     if (file.is_relative()) file = folder / file;
     float crease = o.number("crease_angle", 40, 0, 180);
     try {
-      m = load_obj(file.string(), s.materials, material.value_or(0), crease, s.textures.get());
+      if (file.extension() == ".gltf" || file.extension() == ".glb")  // geometry and materials only
+        m = load_gltf(file.string(), s.materials, *s.textures).mesh;
+      else
+        m = load_obj(file.string(), s.materials, material.value_or(0), crease, s.textures.get());
     } catch (const std::exception& e) {
       o.fail(o.sub("mesh"), e.what());
     }

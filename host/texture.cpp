@@ -108,10 +108,15 @@ uint32_t add_texture(TextureSet& set, int width, int height, const std::vector<g
   return uint32_t(set.infos.size());
 }
 
-uint32_t add_texture(TextureSet& set, const std::string& path, TextureKind kind, uint address) {
-  const std::string key = texture_key(path, kind, address);
+uint32_t find_texture(const TextureSet& set, const std::string& name, TextureKind kind, uint address) {
+  const std::string key = texture_key(name, kind, address);
   for (size_t i = 0; i < set.keys.size(); ++i)
     if (set.keys[i] == key) return uint32_t(i + 1);
+  return 0;
+}
+
+uint32_t add_texture(TextureSet& set, const std::string& path, TextureKind kind, uint address) {
+  if (uint32_t found = find_texture(set, path, kind, address)) return found;
   int w = 0, h = 0, channels = 0;
   if (!stbi_info(path.c_str(), &w, &h, &channels)) {
     FILE* probe = std::fopen(path.c_str(), "rb");

@@ -31,6 +31,9 @@ uint32_t add_texture(TextureSet& set, const std::string& path, TextureKind kind,
 uint32_t add_texture(TextureSet& set, int width, int height, const std::vector<glm::vec4>& linear,
                      TextureKind kind, uint address, const std::string& name);
 
+// 1 + the index of a texture already added under that name, kind and address mode, or 0.
+uint32_t find_texture(const TextureSet& set, const std::string& name, TextureKind kind, uint address);
+
 // The mip chain of an image, each level the exact area average of the one
 // above it (a box filter whose footprint is a texel of the smaller level, so
 // that odd sizes weigh the shared texels by their overlap).
