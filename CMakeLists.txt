@@ -17,6 +17,7 @@ find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(tinyexr REQUIRED)
 find_program(GLSLANG glslangValidator REQUIRED)
 
 # Kernels: GLSL -> SPIR-V words (glslang's -x: a comma-separated list) that
@@ -48,7 +49,7 @@ add_library(vkscan_core STATIC
   host/vk/gpu_renderer.cpp host/vk/kernel.cpp host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})
 target_include_directories(vkscan_core PUBLIC host PRIVATE ${SPIRV_DIR})
-target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tinyexr::tinyexr
                       CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(vkscan host/main.cpp)

@@ -16,6 +16,10 @@ void check_aov_name(const std::string& name, const std::string& path);
 // std::invalid_argument if that light has no shadow map in `frame`.
 size_t shadow_light(const std::string& name, const std::string& path, const Frame& frame);
 
+// The picture: a .png of the 8-bit sRGB image, or an .exr of the linear color
+// times the exposure (HDR: no tone map, no clamp).
+void write_image(const std::string& path, const FrameImages& images, float exposure);
+
 void write_aov(const std::string& name, const std::string& path, const Frame& frame, const FrameImages& images);
 
 }  // namespace vks

@@ -1,5 +1,5 @@
 // `vkscan diff A B`: per-pixel difference statistics of two images (PNG as
-// 8-bit values, PFM as floats), for golden-image checks in CI: the exit code
+// 8-bit values, PFM and EXR as floats), for golden-image checks in CI: the exit code
 // is 1 when more than --max-fraction of the values differ by more than
 // --tolerance, and --heatmap writes |A - B| as a picture.
 #include <cmath>
@@ -21,6 +21,8 @@ PfmImage read_any(const std::string& path) {
   PfmImage im;
   if (ext == ".pfm") {
     im = read_pfm(path);
+  } else if (ext == ".exr") {
+    im = read_exr(path);
   } else if (ext == ".png") {
     int n = 0;
     unsigned char* data = stbi_load(path.c_str(), &im.width, &im.height, &n, 3);
@@ -30,7 +32,7 @@ PfmImage read_any(const std::string& path) {
     for (float& v : im.pixels) v /= 255.0f;
     stbi_image_free(data);
   } else {
-    throw std::invalid_argument(path + ": diff reads .png and .pfm images");
+    throw std::invalid_argument(path + ": diff reads .png, .pfm and .exr images");
   }
   if (im.channels == 1) {  // grey to RGB, so that any two images compare
     std::vector<float> rgb;

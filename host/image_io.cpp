@@ -1,6 +1,7 @@
 #include "image_io.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_FAILURE_USERMSG
 #include <stb/stb_image.h>
+#include <tinyexr.h>
 
 namespace vks {
 namespace {
@@ -58,6 +60,33 @@ void write_pfm(const std::string& path, int width, int height, int channels,
                 std::streamsize(sizeof(float)) * width * channels);
     return bool(out.flush());
   });
+}
+
+void write_exr(const std::string& path, int width, int height, int channels, const std::vector<float>& pixels) {
+  write_atomically(path, [&](const std::string& temp) {
+    const char* err = nullptr;
+    if (SaveEXR(pixels.data(), width, height, channels, 0, temp.c_str(), &err) == TINYEXR_SUCCESS) return true;
+    std::string why = err ? err : "cannot write";
+    FreeEXRErrorMessage(err);
+    throw std::runtime_error(path + ": " + why);
+  });
+}
+
+PfmImage read_exr(const std::string& path) {
+  float* rgba = nullptr;
+  const char* err = nullptr;
+  PfmImage im;
+  if (LoadEXR(&rgba, &im.width, &im.height, path.c_str(), &err) != TINYEXR_SUCCESS) {
+    std::string why = err ? err : "cannot read";
+    FreeEXRErrorMessage(err);
+    throw std::runtime_error(path + ": " + why);
+  }
+  im.channels = 3;
+  im.pixels.resize(size_t(im.width) * im.height * 3);
+  for (size_t p = 0; p < size_t(im.width) * im.height; ++p)
+    for (int k = 0; k < 3; ++k) im.pixels[p * 3 + k] = rgba[p * 4 + k];
+  std::free(rgba);
+  return im;
 }
 
 PfmImage read_pfm(const std::string& path) {

@@ -15,10 +15,15 @@ void write_png(const std::string& path, int width, int height, const std::vector
 void write_pfm(const std::string& path, int width, int height, int channels,
                const std::vector<float>& pixels);
 
+// Linear floats (`channels` 1 or 3, row 0 at the top) -> OpenEXR (32-bit float
+// channels, ZIP compressed) through tinyexr.
+void write_exr(const std::string& path, int width, int height, int channels, const std::vector<float>& pixels);
+
 struct PfmImage {
   int width = 0, height = 0, channels = 0;
   std::vector<float> pixels;  // row 0 at the top
 };
 PfmImage read_pfm(const std::string& path);
+PfmImage read_exr(const std::string& path);  // RGB (alpha dropped), row 0 at the top
 
 }  // namespace vks

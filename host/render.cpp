@@ -209,11 +209,11 @@ void dump_spirv(const std::string& folder) {
 }
 
 int run_render(const RenderOptions& o) {
-  check_output("-o", o.output, {".png"});
+  check_output("-o", o.output, {".png", ".exr"});
   if (!o.dump_spirv.empty()) dump_spirv(o.dump_spirv);
   for (auto& [name, path] : o.aovs) {
     check_aov_name(name, path);
-    check_output("--aov " + name + "=", path, {".pfm", ".png"});
+    check_output("--aov " + name + "=", path, {".pfm", ".png", ".exr"});
   }
 
   auto t0 = std::chrono::steady_clock::now();
@@ -236,7 +236,7 @@ int run_render(const RenderOptions& o) {
   }
   FrameImages images = gpu ? GpuRenderer(*gpu).render(frame, aovs, shadow_maps) : render_cpu(frame, aovs);
 
-  write_png(o.output, images.width, images.height, images.rgba8);
+  write_image(o.output, images, frame.exposure);
   for (auto& [name, path] : o.aovs) write_aov(name, path, frame, images);
   if (o.stats)
     print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, load_ms);

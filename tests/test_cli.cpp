@@ -293,6 +293,20 @@ TEST_F(Cli, DumpSpirvWritesEveryModule) {
   expect_error(obj + " --dump-spirv " + (dir / "nowhere").string(), "--dump-spirv");
 }
 
+TEST_F(Cli, ExrHoldsTheHdrColorAndAovs) {
+  // -o x.exr is the linear color times 2^EV (no tone map): twice --aov color at +1 EV.
+  std::string exr = (dir / "c.exr").string(), pfm = (dir / "c.pfm").string(), dz = (dir / "d.exr").string(),
+              dp = (dir / "d.pfm").string();
+  Outcome r = run("render " VKSCAN_SCENES "/showcase.json -o " + exr + " --exposure 1 --width 96 --height 54 "
+                  "--backend cpu --aov color=" + pfm + " --aov depth=" + dz + " --aov depth=" + dp);
+  ASSERT_EQ(r.code, 0) << r.output;
+  PfmImage e = read_exr(exr), c = read_pfm(pfm), z = read_exr(dz), zp = read_pfm(dp);
+  ASSERT_EQ(e.pixels.size(), c.pixels.size());
+  for (size_t i = 0; i < c.pixels.size(); ++i) ASSERT_EQ(e.pixels[i], 2 * c.pixels[i]) << i;
+  for (size_t i = 0; i < zp.pixels.size(); ++i) ASSERT_EQ(z.pixels[3 * i], zp.pixels[i]) << i;
+  EXPECT_EQ(run("diff " + exr + " " + exr).code, 0);
+}
+
 TEST_F(Cli, BadOutputNamesTheFile) {
   std::string obj = write("quad.obj", kQuad);
   Outcome r = run("render " + obj + " -o " + (dir / "out.jpg").string());
