@@ -18,6 +18,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(tinyexr REQUIRED)
+find_package(glslang REQUIRED)
 find_program(GLSLANG glslangValidator REQUIRED)
 
 # Kernels: GLSL -> SPIR-V words (glslang's -x: a comma-separated list) that
@@ -42,14 +43,16 @@ endforeach()
 
 add_library(vkscan_core STATIC
   host/bench.cpp host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/diff.cpp host/frame.cpp
-  host/aovs.cpp host/gltf.cpp host/image_io.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp
+  host/aovs.cpp host/gltf.cpp host/image_io.cpp host/shader_compiler.cpp host/watch.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp
   host/hemicube.cpp host/patches.cpp host/radiosity.cpp host/radiosity_run.cpp host/scene.cpp
   host/scene_json.cpp host/scene_objects.cpp host/setup.cpp host/shadows.cpp host/wireframe.cpp
   host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/graphics_peer.cpp
   host/vk/gpu_renderer.cpp host/vk/kernel.cpp host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})
 target_include_directories(vkscan_core PUBLIC host PRIVATE ${SPIRV_DIR})
+target_compile_definitions(vkscan_core PRIVATE VKSCAN_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
 target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tinyexr::tinyexr
+                      glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
                       CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(vkscan host/main.cpp)

@@ -51,6 +51,7 @@ int run_bench(const Command& c) {
   const RenderOptions& o = c.view;
   const Scene scene = load_scene(o.scene);
   const FrameSettings settings = frame_settings(o, scene);
+  use_runtime_shaders(o);
   Gpu gpu(GpuOptions{o.device, o.validation});
   check_size(settings, device_limit(&gpu));
   const int frames = c.bench_frames;

@@ -53,6 +53,8 @@ struct ViewFlags {
         ->check(CLI::IsMember({"gpu", "cpu"}));
     app->add_option("--device", o.device, "Vulkan device index (default: the best one)")
         ->check(CLI::NonNegativeNumber);
+    app->add_option("--shaders", o.shaders, "compile the kernels found in DIR (raster.comp, shade.comp, ...) at start-up");
+    app->add_option("-D,--define", o.defines, "a define NAME=VALUE for the --shaders kernels");
   }
 
   void apply(RenderOptions& o) const {
@@ -108,6 +110,7 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
                           ->check(CLI::Range(1, 64));
   render->add_option("--aov", aovs, "extra output NAME=FILE (depth, ids, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
   render->add_flag("--stats", o.stats, "print per-stage counts and times");
+  render->add_flag("--watch", o.watch, "render again whenever the scene or a --shaders file changes");
   render->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");
   render->add_flag("--json", o.json, "with --stats: one JSON object");
 

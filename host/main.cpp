@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     if (command.kind == vks::Command::Kind::bench) return vks::run_bench(command);
     if (command.kind == vks::Command::Kind::devices) return vks::run_devices();
     if (command.kind == vks::Command::Kind::diff) return vks::run_diff(command);
-    return vks::run_render(command.view);
+    return command.view.watch ? vks::watch_render(command.view) : vks::run_render(command.view);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "vkscan: error: %s\n", e.what());
     return 2;

@@ -187,6 +187,7 @@ int run_radiosity_command(const Command& c) {
   o.gpu = v.backend == Backend::gpu;
   o.device = v.device;
   o.validation = v.validation;
+  use_runtime_shaders(v);
   return run_radiosity(o, scene);
 }
 

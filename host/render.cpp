@@ -13,6 +13,7 @@
 #include "cpu_reference.h"
 #include "aovs.h"
 #include "image_io.h"
+#include "shader_compiler.h"
 #include "vk/gpu.h"
 #include "vk/spirv.h"
 
@@ -208,6 +209,19 @@ void dump_spirv(const std::string& folder) {
   }
 }
 
+void use_runtime_shaders(const RenderOptions& o) {
+  if (o.shaders.empty()) {
+    if (!o.defines.empty()) throw std::invalid_argument("-D " + o.defines[0] + ": defines need --shaders DIR");
+    return;
+  }
+  for (const std::string& d : o.defines)
+    if (d.empty() || d[0] == '=' || d.find_first_of(" \t\n") != std::string::npos)
+      throw std::invalid_argument("-D " + d + ": expected NAME or NAME=VALUE");
+  if (o.backend == Backend::cpu)
+    std::fprintf(stderr, "vkscan: warning: --shaders changes the GPU kernels; --backend cpu runs the reference\n");
+  load_runtime_shaders(o.shaders, o.defines);
+}
+
 int run_render(const RenderOptions& o) {
   check_output("-o", o.output, {".png", ".exr"});
   if (!o.dump_spirv.empty()) dump_spirv(o.dump_spirv);
@@ -224,6 +238,7 @@ int run_render(const RenderOptions& o) {
   FrameSettings settings = frame_settings(o, scene);
 
   std::unique_ptr<Gpu> gpu;
+  use_runtime_shaders(o);
   if (o.backend == Backend::gpu) gpu = std::make_unique<Gpu>(GpuOptions{o.device, o.validation});
   check_size(settings, device_limit(gpu.get()));
 

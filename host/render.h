@@ -32,10 +32,17 @@ struct RenderOptions {
   Backend backend = Backend::gpu;
   int device = -1;
   bool stats = false, json = false;
+  bool watch = false;       // --watch
   bool validation = false;  // VKSCAN_VALIDATION=1: fail on any validation message
   std::vector<std::pair<std::string, std::string>> aovs;  // name, file
   std::string dump_spirv;   // a folder for the kernels' SPIR-V (and disassembly)
+  std::string shaders;      // --shaders: a folder of kernels compiled at start-up
+  std::vector<std::string> defines;  // -D NAME=VALUE for them
 };
+
+// --shaders and -D: compiles the folder's kernels for this process (see
+// shader_compiler.h). Throws std::invalid_argument for -D without --shaders.
+void use_runtime_shaders(const RenderOptions& o);
 
 // The camera: a default that frames `bounds`, overridden part by part by the
 // scene's camera and then by the command line's. Throws std::invalid_argument.
@@ -58,5 +65,8 @@ void check_output(const std::string& what, const std::string& path,
 // Renders and writes every requested file; returns the process exit code.
 // Throws std::invalid_argument for bad options, std::runtime_error otherwise.
 int run_render(const RenderOptions& o);
+
+// run_render again whenever the scene or a --shaders file changes; never returns.
+int watch_render(const RenderOptions& o);
 
 }  // namespace vks

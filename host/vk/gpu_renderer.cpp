@@ -5,7 +5,7 @@
 #include "vk/gpu.h"
 #include "vk/kernel.h"
 #include "vk/spirv.h"
-#include "../shaders/shared/hemicube.h"
+#include "kernels.h"
 
 namespace vks {
 
@@ -42,22 +42,17 @@ const Kernel& GpuRenderer::shade_kernel(const Frame& f) {
   Kernel& k = k_->shade[features];
   if (!k.pipeline) {
     const uint32_t constants[] = {features};
-    k = create_kernel(gpu_.context(), "shade", spirv::shade(), SHADE_BINDING_COUNT, sizeof(ShadePush),
-                      SHADE_GROUP_SIZE, constants);
+    k = create_kernel(gpu_.context(), kKernels[kShade], constants);
   }
   return k;
 }
 
 GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) {
   Context& ctx = gpu.context();
-  k_->raster = create_kernel(ctx, "raster", spirv::raster(), RASTER_BINDING_COUNT,
-                             sizeof(RasterPush), RASTER_GROUP_SIZE);
-  k_->lines = create_kernel(ctx, "raster_lines", spirv::raster_lines(), LINES_BINDING_COUNT,
-                            sizeof(LinePush), LINES_GROUP_SIZE);
-  k_->hemicube = create_kernel(ctx, "hemicube_sum", spirv::hemicube_sum(), HEMICUBE_BINDING_COUNT,
-                               sizeof(HemicubePush), HEMICUBE_GROUP_SIZE);
-  k_->corners = create_kernel(ctx, "light_corners", spirv::light_corners(), CORNERS_BINDING_COUNT,
-                              sizeof(CornersPush), SHADE_GROUP_SIZE);
+  k_->raster = create_kernel(ctx, kKernels[kRaster]);
+  k_->lines = create_kernel(ctx, kKernels[kRasterLines]);
+  k_->hemicube = create_kernel(ctx, kKernels[kHemicubeSum]);
+  k_->corners = create_kernel(ctx, kKernels[kLightCorners]);
 }
 
 GpuRenderer::~GpuRenderer() {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "vk/check.h"
+#include "vk/spirv.h"
 
 namespace vks {
 
@@ -52,6 +53,12 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
   vkDestroyShaderModule(ctx.device, module, nullptr);
   VK_CHECK(r);
   return k;
+}
+
+Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants) {
+  std::string name = spec.file;
+  name = name.substr(0, name.find('.'));
+  return create_kernel(ctx, name, spirv::compute(spec.file), spec.bindings, spec.push_size, spec.group_size, constants);
 }
 
 void destroy_kernel(Context& ctx, Kernel& k) {

@@ -10,6 +10,7 @@
 
 #include "vk/buffer.h"
 #include "vk/context.h"
+#include "kernels.h"
 
 namespace vks {
 
@@ -29,6 +30,8 @@ struct Kernel {
 Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
                      uint32_t bindings, uint32_t push_size, uint32_t group_size,
                      std::span<const uint32_t> constants = {});
+// The kernel `spec` names, from spirv::compute(spec.file).
+Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants = {});
 void destroy_kernel(Context& ctx, Kernel& k);
 
 // Records one dispatch of `invocations` threads (spread over a 2D grid of groups

@@ -1,5 +1,8 @@
 #include "vk/spirv.h"
 
+#include <map>
+#include <stdexcept>
+
 namespace vks::spirv {
 namespace {
 // Each .inc is glslangValidator's "-x" output: the words as a comma-separated list.
@@ -30,7 +33,20 @@ const uint32_t peer_vert_words[] = {
 const uint32_t peer_frag_words[] = {
 #include "peer.frag.inc"
 };
+std::map<std::string, std::vector<uint32_t>>& runtime() {
+  static std::map<std::string, std::vector<uint32_t>> modules;
+  return modules;
+}
 }  // namespace
+
+void use_runtime(const std::string& file, std::vector<uint32_t> words) { runtime()[file] = std::move(words); }
+
+std::span<const uint32_t> compute(const std::string& file) {
+  if (auto it = runtime().find(file); it != runtime().end()) return it->second;
+  for (auto& [name, words] : all())
+    if (name == file + ".spv") return words;
+  throw std::logic_error("no kernel " + file);
+}
 
 std::span<const uint32_t> raster() { return raster_words; }
 std::span<const uint32_t> raster_lines() { return raster_lines_words; }

@@ -8,6 +8,12 @@
 #include <vector>
 
 namespace vks::spirv {
+// A compute kernel by its file name (raster.comp, ...): the module loaded at
+// start-up from a --shaders folder if there is one, else the embedded one.
+std::span<const uint32_t> compute(const std::string& file);
+// Replaces the embedded module of `file` for the rest of the process.
+void use_runtime(const std::string& file, std::vector<uint32_t> words);
+
 // Every embedded module with a file name (raster.comp.spv, ...).
 std::vector<std::pair<std::string, std::span<const uint32_t>>> all();
 std::span<const uint32_t> raster();
