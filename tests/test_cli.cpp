@@ -107,7 +107,7 @@ TEST_F(Cli, BadFlagsNameTheFlag) {
   expect_error(obj + " --width abc", "--width");
   expect_error(obj + " --cull sideways", "--cull");
   expect_error(obj + " --aov normals=" + (dir / "n.pfm").string(), "unknown AOV");
-  expect_error(obj + " --aov depth=" + (dir / "d.exr").string(), "file type");
+  expect_error(obj + " --aov depth=" + (dir / "d.tiff").string(), "file type");
   expect_error(obj + " --aov depth=" + (dir / "nowhere/d.pfm").string(), "does not exist");
   expect_error(obj + " --device 99", "--device 99");
 }
@@ -271,7 +271,7 @@ TEST_F(Cli, DiffComparesImagesForGoldenChecks) {
   EXPECT_NE(size.output.find("is 40x30"), std::string::npos) << size.output;
   Outcome kind = run("diff " + a + " " + obj);
   EXPECT_NE(kind.code, 0);
-  EXPECT_NE(kind.output.find("diff reads .png and .pfm"), std::string::npos) << kind.output;
+  EXPECT_NE(kind.output.find("diff reads .png, .pfm and .exr"), std::string::npos) << kind.output;
 }
 
 TEST_F(Cli, DumpSpirvWritesEveryModule) {
