@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -32,14 +33,19 @@ Stats stats_of(std::vector<double> v) {
   return s;
 }
 
+// Times `frames` calls of frame(); on a terminal a progress line on stderr
+// (what, frame k of K, the last time), nothing when stderr is a pipe or file.
 template <class F>
-std::vector<double> time_frames(int frames, F&& frame) {
+std::vector<double> time_frames(const char* what, int frames, F&& frame) {
+  static const bool tty = ::isatty(2);
   std::vector<double> ms;
   for (int i = 0; i < frames; ++i) {
     auto t = Clock::now();
     frame();
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+    if (tty) std::fprintf(stderr, "\r%-9s frame %d / %d  %.1f ms   ", what, i + 1, frames, ms.back());
   }
+  if (tty) std::fprintf(stderr, "\r%60s\r", "");
   return ms;
 }
 
@@ -71,7 +77,7 @@ int run_bench(const Command& c) {
   auto prepared = renderer.prepare(frame, false, false);  // the image only, as a real frame
   std::map<std::string, std::vector<double>> stages;
   for (int i = 0; i < 2; ++i) renderer.run(*prepared);  // warm-up
-  std::vector<double> compute = time_frames(frames, [&] {
+  std::vector<double> compute = time_frames("compute", frames, [&] {
     for (auto& st : renderer.run(*prepared)) stages[st.name].push_back(st.ms);
   });
   const FrameImages ours = renderer.read(*prepared);
@@ -81,7 +87,7 @@ int run_bench(const Command& c) {
   if (c.bench_baseline == "graphics") {
     GraphicsBaseline g(gpu, frame);
     for (int i = 0; i < 2; ++i) g.run();
-    baseline = time_frames(frames, [&] { g.run(); });
+    baseline = time_frames("graphics", frames, [&] { g.run(); });
     std::vector<uint32_t> theirs = g.image();
     size_t same = 0;
     for (size_t p = 0; p < theirs.size(); ++p) {
@@ -92,7 +98,7 @@ int run_bench(const Command& c) {
     }
     match = double(same) / double(theirs.size());
   } else if (c.bench_baseline == "cpu") {
-    baseline = time_frames(std::min(frames, 3), [&] { render_cpu(frame); });
+    baseline = time_frames("cpu", std::min(frames, 3), [&] { render_cpu(frame); });
   }
 
   const Stats cs = stats_of(compute), bs = stats_of(baseline), hs = stats_of(host_total);
