@@ -47,7 +47,7 @@ std::vector<uint32_t> raster_lines(const Frame& f, const std::vector<uint64_t>& 
           uint id = key_id(zbuf[p]);
           if (!line_visible(z, zbuf[p], id ? f.tri_faces[id - 1] : 0u, f.edges[s.edge])) continue;
         }
-        lbuf[p] = 1;
+        lbuf[p] = std::max(lbuf[p], s.value);
       }
     }
   }
@@ -90,7 +90,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
 
   auto tl = Clock::now();
   std::vector<uint32_t> lbuf;
-  if (f.wireframe != Wireframe::off) lbuf = raster_lines(f, out.zbuf);
+  if (!f.segs.empty()) lbuf = raster_lines(f, out.zbuf);
   out.lines = lbuf;
   double t_lines = ms_since(tl);
 
@@ -152,7 +152,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
       }
       if (aovs) out.aovs[p] = AovTexel{nf.x, nf.y, nf.z, m.odr, m.odg, m.odb};
     }
-    if (!lbuf.empty() && lbuf[p]) c = f.line_color;
+    if (!lbuf.empty() && lbuf[p]) c = lbuf[p] == LINE_EDGE ? f.line_color : albedo(f.materials[lbuf[p] - LINE_MATERIAL]);
     out.color[p] = glm::vec4(c, 1.0f);
     out.rgba8[p] = pack_srgb8(tone_map(c, f.exposure, f.tonemap));
   }

@@ -171,6 +171,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
     const bool cull = s.cull == Cull::back && mesh.cull;
     if (s.wireframe != Wireframe::off)
       add_edges(mesh, world, world_n, clip, cull, eye_npc, first_face, f);
+    if (!mesh.lines.empty() && !s.raster_only) add_line_primitives(mesh, clip, f);
     first_face += faces;
     auto t2 = Clock::now();
     t_cull += std::chrono::duration<double, std::milli>(t1 - t0).count();

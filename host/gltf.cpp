@@ -1,6 +1,7 @@
 // glTF 2.0 (.gltf, .glb) through Debian's tinygltf: the default scene's node
 // tree flattened into one mesh in the file's coordinates, its materials mapped
-// onto the seed's Phong model, KHR_lights_punctual lights and the cameras.
+// onto the seed's Phong model, points and lines as the mesh's line
+// primitives, KHR_lights_punctual lights and the cameras.
 // Every message names the file and the glTF JSON path of what is wrong.
 #include <cctype>
 #include <cmath>
@@ -192,7 +193,7 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
   GltfImport out;
   Mesh& mesh = out.mesh;
   mesh.name = path;
-  bool any_uv = false, used_white = false, skipped = false;
+  bool any_uv = false, used_white = false;
   std::vector<int> on_path;
   std::function<void(int, const glm::mat4&)> visit = [&](int index, const glm::mat4& parent) {
     const std::string at = "/nodes/" + std::to_string(index);
@@ -232,13 +233,8 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
       for (size_t pi = 0; pi < prims.size(); ++pi) {
         const tinygltf::Primitive& p = prims[pi];
         const std::string pat = "/meshes/" + std::to_string(node.mesh) + "/primitives/" + std::to_string(pi);
-        if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-            p.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-          std::fprintf(stderr, "vkscan: warning: %s: %s: points and lines are not drawn (mode %d)\n", path.c_str(),
-                       pat.c_str(), p.mode);
-          skipped = true;
-          continue;
-        }
+        if (p.mode < TINYGLTF_MODE_POINTS || p.mode > TINYGLTF_MODE_TRIANGLE_FAN)
+          r.fail(pat + "/mode", "unknown primitive mode " + std::to_string(p.mode));
         auto attr = [&](const char* name) { auto it = p.attributes.find(name); return it == p.attributes.end() ? -1 : it->second; };
         if (attr("POSITION") < 0) r.fail(pat, "no POSITION attribute");
         std::vector<float> pos = r.floats(attr("POSITION"), 3, pat + "/attributes/POSITION");
@@ -255,13 +251,32 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
           if (idx[k] < 0 || size_t(idx[k]) >= count) r.fail(pat + "/indices", "index " + std::to_string(size_t(idx[k])) + " out of range (" + std::to_string(count) + " vertices)");
           return unsigned(idx[k]);
         };
+        uint32_t material = p.material >= 0 && size_t(p.material) < model.materials.size() ? first + uint32_t(p.material) : fallback;
+        used_white |= material == fallback;
+        if (p.mode <= TINYGLTF_MODE_LINE_STRIP) {  // points, lines, line loops and strips: lines of the mesh
+          const unsigned base = unsigned(mesh.positions.size());
+          for (size_t i = 0; i < count; ++i) {
+            mesh.positions.push_back(glm::vec3(world * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1)));
+            mesh.normals.push_back(glm::vec3(0.0f));
+            mesh.uvs.push_back(glm::vec2(0.0f));
+          }
+          auto line = [&](size_t a, size_t b) {
+            mesh.lines.push_back(glm::uvec2(base + at_i(a), base + at_i(b)));
+            mesh.line_materials.push_back(material);
+          };
+          const size_t n = idx.size();
+          if (p.mode == TINYGLTF_MODE_POINTS) for (size_t k = 0; k < n; ++k) line(k, k);
+          if (p.mode == TINYGLTF_MODE_LINE) for (size_t k = 0; k + 1 < n; k += 2) line(k, k + 1);
+          if (p.mode == TINYGLTF_MODE_LINE_STRIP || p.mode == TINYGLTF_MODE_LINE_LOOP)
+            for (size_t k = 0; k + 1 < n; ++k) line(k, k + 1);
+          if (p.mode == TINYGLTF_MODE_LINE_LOOP && n > 2) line(n - 1, 0);
+          continue;
+        }
         for (size_t k = 0; k + 2 < idx.size(); k += p.mode == TINYGLTF_MODE_TRIANGLES ? 3 : 1) {
           if (p.mode == TINYGLTF_MODE_TRIANGLE_FAN) tris.push_back({at_i(0), at_i(k + 1), at_i(k + 2)});
           else if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP && k % 2) tris.push_back({at_i(k + 1), at_i(k), at_i(k + 2)});
           else tris.push_back({at_i(k), at_i(k + 1), at_i(k + 2)});
         }
-        uint32_t material = p.material >= 0 && size_t(p.material) < model.materials.size() ? first + uint32_t(p.material) : fallback;
-        used_white |= material == fallback;
         any_uv |= !uv.empty();
         // Without normals glTF asks for flat shading: each triangle its own corners.
         const bool flat = nor.empty();
@@ -313,8 +328,7 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
   for (int n : roots) visit(n, glm::mat4(1.0f));
   if (used_white) materials.push_back(white);
   if (!any_uv) mesh.uvs.clear();
-  if (mesh.triangles.empty())
-    throw std::runtime_error(path + ": no triangles to draw" + (skipped ? " (points and lines are not drawn)" : ""));
+  if (mesh.triangles.empty() && mesh.lines.empty()) throw std::runtime_error(path + ": nothing to draw");
   return out;
 }
 

@@ -26,6 +26,10 @@ struct Mesh {
   uint32_t face_count = 0;
   uint32_t material = 0;                 // index into the scene's materials
   std::vector<uint32_t> tri_materials;   // per triangle (OBJ usemtl), or empty: `material`
+  // Line primitives (glTF): vertex pairs, a point being a vertex paired with
+  // itself, drawn one pixel wide in their material's Od.
+  std::vector<glm::uvec2> lines;
+  std::vector<uint32_t> line_materials;  // per line, or empty: `material`
   glm::mat4 model{1.0f};                 // MC -> WC
   bool cull = true;                      // back-face culling for this object (off: two-sided)
   std::optional<Shading> shading;        // this object's shading mode, else the scene's

@@ -27,7 +27,7 @@ struct Edge {
   bool visible = false;
 };
 
-void add_segment(const glm::dvec4& ca, const glm::dvec4& cb, uint edge, Frame& f) {
+void add_segment(const glm::dvec4& ca, const glm::dvec4& cb, uint edge, uint value, Frame& f) {
   glm::dvec4 a = ca, b = cb;
   if ((outcode(a) & outcode(b) & OUT_VIEW) || !clip_segment(a, b)) return;
   glm::vec4 fa(a), fb(b);  // the precision a vertex shader output has
@@ -39,6 +39,7 @@ void add_segment(const glm::dvec4& ca, const glm::dvec4& cb, uint edge, Frame& f
   s.z0 = float(z0);
   s.dz = da != 0 ? float((z1 - z0) / double(da)) : 0.0f;
   s.edge = edge;
+  s.value = value;
   int first, steps;
   line_range(s, first, steps);
   if (steps == 0) return;
@@ -48,7 +49,34 @@ void add_segment(const glm::dvec4& ca, const glm::dvec4& cb, uint edge, Frame& f
     f.line_jobs.push_back({index, uint(i), uint(std::min(steps - i, LINE_JOB_STEPS))});
 }
 
+// A point primitive: the one pixel that holds it, as a segment of one step
+// (its ends half a subpixel apart around the pixel centre's row).
+void add_point(const glm::dvec4& c, uint edge, uint value, Frame& f) {
+  if (outcode(c) != 0) return;
+  glm::vec4 p(c);
+  LineSeg s{};
+  const int x = snap_x(p.x, p.w, f.width), y = snap_y(p.y, p.w, f.height);
+  const int px = int(floor_div_pos(x, SUBPIXEL_ONE));
+  if (px < 0 || px >= f.width || y < 0 || y >= f.height * SUBPIXEL_ONE) return;
+  s.x0 = px * SUBPIXEL_ONE + SUBPIXEL_HALF, s.x1 = s.x0 + 1, s.y0 = s.y1 = y;
+  s.z0 = p.z / p.w;
+  s.edge = edge, s.value = value;
+  f.line_jobs.push_back({uint(f.segs.size()), 0, 1});
+  f.segs.push_back(s);
+}
+
 }  // namespace
+
+void add_line_primitives(const Mesh& m, const std::vector<glm::dvec4>& clip, Frame& f) {
+  const uint edge = uint(f.edges.size());  // no faces of their own: hidden by any face in front
+  f.edges.push_back({0, 0});
+  for (size_t k = 0; k < m.lines.size(); ++k) {
+    const glm::uvec2 l = m.lines[k];
+    const uint value = LINE_MATERIAL + (m.line_materials.empty() ? m.material : m.line_materials[k]);
+    if (l.x == l.y) add_point(clip[l.x], edge, value, f);
+    else add_segment(clip[l.x], clip[l.y], edge, value, f);
+  }
+}
 
 void add_edges(const Mesh& m, const std::vector<glm::dvec3>& world,
                const std::vector<glm::dvec3>& normals, const std::vector<glm::dvec4>& clip,
@@ -89,7 +117,7 @@ void add_edges(const Mesh& m, const std::vector<glm::dvec3>& world,
     if (!e.visible) continue;
     const uint id = uint(f.edges.size());
     f.edges.push_back({e.face0, e.face1});
-    add_segment(clip[e.a], clip[e.b], id, f);
+    add_segment(clip[e.a], clip[e.b], id, LINE_EDGE, f);
   }
 }
 

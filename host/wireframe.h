@@ -20,4 +20,8 @@ void add_edges(const Mesh& mesh, const std::vector<glm::dvec3>& world,
                const std::vector<glm::dvec3>& normals, const std::vector<glm::dvec4>& clip,
                bool cull, const glm::dvec4& eye_npc, uint first_face, Frame& frame);
 
+// Appends the mesh's line primitives (and points: lines from a vertex to
+// itself) as segments drawn in their material's Od, hidden by faces in front.
+void add_line_primitives(const Mesh& mesh, const std::vector<glm::dvec4>& clip, Frame& frame);
+
 }  // namespace vks

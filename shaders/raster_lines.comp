@@ -12,7 +12,7 @@ layout(std430, binding = LINES_BINDING_JOBS) readonly buffer Jobs { LineJob jobs
 layout(std430, binding = LINES_BINDING_ZBUF) readonly buffer ZBuf { uint64_t zbuf[]; };
 layout(std430, binding = LINES_BINDING_TRI_FACES) readonly buffer TriFaces { uint tri_faces[]; };
 layout(std430, binding = LINES_BINDING_EDGES) readonly buffer Edges { EdgeFaces edges[]; };
-layout(std430, binding = LINES_BINDING_LBUF) writeonly buffer LBuf { uint lbuf[]; };
+layout(std430, binding = LINES_BINDING_LBUF) buffer LBuf { uint lbuf[]; };
 
 layout(push_constant) uniform Push { LinePush pc; };
 
@@ -39,7 +39,7 @@ void main() {
         uint face = id != 0u ? tri_faces[id - 1u] : 0u;
         if (!line_visible(z, solid, face, edges[s.edge])) continue;
       }
-      lbuf[p] = 1u;
+      atomicMax(lbuf[p], s.value);
     }
   }
 }

@@ -79,7 +79,8 @@ void main() {
     }
     aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
   }
-  if ((pc.outputs & SHADE_SHOW_LINES) != 0u && lbuf[p] != 0u) c = vec3(pc.line_r, pc.line_g, pc.line_b);
+  uint line = (pc.outputs & SHADE_SHOW_LINES) != 0u ? lbuf[p] : 0u;
+  if (line != 0u) c = line == LINE_EDGE ? vec3(pc.line_r, pc.line_g, pc.line_b) : albedo(materials[line - LINE_MATERIAL]);
   image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));
   if ((pc.outputs & SHADE_WRITE_COLOR) != 0u) color[p] = vec4(c, 1.0);
   if ((pc.outputs & SHADE_WRITE_AOVS) != 0u) aovs[p] = aov;

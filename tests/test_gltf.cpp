@@ -40,6 +40,7 @@ class Gltf : public Cli {
 // glTF-Asset-Generator's primitive modes: the same unit square as triangles,
 // strips and fans, with and without indices of every width; the square written
 // by hand as an OBJ (white, rough: the glTF default material) looks the same.
+// Its points and lines are the square's outline.
 TEST_F(Gltf, PrimitiveModesMatchTheSquareWrittenByHand) {
   write("square.mtl", "newmtl white\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\n");
   std::string obj = write("square.obj", "mtllib square.mtl\nusemtl white\nv -0.5 -0.5 0\nv 0.5 -0.5 0\n"
@@ -50,11 +51,21 @@ TEST_F(Gltf, PrimitiveModesMatchTheSquareWrittenByHand) {
     const std::string f = MODELS "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_" + std::string(mode) + ".gltf";
     expect_same(render(f, std::string("mode") + mode + ".png"), hand);
   }
-  for (const char* mode : {"00", "01", "02", "03", "07", "08", "09", "10"}) {  // points and lines
-    Outcome r = run("render " MODELS "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_" + std::string(mode) +
-                    ".gltf -o " + out);
-    EXPECT_NE(r.code, 0);
-    EXPECT_NE(r.output.find("points and lines are not drawn"), std::string::npos) << r.output;
+  // Points (1,024 along the outline), lines, loops and strips: the outline of
+  // a quadrilateral, as its edges written by hand and drawn with --wireframe
+  // lines (white, like the default material's Od). Line ends are half open and
+  // a point takes the pixel that holds it, so a few pixels may differ.
+  // The line files' quadrilateral has one corner at (0.5, 0.3).
+  std::string quad = write("quad.obj", "mtllib square.mtl\nusemtl white\nv -0.5 -0.5 0\nv 0.5 -0.5 0\n"
+                                       "v 0.5 0.3 0\nv -0.5 0.5 0\nf 1 2 3 4\n");
+  const std::string quad_edges = render(quad + " --wireframe lines", "quad_edges.png");
+  for (const char* mode : {"00", "01", "02", "03", "07", "08", "09", "10"}) {
+    SCOPED_TRACE(mode);
+    const std::string f = MODELS "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_" + std::string(mode) + ".gltf";
+    // A point takes the pixel that holds it, a line the pixel holding it at
+    // the column's centre: where the outline crosses rows they differ (about 6%).
+    const bool points = std::string(mode) == "00" || std::string(mode) == "07";
+    expect_same(render(f, std::string("mode") + mode + ".png"), quad_edges, points ? 0.002 : 0.0005);
   }
 }
 

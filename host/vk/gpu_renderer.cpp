@@ -86,7 +86,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   Context& ctx = gpu_.context();
   auto p = std::make_shared<Prepared>(ctx, f, aovs, color);
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
-  p->wire = f.wireframe != Wireframe::off;
+  p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = f.needs_corners || !f.given_corners.empty();
   BufferSet& b = p->buffers;
   const uint64_t px = p->pixels;

@@ -19,6 +19,12 @@
 #define LINES_BINDING_COUNT 6
 #define LINES_GROUP_SIZE 64
 
+// Line buffer values (the larger wins a pixel): 0 nothing, LINE_EDGE a
+// wireframe edge (drawn in the line color), LINE_MATERIAL + m a line or point
+// primitive of material m (drawn in its Od, unlit).
+#define LINE_EDGE 1u
+#define LINE_MATERIAL 2u
+
 // Long lines are cut into jobs of at most this many steps.
 #define LINE_JOB_STEPS 512
 
@@ -33,7 +39,7 @@ struct LineSeg {
   float z0;            // reversed depth at (x0, y0)
   float dz;            // depth change per subpixel unit along the major axis
   uint edge;           // index into the edge records
-  uint pad;
+  uint value;          // what the line buffer gets: LINE_EDGE, or LINE_MATERIAL + a material
 };
 SHARED_STRUCT(LineSeg, 32);
 

@@ -6,6 +6,7 @@
 #define VKSCAN_SHADE_H
 #include "bridge.h"
 #include "lighting.h"
+#include "lines.h"
 #include "raster.h"
 #include "shadow.h"
 #include "texture.h"
