@@ -35,7 +35,8 @@ struct Mesh {
   std::optional<Shading> shading;        // this object's shading mode, else the scene's
 };
 
-// Appends a convex polygon as the fan (v0, vi, vi+1), recording its face.
+// Appends a polygon as k - 2 triangles, recording its face: a convex one as the
+// seed's fan (v0, vi, vi+1), a concave one by ear clipping in its plane.
 void add_polygon(Mesh& mesh, const std::vector<unsigned>& polygon);
 
 // Area-weighted vertex normals, split where adjacent faces meet at more than

@@ -57,7 +57,7 @@ bool parse_index(std::string_view tok, long& v) {
 // Resolves a 1-based (or negative, relative) OBJ index against `count` elements.
 long resolve(long index, size_t count) { return index > 0 ? index - 1 : long(count) + index; }
 
-// Checks every statement vkscan reads (v, vt, vn, f); others pass untouched.
+// Checks every statement vkscan reads (v, vt, vn, f, l, p); others pass untouched.
 void check_obj(const std::string& path, std::istream& in) {
   size_t counts[3] = {0, 0, 0};  // v, vt, vn
   std::string line;
@@ -76,9 +76,12 @@ void check_obj(const std::string& path, std::istream& in) {
         if (!std::isfinite(v)) fail("non-finite coordinate '" + std::string(tok[i]) + "'");
       }
       counts[tok[0] == "v" ? 0 : tok[0] == "vt" ? 1 : 2]++;
-    } else if (tok[0] == "f") {
-      if (tok.size() < 4)
-        fail("a face needs at least 3 vertices, this one has " + std::to_string(tok.size() - 1));
+    } else if (tok[0] == "f" || tok[0] == "l" || tok[0] == "p") {
+      const size_t need = tok[0] == "f" ? 3 : tok[0] == "l" ? 2 : 1;
+      const char* what = tok[0] == "f" ? "a face" : tok[0] == "l" ? "a line" : "a point element";
+      if (tok.size() < need + 1)
+        fail(std::string(what) + " needs at least " + std::to_string(need) + " vertices, this one has " +
+             std::to_string(tok.size() - 1));
       for (size_t i = 1; i < tok.size(); ++i) {
         std::string_view ref = tok[i];
         for (int k = 0; k < 3 && !ref.empty(); ++k) {
@@ -99,6 +102,28 @@ void check_obj(const std::string& path, std::istream& in) {
   }
 }
 
+// The file as UTF-8: a UTF-16 file (by its byte order mark) converted, a
+// UTF-8 byte order mark dropped.
+std::string utf8_of(const std::string& bytes) {
+  auto at = [&](size_t i) { return (unsigned char)bytes[i]; };
+  if (bytes.size() >= 3 && at(0) == 0xEF && at(1) == 0xBB && at(2) == 0xBF) return bytes.substr(3);
+  if (bytes.size() < 2 || !((at(0) == 0xFE && at(1) == 0xFF) || (at(0) == 0xFF && at(1) == 0xFE))) return bytes;
+  const bool big = at(0) == 0xFE;
+  std::string out;
+  for (size_t i = 2; i + 1 < bytes.size(); i += 2) {
+    uint32_t c = big ? (at(i) << 8 | at(i + 1)) : (at(i + 1) << 8 | at(i));
+    if (c >= 0xD800 && c < 0xDC00 && i + 3 < bytes.size()) {  // a surrogate pair
+      uint32_t lo = big ? (at(i + 2) << 8 | at(i + 3)) : (at(i + 3) << 8 | at(i + 2));
+      c = 0x10000 + ((c - 0xD800) << 10) + (lo - 0xDC00), i += 2;
+    }
+    if (c < 0x80) out += char(c);
+    else if (c < 0x800) out += char(0xC0 | c >> 6), out += char(0x80 | (c & 63));
+    else if (c < 0x10000) out += char(0xE0 | c >> 12), out += char(0x80 | (c >> 6 & 63)), out += char(0x80 | (c & 63));
+    else out += char(0xF0 | c >> 18), out += char(0x80 | (c >> 12 & 63)), out += char(0x80 | (c >> 6 & 63)), out += char(0x80 | (c & 63));
+  }
+  return out;
+}
+
 }  // namespace
 
 namespace {
@@ -107,9 +132,10 @@ float max3(const float* v) { return std::max({v[0], v[1], v[2], 0.0f}); }
 
 // A texture an MTL statement names; a file that is missing or cannot be decoded
 // is a warning, not an error: models are often passed around without their maps.
-uint32_t mtl_texture(const std::string& folder, const std::string& name, const char* statement,
+uint32_t mtl_texture(const std::string& folder, std::string name, const char* statement,
                      TextureKind kind, TextureSet* textures) {
   if (name.empty() || !textures) return 0;
+  std::replace(name.begin(), name.end(), '\\', '/');  // files written on Windows say .\\tex.jpg
   try {
     return add_texture(*textures, folder + name, kind, TEX_ADDRESS_REPEAT);
   } catch (const std::runtime_error& e) {
@@ -143,8 +169,9 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
               float crease_degrees, TextureSet* textures) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error(path + ": cannot open file");
-  std::stringstream text;
-  text << file.rdbuf();
+  std::stringstream raw;
+  raw << file.rdbuf();
+  std::stringstream text(utf8_of(raw.str()));
   check_obj(path, text);
   text.clear();
   text.seekg(0);
@@ -172,32 +199,41 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
   mesh.name = path;
   std::map<std::tuple<int, int, int>, unsigned> vertex_of;
   std::vector<unsigned> polygon;
+  auto vertex = [&](const tinyobj::index_t& idx) {
+    const int normal = file_normals ? idx.normal_index : -1;
+    const int uv = file_uvs ? idx.texcoord_index : -1;
+    auto [it, fresh] = vertex_of.try_emplace({idx.vertex_index, normal, uv}, unsigned(mesh.positions.size()));
+    if (fresh) {
+      const float* v = &attrib.vertices[3 * size_t(idx.vertex_index)];
+      mesh.positions.push_back({v[0], v[1], v[2]});
+      if (file_normals) {
+        glm::vec3 nn(0.0f);
+        if (normal >= 0) nn = glm::vec3(attrib.normals[3 * size_t(normal)], attrib.normals[3 * size_t(normal) + 1],
+                                        attrib.normals[3 * size_t(normal) + 2]);
+        float len = glm::length(nn);
+        mesh.normals.push_back(len > 0 ? nn / len : nn);
+      }
+      if (file_uvs) {  // OBJ's v points up the image; vkscan's t points down
+        const float* vt = uv >= 0 ? &attrib.texcoords[2 * size_t(uv)] : nullptr;
+        mesh.uvs.push_back(vt ? glm::vec2(vt[0], 1.0f - vt[1]) : glm::vec2(0.0f));
+      }
+    }
+    return it->second;
+  };
   for (auto& shape : shapes) {
+    // Line and point elements become the mesh's line primitives (a point: a vertex paired with itself).
+    size_t li = 0;
+    for (int n : shape.lines.num_line_vertices) {
+      for (int k = 0; k + 1 < n; ++k)
+        mesh.lines.push_back({vertex(shape.lines.indices[li + k]), vertex(shape.lines.indices[li + k + 1])});
+      li += size_t(n);
+    }
+    for (const tinyobj::index_t& idx : shape.points.indices) mesh.lines.push_back(glm::uvec2(vertex(idx)));
     size_t at = 0;
     for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       const unsigned n = shape.mesh.num_face_vertices[f];
       polygon.clear();
-      for (unsigned k = 0; k < n; ++k) {
-        const tinyobj::index_t idx = shape.mesh.indices[at + k];
-        const int normal = file_normals ? idx.normal_index : -1;
-        const int uv = file_uvs ? idx.texcoord_index : -1;
-        auto [it, fresh] = vertex_of.try_emplace({idx.vertex_index, normal, uv}, unsigned(mesh.positions.size()));
-        if (fresh) {
-          const float* v = &attrib.vertices[3 * size_t(idx.vertex_index)];
-          mesh.positions.push_back({v[0], v[1], v[2]});
-          if (file_normals) {
-            const float* vn = &attrib.normals[3 * size_t(normal)];
-            glm::vec3 nn(vn[0], vn[1], vn[2]);
-            float len = glm::length(nn);
-            mesh.normals.push_back(len > 0 ? nn / len : nn);
-          }
-          if (file_uvs) {  // OBJ's v points up the image; vkscan's t points down
-            const float* vt = uv >= 0 ? &attrib.texcoords[2 * size_t(uv)] : nullptr;
-            mesh.uvs.push_back(vt ? glm::vec2(vt[0], 1.0f - vt[1]) : glm::vec2(0.0f));
-          }
-        }
-        polygon.push_back(it->second);
-      }
+      for (unsigned k = 0; k < n; ++k) polygon.push_back(vertex(shape.mesh.indices[at + k]));
       at += n;
       const int id = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
       const uint32_t material = id >= 0 ? first + uint32_t(id) : fallback;
@@ -205,7 +241,8 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
       add_polygon(mesh, polygon);
     }
   }
-  if (mesh.triangles.empty()) throw std::runtime_error(path + ": no faces");
+  if (mesh.triangles.empty() && mesh.lines.empty())
+    throw std::runtime_error(path + ": nothing to draw (no faces, lines or points)");
   if (!file_normals) compute_normals(mesh, crease_degrees);
   return mesh;
 }

@@ -86,7 +86,7 @@ TEST_F(Cli, BadMeshFilesNameTheFileAndLine) {
   expect_error(write("short.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n"),
                "short.obj:5: a face needs at least 3 vertices");
   expect_error(write("short_v.obj", "v 0 0\n"), "short_v.obj:1: 'v' needs 3 numbers");
-  expect_error(write("empty.obj", "# nothing\n"), "empty.obj: no faces");
+  expect_error(write("empty.obj", "# nothing\n"), "empty.obj: nothing to draw (no faces, lines or points)");
   expect_error(write("scene.fbx", "{}"), "unsupported scene type");
 }
 
