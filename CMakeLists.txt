@@ -50,6 +50,9 @@ add_library(vkscan_core STATIC
   host/vk/gpu_renderer.cpp host/vk/kernel.cpp host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})
 target_include_directories(vkscan_core PUBLIC host PRIVATE ${SPIRV_DIR})
+# glslang is built without RTTI: the file that subclasses its includer must be
+# too (UBSan's vptr check would otherwise ask for typeinfo glslang never made).
+set_source_files_properties(host/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS "-fno-rtti")
 target_compile_definitions(vkscan_core PRIVATE VKSCAN_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
 target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tinyexr::tinyexr
                       glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

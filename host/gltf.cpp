@@ -35,9 +35,18 @@ struct Reader {
     const std::string at = "/accessors/" + std::to_string(index);
     if (tinygltf::GetNumComponentsInType(uint32_t(a.type)) != n)
       fail(at, "expected " + std::to_string(n) + " components per element");
-    std::vector<float> out(a.count * size_t(n), 0.0f);
+    // A count the buffer cannot hold fails in read() before anything is allocated for it.
+    if (a.bufferView < 0 && a.count > (size_t(1) << 26)) fail(at, "too many elements without a buffer view");
+    std::vector<float> out;
+    if (a.bufferView >= 0) check(a.bufferView, a.byteOffset, a.componentType, n, a.count, at);
+    out.assign(a.count * size_t(n), 0.0f);
     if (a.bufferView >= 0) read(a.bufferView, a.byteOffset, a.componentType, a.normalized, n, a.count, at, out.data());
     if (a.sparse.isSparse) {
+      if (a.sparse.count < 0) fail(at + "/sparse", "negative count");
+      check(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, a.sparse.indices.componentType, 1,
+            size_t(a.sparse.count), at + "/sparse/indices");
+      check(a.sparse.values.bufferView, a.sparse.values.byteOffset, a.componentType, n, size_t(a.sparse.count),
+            at + "/sparse/values");
       std::vector<float> idx(size_t(a.sparse.count)), val(size_t(a.sparse.count) * n);
       read(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, a.sparse.indices.componentType, false, 1,
            size_t(a.sparse.count), at + "/sparse/indices", idx.data());
@@ -53,18 +62,32 @@ struct Reader {
     return out;
   }
 
-  void read(int view, size_t offset, int type, bool normalized, int n, size_t count, const std::string& at,
-            float* out) const {
+  // Where `count` elements of `n` components start in their buffer, and their stride;
+  // fails unless all of them lie inside the view and the buffer.
+  size_t check(int view, size_t offset, int type, int n, size_t count, const std::string& at, size_t* stride = nullptr) const {
     if (view < 0 || size_t(view) >= m.bufferViews.size()) fail(at, "no buffer view " + std::to_string(view));
     const tinygltf::BufferView& v = m.bufferViews[size_t(view)];
     if (v.buffer < 0 || size_t(v.buffer) >= m.buffers.size()) fail(at, "no buffer " + std::to_string(v.buffer));
-    const std::vector<unsigned char>& data = m.buffers[size_t(v.buffer)].data;
+    const size_t have = m.buffers[size_t(v.buffer)].data.size();
     const int size = tinygltf::GetComponentSizeInBytes(uint32_t(type));
     if (size <= 0) fail(at, "unknown component type " + std::to_string(type));
-    const size_t stride = v.byteStride ? v.byteStride : size_t(size) * n;
-    const size_t first = v.byteOffset + offset, bytes = count ? (count - 1) * stride + size_t(size) * n : 0;
-    if (first + bytes > data.size() || offset + bytes > v.byteLength)
-      fail(at, "reads past the end of its buffer (" + std::to_string(data.size()) + " bytes)");
+    const size_t step = v.byteStride ? v.byteStride : size_t(size) * n;
+    const size_t last = size_t(size) * n;
+    if (count > have || (count && (count - 1) > (have - std::min(have, last)) / std::max<size_t>(step, 1)))
+      fail(at, "reads past the end of its buffer (" + std::to_string(have) + " bytes)");
+    const size_t bytes = count ? (count - 1) * step + last : 0, first = v.byteOffset + offset;
+    if (offset > v.byteLength || first > have || bytes > have - first || bytes > v.byteLength - offset)
+      fail(at, "reads past the end of its buffer (" + std::to_string(have) + " bytes)");
+    if (stride) *stride = step;
+    return first;
+  }
+
+  void read(int view, size_t offset, int type, bool normalized, int n, size_t count, const std::string& at,
+            float* out) const {
+    size_t stride = 0;
+    const size_t first = check(view, offset, type, n, count, at, &stride);
+    const std::vector<unsigned char>& data = m.buffers[size_t(m.bufferViews[size_t(view)].buffer)].data;
+    const int size = tinygltf::GetComponentSizeInBytes(uint32_t(type));
     for (size_t i = 0; i < count; ++i)
       for (int k = 0; k < n; ++k) {
         const unsigned char* p = &data[first + i * stride + size_t(k) * size];

@@ -13,11 +13,25 @@ set(BUNNY /usr/share/glmark2/models/bunny.obj)
 add_executable(vkscan_tests test_raster.cpp test_viewing.cpp test_gpu.cpp test_peer.cpp test_cli.cpp
   test_lighting.cpp test_prototypes.cpp test_scene.cpp test_lines.cpp test_radiosity.cpp test_shadows.cpp
   test_textures.cpp test_texture_files.cpp test_gltf.cpp
-  test_shaders.cpp test_messy.cpp)
+  test_shaders.cpp test_messy.cpp test_fuzz_corpus.cpp fuzz/targets.cpp)
 target_link_libraries(vkscan_tests PRIVATE vkscan_core GTest::gtest_main)
 target_compile_definitions(vkscan_tests PRIVATE VKSCAN_EXE="$<TARGET_FILE:vkscan>" VKSCAN_BUNNY="${BUNNY}"
-  VKSCAN_SCENES="${CMAKE_SOURCE_DIR}/scenes")
+  VKSCAN_SCENES="${CMAKE_SOURCE_DIR}/scenes" VKSCAN_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+target_include_directories(vkscan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(vkscan_tests vkscan)
 
 include(GoogleTest)
 gtest_discover_tests(vkscan_tests PROPERTIES ENVIRONMENT "${TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# libFuzzer targets (configure with clang and -DVKSCAN_FUZZ=ON; .ci/run does).
+option(VKSCAN_FUZZ "build the libFuzzer targets (clang only)" OFF)
+if(VKSCAN_FUZZ)
+  foreach(target obj scene gltf image)
+    add_executable(fuzz_${target} fuzz/fuzz_main.cpp fuzz/targets.cpp)
+    target_compile_definitions(fuzz_${target} PRIVATE FUZZ_TARGET=${target})
+    target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${target} PRIVATE vkscan_core)
+  endforeach()
+endif()

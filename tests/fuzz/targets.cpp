@@ -1,0 +1,89 @@
+#include "targets.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "frame.h"
+#include "image_io.h"
+#include "scene.h"
+#include "texture.h"
+
+namespace vks::fuzz {
+namespace {
+
+// The readers take paths: the input goes to a file of this process's own.
+std::string as_file(const uint8_t* data, size_t size, const std::string& ext) {
+  const std::string path = "/tmp/vkscan_fuzz_" + std::to_string(::getpid()) + ext;
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), std::streamsize(size));
+  return path;
+}
+
+// A frame small enough for any input, through every host stage.
+void build_small(const std::vector<Mesh>& meshes, const std::vector<MaterialDef>& materials) {
+  FrameSettings s;
+  s.width = s.height = 32;
+  s.camera.eye = {0, 0, 5};
+  s.shadows.enabled = false;
+  s.materials.clear();
+  for (auto& d : materials) s.materials.push_back(d.m);
+  for (auto& m : s.materials) m.texture = m.bump = 0;  // no texture set in this frame
+  build_frame(meshes, s);
+}
+
+template <class F>
+int guarded(F&& f) {
+  try {
+    f();
+  } catch (const std::exception&) {  // refused with a message: what bad input must get
+  }
+  return 0;
+}
+
+}  // namespace
+
+int obj(const uint8_t* data, size_t size) {
+  return guarded([&] {
+    std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
+    TextureSet textures;
+    Mesh m = load_obj(as_file(data, size, ".obj"), materials, 0, 40.0f, &textures);
+    build_small({m}, materials);
+  });
+}
+
+int scene(const uint8_t* data, size_t size) {
+  return guarded([&] {
+    Scene s = load_scene_json(as_file(data, size, ".json"));
+    build_small(s.meshes, s.materials);
+  });
+}
+
+int gltf(const uint8_t* data, size_t size) {
+  return guarded([&] {
+    const bool binary = size >= 4 && std::string(reinterpret_cast<const char*>(data), 4) == "glTF";
+    std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
+    TextureSet textures;
+    GltfImport g = load_gltf(as_file(data, size, binary ? ".glb" : ".gltf"), materials, textures);
+    build_small({g.mesh}, materials);
+  });
+}
+
+int image(const uint8_t* data, size_t size) {
+  guarded([&] { read_pfm(as_file(data, size, ".pfm")); });
+  guarded([&] { read_exr(as_file(data, size, ".exr")); });
+  return guarded([&] {
+    TextureSet t;
+    add_texture(t, as_file(data, size, ".png"), TextureKind::color, TEX_ADDRESS_REPEAT);
+  });
+}
+
+Target by_name(const std::string& name) {
+  if (name == "obj") return obj;
+  if (name == "scene") return scene;
+  if (name == "gltf") return gltf;
+  if (name == "image") return image;
+  throw std::invalid_argument("no fuzz target " + name);
+}
+
+}  // namespace vks::fuzz
