@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -91,6 +92,9 @@ void save_solution(const std::string& path, const Mesh& m, const RadiosityOption
 
 }  // namespace
 
+static volatile std::sig_atomic_t interrupted = 0;
+static void on_interrupt(int) { interrupted = 1; }
+
 int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   auto t0 = Clock::now();
   PatchScene patches = make_patches(scene, o.max_patch_area);
@@ -139,10 +143,19 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
         render_to((std::filesystem::path(o.progress_dir) / name).string(),
                   display_mesh(patches, displayed(patches, s, o.ambient)), o, gpu.get());
       }
-      return true;
+      return interrupted == 0;
     };
+    // Ctrl-C stops after the shot in progress: nothing more is written, and
+    // every progress image written so far is complete (written atomically).
+    auto previous = std::signal(SIGINT, on_interrupt);
     ShootingState s = solve_shooting(patches, hemicube_rows(patches, hs, w, gpu.get()), so);
+    std::signal(SIGINT, previous);
     if (tty) std::fprintf(stderr, "\n");
+    if (interrupted) {
+      std::fprintf(stderr, "vkscan: interrupted after %llu shots (unshot %.3f%%); %s not written\n",
+                   (unsigned long long)s.shots, 100 * s.unshot / s.emitted, o.output.c_str());
+      return 130;
+    }
     B = displayed(patches, s, o.ambient);
     shots = s.shots;
     unshot_fraction = s.unshot / s.emitted;

@@ -19,8 +19,9 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-inline Outcome run(const std::string& args, const std::string& env = "") {
-  std::string cmd = env + " VKSCAN_VALIDATION=1 " VKSCAN_EXE " " + args + " 2>&1";
+// A shell command line; its exit status and its output (stdout and stderr).
+inline Outcome run_shell(const std::string& command) {
+  std::string cmd = command + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   Outcome r{-1, ""};
   std::array<char, 4096> buf;
@@ -29,6 +30,10 @@ inline Outcome run(const std::string& args, const std::string& env = "") {
   int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline Outcome run(const std::string& args, const std::string& env = "") {
+  return run_shell(env + " VKSCAN_VALIDATION=1 " VKSCAN_EXE " " + args);
 }
 
 class Cli : public ::testing::Test {

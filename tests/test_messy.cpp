@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <stb/stb_image.h>
+
 #include "cli_support.h"
 #include "cpu_reference.h"
 #include "support.h"
@@ -87,6 +89,29 @@ TEST_F(Messy, ObjLinesPointsAndWindowsPaths) {
   expect_error(write("empty.obj", ""), "empty.obj: nothing to draw");
   expect_error(write("short.obj", "v 0 0 0\nv 1 0 0\nl 1\n"), "short.obj:3: a line needs at least 2 vertices");
   expect_error(write("far.obj", "v 0 0 0\np 2\n"), "far.obj:2: index 2 in '2' is out of range");
+}
+
+TEST_F(Messy, CtrlCStopsARadiositySolveCleanly) {
+  const fs::path progress = dir / "progress";
+  fs::create_directories(progress);
+  // Interrupted once the first progress image exists, so that the solve is surely shooting.
+  const std::string cmd = "(" VKSCAN_EXE " radiosity " VKSCAN_SCENES "/cornell.json -o " + out +
+                          " --backend cpu --hemicube 64 --max-patch-area 2000 --tolerance 0.000001 --max-shots 100000000"
+                          " --progress " + progress.string() + " --progress-every 5 --width 48 --height 48 & pid=$!;"
+                          " for i in $(seq 600); do [ -e " + (progress / "shot_000005.png").string() +
+                          " ] && break; sleep 0.1; done; kill -INT $pid; wait $pid)";
+  Outcome r = run_shell(cmd);
+  EXPECT_EQ(r.code, 130) << r.output;
+  EXPECT_NE(r.output.find("interrupted after"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  int images = 0;
+  for (auto& e : fs::directory_iterator(progress)) {
+    EXPECT_EQ(e.path().extension(), ".png") << e.path();  // no temporary file left behind
+    int w = 0, h = 0, n = 0;
+    EXPECT_TRUE(stbi_info(e.path().string().c_str(), &w, &h, &n)) << e.path();
+    ++images;
+  }
+  EXPECT_GT(images, 0);
 }
 
 // A concave polygon: the triangles cover exactly the pixel centres inside it
