@@ -53,7 +53,7 @@ struct Reader {
       read(a.sparse.values.bufferView, a.sparse.values.byteOffset, a.componentType, a.normalized, n,
            size_t(a.sparse.count), at + "/sparse/values", val.data());
       for (size_t i = 0; i < idx.size(); ++i) {
-        if (idx[i] < 0 || size_t(idx[i]) >= a.count) fail(at + "/sparse", "index out of range");
+        if (!(idx[i] >= 0 && double(idx[i]) < double(a.count))) fail(at + "/sparse", "index out of range");
         std::memcpy(&out[size_t(idx[i]) * n], &val[i * n], sizeof(float) * n);
       }
     }
@@ -271,7 +271,9 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
         else for (size_t i = 0; i < count; ++i) idx.push_back(float(i));
         std::vector<glm::uvec3> tris;
         auto at_i = [&](size_t k) {
-          if (idx[k] < 0 || size_t(idx[k]) >= count) r.fail(pat + "/indices", "index " + std::to_string(size_t(idx[k])) + " out of range (" + std::to_string(count) + " vertices)");
+          if (!(idx[k] >= 0 && double(idx[k]) < double(count)))
+            r.fail(pat + "/indices", "index " + std::to_string(uint64_t(std::clamp(double(idx[k]), 0.0, 1e19))) +
+                                         " out of range (" + std::to_string(count) + " vertices)");
           return unsigned(idx[k]);
         };
         uint32_t material = p.material >= 0 && size_t(p.material) < model.materials.size() ? first + uint32_t(p.material) : fallback;
