@@ -114,6 +114,17 @@ TEST_F(Messy, CtrlCStopsARadiositySolveCleanly) {
   EXPECT_GT(images, 0);
 }
 
+// Beyond one storage-buffer binding: a clear error naming the buffer, the
+// memory it needs and the limit (lavapipe binds 128 MiB; 8192^2 x 8 bytes is 512).
+TEST_F(Messy, BuffersBeyondTheBindingLimitAreRefusedClearly) {
+  Gpu* gpu = test::shared_gpu().gpu.get();
+  if (!gpu) GTEST_SKIP() << "no Vulkan device";
+  if (gpu->max_storage_buffer_range() >= (512ull << 20)) GTEST_SKIP() << "this device binds 512 MiB";
+  expect_error(VKSCAN_SCENES "/default.obj --width 8192 --height 8192",
+               "the z-buffer (8 bytes per pixel) needs 512 MiB, more than the " +
+                   std::to_string(gpu->max_storage_buffer_range() >> 20) + " MiB the device binds");
+}
+
 // A concave polygon: the triangles cover exactly the pixel centres inside it
 // (the even-odd rule on the outline), k - 2 of them, all with the polygon's face.
 TEST(EarClipping, ConcavePolygonsCoverExactlyTheirInside) {

@@ -16,14 +16,14 @@ uint32_t find_memory(const Context& ctx, uint32_t type_bits, VkMemoryPropertyFla
   return UINT32_MAX;
 }
 
-Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host) {
+Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host, const char* what = "a buffer") {
   Buffer b;
   b.size = size < 4 ? 4 : size;
-  if (b.size > ctx.props.limits.maxStorageBufferRange &&
-      (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
-    throw std::runtime_error("a buffer of " + std::to_string(b.size) +
-                             " bytes exceeds the device's storage buffer limit of " +
-                             std::to_string(ctx.props.limits.maxStorageBufferRange) + " bytes");
+  if (b.size > ctx.props.limits.maxStorageBufferRange && (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
+    throw std::runtime_error(std::string(what) + " needs " + std::to_string((b.size + (1 << 20) - 1) >> 20) +
+                             " MiB, more than the " + std::to_string(ctx.props.limits.maxStorageBufferRange >> 20) +
+                             " MiB the device binds as one storage buffer (vkscan does not split it: use a "
+                             "smaller image or fewer triangles)");
   VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   bci.size = b.size;
   bci.usage = usage;
@@ -57,11 +57,11 @@ Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host
 
 }  // namespace
 
-Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage) {
+Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what) {
   return make(ctx, size,
               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                   VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra_usage,
-              false);
+              false, what);
 }
 
 void destroy_buffer(Context& ctx, Buffer& b) {

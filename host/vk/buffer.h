@@ -19,7 +19,8 @@ struct Buffer {
 };
 
 // Sizes of 0 are rounded up to 4 bytes so that every binding is valid.
-Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage = 0);
+// `what` names it in the error when it is larger than one storage buffer binding.
+Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage = 0, const char* what = "a buffer");
 void destroy_buffer(Context& ctx, Buffer& b);
 
 void upload(Context& ctx, Buffer& b, const void* data, size_t bytes);
@@ -38,8 +39,8 @@ struct BufferSet {
   ~BufferSet() {
     for (auto& b : buffers) destroy_buffer(ctx, b);
   }
-  Buffer& add(VkDeviceSize size, VkBufferUsageFlags extra_usage = 0) {
-    return buffers.emplace_back(create_buffer(ctx, size, extra_usage));
+  Buffer& add(VkDeviceSize size, VkBufferUsageFlags extra_usage = 0, const char* what = "a buffer") {
+    return buffers.emplace_back(create_buffer(ctx, size, extra_usage, what));
   }
 };
 

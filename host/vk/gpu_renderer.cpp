@@ -90,15 +90,15 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->any_corners = f.needs_corners || !f.given_corners.empty();
   BufferSet& b = p->buffers;
   const uint64_t px = p->pixels;
-  p->tris = &b.add(f.tris.size() * sizeof(RasterTri));
-  p->jobs = &b.add(f.jobs.size() * sizeof(RasterJob));
-  p->shade = &b.add(f.shade.size() * sizeof(TriShade));
-  p->vertices = &b.add(f.vertices.size() * sizeof(Vertex));
+  p->tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles");
+  p->jobs = &b.add(f.jobs.size() * sizeof(RasterJob), 0, "the raster jobs");
+  p->shade = &b.add(f.shade.size() * sizeof(TriShade), 0, "the shading records of the triangles");
+  p->vertices = &b.add(f.vertices.size() * sizeof(Vertex), 0, "the vertices");
   p->materials = &b.add(f.materials.size() * sizeof(Material));
   p->lights = &b.add(f.lights.size() * sizeof(Light));
   p->corners = &b.add(p->any_corners ? f.shade.size() * sizeof(Corners) : 0);
-  p->zbuf = &b.add(px * sizeof(uint64_t));
-  p->color = &b.add(color ? px * sizeof(glm::vec4) : 0);
+  p->zbuf = &b.add(px * sizeof(uint64_t), 0, "the z-buffer (8 bytes per pixel)");
+  p->color = &b.add(color ? px * sizeof(glm::vec4) : 0, 0, "the linear color (16 bytes per pixel)");
   p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
   p->image = &b.add(px * sizeof(uint32_t));
   p->counters = &b.add(sizeof(uint32_t));
@@ -116,10 +116,10 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
     upload(ctx, *p->shadow_jobs.back(), sf.jobs);
   }
   p->shadow_maps = &b.add(f.shadow_maps.size() * sizeof(ShadowMap));
-  p->shadow_texels = &b.add(texels * sizeof(uint64_t));
+  p->shadow_texels = &b.add(texels * sizeof(uint64_t), 0, "the shadow maps");
   upload(ctx, *p->shadow_maps, f.shadow_maps);
   p->textures = &b.add(f.textures.size() * sizeof(TextureInfo));
-  p->texels = &b.add(f.texels ? f.texels->size() * sizeof(uint32_t) : 0);
+  p->texels = &b.add(f.texels ? f.texels->size() * sizeof(uint32_t) : 0, 0, "the texture texels");
   upload(ctx, *p->textures, f.textures);
   if (f.texels) upload(ctx, *p->texels, *f.texels);
   upload(ctx, *p->segs, f.segs);
