@@ -148,6 +148,24 @@ TEST_F(Cli, ObjMapKdFlipsV) {
   for (int p = 0; p < 4; ++p) EXPECT_EQ(im.rgba[p] & 0xffffffu, tex[p] & 0xffffffu) << p;
 }
 
+TEST_F(Cli, ObjMapBumpTiltsTheNormal) {
+  // A ramp of bytes 0..255 across 256 texels, -bm 100 (hundredths: b = 1) on a quad of side 2:
+  // the normal tilts towards -x by atan((256/255) / 2).
+  std::vector<uint32_t> ramp(256 * 4);
+  for (int i = 0; i < 256 * 4; ++i) ramp[i] = uint32_t(i % 256) * 0x010101u | 0xff000000u;
+  write_png((dir / "ramp.png").string(), 256, 4, ramp);
+  write("m.mtl", "newmtl b\nKd 0.8 0.8 0.8\nmap_bump -bm 100 ramp.png\n");
+  std::string obj = write("q.obj", "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                   "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl b\nf 1/1 2/2 3/3 4/4\n");
+  const std::string n = (dir / "n.pfm").string();
+  Outcome r = run("render " + obj + " -o " + out + " --backend cpu --width 64 --height 64 --aov normal=" + n +
+                  " --projection parallel --eye 0,0,5 --target 0,0,0 --window 2,2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  PfmImage im = read_pfm(n);
+  const float* px = &im.pixels[(32 * 64 + 32) * 3];
+  EXPECT_NEAR(std::atan2(-px[0], px[2]), std::atan(256.0f / 255.0f / 2.0f), 1e-3f);
+}
+
 TEST_F(Cli, MissingMtlMapsAreAWarning) {
   write("m.mtl", "newmtl t\nKd 1 0 0\nmap_Kd nowhere.png\n");
   write("q.obj", "mtllib m.mtl\nv 0 0 0\nv 2 0 0\nv 2 2 0\nusemtl t\nf 1 2 3\n");
