@@ -85,6 +85,12 @@ int run_bench(const Command& c) {
   std::vector<double> baseline;
   double match = -1;  // fraction of pixels within 1/255 of the baseline's image
   if (c.bench_baseline == "graphics") {
+    bool maps = false;
+    for (const Material& m : frame.materials) maps |= has_maps(m);
+    if (maps || !frame.shadow_maps.empty())
+      std::fprintf(stderr, "vkscan: warning: the graphics baseline draws no %s: its image differs from the "
+                   "compute path's (set render.shadows false in the scene, or use --baseline none)\n",
+                   maps && !frame.shadow_maps.empty() ? "textures or shadows" : maps ? "textures" : "shadows");
     GraphicsBaseline g(gpu, frame);
     for (int i = 0; i < 2; ++i) g.run();
     baseline = time_frames("graphics", frames, [&] { g.run(); });
