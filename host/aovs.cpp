@@ -1,14 +1,11 @@
 #include "aovs.h"
 
-#include <filesystem>
 #include <stdexcept>
 
 #include "image_io.h"
 
 namespace vks {
 namespace {
-
-std::string extension(const std::string& path) { return std::filesystem::path(path).extension().string(); }
 
 // Bytes without the sRGB curve: a normal map stores the numbers themselves.
 uint32_t pack_unorm8(glm::vec3 c) {
@@ -28,8 +25,8 @@ void write_shadow(const std::string& name, const std::string& path, const Frame&
     for (int y = 0; y < size; ++y)
       for (int x = 0; x < size; ++x) v[size_t(y) * w + k * size + x] = key_depth(im.shadow_texels[m.offset + y * size + x]);
   }
-  if (extension(path) == ".pfm") return write_pfm(path, w, size, 1, v);
-  if (extension(path) == ".exr") return write_exr(path, w, size, 1, v);
+  if (file_extension(path) == ".pfm") return write_pfm(path, w, size, 1, v);
+  if (file_extension(path) == ".exr") return write_exr(path, w, size, 1, v);
   std::vector<uint32_t> rgba(v.size());
   for (size_t p = 0; p < v.size(); ++p) rgba[p] = pack_unorm8(glm::vec3(v[p]));
   write_png(path, w, size, rgba);
@@ -65,7 +62,7 @@ size_t shadow_light(const std::string& name, const std::string& path, const Fram
 }
 
 void write_image(const std::string& path, const FrameImages& im, float exposure) {
-  if (extension(path) != ".exr") return write_png(path, im.width, im.height, im.rgba8);
+  if (file_extension(path) != ".exr") return write_png(path, im.width, im.height, im.rgba8);
   std::vector<float> v(im.color.size() * 3);
   for (size_t p = 0; p < im.color.size(); ++p)
     for (int k = 0; k < 3; ++k) v[p * 3 + k] = im.color[p][k] * exposure;
@@ -91,8 +88,8 @@ void write_aov(const std::string& name, const std::string& path, const Frame& f,
       for (int k = 0; k < 3; ++k) v[p * 3 + k] = c[k];
     }
   }
-  if (extension(path) == ".pfm") return write_pfm(path, im.width, im.height, channels, v);
-  if (extension(path) == ".exr") return write_exr(path, im.width, im.height, channels, v);
+  if (file_extension(path) == ".pfm") return write_pfm(path, im.width, im.height, channels, v);
+  if (file_extension(path) == ".exr") return write_exr(path, im.width, im.height, channels, v);
   // A PNG for a human view: depth and ids scaled to the largest value, normals
   // mapped from [-1, 1] to [0, 1].
   if (name == "normal")

@@ -85,8 +85,7 @@ int run_bench(const Command& c) {
   std::vector<double> baseline;
   double match = -1;  // fraction of pixels within 1/255 of the baseline's image
   if (c.bench_baseline == "graphics") {
-    bool maps = false;
-    for (const Material& m : frame.materials) maps |= has_maps(m);
+    const bool maps = uses_maps(frame);
     if (maps || !frame.shadow_maps.empty())
       std::fprintf(stderr, "vkscan: warning: the graphics baseline draws no %s: its image differs from the "
                    "compute path's (set render.shadows false in the scene, or use --baseline none)\n",

@@ -17,7 +17,7 @@ namespace {
 
 // Channels as floats in [0, 1] for PNG, as stored for PFM; always 3 per pixel.
 PfmImage read_any(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  const std::string ext = file_extension(path);
   PfmImage im;
   if (ext == ".pfm") {
     im = read_pfm(path);
@@ -49,7 +49,7 @@ int run_diff(const Command& c) {
   if (a.width != b.width || a.height != b.height)
     throw std::invalid_argument(c.diff_a + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) + ", " +
                                 c.diff_b + " is " + std::to_string(b.width) + "x" + std::to_string(b.height));
-  const bool png = std::filesystem::path(c.diff_a).extension() == ".png";
+  const bool png = file_extension(c.diff_a) == ".png";
   const double scale = png ? 255.0 : 1.0;  // report PNG differences in 8-bit steps
   double max = 0, sum = 0, sq = 0;
   size_t over = 0;

@@ -68,6 +68,12 @@ static bool is_back_face(glm::uvec3 tri, const std::vector<glm::dvec3>& world,
   return true;
 }
 
+bool uses_maps(const Frame& f) {
+  for (const Material& m : f.materials)
+    if (has_maps(m)) return true;
+  return false;
+}
+
 double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc) {
   return glm::dot(glm::dvec4(n, -glm::dot(n, a)), eye_npc_in_wc);
 }

@@ -136,6 +136,9 @@ struct FrameImages {
 
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings);
 
+// Whether some material of the frame takes its color or normal from a map.
+bool uses_maps(const Frame& frame);
+
 // The seed's back-face test (17.1): the plane (n, -n.a) dotted with the eye,
 // which in NPC is (0, 0, 1, 0); pulled back to WC that is the column
 // inverse(P V) * (0, 0, 1, 0). e >= 0 is a front face.

@@ -264,6 +264,8 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
         std::vector<float> nor = attr("NORMAL") >= 0 ? r.floats(attr("NORMAL"), 3, pat + "/attributes/NORMAL") : std::vector<float>();
         std::vector<float> uv = attr("TEXCOORD_0") >= 0 ? r.floats(attr("TEXCOORD_0"), 2, pat + "/attributes/TEXCOORD_0") : std::vector<float>();
         const size_t count = pos.size() / 3;
+        std::vector<glm::vec3> placed(count);  // in the file's space, through the node's matrices
+        for (size_t i = 0; i < count; ++i) placed[i] = glm::vec3(world * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1));
         if ((!nor.empty() && nor.size() != pos.size()) || (!uv.empty() && uv.size() / 2 != count))
           r.fail(pat, "attributes of different lengths");
         std::vector<float> idx;
@@ -281,7 +283,7 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
         if (p.mode <= TINYGLTF_MODE_LINE_STRIP) {  // points, lines, line loops and strips: lines of the mesh
           const unsigned base = unsigned(mesh.positions.size());
           for (size_t i = 0; i < count; ++i) {
-            mesh.positions.push_back(glm::vec3(world * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1)));
+            mesh.positions.push_back(placed[i]);
             mesh.normals.push_back(glm::vec3(0.0f));
             mesh.uvs.push_back(glm::vec2(0.0f));
           }
@@ -307,7 +309,7 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
         const bool flat = nor.empty();
         const unsigned base = unsigned(mesh.positions.size());
         auto vertex = [&](unsigned i, glm::vec3 face) {
-          mesh.positions.push_back(glm::vec3(world * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1)));
+          mesh.positions.push_back(placed[i]);
           glm::vec3 n = flat ? face : glm::normalize(normal_matrix * glm::vec3(nor[3 * i], nor[3 * i + 1], nor[3 * i + 2]));
           mesh.normals.push_back(std::isfinite(n.x) ? n : glm::vec3(0.0f));
           mesh.uvs.push_back(uv.empty() ? glm::vec2(0.0f) : glm::vec2(uv[2 * i], uv[2 * i + 1]));
@@ -317,10 +319,7 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
         for (glm::uvec3 t : tris) {
           if (flip) std::swap(t.y, t.z);
           if (flat) {
-            glm::vec3 a(world * glm::vec4(pos[3 * t.x], pos[3 * t.x + 1], pos[3 * t.x + 2], 1));
-            glm::vec3 b(world * glm::vec4(pos[3 * t.y], pos[3 * t.y + 1], pos[3 * t.y + 2], 1));
-            glm::vec3 c(world * glm::vec4(pos[3 * t.z], pos[3 * t.z + 1], pos[3 * t.z + 2], 1));
-            glm::vec3 n = glm::cross(b - a, c - a);
+            glm::vec3 n = glm::cross(placed[t.y] - placed[t.x], placed[t.z] - placed[t.x]);
             n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0.0f);
             const unsigned v0 = unsigned(mesh.positions.size());
             vertex(t.x, n), vertex(t.y, n), vertex(t.z, n);

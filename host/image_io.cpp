@@ -41,6 +41,8 @@ void write_atomically(const std::string& path, Emit&& emit) {
 
 }  // namespace
 
+std::string file_extension(const std::string& path) { return std::filesystem::path(path).extension().string(); }
+
 void write_png(const std::string& path, int width, int height, const std::vector<uint32_t>& rgba8) {
   std::vector<unsigned char> rgb(size_t(width) * height * 3);
   for (size_t p = 0; p < rgba8.size(); ++p)

@@ -7,6 +7,9 @@
 
 namespace vks {
 
+// ".png", ".pfm", ... of a path (what decides an image file's format).
+std::string file_extension(const std::string& path);
+
 // RGBA8 pixels (row 0 at the top) -> 8-bit RGB PNG.
 void write_png(const std::string& path, int width, int height, const std::vector<uint32_t>& rgba8);
 

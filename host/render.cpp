@@ -22,9 +22,6 @@ namespace {
 
 constexpr int kCpuMaxDimension = 16384;  // the CPU reference's limit per side
 
-std::string extension(const std::string& path) {
-  return std::filesystem::path(path).extension().string();
-}
 
 
 void print_stats(const RenderOptions& o, const std::string& device, const FrameSettings& fs,
@@ -80,7 +77,7 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
 void check_output(const std::string& what, const std::string& path,
                   std::initializer_list<const char*> allowed) {
   bool ok = false;
-  for (const char* ext : allowed) ok |= extension(path) == ext;
+  for (const char* ext : allowed) ok |= file_extension(path) == ext;
   if (!ok) {
     std::string list;
     for (const char* ext : allowed) list += std::string(list.empty() ? "" : ", ") + ext;
@@ -138,7 +135,7 @@ static void check_textures(const Scene& scene, const Frame& f, const Gpu* gpu) {
   const int limit = device_limit(gpu);
   for (size_t i = 0; i < t.infos.size(); ++i)
     if (int(t.infos[i].width) > limit || int(t.infos[i].height) > limit)
-      throw std::runtime_error(t.keys[i].substr(0, t.keys[i].find('|')) + ": the texture is " +
+      throw std::runtime_error(t.names[i] + ": the texture is " +
                                std::to_string(t.infos[i].width) + " x " + std::to_string(t.infos[i].height) +
                                " texels; the device allows at most " + std::to_string(limit) + " per side");
   const uint64_t bytes = f.texels ? f.texels->size() * sizeof(uint32_t) : 0;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <cstring>
 #include <stdexcept>
 
@@ -49,10 +51,6 @@ std::vector<glm::vec4> shrink(const std::vector<glm::vec4>& src, int w, int h, i
       out[size_t(y) * nw + x] = s;
     }
   return out;
-}
-
-std::string texture_key(const std::string& name, TextureKind kind, uint address) {
-  return name + (kind == TextureKind::height ? "|height|" : "|color|") + std::to_string(address);
 }
 
 }  // namespace
@@ -104,33 +102,35 @@ uint32_t add_texture(TextureSet& set, int width, int height, const std::vector<g
     }
   }
   set.infos.push_back(info);
-  set.keys.push_back(texture_key(name, kind, address));
+  set.names.push_back(name);
   return uint32_t(set.infos.size());
 }
 
 uint32_t find_texture(const TextureSet& set, const std::string& name, TextureKind kind, uint address) {
-  const std::string key = texture_key(name, kind, address);
-  for (size_t i = 0; i < set.keys.size(); ++i)
-    if (set.keys[i] == key) return uint32_t(i + 1);
+  const uint format = kind == TextureKind::height ? TEX_FORMAT_R32F : TEX_FORMAT_RGBA16F;
+  for (size_t i = 0; i < set.names.size(); ++i)
+    if (set.names[i] == name && set.infos[i].format == format && set.infos[i].address == address)
+      return uint32_t(i + 1);
   return 0;
 }
 
 uint32_t add_texture(TextureSet& set, const std::string& path, TextureKind kind, uint address) {
   if (uint32_t found = find_texture(set, path, kind, address)) return found;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the texture file");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto* file = reinterpret_cast<const stbi_uc*>(bytes.data());
+  const int size = int(std::min<size_t>(bytes.size(), INT32_MAX));
   int w = 0, h = 0, channels = 0;
-  if (!stbi_info(path.c_str(), &w, &h, &channels)) {
-    FILE* probe = std::fopen(path.c_str(), "rb");
-    if (!probe) throw std::runtime_error(path + ": cannot open the texture file");
-    std::fclose(probe);
+  if (!stbi_info_from_memory(file, size, &w, &h, &channels))
     throw std::runtime_error(path + ": cannot decode the image (" + stbi_failure_reason() + ")");
-  }
   if (w > kMaxTextureSide || h > kMaxTextureSide)  // before decoding a huge image
     throw std::runtime_error(path + ": the texture is " + std::to_string(w) + " x " + std::to_string(h) +
                              " texels; at most " + std::to_string(kMaxTextureSide) + " per side are allowed");
-  const bool wide = stbi_is_16_bit(path.c_str());
+  const bool wide = stbi_is_16_bit_from_memory(file, size);
   const float top = wide ? 65535.0f : 255.0f;
-  void* data = wide ? static_cast<void*>(stbi_load_16(path.c_str(), &w, &h, &channels, 4))
-                    : static_cast<void*>(stbi_load(path.c_str(), &w, &h, &channels, 4));
+  void* data = wide ? static_cast<void*>(stbi_load_16_from_memory(file, size, &w, &h, &channels, 4))
+                    : static_cast<void*>(stbi_load_from_memory(file, size, &w, &h, &channels, 4));
   if (!data) throw std::runtime_error(path + ": cannot decode the image (" + stbi_failure_reason() + ")");
   std::vector<glm::vec4> linear(size_t(w) * h);
   for (size_t i = 0; i < linear.size(); ++i)

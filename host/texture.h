@@ -17,7 +17,7 @@ enum class TextureKind { color, height };  // sRGB base color, or linear height 
 struct TextureSet {
   std::vector<TextureInfo> infos;
   std::vector<uint32_t> texels;     // every level of every texture, TEX_FORMAT_* packed
-  std::vector<std::string> keys;    // what each was loaded from, so that each file loads once
+  std::vector<std::string> names;   // what each was loaded from (a file), so that each loads once
 };
 
 // The largest side vkscan's texture records hold (and most devices' maxImageDimension2D).

@@ -36,9 +36,7 @@ struct GpuRenderer::Kernels {
 
 // The shading kernel specialized for what the frame uses (shadows, maps).
 const Kernel& GpuRenderer::shade_kernel(const Frame& f) {
-  bool maps = false;
-  for (const Material& m : f.materials) maps |= has_maps(m);
-  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (maps ? SHADE_FEATURE_MAPS : 0u);
+  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (uses_maps(f) ? SHADE_FEATURE_MAPS : 0u);
   Kernel& k = k_->shade[features];
   if (!k.pipeline) {
     const uint32_t constants[] = {features};
@@ -69,6 +67,7 @@ struct GpuRenderer::Prepared {
   Context& ctx;
   const Frame& f;
   bool aovs, write_color, wire, any_corners;
+  const Kernel* shade_kernel = nullptr;  // specialized for this frame
   uint64_t pixels;
   BufferSet buffers;
   Buffer *tris, *jobs, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
@@ -88,6 +87,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = f.needs_corners || !f.given_corners.empty();
+  p->shade_kernel = &shade_kernel(f);
   BufferSet& b = p->buffers;
   const uint64_t px = p->pixels;
   p->tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles");
@@ -154,7 +154,6 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
                      f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap};
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, 0, 0, 0};
-  const Kernel& shade = shade_kernel(f);
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
     auto stamp = [&](uint32_t i) {
@@ -185,7 +184,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
                f.shade.size());
     barrier(cmd);
     stamp(4);
-    dispatch(ctx, cmd, shade,
+    dispatch(ctx, cmd, *p.shade_kernel,
              {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf,
               p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
              sp, p.pixels);
