@@ -84,6 +84,8 @@ void check_obj(const std::string& path, std::istream& in) {
              std::to_string(tok.size() - 1));
       for (size_t i = 1; i < tok.size(); ++i) {
         std::string_view ref = tok[i];
+        // tinyobj reads a reference ending in '/' on into the next one ("2/2/ 3" is normal 3).
+        if (ref.back() == '/') fail("bad vertex reference '" + std::string(tok[i]) + "' (ends in '/')");
         for (int k = 0; k < 3 && !ref.empty(); ++k) {
           size_t slash = ref.find('/');
           std::string_view part = ref.substr(0, slash);
@@ -202,6 +204,11 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
   auto vertex = [&](const tinyobj::index_t& idx) {
     const int normal = file_normals ? idx.normal_index : -1;
     const int uv = file_uvs ? idx.texcoord_index : -1;
+    // A backstop behind check_obj: tinyobj's reading of a reference must land inside the arrays.
+    auto outside = [](int i, size_t n, size_t per) { return i >= 0 && size_t(i) >= n / per; };
+    if (idx.vertex_index < 0 || outside(idx.vertex_index, attrib.vertices.size(), 3) ||
+        outside(normal, attrib.normals.size(), 3) || outside(uv, attrib.texcoords.size(), 2))
+      throw std::runtime_error(path + ": a vertex reference is out of range");
     auto [it, fresh] = vertex_of.try_emplace({idx.vertex_index, normal, uv}, unsigned(mesh.positions.size()));
     if (fresh) {
       const float* v = &attrib.vertices[3 * size_t(idx.vertex_index)];

@@ -89,6 +89,9 @@ TEST_F(Messy, ObjLinesPointsAndWindowsPaths) {
   expect_error(write("empty.obj", ""), "empty.obj: nothing to draw");
   expect_error(write("short.obj", "v 0 0 0\nv 1 0 0\nl 1\n"), "short.obj:3: a line needs at least 2 vertices");
   expect_error(write("far.obj", "v 0 0 0\np 2\n"), "far.obj:2: index 2 in '2' is out of range");
+  // Found by the fuzzer: tinyobj read "2/2/  3/3/1" as normal 3 of 1 (a heap overflow behind it).
+  expect_error(write("slash.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/  3/1/1\n"),
+               "slash.obj:6: bad vertex reference '2/1/' (ends in '/')");
 }
 
 TEST_F(Messy, CtrlCStopsARadiositySolveCleanly) {
