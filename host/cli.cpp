@@ -122,6 +122,10 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
     opt->each([&cmd, name](const std::string&) { cmd.radiosity_given.push_back(name); });
   };
   given(rad->add_option("--hemicube", r.hemicube, "hemicube resolution N (even; default: the scene's, or 256)"), "hemicube");
+  given(rad->add_option("--hemicube-points", r.hemicube_points,
+                        "K: average K x K hemicubes (Gauss points) over each patch for area form factors "
+                        "(default: the scene's, or 1, one at the centroid)")
+            ->check(CLI::Range(1, 16)), "hemicube_points");
   given(rad->add_option("--solver", r.solver, "shooting (default) or gauss-seidel")
             ->check(CLI::IsMember({"shooting", "gauss-seidel"})), "solver");
   given(rad->add_option("--max-patch-area", r.max_patch_area, "largest patch area (default: the scene's, or 0.05)"),

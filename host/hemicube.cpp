@@ -67,10 +67,11 @@ HemicubeWeights hemicube_weights(int n) {
 }
 
 std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& normal, double near,
-                                       double far) {
+                                       double far, double spin) {
   const glm::dvec3 n = glm::normalize(normal);
-  const glm::dvec3 u = glm::normalize(std::abs(n.x) < 0.6 ? glm::cross(n, glm::dvec3(1, 0, 0))
-                                                          : glm::cross(n, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 u0 = glm::normalize(std::abs(n.x) < 0.6 ? glm::cross(n, glm::dvec3(1, 0, 0))
+                                                           : glm::cross(n, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 u = std::cos(spin) * u0 + std::sin(spin) * glm::cross(n, u0);
   const glm::dvec3 v = glm::cross(n, u);
   auto look = [&](glm::dvec3 forward, glm::dvec3 up) {
     // View space: -z forward, +y up, +x = forward x up.
@@ -85,9 +86,9 @@ std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& no
 }
 
 std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3& p,
-                                   const glm::dvec3& normal, int n) {
+                                   const glm::dvec3& normal, int n, double spin) {
   std::vector<Frame> frames;
-  const std::vector<glm::dmat4> faces = hemicube_faces(p, normal, scene.near, scene.far);
+  const std::vector<glm::dmat4> faces = hemicube_faces(p, normal, scene.near, scene.far, spin);
   for (size_t k = 0; k < faces.size(); ++k) {
     FrameSettings s;
     s.width = n, s.height = k == 0 ? n : n / 2;
@@ -99,8 +100,9 @@ std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3&
 }
 
 std::vector<uint64_t> hemicube_row(const HemicubeScene& scene, const HemicubeWeights& w,
-                                   const glm::dvec3& p, const glm::dvec3& normal, GpuRenderer* gpu) {
-  std::vector<Frame> frames = hemicube_frames(scene, p, normal, w.n);
+                                   const glm::dvec3& p, const glm::dvec3& normal, GpuRenderer* gpu,
+                                   double spin) {
+  std::vector<Frame> frames = hemicube_frames(scene, p, normal, w.n, spin);
   if (gpu) return gpu->hemicube(frames, scene.tri_patch, w.fixed, scene.patches);
   std::vector<uint64_t> row(scene.patches, 0);
   const size_t side_offset = size_t(w.n) * w.n;

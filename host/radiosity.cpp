@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace vks {
 
@@ -21,13 +23,86 @@ HemicubeScene hemicube_scene(const PatchScene& p) {
 
 double luminance(const glm::dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 
-// F(centroid of patch i -> patch j) for all j; F_ii = 0 (a planar patch cannot see itself).
+namespace {
+
+struct SamplePoint {
+  glm::dvec3 p;
+  double weight;  // the share of the patch's area it stands for
+};
+
+// The k-point Gauss-Legendre rule on [0, 1]: nodes and weights (Newton on P_k).
+std::vector<std::pair<double, double>> gauss_legendre(int k) {
+  std::vector<std::pair<double, double>> rule;
+  for (int i = 0; i < k; ++i) {
+    double x = std::cos(3.14159265358979323846 * (i + 0.75) / (k + 0.5)), dp = 1;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1, p1 = x;  // P_0, P_1, then up to P_k by Bonnet's recursion
+      for (int n = 2; n <= k; ++n) std::tie(p0, p1) = std::pair(p1, ((2 * n - 1) * x * p1 - (n - 1) * p0) / n);
+      dp = k * (x * p1 - p0) / (x * x - 1);
+      const double step = p1 / dp;
+      x -= step;
+      if (std::abs(step) < 1e-15) break;
+    }
+    rule.push_back({(1 - x) / 2, 1 / ((1 - x * x) * dp * dp)});  // on [0, 1]: weights sum to 1
+  }
+  return rule;
+}
+
+// Points spread over a patch (weights sum to 1) for the area form factor
+// F_ij = (1/A_i) integral over A_i of F(x -> A_j): a k x k Gauss-Legendre
+// product rule on the quad (a, b, c), (a, c, d) through its bilinear map, or
+// on each triangle through the collapsed square (u, v (1 - u)); k = 1 is the
+// seed's one hemicube at the centroid. Gauss points, not cell centres: in the
+// white furnace (test_radiosity) k = 3 puts shooting within 0.06% of E/(1 - rho)
+// where k = 4 cell centres leave 0.3%.
+std::vector<SamplePoint> patch_points(const PatchScene& p, uint32_t patch, uint32_t first_tri, int k) {
+  if (k == 1) return {{p.patches[patch].centroid, 1.0}};
+  const auto rule = gauss_legendre(k);
+  auto corner = [&](uint32_t t, int c) { return p.vertices[p.triangles[t][c]]; };
+  std::vector<SamplePoint> out;
+  const bool two = first_tri + 1 < p.triangles.size() && p.tri_patch[first_tri + 1] == patch;
+  if (two && p.triangles[first_tri + 1].x == p.triangles[first_tri].x &&
+      p.triangles[first_tri + 1].y == p.triangles[first_tri].z) {
+    const glm::dvec3 a = corner(first_tri, 0), b = corner(first_tri, 1), c = corner(first_tri, 2),
+                     d = corner(first_tri + 1, 2);
+    for (auto [v, wv] : rule)
+      for (auto [u, wu] : rule) {
+        const glm::dvec3 du = (1 - v) * (b - a) + v * (c - d), dv = (1 - u) * (d - a) + u * (c - b);
+        out.push_back({(1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d,
+                       wu * wv * glm::length(glm::cross(du, dv))});
+      }
+  } else {
+    for (uint32_t t = first_tri; t < p.triangles.size() && p.tri_patch[t] == patch; ++t) {
+      const glm::dvec3 a = corner(t, 0), e1 = corner(t, 1) - a, e2 = corner(t, 2) - a;
+      const double area2 = glm::length(glm::cross(e1, e2));
+      for (auto [u, wu] : rule)
+        for (auto [v, wv] : rule) out.push_back({a + u * e1 + v * (1 - u) * e2, wu * wv * (1 - u) * area2});
+    }
+  }
+  double total = 0;
+  for (auto& s : out) total += s.weight;
+  for (auto& s : out) s.weight /= total;
+  return out;
+}
+
+}  // namespace
+
+// F(patch i -> patch j) for all j, averaged over hemicubes at k x k points of
+// patch i; F_ii = 0 (a planar patch cannot see itself).
 FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
-                            GpuRenderer* gpu) {
-  return [&p, &h, &w, gpu](uint32_t i) {
-    std::vector<uint64_t> fixed = hemicube_row(h, w, p.patches[i].centroid, p.patches[i].normal, gpu);
-    std::vector<double> row(fixed.size());
-    for (size_t j = 0; j < fixed.size(); ++j) row[j] = double(fixed[j]) / HEMICUBE_UNIT_SCALE;
+                            GpuRenderer* gpu, int k) {
+  if (k < 1 || k > 16) throw std::invalid_argument("--hemicube-points must lie in [1, 16]");
+  std::vector<uint32_t> first_tri(p.patches.size(), 0);
+  for (size_t t = p.tri_patch.size(); t-- > 0;) first_tri[p.tri_patch[t]] = uint32_t(t);
+  return [&p, &h, &w, gpu, k, first_tri](uint32_t i) {
+    std::vector<double> row(p.patches.size(), 0.0);
+    const std::vector<SamplePoint> points = patch_points(p, i, first_tri[i], k);
+    for (size_t s = 0; s < points.size(); ++s) {
+      // Each hemicube turned by the golden angle from the last (none for k = 1).
+      const double spin = 2.399963229728653 * double(s);
+      std::vector<uint64_t> fixed = hemicube_row(h, w, points[s].p, p.patches[i].normal, gpu, spin);
+      for (size_t j = 0; j < fixed.size(); ++j) row[j] += points[s].weight * (double(fixed[j]) / HEMICUBE_UNIT_SCALE);
+    }
     row[i] = 0;
     return row;
   };

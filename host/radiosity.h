@@ -40,9 +40,12 @@ struct ShootingOptions {
 // The form factors F_ij of patch i to every patch j (F_ii = 0).
 using FormFactorRow = std::function<std::vector<double>(uint32_t i)>;
 
-// Rows by one hemicube at the patch's centroid, rendered by `gpu` or the CPU reference.
+// Rows by hemicubes rendered by `gpu` or the CPU reference: one at the patch's
+// centroid (points = 1, the seed's), or averaged over points x points spread
+// over the patch, an estimate of the area form factor that keeps reciprocity
+// far better (what shooting relies on, F_ji = F_ij A_i / A_j).
 FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
-                            GpuRenderer* gpu);
+                            GpuRenderer* gpu, int points = 1);
 
 // Progressive refinement: B = dB = E; repeatedly shoot from the patch with the
 // largest unshot power lum(dB_i) A_i: dR = rho_j dB_i F_ij A_i / A_j into dB_j

@@ -103,6 +103,8 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   if (patches.patches.empty()) throw std::invalid_argument(o.scene + ": no patches to solve");
   const HemicubeScene hs = hemicube_scene(patches);
   const HemicubeWeights w = hemicube_weights(o.hemicube);
+  std::fprintf(stderr, "vkscan: %zu patches, hemicube N = %d, %d x %d per patch\n", patches.patches.size(), o.hemicube,
+               o.hemicube_points, o.hemicube_points);
 
   std::unique_ptr<Gpu> gpu_device;
   std::unique_ptr<GpuRenderer> gpu;
@@ -115,7 +117,7 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   uint64_t shots = 0;
   double unshot_fraction = 0;
   if (o.solver == "gauss-seidel") {
-    std::vector<double> F = form_factor_matrix(patches, hemicube_rows(patches, hs, w, gpu.get()), [&](size_t done) {
+    std::vector<double> F = form_factor_matrix(patches, hemicube_rows(patches, hs, w, gpu.get(), o.hemicube_points), [&](size_t done) {
       if (tty) std::fprintf(stderr, "\rform factors %zu / %zu", done, patches.patches.size());
     });
     if (tty) std::fprintf(stderr, "\n");
@@ -148,7 +150,7 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
     // Ctrl-C stops after the shot in progress: nothing more is written, and
     // every progress image written so far is complete (written atomically).
     auto previous = std::signal(SIGINT, on_interrupt);
-    ShootingState s = solve_shooting(patches, hemicube_rows(patches, hs, w, gpu.get()), so);
+    ShootingState s = solve_shooting(patches, hemicube_rows(patches, hs, w, gpu.get(), o.hemicube_points), so);
     std::signal(SIGINT, previous);
     if (tty) std::fprintf(stderr, "\n");
     if (interrupted) {
@@ -190,6 +192,7 @@ int run_radiosity_command(const Command& c) {
     return std::find(c.radiosity_given.begin(), c.radiosity_given.end(), name) != c.radiosity_given.end();
   };
   if (!given("hemicube")) o.hemicube = scene.radiosity.hemicube;
+  if (!given("hemicube_points")) o.hemicube_points = scene.radiosity.hemicube_points;
   if (!given("solver")) o.solver = scene.radiosity.solver;
   if (!given("max_patch_area")) o.max_patch_area = scene.radiosity.max_patch_area;
   if (!given("tolerance")) o.tolerance = scene.radiosity.tolerance;

@@ -10,6 +10,7 @@ namespace vks {
 struct RadiosityOptions {
   std::string scene, output = "out.png";
   int hemicube = 256;
+  int hemicube_points = 1;       // k x k hemicubes averaged per patch row
   std::string solver = "shooting";
   double max_patch_area = 0.05;
   double tolerance = 0.01;

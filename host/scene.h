@@ -34,6 +34,7 @@ struct MaterialDef {
 struct RadiositySettings {
   float max_patch_area = 0.05f;
   int hemicube = 256;
+  int hemicube_points = 1;  // k x k hemicubes per patch (1: one at the centroid)
   std::string solver = "shooting";
   float tolerance = 0.01f;
 };

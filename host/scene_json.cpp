@@ -164,6 +164,10 @@ void read_radiosity(Obj o, RadiositySettings& r) {
     r.hemicube = o.integer(o.at("hemicube"), o.sub("hemicube"), 2);
     if (r.hemicube % 2) o.fail(o.sub("hemicube"), "the hemicube resolution must be even");
   }
+  if (o.has("hemicube_points")) {
+    r.hemicube_points = o.integer(o.at("hemicube_points"), o.sub("hemicube_points"), 1);
+    if (r.hemicube_points > 16) o.fail(o.sub("hemicube_points"), "at most 16 (16 x 16 hemicubes per patch)");
+  }
   if (o.has("solver")) r.solver = o.choice("solver", {"shooting", "gauss-seidel"}) ? "gauss-seidel" : "shooting";
   r.tolerance = o.number("tolerance", r.tolerance, 0, 1, true);
   o.done();

@@ -160,9 +160,10 @@ TEST_F(Cli, RadiositySolvesSavesAndRendersAgain) {
   std::string csv = (dir / "p.csv").string(), saved = (dir / "s.json").string(), again = (dir / "again.png").string();
   for (const char* solver : {"shooting", "gauss-seidel"}) {
     Outcome r = run("radiosity " VKSCAN_SCENES "/cornell.json -o " + out + " --backend cpu --hemicube 32 "
-                    "--max-patch-area 20000 --width 64 --height 64 --solver " + solver + " --export-patches " + csv +
-                    " --save " + saved);
+                    "--max-patch-area 20000 --width 64 --height 64 --hemicube-points 2 --solver " + solver +
+                    " --export-patches " + csv + " --save " + saved);
     ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("hemicube N = 32, 2 x 2 per patch"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::exists(out));
     std::ifstream rows(csv);
     std::string header, line;
@@ -190,7 +191,8 @@ TEST_F(Cli, BadRadiosityInput) {
                                  std::pair{"--hemicube 100000", "in [8, 4096]"},
                                  std::pair{"--max-patch-area 1e-12", "makes more than"},
                                  std::pair{"--max-patch-area -1", "--max-patch-area must be a positive number"},
-                                 std::pair{"--tolerance 2", "--tolerance must lie in (0, 1)"}}) {
+                                 std::pair{"--tolerance 2", "--tolerance must lie in (0, 1)"},
+                                 std::pair{"--hemicube-points 0", "--hemicube-points: Value 0 not in range"}}) {
     Outcome b = run("radiosity " + lit + " -o " + out + " --backend cpu " + flags);
     EXPECT_NE(b.code, 0) << flags;
     EXPECT_NE(b.output.find(fragment), std::string::npos) << flags << ": " << b.output;

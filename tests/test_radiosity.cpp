@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "../shaders/shared/hemicube.h"
 #include "cpu_reference.h"
@@ -189,44 +190,87 @@ FormFactorRow stored_rows(const std::vector<double>& F, size_t n) {
   return [&F, n](uint32_t i) { return std::vector<double>(F.begin() + ptrdiff_t(i * n), F.begin() + ptrdiff_t((i + 1) * n)); };
 }
 
-TEST_F(Radiosity, WhiteFurnace) {
-  // Gauss-Seidel gathers with the hemicube rows, which sum to exactly 1 in a
-  // closed box: B = E / (1 - rho) = 10 for any meshing.
-  const Scene s = closed_box(0.9, 1.0);
-  {
-    const PatchScene p = make_patches(s, 1.0 / (16 * 16) * 1.0001);  // 16 x 16 patches per face
-    ASSERT_EQ(p.patches.size(), 6u * 16 * 16);
+// Two unit squares as a patch scene, one patch each: the floor (facing +z)
+// and `other` (corners counter-clockwise as seen from the floor's side).
+PatchScene two_squares(const std::vector<glm::vec3>& other) {
+  Scene s;
+  s.materials.push_back({"grey", FrameSettings::default_material()});
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  m.positions.insert(m.positions.end(), other.begin(), other.end());
+  add_polygon(m, {0, 1, 2, 3});
+  add_polygon(m, {4, 5, 6, 7});
+  s.meshes.push_back(m);
+  return make_patches(s, 2.0);
+}
+
+TEST_F(Radiosity, GaussPointRowsGiveAreaFormFactors) {
+  // hemicube_rows with 4 x 4 Gauss points on the floor patch: Howell's values.
+  const HemicubeWeights w = hemicube_weights(256);
+  for (auto [other, want, what] :
+       {std::tuple{std::vector<glm::vec3>{{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}}, 0.199825, "opposed (C-11)"},
+        std::tuple{std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}}, 0.200044, "perpendicular (C-14)"}}) {
+    const PatchScene p = two_squares(other);
+    ASSERT_EQ(p.patches.size(), 2u);
     const HemicubeScene h = hemicube_scene(p);
-    const HemicubeWeights w = hemicube_weights(32);
-    std::vector<double> F = form_factor_matrix(p, hemicube_rows(p, h, w, renderer.get()));
-    for (size_t i = 0; i < p.patches.size(); ++i) {
-      double row = 0;
-      for (size_t j = 0; j < p.patches.size(); ++j) row += F[i * p.patches.size() + j];
-      ASSERT_NEAR(row, 1.0, 1e-9) << "a closed box: every cell sees a patch";
-    }
-    std::vector<glm::dvec3> B;
-    solve_gauss_seidel(p, F, 1e-6, B);
-    for (auto& b : B) ASSERT_NEAR(b.r, 10.0, 0.02) << "Gauss-Seidel";
+    EXPECT_NEAR(hemicube_rows(p, h, w, renderer.get(), 4)(0)[1], want, want * 0.005) << what;
+    EXPECT_NEAR(hemicube_rows(p, h, w, renderer.get(), 4)(1)[0], want, want * 0.005) << what << ", reciprocal";
   }
-  // Shooting distributes with F_ij A_i / A_j, so its answer rests on the
-  // columns of the hemicube rows, which a hemicube at each patch's centroid
-  // gets right only to a few percent near the box's edges (the point form
-  // factor from a centroid is not the area's: 0.190136 against 0.200044 for a
-  // face to its neighbour). This records how far that puts the furnace; the
-  // 0.2% of the issue is not reached (see README, Radiosity).
-  const PatchScene p = make_patches(s, 1.0 / (8 * 8) * 1.0001);
-  const HemicubeScene h = hemicube_scene(p);
-  const HemicubeWeights w = hemicube_weights(128);
+}
+
+TEST_F(Radiosity, WhiteFurnace) {
+  // ORACLES.md: every B = E / (1 - rho) = 10 for any meshing. Gauss-Seidel
+  // gathers with the rows, which sum to exactly 1 in a closed box; shooting
+  // distributes with F_ij A_i / A_j, so it rests on reciprocity, which one
+  // hemicube at a patch's centroid keeps only to a few percent near the box's
+  // edges (the point form factor is not the area's). 3 x 3 hemicubes at Gauss
+  // points of each patch estimate the area form factor and keep it.
+  const Scene s = closed_box(0.9, 1.0);
+  const PatchScene p = make_patches(s, 1.0 / (16 * 16) * 1.0001);  // 16 x 16 patches per face
   const size_t n = p.patches.size();
-  std::vector<double> F = form_factor_matrix(p, hemicube_rows(p, h, w, renderer.get()));
+  ASSERT_EQ(n, 6u * 16 * 16);
+  const HemicubeScene h = hemicube_scene(p);
+  const HemicubeWeights w = hemicube_weights(256);
+  std::vector<double> F = form_factor_matrix(p, hemicube_rows(p, h, w, renderer.get(), 3));
+  for (size_t i = 0; i < n; ++i) {
+    double row = 0;
+    for (size_t j = 0; j < n; ++j) row += F[i * n + j];
+    ASSERT_NEAR(row, 1.0, 1e-9) << "a closed box: every cell of every hemicube sees a patch";
+  }
+  std::vector<glm::dvec3> B;
+  solve_gauss_seidel(p, F, 1e-6, B);
+  for (auto& b : B) ASSERT_NEAR(b.r, 10.0, 10.0 * 0.002) << "Gauss-Seidel";
   ShootingOptions o;
   o.tolerance = 1e-7;
   o.max_shots = 1000000;
   ShootingState st = solve_shooting(p, stored_rows(F, n), o);
   double worst = 0;
   for (auto& b : st.B) worst = std::max(worst, std::abs(b.r - 10.0) / 10.0);
-  EXPECT_LT(worst, 0.05) << "shooting in the furnace, worst patch";
-  std::printf("white furnace, shooting: worst patch %.2f%% from 10\n", worst * 100);
+  EXPECT_LT(worst, 0.002) << "shooting in the furnace, worst patch";
+  std::printf("white furnace, %zu patches, N = 256, 3 x 3 hemicubes: shooting's worst patch %.3f%% from 10\n", n,
+              worst * 100);
+}
+
+TEST_F(Radiosity, OneCentroidHemicubeBreaksReciprocityNearEdges) {
+  // The seed's single hemicube per patch, for the record and as the reason for
+  // --hemicube-points: shooting in the same furnace (384 patches, N = 128) is
+  // off by several percent, 3 x 3 Gauss points bring it under 0.2%.
+  const PatchScene p = make_patches(closed_box(0.9, 1.0), 1.0 / (8 * 8) * 1.0001);
+  const HemicubeScene h = hemicube_scene(p);
+  const HemicubeWeights w = hemicube_weights(128);
+  double worst[2] = {0, 0};
+  for (int k : {1, 3}) {
+    std::vector<double> F = form_factor_matrix(p, hemicube_rows(p, h, w, renderer.get(), k));
+    ShootingOptions o;
+    o.tolerance = 1e-7;
+    o.max_shots = 1000000;
+    ShootingState st = solve_shooting(p, stored_rows(F, p.patches.size()), o);
+    for (auto& b : st.B) worst[k / 3] = std::max(worst[k / 3], std::abs(b.r - 10.0) / 10.0);
+  }
+  EXPECT_GT(worst[0], 0.02) << "one hemicube at the centroid";
+  EXPECT_LT(worst[1], 0.002) << "3 x 3 Gauss points";
+  std::printf("white furnace, 384 patches, N = 128: shooting's worst patch %.2f%% (1 hemicube), %.3f%% (3 x 3)\n",
+              worst[0] * 100, worst[1] * 100);
 }
 
 TEST_F(Radiosity, ClosedCubeOnePatchPerFace) {

@@ -203,6 +203,7 @@ TEST_F(SceneFile, BadFilesNameTheJsonPath) {
   expect(R"({ "objects": [] })", "/objects: expected a list");
   expect(R"({ "render": { "shading": "toon" }, )" + obj + "}", "/render/shading: 'toon' is not one of");
   expect(R"({ "radiosity": { "hemicube": 51 }, )" + obj + "}", "/radiosity/hemicube: the hemicube resolution must be even");
+  expect(R"({ "radiosity": { "hemicube_points": 17 }, )" + obj + "}", "/radiosity/hemicube_points: at most 16");
   expect(R"([1, 2])", "/: expected an object");
 }
 
