@@ -1,9 +1,12 @@
 #include "targets.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <unistd.h>
+
+#include <stb/stb_image.h>
 
 #include "frame.h"
 #include "image_io.h"
@@ -72,6 +75,13 @@ int gltf(const uint8_t* data, size_t size) {
 int image(const uint8_t* data, size_t size) {
   guarded([&] { read_pfm(as_file(data, size, ".pfm")); });
   guarded([&] { read_exr(as_file(data, size, ".exr")); });
+  // A few bytes can claim a large image (RLE formats) that is decoded and
+  // mipmapped correctly, only slowly under the sanitizers: the harness leaves
+  // out what exceeds 256 Ki texels, so that the fuzzer's time goes to parsing.
+  int w = 0, h = 0, channels = 0;
+  if (stbi_info_from_memory(data, int(std::min<size_t>(size, 1 << 30)), &w, &h, &channels) &&
+      int64_t(w) * h > (int64_t(1) << 18))
+    return 0;
   return guarded([&] {
     TextureSet t;
     add_texture(t, as_file(data, size, ".png"), TextureKind::color, TEX_ADDRESS_REPEAT);
