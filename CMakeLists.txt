@@ -42,7 +42,7 @@ foreach(shader ${SHADERS})
 endforeach()
 
 add_library(vkscan_core STATIC
-  host/bench.cpp host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/diff.cpp host/frame.cpp
+  host/bands.cpp host/bench.cpp host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/diff.cpp host/frame.cpp
   host/aovs.cpp host/gltf.cpp host/image_io.cpp host/shader_compiler.cpp host/watch.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp
   host/hemicube.cpp host/patches.cpp host/radiosity.cpp host/radiosity_run.cpp host/scene.cpp
   host/scene_json.cpp host/scene_objects.cpp host/setup.cpp host/shadows.cpp host/wireframe.cpp

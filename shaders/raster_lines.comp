@@ -31,8 +31,8 @@ void main() {
     for (int k = 0; k < pc.line_width; ++k) {
       int off = k - (pc.line_width - 1) / 2;
       int px = xm ? x : x + off, py = xm ? y + off : y;
-      if (px < 0 || py < 0 || px >= int(pc.width) || py >= int(pc.height)) continue;
-      uint p = uint(py) * pc.width + uint(px);
+      if (px < 0 || py < int(pc.row0) || px >= int(pc.width) || py >= int(pc.row0 + pc.rows)) continue;
+      uint p = uint(py - int(pc.row0)) * pc.width + uint(px);
       if (pc.hidden != 0u) {
         uint64_t solid = zbuf[p];
         uint id = key_id(solid);

@@ -46,7 +46,7 @@ float light_visibility(uint li, vec3 p, vec3 n) {
 
 void main() {
   uint p = LINEAR_INVOCATION;
-  bool inside = p < pc.width * pc.height;
+  bool inside = p < pc.width * pc.rows;
   uint id = inside ? key_id(zbuf[p]) : 0u;
   // Count covered pixels with one atomic per subgroup, not one per pixel.
   uint n = subgroupBallotBitCount(subgroupBallot(id != 0u));
@@ -56,7 +56,7 @@ void main() {
   AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   if (id != 0u && (pc.outputs & SHADE_SHOW_SOLID) != 0u) {
     TriShade t = tris[id - 1u];
-    vec2 ndc = pixel_ndc(int(p % pc.width), int(p / pc.width), pc.width, pc.height);
+    vec2 ndc = pixel_ndc(int(p % pc.width), int(pc.row0 + p / pc.width), pc.width, pc.height);
     vec3 w = perspective_barycentrics(t, ndc);
     Material m = materials[t.material];
     Vertex v0 = vertices[t.v0], v1 = vertices[t.v1], v2 = vertices[t.v2];

@@ -65,6 +65,10 @@ class GpuRenderer {
   FrameImages read(Prepared& prepared);
   // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines).
   double bytes_per_pixel(const Prepared& prepared) const;
+  // The most bytes one per-pixel buffer may take before the image is split
+  // into bands of rows (the device's largest storage binding, or less: tests
+  // lower it to render in bands at small sizes).
+  void set_band_limit(uint64_t bytes) { band_limit_ = bytes; }
 
   // A hemicube's form-factor row: the five item-buffer frames rasterized, each
   // cell's fixed-point delta form factor (`weights`: top N x N, then a side
@@ -75,7 +79,11 @@ class GpuRenderer {
  private:
   struct Kernels;
   const struct Kernel& shade_kernel(const Frame& frame);
+  std::vector<StageTime> run_band(Prepared& p, int row0, int rows, const struct Buffer* jobs, size_t job_count,
+                                  bool first);
+  void download_rows(Prepared& p, int row0, int rows, FrameImages& out);
   Gpu& gpu_;
+  uint64_t band_limit_ = UINT64_MAX;
   std::unique_ptr<Kernels> k_;
 };
 

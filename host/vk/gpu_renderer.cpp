@@ -5,6 +5,7 @@
 #include "vk/gpu.h"
 #include "vk/kernel.h"
 #include "vk/spirv.h"
+#include "bands.h"
 #include "kernels.h"
 
 namespace vks {
@@ -69,6 +70,11 @@ struct GpuRenderer::Prepared {
   bool aovs, write_color, wire, any_corners;
   const Kernel* shade_kernel = nullptr;  // specialized for this frame
   uint64_t pixels;
+  // Bands of rows when the per-pixel buffers would exceed one binding (one
+  // band otherwise); the per-pixel buffers hold the largest band.
+  std::vector<Band> bands;
+  std::vector<Buffer*> band_jobs;
+  FrameImages banded;  // with several bands, the images gathered band by band
   BufferSet buffers;
   Buffer *tris, *jobs, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
       *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
@@ -89,7 +95,14 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->any_corners = f.needs_corners || !f.given_corners.empty();
   p->shade_kernel = &shade_kernel(f);
   BufferSet& b = p->buffers;
-  const uint64_t px = p->pixels;
+  // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
+  const uint64_t widest = aovs ? sizeof(AovTexel) : color ? sizeof(glm::vec4) : sizeof(uint64_t);
+  const int rows = band_rows(f.width, f.height, widest, std::min(band_limit_, gpu_.max_storage_buffer_range()));
+  if (rows < f.height) {
+    p->bands = split_into_bands(f, rows);
+    for (const Band& band : p->bands) upload(ctx, *p->band_jobs.emplace_back(&b.add(band.jobs.size() * sizeof(RasterJob))), band.jobs);
+  }
+  const uint64_t px = uint64_t(f.width) * uint64_t(rows);
   p->tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles");
   p->jobs = &b.add(f.jobs.size() * sizeof(RasterJob), 0, "the raster jobs");
   p->shade = &b.add(f.shade.size() * sizeof(TriShade), 0, "the shading records of the triangles");
@@ -140,20 +153,25 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   return p;
 }
 
-std::vector<StageTime> GpuRenderer::run(Prepared& p) {
+// One band of rows: clear, raster, lines, shade. The first band also clears
+// the covered-pixel count, renders the shadow maps and lights the corners,
+// which the later bands reuse.
+std::vector<StageTime> GpuRenderer::run_band(Prepared& p, int row0, int rows, const Buffer* jobs, size_t job_count,
+                                             bool first) {
   Context& ctx = gpu_.context();
   const Frame& f = p.f;
   const uint light_count = uint(f.lights.size());
-  const RasterPush rp{uint(f.width), uint(f.height), uint(f.jobs.size()), 0};
+  const RasterPush rp{uint(f.width), uint(f.height), uint(job_count), 0u - uint(row0) * uint(f.width)};
   const CornersPush cp{uint(f.shade.size()), light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, 0, 0};
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   const uint outputs = (p.aovs ? SHADE_WRITE_AOVS : 0u) | (p.write_color ? SHADE_WRITE_COLOR : 0u) |
                        (show_solid ? SHADE_SHOW_SOLID : 0u) | (p.wire ? SHADE_SHOW_LINES : 0u);
   const ShadePush sp{uint(f.width), uint(f.height), light_count, outputs, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
                      f.background.r, f.background.g, f.background.b, f.exposure,
-                     f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap};
+                     f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows), 0, 0};
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
-                    f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, 0, 0, 0};
+                    f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};
+  const uint64_t pixels = uint64_t(f.width) * uint64_t(rows);
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
     auto stamp = [&](uint32_t i) {
@@ -161,13 +179,15 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
     };
     stamp(0);
     vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
-    vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
     vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
-    vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
+    if (first) {
+      vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
+      vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
+    }
     barrier(cmd);
     stamp(1);
-    dispatch(ctx, cmd, k_->raster, {p.tris, p.jobs, p.zbuf}, rp, f.jobs.size());
-    for (size_t k = 0; k < f.shadow_frames.size(); ++k) {  // pass 1 of the shadows
+    dispatch(ctx, cmd, k_->raster, {p.tris, jobs, p.zbuf}, rp, job_count);
+    for (size_t k = 0; first && k < f.shadow_frames.size(); ++k) {  // pass 1 of the shadows
       const Frame& sf = f.shadow_frames[k];
       dispatch(ctx, cmd, k_->raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
                RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), f.shadow_maps[k].offset},
@@ -179,7 +199,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
       dispatch(ctx, cmd, k_->lines, {p.segs, p.line_jobs, p.zbuf, p.tri_faces, p.edges, p.lbuf}, lp,
                f.line_jobs.size());
     stamp(3);
-    if (f.needs_corners)
+    if (first && f.needs_corners)
       dispatch(ctx, cmd, k_->corners, {p.shade, p.vertices, p.materials, p.lights, p.corners}, cp,
                f.shade.size());
     barrier(cmd);
@@ -187,7 +207,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
     dispatch(ctx, cmd, *p.shade_kernel,
              {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf,
               p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
-             sp, p.pixels);
+             sp, pixels);
     barrier(cmd);
     stamp(5);
   });
@@ -201,29 +221,52 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
   return times;
 }
 
-FrameImages GpuRenderer::read(Prepared& p) {
+// The per-pixel buffers' first `rows` rows, downloaded to row `row0` of `out`.
+void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& out) {
   Context& ctx = gpu_.context();
+  const uint64_t px = uint64_t(p.f.width) * uint64_t(rows), at = uint64_t(p.f.width) * uint64_t(row0);
+  download(ctx, *p.zbuf, out.zbuf.data() + at, px * sizeof(uint64_t));
+  if (p.write_color) download(ctx, *p.color, out.color.data() + at, px * sizeof(glm::vec4));
+  download(ctx, *p.image, out.rgba8.data() + at, px * sizeof(uint32_t));
+  if (p.wire) download(ctx, *p.lbuf, out.lines.data() + at, px * sizeof(uint32_t));
+  if (p.aovs) download(ctx, *p.aov, out.aovs.data() + at, px * sizeof(AovTexel));
+}
+
+std::vector<StageTime> GpuRenderer::run(Prepared& p) {
+  if (p.bands.empty()) return run_band(p, 0, p.f.height, p.jobs, p.f.jobs.size(), true);
+  // Several bands: each band's rows are read back before the next reuses the buffers.
+  FrameImages& out = p.banded;
   const uint64_t px = p.pixels;
+  out.zbuf.resize(px), out.rgba8.resize(px);
+  if (p.write_color) out.color.resize(px);
+  if (p.wire) out.lines.resize(px);
+  if (p.aovs) out.aovs.resize(px);
+  std::vector<StageTime> total;
+  for (size_t b = 0; b < p.bands.size(); ++b) {
+    const Band& band = p.bands[b];
+    std::vector<StageTime> times = run_band(p, band.row0, band.rows, p.band_jobs[b], band.jobs.size(), b == 0);
+    download_rows(p, band.row0, band.rows, out);
+    if (total.empty()) total = times;
+    else for (size_t i = 0; i < times.size(); ++i) total[i].ms += times[i].ms;
+  }
+  return total;
+}
+
+FrameImages GpuRenderer::read(Prepared& p) {
   FrameImages out;
+  if (p.bands.empty()) {
+    const uint64_t px = p.pixels;
+    out.zbuf.resize(px), out.rgba8.resize(px);
+    if (p.write_color) out.color.resize(px);
+    if (p.wire) out.lines.resize(px);
+    if (p.aovs) out.aovs.resize(px);
+    download_rows(p, 0, p.f.height, out);
+  } else {
+    out = std::move(p.banded);
+  }
   out.width = p.f.width, out.height = p.f.height;
-  out.zbuf.resize(px);
-  out.rgba8.resize(px);
   uint32_t covered = 0;
-  download(ctx, *p.zbuf, out.zbuf.data(), px * sizeof(uint64_t));
-  if (p.write_color) {
-    out.color.resize(px);
-    download(ctx, *p.color, out.color.data(), px * sizeof(glm::vec4));
-  }
-  download(ctx, *p.image, out.rgba8.data(), px * sizeof(uint32_t));
-  download(ctx, *p.counters, &covered, sizeof(covered));
-  if (p.wire) {
-    out.lines.resize(px);
-    download(ctx, *p.lbuf, out.lines.data(), px * sizeof(uint32_t));
-  }
-  if (p.aovs) {
-    out.aovs.resize(px);
-    download(ctx, *p.aov, out.aovs.data(), px * sizeof(AovTexel));
-  }
+  download(gpu_.context(), *p.counters, &covered, sizeof(covered));
   out.covered = covered;
   return out;
 }
@@ -232,7 +275,7 @@ double GpuRenderer::bytes_per_pixel(const Prepared& p) const {
   double bytes = 0;
   for (const Buffer* b : {p.zbuf, p.color, p.image, p.aov, p.lbuf})
     if (b->size > 4) bytes += double(b->size);
-  return bytes / double(p.pixels);
+  return bytes / (double(p.zbuf->size) / sizeof(uint64_t));  // per pixel of a band
 }
 
 FrameImages GpuRenderer::render(const Frame& f, bool aovs, bool shadow_maps) {

@@ -60,7 +60,8 @@ struct LinePush {
   uint job_count;
   uint hidden;      // 1: test against the solid z-buffer
   int line_width;   // pixels across the line (1 exact)
-  uint pad0, pad1, pad2;
+  uint row0, rows;  // the band of rows the z-buffer and line buffer hold
+  uint pad0;
 };
 SHARED_STRUCT(LinePush, 32);
 

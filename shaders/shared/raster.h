@@ -45,7 +45,10 @@ SHARED_STRUCT(RasterJob, 20);
 struct RasterPush {
   uint width, height;
   uint job_count;
-  uint zbuf_offset;  // first entry of this image in the z-buffer (shadow maps share one buffer)
+  // Added to y * width + x (mod 2^32): the first entry of this image in the
+  // z-buffer (shadow maps share one buffer), or -row0 * width for a band of
+  // rows starting at row0 (jobs of a band touch only its rows).
+  uint zbuf_offset;
 };
 SHARED_STRUCT(RasterPush, 16);
 

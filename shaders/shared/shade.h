@@ -111,8 +111,12 @@ struct ShadePush {
   float exposure;  // linear scale, 2^EV
   float line_r, line_g, line_b;
   uint tonemap;    // TONEMAP_*
+  // The band of rows this dispatch shades (the per-pixel buffers hold only
+  // these rows when the image is larger than one storage binding).
+  uint row0, rows;
+  uint pad0, pad1;
 };
-SHARED_STRUCT(ShadePush, 64);
+SHARED_STRUCT(ShadePush, 80);
 
 // NDC of the centre of pixel (x, y); row 0 is the top, NDC y points up.
 SHARED_FN vec2 pixel_ndc(int x, int y, uint width, uint height) {

@@ -1,0 +1,95 @@
+// Images beyond one storage-buffer binding are rendered in bands of rows
+// (host/bands.h). A band is an execution detail: with the binding limit
+// lowered, every output must equal the one-band render bit for bit; and a
+// 16384 x 16384 image (a 2 GiB z-buffer, 16 x lavapipe's 128 MiB binding)
+// renders with the CPU reference's z-buffer.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "bands.h"
+#include "cpu_reference.h"
+#include "support.h"
+
+namespace vks {
+namespace {
+
+Frame busy_frame(int w, int h, Wireframe wire) {
+  FrameSettings s = test::settings(w, h, {2.5f, 3.0f, 5.0f});
+  s.lights[1].shadow_maps = 1;  // the directional light casts shadows
+  s.wireframe = wire;
+  Mesh ground = test::grid(6, 3);
+  for (auto& p : ground.positions) p = glm::vec3(p.x, -1.0f, p.y);
+  for (auto& t : ground.triangles) std::swap(t.y, t.z);  // facing up
+  return build_frame({test::sphere(20, 40, 1.0f), ground}, s);
+}
+
+TEST(Bands, EveryJobRowLandsInExactlyOneBand) {
+  const Frame f = busy_frame(203, 157, Wireframe::off);
+  for (int rows : {1, 7, 23, 156, 157}) {
+    const std::vector<Band> bands = split_into_bands(f, rows);
+    ASSERT_EQ(bands.size(), size_t((157 + rows - 1) / rows)) << rows;
+    std::vector<int> per_row(157, 0), want(157, 0);
+    for (const RasterJob& j : f.jobs)
+      for (int y = j.row_begin; y <= j.row_end; ++y) ++want[y];
+    for (const Band& b : bands)
+      for (const RasterJob& j : b.jobs) {
+        EXPECT_GE(j.row_begin, b.row0);
+        EXPECT_LT(j.row_end, b.row0 + b.rows);
+        for (int y = j.row_begin; y <= j.row_end; ++y) ++per_row[y];
+      }
+    EXPECT_EQ(per_row, want) << rows << " rows per band";
+  }
+  EXPECT_EQ(band_rows(100, 50, 8, 1 << 20), 50) << "fits: one band";
+  EXPECT_EQ(band_rows(100, 50, 8, 8 * 100 * 7 + 5), 7);
+  EXPECT_THROW(band_rows(100, 50, 24, 2000), std::runtime_error) << "not one row fits";
+}
+
+class BandsGpu : public test::GpuTest {};
+
+void expect_same(const FrameImages& a, const FrameImages& b, const char* what) {
+  EXPECT_TRUE(a.zbuf == b.zbuf) << what;
+  EXPECT_TRUE(a.rgba8 == b.rgba8) << what;
+  EXPECT_TRUE(a.lines == b.lines) << what;
+  EXPECT_EQ(a.covered, b.covered) << what;
+  ASSERT_EQ(a.color.size(), b.color.size());
+  EXPECT_EQ(std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)), 0) << what;
+  ASSERT_EQ(a.aovs.size(), b.aovs.size());
+  EXPECT_EQ(std::memcmp(a.aovs.data(), b.aovs.data(), a.aovs.size() * sizeof(AovTexel)), 0) << what;
+}
+
+TEST_F(BandsGpu, BandsGiveTheOneBandImageBitForBit) {
+  for (Wireframe wire : {Wireframe::off, Wireframe::overlay, Wireframe::hidden}) {
+    const Frame f = busy_frame(203, 157, wire);
+    GpuRenderer r(*gpu);
+    const FrameImages whole = r.render(f, true);
+    EXPECT_GT(whole.covered, 203u * 157u / 4);
+    r.set_band_limit(203 * sizeof(AovTexel) * 23);  // 23 rows: 7 bands, the last of 19
+    expect_same(r.render(f, true), whole, "23-row bands with AOVs");
+    r.set_band_limit(203 * sizeof(glm::vec4));  // without AOVs the color is widest: one row per band
+    const FrameImages one_row = r.render(f, false);
+    r.set_band_limit(UINT64_MAX);
+    expect_same(one_row, r.render(f, false), "one-row bands");
+  }
+}
+
+TEST_F(BandsGpu, A16384SquareImageRendersInBands) {
+  if (gpu->max_image_dimension() < 16384) GTEST_SKIP() << "the device's images stop below 16384";
+  FrameSettings s = test::settings(16384, 16384, {0.4f, 0.7f, 3.0f});
+  const Frame f = build_frame({test::sphere(12, 24, 1.0f)}, s);
+  GpuRenderer r(*gpu);
+  auto p = r.prepare(f, false, false);  // no linear color: 2 GiB z-buffer + 1 GiB image on the host
+  r.run(*p);
+  const FrameImages g = r.read(*p);
+  const std::vector<uint64_t> cpu = rasterize(f);
+  ASSERT_EQ(g.zbuf.size(), cpu.size());
+  EXPECT_TRUE(g.zbuf == cpu) << "the GPU's z-buffer, band by band, against the CPU reference's";
+  uint64_t covered = 0;
+  for (uint64_t k : cpu) covered += k != 0;
+  EXPECT_EQ(g.covered, covered);
+  EXPECT_GT(covered, uint64_t(16384) * 16384 / 10);
+  EXPECT_NE(g.rgba8[size_t(8192) * 16384 + 8192], g.rgba8[0]) << "the sphere's centre is shaded, the corner is background";
+}
+
+}  // namespace
+}  // namespace vks
