@@ -22,8 +22,8 @@ Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host
   if (b.size > ctx.props.limits.maxStorageBufferRange && (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
     throw std::runtime_error(std::string(what) + " needs " + std::to_string((b.size + (1 << 20) - 1) >> 20) +
                              " MiB, more than the " + std::to_string(ctx.props.limits.maxStorageBufferRange >> 20) +
-                             " MiB the device binds as one storage buffer (vkscan does not split it: use a "
-                             "smaller image or fewer triangles)");
+                             " MiB the device binds as one storage buffer (vkscan splits images into bands of "
+                             "rows, but not this)");
   VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   bci.size = b.size;
   bci.usage = usage;

@@ -16,9 +16,14 @@
 namespace vks::fuzz {
 namespace {
 
-// The readers take paths: the input goes to a file of this process's own.
+// The readers take paths: the input goes to a file of this process's own. Its
+// name has the same length in every run (the pid zero-padded): the path shows
+// up in messages, and a length that varied would vary the loop counts libFuzzer
+// sees, so that runs from one seed would not follow the same inputs.
 std::string as_file(const uint8_t* data, size_t size, const std::string& ext) {
-  const std::string path = "/tmp/vkscan_fuzz_" + std::to_string(::getpid()) + ext;
+  char name[64];
+  std::snprintf(name, sizeof name, "/tmp/vkscan_fuzz_%010d", int(::getpid()));
+  const std::string path = name + ext;
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), std::streamsize(size));
   return path;
 }
