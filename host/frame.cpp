@@ -214,11 +214,14 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   double t_clip = ms_since(t3);
 
   auto t4 = Clock::now();
-  for (const auto* list : {&direct, &pieces})
-    for (const Candidate& c : *list) {
-      RasterTri rt;
-      if (setup_triangle(c.v, c.id, s.width, s.height, rt)) f.tris.push_back(rt);
-    }
+  // In id order (both lists are): a chunk of triangles is then one run of
+  // raster records and of jobs (host/bands.h).
+  for (size_t a = 0, b = 0; a < direct.size() || b < pieces.size();) {
+    const bool take_direct = b == pieces.size() || (a < direct.size() && direct[a].id < pieces[b].id);
+    const Candidate& c = take_direct ? direct[a++] : pieces[b++];
+    RasterTri rt;
+    if (setup_triangle(c.v, c.id, s.width, s.height, rt)) f.tris.push_back(rt);
+  }
   for (size_t i = 0; i < f.tris.size(); ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, f.jobs);
   if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());
   st.rasterized = f.tris.size();

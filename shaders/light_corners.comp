@@ -19,7 +19,8 @@ void main() {
   if (t >= pc.tri_count) return;
   TriShade tri = tris[t];
   if (tri.shading == SHADING_PHONG || tri.shading == SHADING_GIVEN) return;
-  Vertex v[3] = Vertex[3](vertices[tri.v0], vertices[tri.v1], vertices[tri.v2]);
+  uint b = pc.vertex_base;
+  Vertex v[3] = Vertex[3](vertices[tri.v0 - b], vertices[tri.v1 - b], vertices[tri.v2 - b]);
   Material m = corner_material(materials[tri.material]);
   vec3 face = face_normal(v[0], v[1], v[2]);
   vec4 eye = vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w);

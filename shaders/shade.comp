@@ -48,18 +48,20 @@ void main() {
   uint p = LINEAR_INVOCATION;
   bool inside = p < pc.width * pc.rows;
   uint id = inside ? key_id(zbuf[p]) : 0u;
+  bool mine = inside && id >= pc.id_begin && id < pc.id_end;
   // Count covered pixels with one atomic per subgroup, not one per pixel.
-  uint n = subgroupBallotBitCount(subgroupBallot(id != 0u));
+  uint n = subgroupBallotBitCount(subgroupBallot(mine && id != 0u));
   if (subgroupElect() && n != 0u) atomicAdd(covered, n);
-  if (!inside) return;
+  if (!mine) return;
   vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
   AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   if (id != 0u && (pc.outputs & SHADE_SHOW_SOLID) != 0u) {
-    TriShade t = tris[id - 1u];
+    TriShade t = tris[id - 1u - pc.tri_base];
     vec2 ndc = pixel_ndc(int(p % pc.width), int(pc.row0 + p / pc.width), pc.width, pc.height);
     vec3 w = perspective_barycentrics(t, ndc);
     Material m = materials[t.material];
-    Vertex v0 = vertices[t.v0], v1 = vertices[t.v1], v2 = vertices[t.v2];
+    Vertex v0 = vertices[t.v0 - pc.vertex_base], v1 = vertices[t.v1 - pc.vertex_base],
+           v2 = vertices[t.v2 - pc.vertex_base];
     SurfacePoint s = surface_point(v0, v1, v2, w);
     if ((kFeatures & SHADE_FEATURE_MAPS) != 0u && has_maps(m)) {
       vec3 dw_dx, dw_dy;
@@ -75,7 +77,7 @@ void main() {
         SUM_LIGHTS(c, lights, pc.light_count, m, s.p, nf, a);
       }
     } else {
-      c = corner_shading(t.shading, corners[id - 1u], w) * corner_modulation(m);
+      c = corner_shading(t.shading, corners[id - 1u - pc.tri_base], w) * corner_modulation(m);
     }
     aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
   }

@@ -117,20 +117,6 @@ TEST_F(Messy, CtrlCStopsARadiositySolveCleanly) {
   EXPECT_GT(images, 0);
 }
 
-// Triangles beyond one storage-buffer binding: a clear error naming the
-// buffer, the memory it needs and the limit (lavapipe binds 128 MiB; a sphere of 3.8 million
-// triangles: their raster setup takes 141). Images that large render in bands (test_bands).
-TEST_F(Messy, BuffersBeyondTheBindingLimitAreRefusedClearly) {
-  Gpu* gpu = test::shared_gpu().gpu.get();
-  if (!gpu) GTEST_SKIP() << "no Vulkan device";
-  if (gpu->max_storage_buffer_range() >= (141ull << 20)) GTEST_SKIP() << "this device binds 141 MiB";
-  const std::string scene = write("many.json", R"({ "camera": { "eye": [0, 0, 4] },
-    "objects": [ { "prototype": "sphere", "segments": [1600, 1200] } ] })");
-  expect_error(scene + " --cull none --width 64 --height 64",
-               "the raster setup of the triangles needs 141 MiB, more than the " +
-                   std::to_string(gpu->max_storage_buffer_range() >> 20) + " MiB the device binds");
-}
-
 // A concave polygon: the triangles cover exactly the pixel centres inside it
 // (the even-odd rule on the outline), k - 2 of them, all with the polygon's face.
 TEST(EarClipping, ConcavePolygonsCoverExactlyTheirInside) {

@@ -16,14 +16,19 @@ uint32_t find_memory(const Context& ctx, uint32_t type_bits, VkMemoryPropertyFla
   return UINT32_MAX;
 }
 
-Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host, const char* what = "a buffer") {
+Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host, const char* what = "a buffer",
+            bool windowed = false) {
   Buffer b;
   b.size = size < 4 ? 4 : size;
-  if (b.size > ctx.props.limits.maxStorageBufferRange && (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
-    throw std::runtime_error(std::string(what) + " needs " + std::to_string((b.size + (1 << 20) - 1) >> 20) +
-                             " MiB, more than the " + std::to_string(ctx.props.limits.maxStorageBufferRange >> 20) +
+  auto mib = [](VkDeviceSize n) { return std::to_string((n + (1 << 20) - 1) >> 20); };
+  if (windowed && b.size > ctx.max_allocation)
+    throw std::runtime_error(std::string(what) + " needs " + mib(b.size) + " MiB, more than the " +
+                             std::to_string(ctx.max_allocation >> 20) + " MiB the device allocates at once");
+  if (!windowed && b.size > ctx.props.limits.maxStorageBufferRange && (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
+    throw std::runtime_error(std::string(what) + " needs " + mib(b.size) + " MiB, more than the " +
+                             std::to_string(ctx.props.limits.maxStorageBufferRange >> 20) +
                              " MiB the device binds as one storage buffer (vkscan splits images into bands of "
-                             "rows, but not this)");
+                             "rows and triangles into chunks, but not this)");
   VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   bci.size = b.size;
   bci.usage = usage;
@@ -57,11 +62,12 @@ Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host
 
 }  // namespace
 
-Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what) {
+Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what,
+                     bool windowed) {
   return make(ctx, size,
               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                   VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra_usage,
-              false, what);
+              false, what, windowed);
 }
 
 void destroy_buffer(Context& ctx, Buffer& b) {

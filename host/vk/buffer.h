@@ -19,8 +19,11 @@ struct Buffer {
 };
 
 // Sizes of 0 are rounded up to 4 bytes so that every binding is valid.
-// `what` names it in the error when it is larger than one storage buffer binding.
-Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage = 0, const char* what = "a buffer");
+// `what` names it in the error when it is larger than one storage buffer
+// binding, or, `windowed` (bound in windows of at most one binding each),
+// larger than the device allocates at once.
+Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage = 0, const char* what = "a buffer",
+                     bool windowed = false);
 void destroy_buffer(Context& ctx, Buffer& b);
 
 void upload(Context& ctx, Buffer& b, const void* data, size_t bytes);
@@ -39,8 +42,9 @@ struct BufferSet {
   ~BufferSet() {
     for (auto& b : buffers) destroy_buffer(ctx, b);
   }
-  Buffer& add(VkDeviceSize size, VkBufferUsageFlags extra_usage = 0, const char* what = "a buffer") {
-    return buffers.emplace_back(create_buffer(ctx, size, extra_usage, what));
+  Buffer& add(VkDeviceSize size, VkBufferUsageFlags extra_usage = 0, const char* what = "a buffer",
+              bool windowed = false) {
+    return buffers.emplace_back(create_buffer(ctx, size, extra_usage, what, windowed));
   }
 };
 

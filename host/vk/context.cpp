@@ -145,6 +145,10 @@ void create_context(Context& ctx, const ContextOptions& options) {
   ctx.physical = choose_device(ctx.instance, options.device);
   vkGetPhysicalDeviceProperties(ctx.physical, &ctx.props);
   vkGetPhysicalDeviceMemoryProperties(ctx.physical, &ctx.memory);
+  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+  VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
+  vkGetPhysicalDeviceProperties2(ctx.physical, &p2);
+  ctx.max_allocation = m3.maxMemoryAllocationSize;
 
   uint32_t nq = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(ctx.physical, &nq, nullptr);

@@ -19,6 +19,7 @@ struct Context {
   VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
   VkPhysicalDevice physical = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties props{};
+  VkDeviceSize max_allocation = 0;  // maxMemoryAllocationSize (Vulkan 1.1)
   VkPhysicalDeviceMemoryProperties memory{};
   VkDevice device = VK_NULL_HANDLE;
   uint32_t queue_family = 0;

@@ -79,8 +79,7 @@ class GpuRenderer {
  private:
   struct Kernels;
   const struct Kernel& shade_kernel(const Frame& frame);
-  std::vector<StageTime> run_band(Prepared& p, int row0, int rows, const struct Buffer* jobs, size_t job_count,
-                                  bool first);
+  std::vector<StageTime> run_band(Prepared& p, size_t band);
   void download_rows(Prepared& p, int row0, int rows, FrameImages& out);
   Gpu& gpu_;
   uint64_t band_limit_ = UINT64_MAX;

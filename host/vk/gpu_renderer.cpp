@@ -72,11 +72,18 @@ struct GpuRenderer::Prepared {
   uint64_t pixels;
   // Bands of rows when the per-pixel buffers would exceed one binding (one
   // band otherwise); the per-pixel buffers hold the largest band.
-  std::vector<Band> bands;
-  std::vector<Buffer*> band_jobs;
+  std::vector<std::pair<int, int>> bands;  // first row, rows
+  // Chunks of triangles when their buffers would exceed one binding (one
+  // pass over all of them otherwise), each with its jobs per band.
+  struct Pass {
+    BufferRange tris, shade, vertices, corners;
+    uint32_t count, id_begin, id_end, tri_base, vertex_base;
+    std::vector<std::pair<const Buffer*, uint32_t>> jobs;  // per band: the buffer, the job count
+  };
+  std::vector<Pass> passes;
   FrameImages banded;  // with several bands, the images gathered band by band
   BufferSet buffers;
-  Buffer *tris, *jobs, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
+  Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
       *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
   std::vector<Buffer*> shadow_tris, shadow_jobs;
   static constexpr uint32_t kStamps = 6;
@@ -95,21 +102,49 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->any_corners = f.needs_corners || !f.given_corners.empty();
   p->shade_kernel = &shade_kernel(f);
   BufferSet& b = p->buffers;
+  const uint64_t limit = std::min(band_limit_, gpu_.max_storage_buffer_range());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
   const uint64_t widest = aovs ? sizeof(AovTexel) : color ? sizeof(glm::vec4) : sizeof(uint64_t);
-  const int rows = band_rows(f.width, f.height, widest, std::min(band_limit_, gpu_.max_storage_buffer_range()));
-  if (rows < f.height) {
-    p->bands = split_into_bands(f, rows);
-    for (const Band& band : p->bands) upload(ctx, *p->band_jobs.emplace_back(&b.add(band.jobs.size() * sizeof(RasterJob))), band.jobs);
-  }
+  const int rows = band_rows(f.width, f.height, widest, limit);
+  for (int row0 = 0; row0 < f.height; row0 += rows) p->bands.push_back({row0, std::min(rows, f.height - row0)});
+  const std::vector<Chunk> chunks = split_into_chunks(f, limit);
+  const bool windowed = !chunks.empty();
   const uint64_t px = uint64_t(f.width) * uint64_t(rows);
-  p->tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles");
-  p->jobs = &b.add(f.jobs.size() * sizeof(RasterJob), 0, "the raster jobs");
-  p->shade = &b.add(f.shade.size() * sizeof(TriShade), 0, "the shading records of the triangles");
-  p->vertices = &b.add(f.vertices.size() * sizeof(Vertex), 0, "the vertices");
+  p->tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles", windowed);
+  p->shade = &b.add(f.shade.size() * sizeof(TriShade), 0, "the shading records of the triangles", windowed);
+  p->vertices = &b.add(f.vertices.size() * sizeof(Vertex), 0, "the vertices", windowed);
+  p->corners = &b.add(p->any_corners ? f.shade.size() * sizeof(Corners) : 0, 0, "the lit corners", windowed);
   p->materials = &b.add(f.materials.size() * sizeof(Material));
   p->lights = &b.add(f.lights.size() * sizeof(Light));
-  p->corners = &b.add(p->any_corners ? f.shade.size() * sizeof(Corners) : 0);
+  // Each pass's jobs, cut into the bands: the frame's own buffer when there is one of each.
+  auto add_jobs = [&](Prepared::Pass& pass, const std::vector<RasterJob>& jobs) {
+    if (p->bands.size() == 1) {
+      upload(ctx, b.add(jobs.size() * sizeof(RasterJob), 0, "the raster jobs"), jobs);
+      pass.jobs.push_back({&b.buffers.back(), uint32_t(jobs.size())});
+      return;
+    }
+    for (const Band& band : split_into_bands(jobs, f.height, rows)) {
+      upload(ctx, b.add(band.jobs.size() * sizeof(RasterJob), 0, "the raster jobs of a band"), band.jobs);
+      pass.jobs.push_back({&b.buffers.back(), uint32_t(band.jobs.size())});
+    }
+  };
+  auto window = [](const Buffer* buf, uint64_t first, uint64_t end, uint64_t elem) -> BufferRange {
+    if (buf->size <= 4 || end <= first) return buf;  // unused, or nothing of it read
+    return {buf, first * elem, (end - first) * elem};
+  };
+  if (!windowed) {
+    auto& pass = p->passes.emplace_back(Prepared::Pass{p->tris, p->shade, p->vertices, p->corners,
+                                                       uint32_t(f.shade.size()), 0, UINT32_MAX, 0, 0, {}});
+    add_jobs(pass, f.jobs);
+  }
+  for (const Chunk& c : chunks) {
+    auto& pass = p->passes.emplace_back(Prepared::Pass{
+        window(p->tris, c.tri_base, c.tri_end, sizeof(RasterTri)), window(p->shade, c.first, c.end, sizeof(TriShade)),
+        window(p->vertices, c.vertex_base, c.vertex_end, sizeof(Vertex)),
+        window(p->corners, c.first, c.end, sizeof(Corners)), c.end - c.first, c.first == 0 ? 0 : c.first + 1,
+        c.end + 1, c.first, c.vertex_base, {}});
+    add_jobs(pass, c.jobs);
+  }
   p->zbuf = &b.add(px * sizeof(uint64_t), 0, "the z-buffer (8 bytes per pixel)");
   p->color = &b.add(color ? px * sizeof(glm::vec4) : 0, 0, "the linear color (16 bytes per pixel)");
   p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
@@ -140,7 +175,6 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   upload(ctx, *p->edges, f.edges);
   if (p->wire) upload(ctx, *p->tri_faces, f.tri_faces);
   upload(ctx, *p->tris, f.tris);
-  upload(ctx, *p->jobs, f.jobs);
   upload(ctx, *p->shade, f.shade);
   upload(ctx, *p->vertices, f.vertices);
   upload(ctx, *p->materials, f.materials);
@@ -153,22 +187,18 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   return p;
 }
 
-// One band of rows: clear, raster, lines, shade. The first band also clears
-// the covered-pixel count, renders the shadow maps and lights the corners,
-// which the later bands reuse.
-std::vector<StageTime> GpuRenderer::run_band(Prepared& p, int row0, int rows, const Buffer* jobs, size_t job_count,
-                                             bool first) {
+// One band of rows: clear, raster, lines, shade, each over every chunk of
+// triangles. The first band also clears the covered-pixel count, renders the
+// shadow maps and lights the corners, which the later bands reuse.
+std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   Context& ctx = gpu_.context();
   const Frame& f = p.f;
+  const auto [row0, rows] = p.bands[band];
+  const bool first = band == 0;
   const uint light_count = uint(f.lights.size());
-  const RasterPush rp{uint(f.width), uint(f.height), uint(job_count), 0u - uint(row0) * uint(f.width)};
-  const CornersPush cp{uint(f.shade.size()), light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, 0, 0};
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   const uint outputs = (p.aovs ? SHADE_WRITE_AOVS : 0u) | (p.write_color ? SHADE_WRITE_COLOR : 0u) |
                        (show_solid ? SHADE_SHOW_SOLID : 0u) | (p.wire ? SHADE_SHOW_LINES : 0u);
-  const ShadePush sp{uint(f.width), uint(f.height), light_count, outputs, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
-                     f.background.r, f.background.g, f.background.b, f.exposure,
-                     f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows), 0, 0};
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};
   const uint64_t pixels = uint64_t(f.width) * uint64_t(rows);
@@ -186,7 +216,11 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, int row0, int rows, co
     }
     barrier(cmd);
     stamp(1);
-    dispatch(ctx, cmd, k_->raster, {p.tris, jobs, p.zbuf}, rp, job_count);
+    for (const Prepared::Pass& pass : p.passes) {
+      const auto [jobs, count] = pass.jobs[band];
+      dispatch(ctx, cmd, k_->raster, {pass.tris, jobs, p.zbuf},
+               RasterPush{uint(f.width), uint(f.height), count, 0u - uint(row0) * uint(f.width)}, count);
+    }
     for (size_t k = 0; first && k < f.shadow_frames.size(); ++k) {  // pass 1 of the shadows
       const Frame& sf = f.shadow_frames[k];
       dispatch(ctx, cmd, k_->raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
@@ -199,15 +233,23 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, int row0, int rows, co
       dispatch(ctx, cmd, k_->lines, {p.segs, p.line_jobs, p.zbuf, p.tri_faces, p.edges, p.lbuf}, lp,
                f.line_jobs.size());
     stamp(3);
-    if (first && f.needs_corners)
-      dispatch(ctx, cmd, k_->corners, {p.shade, p.vertices, p.materials, p.lights, p.corners}, cp,
-               f.shade.size());
+    for (const Prepared::Pass& pass : p.passes)
+      if (first && f.needs_corners)
+        dispatch(ctx, cmd, k_->corners, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
+                 CornersPush{pass.count, light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, pass.vertex_base, 0},
+                 pass.count);
     barrier(cmd);
     stamp(4);
-    dispatch(ctx, cmd, *p.shade_kernel,
-             {p.zbuf, p.shade, p.vertices, p.materials, p.lights, p.corners, p.color, p.aov, p.counters, p.lbuf,
-              p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
-             sp, pixels);
+    for (const Prepared::Pass& pass : p.passes) {
+      const ShadePush sp{uint(f.width), uint(f.height), light_count, outputs, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+                         f.background.r, f.background.g, f.background.b, f.exposure,
+                         f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows),
+                         pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base, 0, 0};
+      dispatch(ctx, cmd, *p.shade_kernel,
+               {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov, p.counters,
+                p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
+               sp, pixels);
+    }
     barrier(cmd);
     stamp(5);
   });
@@ -221,9 +263,16 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, int row0, int rows, co
   return times;
 }
 
-// The per-pixel buffers' first `rows` rows, downloaded to row `row0` of `out`.
+// The per-pixel buffers' first `rows` rows, downloaded to row `row0` of `out`
+// (sized for the whole frame on first use).
 void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& out) {
   Context& ctx = gpu_.context();
+  if (out.zbuf.size() != p.pixels) {
+    out.zbuf.resize(p.pixels), out.rgba8.resize(p.pixels);
+    if (p.write_color) out.color.resize(p.pixels);
+    if (p.wire) out.lines.resize(p.pixels);
+    if (p.aovs) out.aovs.resize(p.pixels);
+  }
   const uint64_t px = uint64_t(p.f.width) * uint64_t(rows), at = uint64_t(p.f.width) * uint64_t(row0);
   download(ctx, *p.zbuf, out.zbuf.data() + at, px * sizeof(uint64_t));
   if (p.write_color) download(ctx, *p.color, out.color.data() + at, px * sizeof(glm::vec4));
@@ -233,19 +282,12 @@ void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& ou
 }
 
 std::vector<StageTime> GpuRenderer::run(Prepared& p) {
-  if (p.bands.empty()) return run_band(p, 0, p.f.height, p.jobs, p.f.jobs.size(), true);
+  if (p.bands.size() == 1) return run_band(p, 0);
   // Several bands: each band's rows are read back before the next reuses the buffers.
-  FrameImages& out = p.banded;
-  const uint64_t px = p.pixels;
-  out.zbuf.resize(px), out.rgba8.resize(px);
-  if (p.write_color) out.color.resize(px);
-  if (p.wire) out.lines.resize(px);
-  if (p.aovs) out.aovs.resize(px);
   std::vector<StageTime> total;
   for (size_t b = 0; b < p.bands.size(); ++b) {
-    const Band& band = p.bands[b];
-    std::vector<StageTime> times = run_band(p, band.row0, band.rows, p.band_jobs[b], band.jobs.size(), b == 0);
-    download_rows(p, band.row0, band.rows, out);
+    std::vector<StageTime> times = run_band(p, b);
+    download_rows(p, p.bands[b].first, p.bands[b].second, p.banded);
     if (total.empty()) total = times;
     else for (size_t i = 0; i < times.size(); ++i) total[i].ms += times[i].ms;
   }
@@ -254,12 +296,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
 
 FrameImages GpuRenderer::read(Prepared& p) {
   FrameImages out;
-  if (p.bands.empty()) {
-    const uint64_t px = p.pixels;
-    out.zbuf.resize(px), out.rgba8.resize(px);
-    if (p.write_color) out.color.resize(px);
-    if (p.wire) out.lines.resize(px);
-    if (p.aovs) out.aovs.resize(px);
+  if (p.bands.size() == 1) {
     download_rows(p, 0, p.f.height, out);
   } else {
     out = std::move(p.banded);

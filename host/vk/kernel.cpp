@@ -69,7 +69,7 @@ void destroy_kernel(Context& ctx, Kernel& k) {
 }
 
 void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                  std::initializer_list<const Buffer*> buffers, const void* push,
+                  std::initializer_list<BufferRange> buffers, const void* push,
                   uint32_t push_size, uint64_t invocations) {
   if (buffers.size() != k.bindings)
     throw std::logic_error(k.name + ": " + std::to_string(buffers.size()) +
@@ -81,7 +81,7 @@ void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
   std::vector<VkDescriptorBufferInfo> infos;
   std::vector<VkWriteDescriptorSet> writes;
   infos.reserve(buffers.size());
-  for (const Buffer* b : buffers) infos.push_back({b->buffer, 0, VK_WHOLE_SIZE});
+  for (const BufferRange& b : buffers) infos.push_back({b.buffer->buffer, b.offset, b.size});
   for (uint32_t i = 0; i < infos.size(); ++i) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = i;

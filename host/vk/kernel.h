@@ -34,15 +34,24 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
 Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants = {});
 void destroy_kernel(Context& ctx, Kernel& k);
 
+// A binding: a whole buffer, or the window [offset, offset + size) of one
+// larger than a binding may be (a chunk's triangles).
+struct BufferRange {
+  const Buffer* buffer;
+  VkDeviceSize offset = 0, size = VK_WHOLE_SIZE;
+  BufferRange(const Buffer* b) : buffer(b) {}
+  BufferRange(const Buffer* b, VkDeviceSize o, VkDeviceSize s) : buffer(b), offset(o), size(s) {}
+};
+
 // Records one dispatch of `invocations` threads (spread over a 2D grid of groups
 // when it exceeds the 65,535-group limit; kernels index with LINEAR_INVOCATION).
 void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                  std::initializer_list<const Buffer*> buffers, const void* push,
+                  std::initializer_list<BufferRange> buffers, const void* push,
                   uint32_t push_size, uint64_t invocations);
 
 template <class Push>
 void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-              std::initializer_list<const Buffer*> buffers, const Push& push,
+              std::initializer_list<BufferRange> buffers, const Push& push,
               uint64_t invocations) {
   dispatch_raw(ctx, cmd, k, buffers, &push, sizeof(Push), invocations);
 }

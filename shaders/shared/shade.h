@@ -93,7 +93,8 @@ SHARED_STRUCT(AovTexel, 24);
 struct CornersPush {
   uint tri_count, light_count;
   float eye_x, eye_y, eye_z, eye_w;  // homogeneous eye: w = 0 for a parallel camera
-  uint pad0, pad1;
+  uint vertex_base;                  // the first vertex bound (a chunk's, see ShadePush)
+  uint pad0;
 };
 SHARED_STRUCT(CornersPush, 32);
 
@@ -114,9 +115,15 @@ struct ShadePush {
   // The band of rows this dispatch shades (the per-pixel buffers hold only
   // these rows when the image is larger than one storage binding).
   uint row0, rows;
+  // The chunk of triangles this dispatch shades when the triangles exceed one
+  // binding (host/bands.h): the pixels whose id lies in [id_begin, id_end)
+  // (id 0, the background, with the first chunk), the shading records and
+  // corners bound from record tri_base on, the vertices from vertex_base on.
+  uint id_begin, id_end;
+  uint tri_base, vertex_base;
   uint pad0, pad1;
 };
-SHARED_STRUCT(ShadePush, 80);
+SHARED_STRUCT(ShadePush, 96);
 
 // NDC of the centre of pixel (x, y); row 0 is the top, NDC y points up.
 SHARED_FN vec2 pixel_ndc(int x, int y, uint width, uint height) {
