@@ -105,7 +105,9 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const uint64_t limit = std::min(band_limit_, gpu_.max_storage_buffer_range());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
   const uint64_t widest = aovs ? sizeof(AovTexel) : color ? sizeof(glm::vec4) : sizeof(uint64_t);
-  const int rows = band_rows(f.width, f.height, widest, limit);
+  // At most 2^24 pixels per band (one submit each), so that a submit's work stays
+  // bounded on a GPU with a watchdog even where the binding would allow more.
+  const int rows = band_rows(f.width, f.height, widest, std::min(limit, widest << 24));
   for (int row0 = 0; row0 < f.height; row0 += rows) p->bands.push_back({row0, std::min(rows, f.height - row0)});
   const std::vector<Chunk> chunks = split_into_chunks(f, limit);
   const bool windowed = !chunks.empty();
