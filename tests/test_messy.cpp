@@ -10,6 +10,7 @@
 #include "cli_support.h"
 #include "cpu_reference.h"
 #include "support.h"
+#include "vk/check.h"
 
 namespace vks {
 namespace {
@@ -171,6 +172,22 @@ TEST(EarClipping, ConcavePolygonsCoverExactlyTheirInside) {
       }
     EXPECT_GT(inside_count, 3000);
     EXPECT_EQ(wrong, 0);
+  }
+}
+
+// How a lost device or exhausted memory reaches the user: every Vulkan call
+// goes through VK_CHECK, whose exception main() prints as one line with exit 1.
+// (lavapipe cannot be made to lose its device; this checks the message.)
+TEST(VulkanErrors, NameTheCallTheResultAndWhatToDo) {
+  for (auto [r, words] : {std::pair{VK_ERROR_DEVICE_LOST, "vkQueueSubmit failed: VK_ERROR_DEVICE_LOST (the GPU stopped responding)"},
+                          std::pair{VK_ERROR_OUT_OF_DEVICE_MEMORY, "vkQueueSubmit failed: VK_ERROR_OUT_OF_DEVICE_MEMORY (try a smaller image or scene)"}}) {
+    try {
+      throw_vk(r, "vkQueueSubmit", "context.cpp", 42);
+      ADD_FAILURE() << "no exception";
+    } catch (const VulkanError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string("context.cpp:42: ") + words);
+      EXPECT_EQ(e.result, r);
+    }
   }
 }
 
