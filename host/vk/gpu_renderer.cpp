@@ -1,3 +1,4 @@
+#include <functional>
 #include <stdexcept>
 
 #include "vk/buffer.h"
@@ -204,12 +205,17 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};
   const uint64_t pixels = uint64_t(f.width) * uint64_t(rows);
-  submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+  // The band's steps, each ending in a barrier. With several chunks each
+  // chunk's raster and shading is a submit of its own, so that no submit's
+  // work grows with the triangle count (a GPU watchdog's concern).
+  using Step = std::function<void(VkCommandBuffer)>;
+  std::vector<Step> steps;
+  auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
+    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
+  };
+  steps.push_back([&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
-    auto stamp = [&](uint32_t i) {
-      vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
-    };
-    stamp(0);
+    stamp(cmd, 0);
     vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
     vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
     if (first) {
@@ -217,12 +223,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
       vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
     }
     barrier(cmd);
-    stamp(1);
-    for (const Prepared::Pass& pass : p.passes) {
-      const auto [jobs, count] = pass.jobs[band];
-      dispatch(ctx, cmd, k_->raster, {pass.tris, jobs, p.zbuf},
-               RasterPush{uint(f.width), uint(f.height), count, 0u - uint(row0) * uint(f.width)}, count);
-    }
+    stamp(cmd, 1);
     for (size_t k = 0; first && k < f.shadow_frames.size(); ++k) {  // pass 1 of the shadows
       const Frame& sf = f.shadow_frames[k];
       dispatch(ctx, cmd, k_->raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
@@ -230,19 +231,30 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
                sf.jobs.size());
     }
     barrier(cmd);
-    stamp(2);
+  });
+  for (const Prepared::Pass& pass : p.passes)
+    steps.push_back([&](VkCommandBuffer cmd) {
+      const auto [jobs, count] = pass.jobs[band];
+      dispatch(ctx, cmd, k_->raster, {pass.tris, jobs, p.zbuf},
+               RasterPush{uint(f.width), uint(f.height), count, 0u - uint(row0) * uint(f.width)}, count);
+      barrier(cmd);
+    });
+  steps.push_back([&](VkCommandBuffer cmd) {
+    stamp(cmd, 2);
     if (p.wire)
       dispatch(ctx, cmd, k_->lines, {p.segs, p.line_jobs, p.zbuf, p.tri_faces, p.edges, p.lbuf}, lp,
                f.line_jobs.size());
-    stamp(3);
+    stamp(cmd, 3);
     for (const Prepared::Pass& pass : p.passes)
       if (first && f.needs_corners)
         dispatch(ctx, cmd, k_->corners, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
                  CornersPush{pass.count, light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, pass.vertex_base, 0},
                  pass.count);
     barrier(cmd);
-    stamp(4);
-    for (const Prepared::Pass& pass : p.passes) {
+    stamp(cmd, 4);
+  });
+  for (const Prepared::Pass& pass : p.passes)
+    steps.push_back([&](VkCommandBuffer cmd) {
       const ShadePush sp{uint(f.width), uint(f.height), light_count, outputs, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
                          f.background.r, f.background.g, f.background.b, f.exposure,
                          f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows),
@@ -251,10 +263,16 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
                {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov, p.counters,
                 p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
                sp, pixels);
-    }
-    barrier(cmd);
-    stamp(5);
-  });
+      barrier(cmd);
+    });
+  steps.push_back([&](VkCommandBuffer cmd) { stamp(cmd, 5); });
+  if (p.passes.size() == 1) {
+    submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+      for (const Step& step : steps) step(cmd);
+    });
+  } else {
+    for (const Step& step : steps) submit_and_wait(ctx, step);
+  }
   uint64_t ticks[Prepared::kStamps];
   VK_CHECK(vkGetQueryPoolResults(ctx.device, p.queries, 0, Prepared::kStamps, sizeof(ticks), ticks,
                                  sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
