@@ -84,9 +84,11 @@ void expect_same(const FrameImages& a, const FrameImages& b, const char* what) {
   EXPECT_TRUE(a.lines == b.lines) << what;
   EXPECT_EQ(a.covered, b.covered) << what;
   ASSERT_EQ(a.color.size(), b.color.size());
-  EXPECT_EQ(std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)), 0) << what;
+  if (!a.color.empty())
+    EXPECT_EQ(std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)), 0) << what;
   ASSERT_EQ(a.aovs.size(), b.aovs.size());
-  EXPECT_EQ(std::memcmp(a.aovs.data(), b.aovs.data(), a.aovs.size() * sizeof(AovTexel)), 0) << what;
+  if (!a.aovs.empty())
+    EXPECT_EQ(std::memcmp(a.aovs.data(), b.aovs.data(), a.aovs.size() * sizeof(AovTexel)), 0) << what;
 }
 
 TEST_F(BandsGpu, BandsAndChunksGiveTheOnePassImageBitForBit) {
