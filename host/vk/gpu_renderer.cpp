@@ -119,7 +119,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->corners = &b.add(p->any_corners ? f.shade.size() * sizeof(Corners) : 0, 0, "the lit corners", windowed);
   p->materials = &b.add(f.materials.size() * sizeof(Material));
   p->lights = &b.add(f.lights.size() * sizeof(Light));
-  // Each pass's jobs, cut into the bands: the frame's own buffer when there is one of each.
+  // Each pass's jobs, one buffer per band (cut to the band's rows when there are several).
   auto add_jobs = [&](Prepared::Pass& pass, const std::vector<RasterJob>& jobs) {
     if (p->bands.size() == 1) {
       upload(ctx, b.add(jobs.size() * sizeof(RasterJob), 0, "the raster jobs"), jobs);
