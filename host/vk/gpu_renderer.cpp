@@ -196,7 +196,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
 std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   Context& ctx = gpu_.context();
   const Frame& f = p.f;
-  const auto [row0, rows] = p.bands[band];
+  const int row0 = p.bands[band].first, rows = p.bands[band].second;  // (clang 14 cannot capture bindings)
   const bool first = band == 0;
   const uint light_count = uint(f.lights.size());
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
