@@ -31,8 +31,9 @@ struct SamplePoint {
 };
 
 // The k-point Gauss-Legendre rule on [0, 1]: nodes and weights (Newton on P_k).
-std::vector<std::pair<double, double>> gauss_legendre(int k) {
-  std::vector<std::pair<double, double>> rule;
+using Rule = std::vector<std::pair<double, double>>;  // nodes and weights on [0, 1]
+Rule gauss_legendre(int k) {
+  Rule rule;
   for (int i = 0; i < k; ++i) {
     double x = std::cos(3.14159265358979323846 * (i + 0.75) / (k + 0.5)), dp = 1;
     for (int it = 0; it < 100; ++it) {
@@ -55,9 +56,8 @@ std::vector<std::pair<double, double>> gauss_legendre(int k) {
 // seed's one hemicube at the centroid. Gauss points, not cell centres: in the
 // white furnace (test_radiosity) k = 3 puts shooting within 0.06% of E/(1 - rho)
 // where k = 4 cell centres leave 0.3%.
-std::vector<SamplePoint> patch_points(const PatchScene& p, uint32_t patch, uint32_t first_tri, int k) {
-  if (k == 1) return {{p.patches[patch].centroid, 1.0}};
-  const auto rule = gauss_legendre(k);
+std::vector<SamplePoint> patch_points(const PatchScene& p, uint32_t patch, uint32_t first_tri, const Rule& rule) {
+  if (rule.size() == 1) return {{p.patches[patch].centroid, 1.0}};
   auto corner = [&](uint32_t t, int c) { return p.vertices[p.triangles[t][c]]; };
   std::vector<SamplePoint> out;
   const bool two = first_tri + 1 < p.triangles.size() && p.tri_patch[first_tri + 1] == patch;
@@ -94,9 +94,10 @@ FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const H
   if (k < 1 || k > 16) throw std::invalid_argument("--hemicube-points must lie in [1, 16]");
   std::vector<uint32_t> first_tri(p.patches.size(), 0);
   for (size_t t = p.tri_patch.size(); t-- > 0;) first_tri[p.tri_patch[t]] = uint32_t(t);
-  return [&p, &h, &w, gpu, k, first_tri](uint32_t i) {
+  const Rule rule = gauss_legendre(k);
+  return [&p, &h, &w, gpu, rule, first_tri](uint32_t i) {
     std::vector<double> row(p.patches.size(), 0.0);
-    const std::vector<SamplePoint> points = patch_points(p, i, first_tri[i], k);
+    const std::vector<SamplePoint> points = patch_points(p, i, first_tri[i], rule);
     for (size_t s = 0; s < points.size(); ++s) {
       // Each hemicube turned by the golden angle from the last (none for k = 1).
       const double spin = 2.399963229728653 * double(s);

@@ -22,8 +22,6 @@ namespace {
 
 constexpr int kCpuMaxDimension = 16384;  // the CPU reference's limit per side
 
-
-
 void print_stats(const RenderOptions& o, const std::string& device, const FrameSettings& fs,
                  const FrameStats& st, const FrameImages& im, double load_ms) {
   if (o.json) {

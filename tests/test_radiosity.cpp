@@ -218,6 +218,18 @@ TEST_F(Radiosity, GaussPointRowsGiveAreaFormFactors) {
   }
 }
 
+// Shooting to convergence in the rho = 0.9, E = 1 furnace: the largest
+// relative distance of a patch's B from E / (1 - rho) = 10.
+double furnace_shooting_error(const PatchScene& p, const std::vector<double>& F) {
+  ShootingOptions o;
+  o.tolerance = 1e-7;
+  o.max_shots = 1000000;
+  const ShootingState st = solve_shooting(p, stored_rows(F, p.patches.size()), o);
+  double worst = 0;
+  for (auto& b : st.B) worst = std::max(worst, std::abs(b.r - 10.0) / 10.0);
+  return worst;
+}
+
 TEST_F(Radiosity, WhiteFurnace) {
   // ORACLES.md: every B = E / (1 - rho) = 10 for any meshing. Gauss-Seidel
   // gathers with the rows, which sum to exactly 1 in a closed box; shooting
@@ -240,12 +252,7 @@ TEST_F(Radiosity, WhiteFurnace) {
   std::vector<glm::dvec3> B;
   solve_gauss_seidel(p, F, 1e-6, B);
   for (auto& b : B) ASSERT_NEAR(b.r, 10.0, 10.0 * 0.002) << "Gauss-Seidel";
-  ShootingOptions o;
-  o.tolerance = 1e-7;
-  o.max_shots = 1000000;
-  ShootingState st = solve_shooting(p, stored_rows(F, n), o);
-  double worst = 0;
-  for (auto& b : st.B) worst = std::max(worst, std::abs(b.r - 10.0) / 10.0);
+  const double worst = furnace_shooting_error(p, F);
   EXPECT_LT(worst, 0.002) << "shooting in the furnace, worst patch";
   std::printf("white furnace, %zu patches, N = 256, 3 x 3 hemicubes: shooting's worst patch %.3f%% from 10\n", n,
               worst * 100);
@@ -260,12 +267,7 @@ TEST_F(Radiosity, OneCentroidHemicubeBreaksReciprocityNearEdges) {
   const HemicubeWeights w = hemicube_weights(128);
   double worst[2] = {0, 0};
   for (int k : {1, 3}) {
-    std::vector<double> F = form_factor_matrix(p, hemicube_rows(p, h, w, renderer.get(), k));
-    ShootingOptions o;
-    o.tolerance = 1e-7;
-    o.max_shots = 1000000;
-    ShootingState st = solve_shooting(p, stored_rows(F, p.patches.size()), o);
-    for (auto& b : st.B) worst[k / 3] = std::max(worst[k / 3], std::abs(b.r - 10.0) / 10.0);
+    worst[k / 3] = furnace_shooting_error(p, form_factor_matrix(p, hemicube_rows(p, h, w, renderer.get(), k)));
   }
   EXPECT_GT(worst[0], 0.02) << "one hemicube at the centroid";
   EXPECT_LT(worst[1], 0.002) << "3 x 3 Gauss points";
