@@ -14,19 +14,26 @@ namespace vks {
 
 struct KernelSpec {
   const char* file;   // under shaders/ (and a --shaders folder)
-  uint32_t bindings;  // storage buffers 0 .. bindings - 1
+  uint32_t bindings;  // buffers 0 .. bindings - 1
+  // TEXEL_BINDING(i, words): binding i is read as a usamplerBuffer of 1, 2 or
+  // 4 32-bit words per texel (an R32/RG32/RGBA32_UINT view); the others are
+  // storage buffers. lavapipe loads a storage buffer word by word, lane by lane,
+  // with two branches each; a texel fetch is one branch-free gather of up to 16
+  // bytes per lane: per-pixel lookups are several times faster.
+  uint64_t texel_bindings;
   uint32_t push_size;
   uint32_t group_size;
 };
 
-enum KernelId { kRaster, kRasterLines, kLightCorners, kHemicubeSum, kShade, kKernelCount };
+enum KernelId { kRaster, kRasterLines, kLightCorners, kHemicubeSum, kClassify, kShade, kKernelCount };
 
 inline constexpr KernelSpec kKernels[kKernelCount] = {
-    {"raster.comp", RASTER_BINDING_COUNT, sizeof(RasterPush), RASTER_GROUP_SIZE},
-    {"raster_lines.comp", LINES_BINDING_COUNT, sizeof(LinePush), LINES_GROUP_SIZE},
-    {"light_corners.comp", CORNERS_BINDING_COUNT, sizeof(CornersPush), SHADE_GROUP_SIZE},
-    {"hemicube_sum.comp", HEMICUBE_BINDING_COUNT, sizeof(HemicubePush), HEMICUBE_GROUP_SIZE},
-    {"shade.comp", SHADE_BINDING_COUNT, sizeof(ShadePush), SHADE_GROUP_SIZE},
+    {"raster.comp", RASTER_BINDING_COUNT, 0, sizeof(RasterPush), RASTER_GROUP_SIZE},
+    {"raster_lines.comp", LINES_BINDING_COUNT, 0, sizeof(LinePush), LINES_GROUP_SIZE},
+    {"light_corners.comp", CORNERS_BINDING_COUNT, 0, sizeof(CornersPush), SHADE_GROUP_SIZE},
+    {"hemicube_sum.comp", HEMICUBE_BINDING_COUNT, 0, sizeof(HemicubePush), HEMICUBE_GROUP_SIZE},
+    {"classify.comp", CLASSIFY_BINDING_COUNT, CLASSIFY_TEXEL_BINDINGS, sizeof(ClassifyPush), SHADE_GROUP_SIZE},
+    {"shade.comp", SHADE_BINDING_COUNT, SHADE_TEXEL_BINDINGS, sizeof(ShadePush), SHADE_GROUP_SIZE},
 };
 
 }  // namespace vks

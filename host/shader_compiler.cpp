@@ -101,15 +101,26 @@ std::vector<uint32_t> compile_kernel(const std::string& path, const std::vector<
   if (!program.link(messages) || !program.buildReflection(EShReflectionDefault | EShReflectionSeparateBuffers))
     throw std::runtime_error(path + ": " + errors_of(program.getInfoLog()));
 
-  // The interface the host binds: no buffer beyond its bindings, the same
+  // The interface the host binds: no buffer beyond its bindings, each binding
+  // of the kind the host binds (storage or texel buffer), the same
   // push-constant block, the same group size.
   const std::string file = fs::path(path).filename().string();
-  for (int i = 0; i < program.getNumBufferBlocks(); ++i) {
-    const auto& b = program.getBufferBlock(i);
-    if (b.getBinding() < 0 || uint32_t(b.getBinding()) >= spec.bindings)
-      throw std::runtime_error(path + ": buffer '" + b.name + "' at binding " + std::to_string(b.getBinding()) +
+  auto check_binding = [&](const std::string& name, int binding, bool texel) {
+    if (binding < 0 || uint32_t(binding) >= spec.bindings)
+      throw std::runtime_error(path + ": buffer '" + name + "' at binding " + std::to_string(binding) +
                                " does not match the host, which binds " + std::to_string(spec.bindings) +
                                " buffers (0 to " + std::to_string(spec.bindings - 1) + ") to " + file);
+    const bool host_texel = ((spec.texel_bindings >> (4 * binding)) & 15u) != 0;
+    if (texel != host_texel)
+      throw std::runtime_error(path + ": '" + name + "' at binding " + std::to_string(binding) + " is a " +
+                               (texel ? "texel" : "storage") + " buffer, the host binds a " +
+                               (host_texel ? "texel buffer (usamplerBuffer)" : "storage buffer") + " there");
+  };
+  for (int i = 0; i < program.getNumBufferBlocks(); ++i)
+    check_binding(program.getBufferBlock(i).name, program.getBufferBlock(i).getBinding(), false);
+  for (int i = 0; i < program.getNumUniformVariables(); ++i) {
+    const auto& u = program.getUniform(i);
+    if (u.getType()->getBasicType() == glslang::EbtSampler) check_binding(u.name, u.getBinding(), true);
   }
   for (int i = 0; i < program.getNumUniformBlocks(); ++i) {
     const auto& u = program.getUniformBlock(i);

@@ -8,14 +8,17 @@ layout(location = 0) in vec3 world_position;
 layout(location = 1) in vec3 world_normal;
 layout(location = 0) out vec4 color;
 
-layout(std430, binding = BASELINE_BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
-layout(std430, binding = BASELINE_BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
-layout(std430, binding = BASELINE_BINDING_TRI_MATERIAL) readonly buffer TriMaterial { uint tri_material[]; };
+// Read as texel buffers, as shade.comp reads them (lavapipe gathers those fastest).
+layout(binding = BASELINE_BINDING_MATERIALS) uniform usamplerBuffer material_texels;
+layout(binding = BASELINE_BINDING_LIGHTS) uniform usamplerBuffer light_texels;
+layout(binding = BASELINE_BINDING_TRI_MATERIAL) uniform usamplerBuffer tri_material;
+#include "shared/shade_words.h"
+#define LIGHT_AT(i) light_at(light_texels, i)
 
 layout(push_constant) uniform Push { BaselinePush pc; };
 
 void main() {
-  Material m = materials[tri_material[gl_PrimitiveID]];
+  Material m = material_at(material_texels, texelFetch(tri_material, gl_PrimitiveID).x);
   vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), world_position);
   // Vertices without normals (zero) use the face normal, as shade.comp does;
   // only front faces get here, so it is the one facing the eye.
@@ -27,6 +30,6 @@ void main() {
   n = normalize(n);
   vec3 nf = facing_normal(m, n, a);
   vec3 c;
-  SUM_LIGHTS(c, lights, pc.light_count, m, world_position, nf, a);
+  SUM_LIGHTS(c, LIGHT_AT, pc.light_count, m, world_position, nf, a);
   color = vec4(tone_map(c, pc.exposure, pc.tonemap), 1.0);  // the sRGB attachment encodes
 }

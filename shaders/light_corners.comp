@@ -10,6 +10,7 @@ layout(std430, binding = CORNERS_BINDING_TRIS) readonly buffer Tris { TriShade t
 layout(std430, binding = CORNERS_BINDING_VERTICES) readonly buffer Vertices { Vertex vertices[]; };
 layout(std430, binding = CORNERS_BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
 layout(std430, binding = CORNERS_BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
+#define LIGHT_SSBO(i) lights[i]
 layout(std430, binding = CORNERS_BINDING_CORNERS) writeonly buffer CornerColors { Corners corners[]; };
 
 layout(push_constant) uniform Push { CornersPush pc; };
@@ -30,7 +31,7 @@ void main() {
     vec3 a = direction_to_eye(eye, p);
     vec3 n = facing_normal(m, vertex_normal(v[i], face), a);
     vec3 c;
-    SUM_LIGHTS(c, lights, pc.light_count, m, p, n, a);
+    SUM_LIGHTS(c, LIGHT_SSBO, pc.light_count, m, p, n, a);
     out_c.c[3 * i] = c.x;
     out_c.c[3 * i + 1] = c.y;
     out_c.c[3 * i + 2] = c.z;

@@ -24,15 +24,28 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// The mean of each channel of a PNG, in bytes.
-glm::dvec3 mean_rgb(const std::string& path) {
+std::vector<glm::u8vec3> load_rgb(const std::string& path) {
   int w = 0, h = 0, n = 0;
   unsigned char* d = stbi_load(path.c_str(), &w, &h, &n, 3);
-  glm::dvec3 m(0.0);
-  if (!d) return glm::dvec3(-1.0);
-  for (int i = 0; i < w * h; ++i) m += glm::dvec3(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
+  std::vector<glm::u8vec3> px;
+  for (int i = 0; d && i < w * h; ++i) px.push_back({d[3 * i], d[3 * i + 1], d[3 * i + 2]});
   stbi_image_free(d);
-  return m / double(w * h);
+  return px;
+}
+
+// The mean of each channel, in bytes, over the pixels that shade.comp writes:
+// those of `reference` (a PNG of the same size) that do not have the
+// showcase's background color (classify.comp and a fill write those).
+glm::dvec3 mean_shaded_rgb(const std::string& path, const std::string& reference) {
+  const uint bg = pack_srgb8(glm::vec3(0.04f, 0.05f, 0.07f));  // scenes/showcase.json
+  const glm::u8vec3 bg_rgb(bg & 255u, (bg >> 8) & 255u, (bg >> 16) & 255u);
+  std::vector<glm::u8vec3> px = load_rgb(path), ref = load_rgb(reference);
+  if (px.empty() || px.size() != ref.size()) return glm::dvec3(-1.0);
+  glm::dvec3 m(0.0);
+  int n = 0;
+  for (size_t i = 0; i < px.size(); ++i)
+    if (ref[i] != bg_rgb) m += glm::dvec3(px[i]), ++n;
+  return n ? m / double(n) : glm::dvec3(-1.0);
 }
 
 class Shaders : public Cli {
@@ -77,13 +90,13 @@ TEST_F(Shaders, AnEditedKernelChangesThePictureAndDefinesReachIt) {
   edit(kStore, "  image[p] = pack_srgb8(tone_map(c * TINT, pc.exposure, pc.tonemap));");
   r = render("-D 'TINT=vec3(1,0,0)'", red);
   ASSERT_EQ(r.code, 0) << r.output;
-  glm::dvec3 b = mean_rgb(base), t = mean_rgb(red);
+  glm::dvec3 b = mean_shaded_rgb(base, base), t = mean_shaded_rgb(red, base);
   EXPECT_NEAR(t.x, b.x, 0.5);
   EXPECT_EQ(t.y, 0.0);
   EXPECT_EQ(t.z, 0.0);
   r = render("-D 'TINT=vec3(0,1,0)' -D UNUSED", off);
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(mean_rgb(off).x, 0.0);
+  EXPECT_EQ(mean_shaded_rgb(off, base).x, 0.0);
   Outcome no = run("render " VKSCAN_SCENES "/showcase.json -o " + out + " -D TINT=1");
   EXPECT_EQ(no.code, 2);
   EXPECT_NE(no.output.find("defines need --shaders DIR"), std::string::npos) << no.output;
@@ -131,6 +144,29 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
   EXPECT_NE(r.output.find("buffer 'Extra' at binding 20 does not match the host, which binds 15 buffers"),
             std::string::npos) << r.output;
 
+  // Each binding of the kind the host binds: a texel buffer where it binds a
+  // storage buffer, and the other way round.
+  const std::string lights = "layout(binding = SHADE_BINDING_LIGHTS) uniform usamplerBuffer light_texels;";
+  const struct {
+    const char* declaration;
+    const char* use;
+    const char* error;
+  } kinds[] = {{"layout(binding = SHADE_BINDING_IMAGE) uniform usamplerBuffer image_texels;",
+                "  image[p] = texelFetch(image_texels, int(p)).x;",
+                "'image_texels' at binding 10 is a texel buffer, the host binds a storage buffer there"},
+               {"layout(std430, binding = SHADE_BINDING_TRIS) readonly buffer T2 { uint t2[]; };",
+                "  image[p] = t2[p];",
+                "'T2' at binding 1 is a storage buffer, the host binds a texel buffer (usamplerBuffer) there"}};
+  for (const auto& k : kinds) {
+    edit(lights, lights + "\n" + k.declaration);
+    text = slurp(kernels / "shade.comp");
+    text.replace(text.find(kStore), std::strlen(kStore), k.use);
+    std::ofstream(kernels / "shade.comp") << text;
+    r = render("", out);
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.output.find(k.error), std::string::npos) << r.output;
+  }
+
   edit("layout(local_size_x = SHADE_GROUP_SIZE) in;", "layout(local_size_x = 32) in;");
   r = render("", out);
   EXPECT_EQ(r.code, 1);
@@ -158,7 +194,8 @@ TEST_F(Shaders, WatchRendersAgainAndKeepsTheLastGoodPicture) {
     return false;
   };
   EXPECT_TRUE(wait_for("frame 1: ")) << slurp(log);
-  const std::string first = slurp(out);
+  const std::string first = slurp(out), first_png = (dir / "first.png").string();
+  std::ofstream(first_png, std::ios::binary) << first;
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time
   edit(kStore, "  image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap)) oops;");
   EXPECT_TRUE(wait_for("frame 2 failed")) << slurp(log);
@@ -166,7 +203,7 @@ TEST_F(Shaders, WatchRendersAgainAndKeepsTheLastGoodPicture) {
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   edit(kStore, "  image[p] = pack_srgb8(tone_map(c * vec3(0, 0, 1), pc.exposure, pc.tonemap));");
   EXPECT_TRUE(wait_for("frame 3: ")) << slurp(log);
-  EXPECT_EQ(mean_rgb(out).x, 0.0);
+  EXPECT_EQ(mean_shaded_rgb(out, first_png).x, 0.0);
   std::system(("kill " + std::to_string(pid)).c_str());
 }
 

@@ -19,7 +19,7 @@ uint32_t find_memory(const Context& ctx, uint32_t type_bits, VkMemoryPropertyFla
 Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host, const char* what = "a buffer",
             bool windowed = false) {
   Buffer b;
-  b.size = size < 4 ? 4 : size;
+  b.size = size < 16 ? 16 : size;
   auto mib = [](VkDeviceSize n) { return std::to_string((n + (1 << 20) - 1) >> 20); };
   if (windowed && b.size > ctx.max_allocation)
     throw std::runtime_error(std::string(what) + " needs " + mib(b.size) + " MiB, more than the " +
@@ -65,12 +65,30 @@ Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host
 Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what,
                      bool windowed) {
   return make(ctx, size,
-              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                   VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra_usage,
               false, what, windowed);
 }
 
+VkBufferView texel_view(Context& ctx, const Buffer& b, VkDeviceSize offset, VkDeviceSize size, uint32_t words) {
+  if (size == VK_WHOLE_SIZE) size = b.size - offset;
+  size -= size % (4 * words);
+  for (const TexelView& v : b.views)
+    if (v.offset == offset && v.size == size && v.words == words) return v.view;
+  VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+  info.buffer = b.buffer;
+  info.format = words == 4 ? VK_FORMAT_R32G32B32A32_UINT : words == 2 ? VK_FORMAT_R32G32_UINT : VK_FORMAT_R32_UINT;
+  info.offset = offset;
+  info.range = size;
+  VkBufferView view;
+  VK_CHECK(vkCreateBufferView(ctx.device, &info, nullptr, &view));
+  b.views.push_back({offset, size, words, view});
+  return view;
+}
+
 void destroy_buffer(Context& ctx, Buffer& b) {
+  for (const TexelView& v : b.views) vkDestroyBufferView(ctx.device, v.view, nullptr);
   if (b.buffer) vkDestroyBuffer(ctx.device, b.buffer, nullptr);
   if (b.memory) vkFreeMemory(ctx.device, b.memory, nullptr);
   b = Buffer{};

@@ -11,14 +11,37 @@
 
 namespace vks {
 
+// A view of [offset, offset + size) as texels of 1, 2 or 4 32-bit words, for
+// kernels that read a buffer as a usamplerBuffer (KernelSpec::texel_bindings).
+struct TexelView {
+  VkDeviceSize offset, size;
+  uint32_t words;
+  VkBufferView view;
+};
+
 struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VkDeviceSize size = 0;
   void* mapped = nullptr;  // non-null when the memory is host visible
+  mutable std::vector<TexelView> views;  // a cache: made on first use, freed with the buffer
 };
 
-// Sizes of 0 are rounded up to 4 bytes so that every binding is valid.
+// Words per texel of binding `binding` in a TEXEL_BINDING mask (0: a storage
+// buffer), and the descriptor type it takes.
+inline uint32_t texel_words(uint64_t texel_bindings, uint32_t binding) {
+  return uint32_t(texel_bindings >> (4 * binding)) & 15u;
+}
+inline VkDescriptorType descriptor_type(uint64_t texel_bindings, uint32_t binding) {
+  return texel_words(texel_bindings, binding) ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+                                              : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
+// The R32/RG32/RGBA32_UINT view (`words` per texel) of the window
+// [offset, offset + size) of `b`, made once.
+VkBufferView texel_view(Context& ctx, const Buffer& b, VkDeviceSize offset, VkDeviceSize size, uint32_t words);
+
+// Sizes below 16 bytes are rounded up to 16 so that every binding (and texel view) is valid.
 // `what` names it in the error when it is larger than one storage buffer
 // binding, or, `windowed` (bound in windows of at most one binding each),
 // larger than the device allocates at once.

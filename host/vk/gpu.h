@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "frame.h"
+#include "kernels.h"
 
 namespace vks {
 
@@ -78,7 +79,7 @@ class GpuRenderer {
 
  private:
   struct Kernels;
-  const struct Kernel& shade_kernel(const Frame& frame);
+  const struct Kernel& specialized(KernelId id, const std::vector<uint32_t>& constants);
   std::vector<StageTime> run_band(Prepared& p, size_t band);
   void download_rows(Prepared& p, int row0, int rows, FrameImages& out);
   Gpu& gpu_;

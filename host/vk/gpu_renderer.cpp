@@ -1,4 +1,5 @@
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 #include "vk/buffer.h"
@@ -33,17 +34,13 @@ uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
   Kernel raster, lines, corners, hemicube;
-  Kernel shade[SHADE_FEATURE_COUNT];  // made when a frame first needs them
+  std::map<std::pair<KernelId, std::vector<uint32_t>>, Kernel> specialized;  // made when a frame first needs them
 };
 
-// The shading kernel specialized for what the frame uses (shadows, maps).
-const Kernel& GpuRenderer::shade_kernel(const Frame& f) {
-  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (uses_maps(f) ? SHADE_FEATURE_MAPS : 0u);
-  Kernel& k = k_->shade[features];
-  if (!k.pipeline) {
-    const uint32_t constants[] = {features};
-    k = create_kernel(gpu_.context(), kKernels[kShade], constants);
-  }
+// Kernel `id` with these specialization constants (see create_kernel).
+const Kernel& GpuRenderer::specialized(KernelId id, const std::vector<uint32_t>& constants) {
+  Kernel& k = k_->specialized[{id, constants}];
+  if (!k.pipeline) k = create_kernel(gpu_.context(), kKernels[id], constants);
   return k;
 }
 
@@ -61,7 +58,7 @@ GpuRenderer::~GpuRenderer() {
   destroy_kernel(ctx, k_->lines);
   destroy_kernel(ctx, k_->hemicube);
   destroy_kernel(ctx, k_->corners);
-  for (Kernel& k : k_->shade) destroy_kernel(ctx, k);
+  for (auto& [key, k] : k_->specialized) destroy_kernel(ctx, k);
 }
 
 // A frame's device buffers and timestamp queries: uploaded once, run any number of times.
@@ -69,7 +66,8 @@ struct GpuRenderer::Prepared {
   Context& ctx;
   const Frame& f;
   bool aovs, write_color, wire, any_corners;
-  const Kernel* shade_kernel = nullptr;  // specialized for this frame
+  uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
+  const Kernel *classify_kernel = nullptr, *shade_kernel = nullptr;  // specialized for this frame
   uint64_t pixels;
   // Bands of rows when the per-pixel buffers would exceed one binding (one
   // band otherwise); the per-pixel buffers hold the largest band.
@@ -85,9 +83,9 @@ struct GpuRenderer::Prepared {
   FrameImages banded;  // with several bands, the images gathered band by band
   BufferSet buffers;
   Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
-      *counters, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
+      *counters, *runs, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
   std::vector<Buffer*> shadow_tris, shadow_jobs;
-  static constexpr uint32_t kStamps = 6;
+  static constexpr uint32_t kStamps = 7;
   VkQueryPool queries = VK_NULL_HANDLE;
   Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
   ~Prepared() {
@@ -101,7 +99,12 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = f.needs_corners || !f.given_corners.empty();
-  p->shade_kernel = &shade_kernel(f);
+  const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
+  p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
+               (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
+  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (uses_maps(f) ? SHADE_FEATURE_MAPS : 0u);
+  p->classify_kernel = &specialized(kClassify, {p->outputs});
+  p->shade_kernel = &specialized(kShade, {features, p->outputs});
   BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.max_storage_buffer_range());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
@@ -132,7 +135,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
     }
   };
   auto window = [](const Buffer* buf, uint64_t first, uint64_t end, uint64_t elem) -> BufferRange {
-    if (buf->size <= 4 || end <= first) return buf;  // unused, or nothing of it read
+    if (end <= first || end * elem > buf->size) return buf;  // nothing of it read, or unused
     return {buf, first * elem, (end - first) * elem};
   };
   if (!windowed) {
@@ -153,6 +156,8 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
   p->image = &b.add(px * sizeof(uint32_t));
   p->counters = &b.add(sizeof(uint32_t));
+  p->runs = &b.add((RUN_LIST_HEADER + (px + RUN_PIXELS - 1) / RUN_PIXELS) * sizeof(uint32_t),
+                   VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "the list of runs to shade");
   p->segs = &b.add(f.segs.size() * sizeof(LineSeg));
   p->line_jobs = &b.add(f.line_jobs.size() * sizeof(LineJob));
   p->edges = &b.add(f.edges.size() * sizeof(EdgeFaces));
@@ -199,9 +204,6 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   const int row0 = p.bands[band].first, rows = p.bands[band].second;  // (clang 14 cannot capture bindings)
   const bool first = band == 0;
   const uint light_count = uint(f.lights.size());
-  const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
-  const uint outputs = (p.aovs ? SHADE_WRITE_AOVS : 0u) | (p.write_color ? SHADE_WRITE_COLOR : 0u) |
-                       (show_solid ? SHADE_SHOW_SOLID : 0u) | (p.wire ? SHADE_SHOW_LINES : 0u);
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};
   const uint64_t pixels = uint64_t(f.width) * uint64_t(rows);
@@ -218,6 +220,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
     stamp(cmd, 0);
     vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
     vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
     if (first) {
       vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
       vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
@@ -253,19 +256,29 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
     barrier(cmd);
     stamp(cmd, 4);
   });
+  steps.push_back([&](VkCommandBuffer cmd) {
+    const uint32_t header[RUN_LIST_HEADER] = {0, 1, 1, 0};  // no groups yet, no runs
+    vkCmdUpdateBuffer(cmd, p.runs->buffer, 0, sizeof(header), header);
+    barrier(cmd);
+    dispatch(ctx, cmd, *p.classify_kernel, {p.zbuf, p.lbuf, p.color, p.aov, p.counters, p.runs},
+             ClassifyPush{uint(pixels), f.background.r, f.background.g, f.background.b},
+             (pixels + RUN_PIXELS - 1) / RUN_PIXELS);
+    barrier(cmd);
+    stamp(cmd, 5);
+  });
   for (const Prepared::Pass& pass : p.passes)
     steps.push_back([&](VkCommandBuffer cmd) {
-      const ShadePush sp{uint(f.width), uint(f.height), light_count, outputs, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+      const ShadePush sp{uint(f.width), uint(f.height), light_count, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
                          f.background.r, f.background.g, f.background.b, f.exposure,
                          f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows),
                          pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base, 0, 0};
-      dispatch(ctx, cmd, *p.shade_kernel,
-               {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov, p.counters,
-                p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
-               sp, pixels);
+      dispatch_indirect(ctx, cmd, *p.shade_kernel,
+                        {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
+                         p.runs, p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
+                        sp, *p.runs);
       barrier(cmd);
     });
-  steps.push_back([&](VkCommandBuffer cmd) { stamp(cmd, 5); });
+  steps.push_back([&](VkCommandBuffer cmd) { stamp(cmd, 6); });
   if (p.passes.size() == 1) {
     submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
       for (const Step& step : steps) step(cmd);
@@ -277,7 +290,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   VK_CHECK(vkGetQueryPoolResults(ctx.device, p.queries, 0, Prepared::kStamps, sizeof(ticks), ticks,
                                  sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
   const double ms = ctx.props.limits.timestampPeriod * 1e-6;
-  const char* names[] = {"clear", "raster", "lines", "corners", "shade"};
+  const char* names[] = {"clear", "raster", "lines", "corners", "classify", "shade"};
   std::vector<StageTime> times;
   for (uint32_t i = 0; i + 1 < Prepared::kStamps; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
   return times;
@@ -331,7 +344,7 @@ FrameImages GpuRenderer::read(Prepared& p) {
 double GpuRenderer::bytes_per_pixel(const Prepared& p) const {
   double bytes = 0;
   for (const Buffer* b : {p.zbuf, p.color, p.image, p.aov, p.lbuf})
-    if (b->size > 4) bytes += double(b->size);
+    if (b->size > 16) bytes += double(b->size);  // the others are unused (16-byte stand-ins)
   return bytes / (double(p.zbuf->size) / sizeof(uint64_t));  // per pixel of a band
 }
 

@@ -50,6 +50,7 @@ GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}};
   d.cull_back = true;
   d.storage_buffers = BASELINE_BINDING_COUNT;
+  d.texel_bindings = BASELINE_TEXEL_BINDINGS;
   d.push_size = sizeof(BaselinePush);
   s_->pipe = create_graphics_pipeline(ctx, s_->target, d);
 }
@@ -72,16 +73,16 @@ void GraphicsBaseline::draw(bool copy_out) {
     clear.float32[3] = 1;
     record_pass(cmd, s.target, clear, [&](VkCommandBuffer c) {
       vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
-      VkDescriptorBufferInfo infos[3] = {{s.materials->buffer, 0, VK_WHOLE_SIZE},
-                                         {s.lights->buffer, 0, VK_WHOLE_SIZE},
-                                         {s.tri_material->buffer, 0, VK_WHOLE_SIZE}};
-      VkWriteDescriptorSet writes[3];
-      for (uint32_t i = 0; i < 3; ++i) {
+      const Buffer* bound[BASELINE_BINDING_COUNT] = {s.materials, s.lights, s.tri_material};
+      VkBufferView views[BASELINE_BINDING_COUNT];
+      VkWriteDescriptorSet writes[BASELINE_BINDING_COUNT];
+      for (uint32_t i = 0; i < BASELINE_BINDING_COUNT; ++i) {
+        views[i] = texel_view(s.ctx, *bound[i], 0, VK_WHOLE_SIZE, texel_words(BASELINE_TEXEL_BINDINGS, i));
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        writes[i].pBufferInfo = &infos[i];
+        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+        writes[i].pTexelBufferView = &views[i];
       }
       s.ctx.push_descriptors(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, 0, 3, writes);
       vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,

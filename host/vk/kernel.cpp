@@ -9,17 +9,18 @@
 namespace vks {
 
 Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-                     uint32_t bindings, uint32_t push_size, uint32_t group_size,
+                     uint32_t bindings, uint64_t texel_bindings, uint32_t push_size, uint32_t group_size,
                      std::span<const uint32_t> constants) {
   Kernel k;
   k.name = std::move(name);
   k.bindings = bindings;
+  k.texel_bindings = texel_bindings;
   k.push_size = push_size;
   k.group_size = group_size;
 
   std::vector<VkDescriptorSetLayoutBinding> slots(bindings);
   for (uint32_t i = 0; i < bindings; ++i)
-    slots[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    slots[i] = {i, descriptor_type(texel_bindings, i), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo dli{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dli.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   dli.bindingCount = bindings;
@@ -58,7 +59,7 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
 Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants) {
   std::string name = spec.file;
   name = name.substr(0, name.find('.'));
-  return create_kernel(ctx, name, spirv::compute(spec.file), spec.bindings, spec.push_size, spec.group_size, constants);
+  return create_kernel(ctx, name, spirv::compute(spec.file), spec.bindings, spec.texel_bindings, spec.push_size, spec.group_size, constants);
 }
 
 void destroy_kernel(Context& ctx, Kernel& k) {
@@ -68,32 +69,51 @@ void destroy_kernel(Context& ctx, Kernel& k) {
   k = Kernel{};
 }
 
-void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                  std::initializer_list<BufferRange> buffers, const void* push,
-                  uint32_t push_size, uint64_t invocations) {
+namespace {
+
+// Binds the kernel, its buffers (checked against its declared interface) and push constants.
+void bind(Context& ctx, VkCommandBuffer cmd, const Kernel& k, std::initializer_list<BufferRange> buffers,
+          const void* push, uint32_t push_size) {
   if (buffers.size() != k.bindings)
     throw std::logic_error(k.name + ": " + std::to_string(buffers.size()) +
                            " buffers bound, the kernel declares " + std::to_string(k.bindings));
   if (push_size != k.push_size)
     throw std::logic_error(k.name + ": push constants of " + std::to_string(push_size) +
                            " bytes, the kernel declares " + std::to_string(k.push_size));
-  if (invocations == 0) return;
   std::vector<VkDescriptorBufferInfo> infos;
+  std::vector<VkBufferView> views;
   std::vector<VkWriteDescriptorSet> writes;
   infos.reserve(buffers.size());
-  for (const BufferRange& b : buffers) infos.push_back({b.buffer->buffer, b.offset, b.size});
+  views.reserve(buffers.size());
+  for (const BufferRange& b : buffers) {
+    infos.push_back({b.buffer->buffer, b.offset, b.size});
+    const uint32_t words = texel_words(k.texel_bindings, uint32_t(infos.size() - 1));
+    views.push_back(words ? texel_view(ctx, *b.buffer, b.offset, b.size, words) : VK_NULL_HANDLE);
+  }
   for (uint32_t i = 0; i < infos.size(); ++i) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = i;
     w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    w.pBufferInfo = &infos[i];
+    w.descriptorType = descriptor_type(k.texel_bindings, i);
+    if (views[i])
+      w.pTexelBufferView = &views[i];
+    else
+      w.pBufferInfo = &infos[i];
     writes.push_back(w);
   }
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.pipeline);
   ctx.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.layout, 0, uint32_t(writes.size()),
                        writes.data());
   if (push_size) vkCmdPushConstants(cmd, k.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_size, push);
+}
+
+}  // namespace
+
+void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
+                  std::initializer_list<BufferRange> buffers, const void* push,
+                  uint32_t push_size, uint64_t invocations) {
+  bind(ctx, cmd, k, buffers, push, push_size);
+  if (invocations == 0) return;
   uint64_t groups = (invocations + k.group_size - 1) / k.group_size;
   uint64_t max_x = ctx.props.limits.maxComputeWorkGroupCount[0];
   uint64_t gx = groups < max_x ? groups : max_x;
@@ -102,6 +122,13 @@ void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
     throw std::runtime_error(k.name + ": " + std::to_string(invocations) +
                              " invocations exceed the device's dispatch limits");
   vkCmdDispatch(cmd, uint32_t(gx), uint32_t(gy), 1);
+}
+
+void dispatch_indirect_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
+                           std::initializer_list<BufferRange> buffers, const void* push, uint32_t push_size,
+                           const Buffer& args) {
+  bind(ctx, cmd, k, buffers, push, push_size);
+  vkCmdDispatchIndirect(cmd, args.buffer, 0);
 }
 
 }  // namespace vks

@@ -17,6 +17,7 @@ namespace vks {
 struct Kernel {
   std::string name;
   uint32_t bindings = 0;
+  uint64_t texel_bindings = 0;  // KernelSpec::texel_bindings
   uint32_t push_size = 0;
   uint32_t group_size = 0;
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
@@ -28,7 +29,7 @@ struct Kernel {
 // the driver folds them, so code they switch off costs nothing (lavapipe runs
 // both sides of a branch otherwise).
 Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-                     uint32_t bindings, uint32_t push_size, uint32_t group_size,
+                     uint32_t bindings, uint64_t texel_bindings, uint32_t push_size, uint32_t group_size,
                      std::span<const uint32_t> constants = {});
 // The kernel `spec` names, from spirv::compute(spec.file).
 Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants = {});
@@ -54,6 +55,18 @@ void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
               std::initializer_list<BufferRange> buffers, const Push& push,
               uint64_t invocations) {
   dispatch_raw(ctx, cmd, k, buffers, &push, sizeof(Push), invocations);
+}
+
+// Records a dispatch whose group counts (x, y, z) the device wrote to the
+// first 12 bytes of `args` (the shading pass over classify.comp's run list).
+void dispatch_indirect_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
+                           std::initializer_list<BufferRange> buffers, const void* push, uint32_t push_size,
+                           const Buffer& args);
+
+template <class Push>
+void dispatch_indirect(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
+                       std::initializer_list<BufferRange> buffers, const Push& push, const Buffer& args) {
+  dispatch_indirect_raw(ctx, cmd, k, buffers, &push, sizeof(Push), args);
 }
 
 }  // namespace vks

@@ -88,7 +88,7 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   GraphicsPipeline p;
   std::vector<VkDescriptorSetLayoutBinding> slots(d.storage_buffers);
   for (uint32_t i = 0; i < d.storage_buffers; ++i)
-    slots[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    slots[i] = {i, descriptor_type(d.texel_bindings, i), 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo dli{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dli.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   dli.bindingCount = d.storage_buffers;

@@ -33,6 +33,7 @@ struct GraphicsPipelineDesc {
   std::vector<VkVertexInputAttributeDescription> attributes;
   bool cull_back = true;           // counter-clockwise front faces, as vkscan's
   uint32_t storage_buffers = 0;    // bindings 0.. for the fragment stage (push descriptors)
+  uint64_t texel_bindings = 0;     // those of them that are texel buffers (TEXEL_BINDING, kernels.h)
   uint32_t push_size = 0;          // push constants for both stages
 };
 

@@ -44,6 +44,9 @@ inline uint floatBitsToUint(float f) { uint u; std::memcpy(&u, &f, 4); return u;
 #define OUT(T) T&
 #define SHARED_STRUCT(name, bytes) \
   static_assert(sizeof(name) == (bytes), #name " must match its std430 size")
+// Binding `binding` of a kernel is read as a texel buffer of `words` 32-bit
+// words per texel (host/kernels.h): 4 bits per binding of a 64-bit mask.
+#define TEXEL_BINDING(binding, words) (uint64_t(words) << (4 * (binding)))
 #else
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #define SHARED_FN

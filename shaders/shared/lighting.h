@@ -38,8 +38,9 @@ struct Material {
   float od2r, od2g, od2b;  // the procedural texture's second color
   float turbulence;     // how strongly noise perturbs wood rings and marble veins
   float uv_scale_s, uv_scale_t;  // texture coordinates are scaled (tiled) by these
+  uint pad0, pad1;  // to 6 texels of 16 bytes (shade_words.h)
 };
-SHARED_STRUCT(Material, 88);
+SHARED_STRUCT(Material, 96);
 
 // A material whose color or normal comes from a map, per pixel.
 SHARED_FN bool has_maps(Material m) { return m.texture != 0u || m.bump != 0u || m.procedural != 0u; }
@@ -96,16 +97,17 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
   return m.two_sided != 0u && dot(n, to_eye) < 0.0f ? -n : n;
 }
 
-// C = sum over the lights of phong_term, written once for both sides: LIGHTS
-// is the kernels' storage buffer or the reference's std::vector; VIS(i, p, n)
+// C = sum over the lights of phong_term, written once for both sides: LIGHTS(i)
+// is light i (a kernel's load, or the reference's lights[i]); VIS(i, p, n)
 // is the fraction of light i that reaches p (its shadow test, seed 18.3):
 // a shadowed point keeps only the ambient terms.
 #define SUM_LIGHTS_VIS(result, LIGHTS, count, m, p, n, to_eye, VIS)   \
   {                                                                   \
     result = vec3(0.0f);                                              \
     for (uint li_ = 0u; li_ < (count); ++li_) {                       \
-      vec3 term_ = phong_term(LIGHTS[li_], m, p, n, to_eye);          \
-      if (LIGHTS[li_].shadow_map != 0u) term_ *= VIS(li_, p, n);      \
+      Light l_ = LIGHTS(li_);                                         \
+      vec3 term_ = phong_term(l_, m, p, n, to_eye);                   \
+      if (l_.shadow_map != 0u) term_ *= VIS(li_, p, n);               \
       result += term_;                                                \
     }                                                                 \
   }

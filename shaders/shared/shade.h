@@ -31,7 +31,7 @@
 #define SHADE_BINDING_CORNERS 5
 #define SHADE_BINDING_COLOR 6
 #define SHADE_BINDING_AOVS 7
-#define SHADE_BINDING_COUNTERS 8
+#define SHADE_BINDING_RUNS 8
 #define SHADE_BINDING_LBUF 9
 #define SHADE_BINDING_IMAGE 10
 #define SHADE_BINDING_SHADOW_MAPS 11
@@ -39,13 +39,42 @@
 #define SHADE_BINDING_TEXTURES 13
 #define SHADE_BINDING_TEXELS 14
 #define SHADE_BINDING_COUNT 15
+// The bindings shade.comp reads as texel buffers (host/kernels.h, shade_words.h).
+#define SHADE_TEXEL_BINDINGS                                                                          \
+  (TEXEL_BINDING(SHADE_BINDING_ZBUF, 2) | TEXEL_BINDING(SHADE_BINDING_TRIS, 4) |                       \
+   TEXEL_BINDING(SHADE_BINDING_VERTICES, 4) | TEXEL_BINDING(SHADE_BINDING_MATERIALS, 4) |               \
+   TEXEL_BINDING(SHADE_BINDING_LIGHTS, 4) | TEXEL_BINDING(SHADE_BINDING_CORNERS, 4) |                   \
+   TEXEL_BINDING(SHADE_BINDING_LBUF, 1))
 #define SHADE_GROUP_SIZE 64
 
-// The shading kernel's specialization constant (constant_id 0): what a frame
-// needs of it. A pipeline per combination, so that unused code costs nothing.
+// The shading pass runs only where there is something to shade: the classify
+// pass writes the background pixels itself and lists the runs of RUN_PIXELS
+// consecutive pixels that hold a triangle or a line. lavapipe executes both
+// sides of every branch, so a kernel over all pixels paid for Phong shading
+// on the background too (88% of the bunny's 1080p frame). The list starts
+// with the indirect dispatch of the shading pass and the run count.
+#define RUN_PIXELS 8u
+#define RUNS_PER_GROUP (SHADE_GROUP_SIZE / RUN_PIXELS)
+#define RUN_LIST_HEADER 4u  // groups x, y, z of the shading dispatch; runs listed
+#define RUN_LIST_MAX_GROUPS 65535u  // the least maxComputeWorkGroupCount[0] allowed
+
+#define CLASSIFY_BINDING_ZBUF 0
+#define CLASSIFY_BINDING_LBUF 1
+#define CLASSIFY_BINDING_COLOR 2
+#define CLASSIFY_BINDING_AOVS 3
+#define CLASSIFY_BINDING_COUNTERS 4
+#define CLASSIFY_BINDING_RUNS 5
+#define CLASSIFY_BINDING_COUNT 6
+#define CLASSIFY_TEXEL_BINDINGS (TEXEL_BINDING(CLASSIFY_BINDING_ZBUF, 2) | TEXEL_BINDING(CLASSIFY_BINDING_LBUF, 1))
+
+// The shading kernel's specialization constants: what a frame needs of it
+// (constant_id 0, SHADE_FEATURE_*) and what it writes (constant_id 1, and
+// the classify kernel's constant_id 0: SHADE_WRITE_* and SHADE_SHOW_* bits).
+// A pipeline per combination: lavapipe runs every branch, even one no lane
+// takes (a store skipped by all still costs a loop over the lanes), so only
+// code a constant switches off costs nothing.
 #define SHADE_FEATURE_SHADOWS 1u
 #define SHADE_FEATURE_MAPS 2u
-#define SHADE_FEATURE_COUNT 4u
 
 
 #define TONEMAP_CLAMP 0u
@@ -74,14 +103,16 @@ struct TriShade {
   uint material;
   uint shading;  // SHADING_*
   float e0x, e0y, e0z, e1x, e1y, e1z, e2x, e2y, e2z;
+  uint pad0, pad1;  // to 4 texels of 16 bytes (shade_words.h)
 };
-SHARED_STRUCT(TriShade, 56);
+SHARED_STRUCT(TriShade, 64);
 
 // The three vertex colors of a flat or Gouraud triangle, lit in WC.
 struct Corners {
   float c[9];
+  float pad[3];  // to 3 texels of 16 bytes (shade_words.h)
 };
-SHARED_STRUCT(Corners, 36);
+SHARED_STRUCT(Corners, 48);
 
 // The normal and albedo AOVs of one pixel.
 struct AovTexel {
@@ -98,7 +129,7 @@ struct CornersPush {
 };
 SHARED_STRUCT(CornersPush, 32);
 
-// Bits of ShadePush.outputs.
+// Output bits (the specialization constants above).
 #define SHADE_WRITE_AOVS 1u
 #define SHADE_WRITE_COLOR 2u   // the linear color (an AOV); the image is always written
 #define SHADE_SHOW_SOLID 4u    // 0: the faces only hide lines (wireframe lines, hidden)
@@ -106,7 +137,7 @@ SHARED_STRUCT(CornersPush, 32);
 
 struct ShadePush {
   uint width, height;
-  uint light_count, outputs;
+  uint light_count, pad2;
   float eye_x, eye_y, eye_z, eye_w;
   float bg_r, bg_g, bg_b;
   float exposure;  // linear scale, 2^EV
@@ -124,6 +155,18 @@ struct ShadePush {
   uint pad0, pad1;
 };
 SHARED_STRUCT(ShadePush, 96);
+
+// What the classify pass needs of a band (a subset of ShadePush).
+struct ClassifyPush {
+  uint pixels;  // of the band
+  float bg_r, bg_g, bg_b;
+};
+SHARED_STRUCT(ClassifyPush, 16);
+
+// A pixel the shading pass must visit: a triangle shown there, or a line.
+SHARED_FN bool needs_shading(uint id, uint line, uint outputs) {
+  return (id != 0u && (outputs & SHADE_SHOW_SOLID) != 0u) || line != 0u;
+}
 
 // NDC of the centre of pixel (x, y); row 0 is the top, NDC y points up.
 SHARED_FN vec2 pixel_ndc(int x, int y, uint width, uint height) {
