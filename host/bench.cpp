@@ -68,7 +68,7 @@ int run_bench(const Command& c) {
   std::vector<double> host_total;
   for (int i = 0; i < std::max(1, std::min(frames, 5)); ++i) {
     auto t = Clock::now();
-    frame = build_frame(scene.meshes, settings);
+    frame = build_frame(scene.meshes, settings, std::move(frame));  // its buffers reused, as in a render loop
     host_total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
     for (auto& st : frame.stats.host) host[st.name].push_back(st.ms);
   }

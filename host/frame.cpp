@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <span>
 #include <stdexcept>
 #include <string>
 
 #include "clip.h"
+#include "parallel.h"
 #include "setup.h"
 #include "shadows.h"
 #include "wireframe.h"
@@ -35,7 +37,7 @@ BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
 
 // The shading record of one triangle (see TriShade in shaders/shared/shade.h).
 // `shading` empty: the corner colors are given (SHADING_GIVEN).
-TriShade shade_record(const std::vector<glm::dvec4>& clip, glm::uvec3 tri, uint vertex_offset,
+TriShade shade_record(std::span<const glm::dvec4> clip, glm::uvec3 tri, uint vertex_offset,
                       uint material, std::optional<Shading> shading) {
   glm::dvec3 v[3];
   for (int i = 0; i < 3; ++i) {
@@ -83,8 +85,11 @@ double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
   return backface_e(glm::cross(b - a, c - a), a, eye_npc_in_wc);
 }
 
-Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
+Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame reuse) {
   Frame f;
+  f.vertices = std::move(reuse.vertices), f.shade = std::move(reuse.shade), f.tri_faces = std::move(reuse.tri_faces);
+  f.tris = std::move(reuse.tris), f.jobs = std::move(reuse.jobs);
+  f.vertices.clear(), f.shade.clear(), f.tri_faces.clear(), f.tris.clear(), f.jobs.clear();
   f.width = s.width, f.height = s.height;
   f.background = s.background;
   const glm::dmat4 clip_from_world = s.clip_from_world.value_or(
@@ -104,19 +109,34 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   uint first_face = 1;
   FrameStats& st = f.stats;
 
-  // A triangle that survived culling: its clip-space vertices and id.
+  // A triangle that survived culling: its vertices in `clip` (every object's
+  // clip-space vertices, one after the other) and its id; a piece that
+  // clipping made carries its own vertices.
   struct Candidate {
+    uint v[3];
+    uint id;
+  };
+  struct Piece {
     glm::dvec4 v[3];
     uint id;
   };
-  std::vector<Candidate> direct, to_clip, pieces;
+  std::vector<Candidate> direct, to_clip;
+  std::vector<Piece> pieces;
 
-  // Transform and cull, per object. Each stage is one pass so that its time
-  // is measured once (and can later be spread over threads).
+  // Transform and cull, per object. Each stage is one pass over the object's
+  // vertices or triangles, spread over the CPU's cores (parallel.h), so that
+  // its time is measured once.
   double t_transform = 0, t_cull = 0;
   uint id = 1;
   std::vector<glm::dvec3> world, world_n;
   std::vector<glm::dvec4> clip;
+  size_t total_triangles = 0, total_vertices = 0;
+  for (const Mesh& mesh : meshes) total_triangles += mesh.triangles.size(), total_vertices += mesh.positions.size();
+  clip.reserve(total_vertices);
+  if (!s.raster_only) f.shade.reserve(total_triangles), f.tri_faces.reserve(total_triangles);
+  direct.reserve(total_triangles);
+  enum Verdict : uint8_t { kBackFace, kOutside, kDirect, kClip };
+  std::vector<Verdict> verdicts;
   for (const Mesh& mesh : meshes) {
     auto t0 = Clock::now();
     st.triangles_in += mesh.triangles.size();
@@ -139,12 +159,15 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
     const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
     world.resize(mesh.positions.size());
     world_n.resize(has_normals && !s.raster_only ? mesh.positions.size() : 0);
-    clip.resize(mesh.positions.size());
+    const uint clip_base = uint(clip.size());
+    clip.resize(clip_base + mesh.positions.size());
+    const std::span<glm::dvec4> mesh_clip(clip.data() + clip_base, mesh.positions.size());
     const uint vertex_offset = uint(f.vertices.size());
-    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    if (!s.raster_only) f.vertices.resize(vertex_offset + mesh.positions.size());
+    parallel_for(mesh.positions.size(), [&](size_t i) {
       world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
-      clip[i] = clip_from_world * glm::dvec4(world[i], 1.0);
-      if (s.raster_only) continue;
+      mesh_clip[i] = clip_from_world * glm::dvec4(world[i], 1.0);
+      if (s.raster_only) return;
       glm::dvec3 n(0.0);
       if (has_normals) {
         n = normal_matrix * glm::dvec3(mesh.normals[i]);
@@ -153,9 +176,9 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
       }
       const glm::vec2 st = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i];
       const glm::vec3 mc = mesh.positions[i];
-      f.vertices.push_back({float(world[i].x), float(world[i].y), float(world[i].z),
-                            float(n.x), float(n.y), float(n.z), st.x, st.y, mc.x, mc.y, mc.z, 0.0f});
-    }
+      f.vertices[vertex_offset + i] = {float(world[i].x), float(world[i].y), float(world[i].z),
+                                       float(n.x), float(n.y), float(n.z), st.x, st.y, mc.x, mc.y, mc.z, 0.0f};
+    });
     const Shading shading = s.force_shading ? s.shading : mesh.shading.value_or(s.shading);
     const bool given = !mesh.colors.empty();  // displayed as given, unlit (radiosity)
     f.needs_corners |= !s.raster_only && !given && shading != Shading::phong;
@@ -168,37 +191,49 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
         f.given_corners.push_back(c);
       }
     }
-    for (size_t k = 0; k < mesh.triangles.size() && !s.raster_only; ++k) {
-      uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
-      f.shade.push_back(shade_record(clip, mesh.triangles[k], vertex_offset, material,
-                                     given ? std::nullopt : std::optional<Shading>(shading)));
-      f.tri_faces.push_back(first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]));
+    if (!s.raster_only) {
+      const size_t base = f.shade.size();
+      f.shade.resize(base + mesh.triangles.size());
+      f.tri_faces.resize(base + mesh.triangles.size());
+      parallel_for(mesh.triangles.size(), [&](size_t k) {
+        uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
+        f.shade[base + k] = shade_record(mesh_clip, mesh.triangles[k], vertex_offset, material,
+                                         given ? std::nullopt : std::optional<Shading>(shading));
+        f.tri_faces[base + k] = first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]);
+      });
     }
     const bool cull = s.cull == Cull::back && mesh.cull;
     if (s.wireframe != Wireframe::off)
-      add_edges(mesh, world, world_n, clip, cull, eye_npc, first_face, f);
-    if (!mesh.lines.empty() && !s.raster_only) add_line_primitives(mesh, clip, f);
+      add_edges(mesh, world, world_n, mesh_clip, cull, eye_npc, first_face, f);
+    if (!mesh.lines.empty() && !s.raster_only) add_line_primitives(mesh, mesh_clip, f);
     first_face += faces;
     auto t2 = Clock::now();
     t_cull += std::chrono::duration<double, std::milli>(t1 - t0).count();
     t_transform += std::chrono::duration<double, std::milli>(t2 - t1).count();
 
-    for (size_t k = 0; k < mesh.triangles.size() && solid; ++k) {
+    // The verdicts in parallel, then the survivors in triangle order.
+    verdicts.resize(solid ? mesh.triangles.size() : 0);
+    parallel_for(verdicts.size(), [&](size_t k) {
       const glm::uvec3 tri = mesh.triangles[k];
       if (cull && is_back_face(tri, world, world_n, eye_npc)) {
-        ++st.culled_backface;
-        continue;
+        verdicts[k] = kBackFace;
+        return;
       }
-      Candidate c{{clip[tri.x], clip[tri.y], clip[tri.z]}, id + uint(k)};
       if (where == BoxClass::inside) {
-        direct.push_back(c);
-        continue;
+        verdicts[k] = kDirect;
+        return;
       }
-      unsigned o0 = outcode(c.v[0]), o1 = outcode(c.v[1]), o2 = outcode(c.v[2]);
-      if (o0 & o1 & o2 & OUT_VIEW)  // all three outside one plane of the view volume
-        ++st.culled_outside;
-      else
-        ((o0 | o1 | o2) & NEEDS_CLIP ? to_clip : direct).push_back(c);
+      unsigned o0 = outcode(mesh_clip[tri.x]), o1 = outcode(mesh_clip[tri.y]), o2 = outcode(mesh_clip[tri.z]);
+      verdicts[k] = o0 & o1 & o2 & OUT_VIEW ? kOutside  // all three outside one plane of the view volume
+                    : (o0 | o1 | o2) & NEEDS_CLIP ? kClip
+                                                  : kDirect;
+    });
+    for (size_t k = 0; k < verdicts.size(); ++k) {
+      const glm::uvec3 tri = mesh.triangles[k];
+      if (verdicts[k] == kBackFace) ++st.culled_backface;
+      if (verdicts[k] == kOutside) ++st.culled_outside;
+      if (verdicts[k] == kDirect || verdicts[k] == kClip)
+        (verdicts[k] == kClip ? to_clip : direct).push_back({{clip_base + tri.x, clip_base + tri.y, clip_base + tri.z}, id + uint(k)});
     }
     id += uint(mesh.triangles.size());
     t_cull += ms_since(t2);
@@ -207,7 +242,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   auto t3 = Clock::now();
   st.clipped = to_clip.size();
   for (const Candidate& c : to_clip) {
-    std::vector<glm::dvec4> poly = clip_triangle(c.v[0], c.v[1], c.v[2]);
+    std::vector<glm::dvec4> poly = clip_triangle(clip[c.v[0]], clip[c.v[1]], clip[c.v[2]]);
     for (size_t k = 1; k + 1 < poly.size(); ++k) pieces.push_back({{poly[0], poly[k], poly[k + 1]}, c.id});
   }
   st.pieces = pieces.size();
@@ -218,9 +253,17 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s) {
   // raster records and of jobs (host/bands.h).
   for (size_t a = 0, b = 0; a < direct.size() || b < pieces.size();) {
     const bool take_direct = b == pieces.size() || (a < direct.size() && direct[a].id < pieces[b].id);
-    const Candidate& c = take_direct ? direct[a++] : pieces[b++];
     RasterTri rt;
-    if (setup_triangle(c.v, c.id, s.width, s.height, rt)) f.tris.push_back(rt);
+    bool kept;
+    if (take_direct) {
+      const Candidate& c = direct[a++];
+      const glm::dvec4 v[3] = {clip[c.v[0]], clip[c.v[1]], clip[c.v[2]]};
+      kept = setup_triangle(v, c.id, s.width, s.height, rt);
+    } else {
+      kept = setup_triangle(pieces[b].v, pieces[b].id, s.width, s.height, rt);
+      ++b;
+    }
+    if (kept) f.tris.push_back(rt);
   }
   for (size_t i = 0; i < f.tris.size(); ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, f.jobs);
   if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());

@@ -134,7 +134,9 @@ struct FrameImages {
   std::vector<StageTime> times;
 };
 
-Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings);
+// `reuse`: a frame built before, whose largest buffers (vertices, shading and
+// raster records, jobs) keep their memory for this one, as in a render loop.
+Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings, Frame reuse = {});
 
 // Whether some material of the frame takes its color or normal from a map.
 bool uses_maps(const Frame& frame);

@@ -1,10 +1,17 @@
 // vkscan: parse the command line, run the command, report errors in one line each.
+#include <malloc.h>
 #include <cstdio>
 #include <stdexcept>
 
 #include "cli.h"
 
 int main(int argc, char** argv) {
+  // A frame allocates and frees the same large host buffers again and again
+  // (bench, --watch): keep freed memory for the next frame instead of handing
+  // it back to the kernel, whose page faults on fresh memory otherwise cost
+  // more than the host stages' arithmetic (1M triangles: 180 -> 52 ms a frame).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   try {
     vks::Command command;
     int exit_code = 0;

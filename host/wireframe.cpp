@@ -67,7 +67,7 @@ void add_point(const glm::dvec4& c, uint edge, uint value, Frame& f) {
 
 }  // namespace
 
-void add_line_primitives(const Mesh& m, const std::vector<glm::dvec4>& clip, Frame& f) {
+void add_line_primitives(const Mesh& m, std::span<const glm::dvec4> clip, Frame& f) {
   const uint edge = uint(f.edges.size());  // no faces of their own: hidden by any face in front
   f.edges.push_back({0, 0});
   for (size_t k = 0; k < m.lines.size(); ++k) {
@@ -79,7 +79,7 @@ void add_line_primitives(const Mesh& m, const std::vector<glm::dvec4>& clip, Fra
 }
 
 void add_edges(const Mesh& m, const std::vector<glm::dvec3>& world,
-               const std::vector<glm::dvec3>& normals, const std::vector<glm::dvec4>& clip,
+               const std::vector<glm::dvec3>& normals, std::span<const glm::dvec4> clip,
                bool cull, const glm::dvec4& eye_npc, uint first_face, Frame& f) {
   auto face_of = [&](size_t t) { return m.tri_faces.empty() ? uint(t) : m.tri_faces[t]; };
   // An edge of a triangle is a polygon edge unless another triangle of the

@@ -3,6 +3,7 @@
 // fanning adds; the seed's visibility rule under back-face removal; clipping
 // and setup of the lines.
 #pragma once
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -17,11 +18,11 @@ namespace vks {
 // an edge is drawn if one of its vertices is visible (with vertex normals), or
 // one of its faces is a front face (without).
 void add_edges(const Mesh& mesh, const std::vector<glm::dvec3>& world,
-               const std::vector<glm::dvec3>& normals, const std::vector<glm::dvec4>& clip,
+               const std::vector<glm::dvec3>& normals, std::span<const glm::dvec4> clip,
                bool cull, const glm::dvec4& eye_npc, uint first_face, Frame& frame);
 
 // Appends the mesh's line primitives (and points: lines from a vertex to
 // itself) as segments drawn in their material's Od, hidden by faces in front.
-void add_line_primitives(const Mesh& mesh, const std::vector<glm::dvec4>& clip, Frame& frame);
+void add_line_primitives(const Mesh& mesh, std::span<const glm::dvec4> clip, Frame& frame);
 
 }  // namespace vks

@@ -64,7 +64,7 @@ class GpuRenderer {
   std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false, bool color = true);
   std::vector<StageTime> run(Prepared& prepared);
   FrameImages read(Prepared& prepared);
-  // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines).
+  // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines, run list).
   double bytes_per_pixel(const Prepared& prepared) const;
   // The most bytes one per-pixel buffer may take before the image is split
   // into bands of rows (the device's largest storage binding, or less: tests

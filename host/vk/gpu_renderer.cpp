@@ -343,7 +343,7 @@ FrameImages GpuRenderer::read(Prepared& p) {
 
 double GpuRenderer::bytes_per_pixel(const Prepared& p) const {
   double bytes = 0;
-  for (const Buffer* b : {p.zbuf, p.color, p.image, p.aov, p.lbuf})
+  for (const Buffer* b : {p.zbuf, p.color, p.image, p.aov, p.lbuf, p.runs})
     if (b->size > 16) bytes += double(b->size);  // the others are unused (16-byte stand-ins)
   return bytes / (double(p.zbuf->size) / sizeof(uint64_t));  // per pixel of a band
 }
