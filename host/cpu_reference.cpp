@@ -60,8 +60,9 @@ std::vector<uint32_t> raster_lines(const Frame& f, const std::vector<uint64_t>& 
 static std::vector<Corners> light_corners(const Frame& f) {
   std::vector<Corners> corners = f.given_corners;
   corners.resize(f.shade.size());
-  const uint light_count = uint(f.lights.size());
-  auto light_of = [&](uint i) { return f.lights[i]; };
+  std::vector<Light> lights = f.lights;
+  const LightGroups groups = group_lights(lights);
+  auto light_of = [&](uint i) { return lights[i]; };
   for (size_t t = 0; t < f.shade.size(); ++t) {
     const TriShade& tri = f.shade[t];
     if (tri.shading == SHADING_PHONG || tri.shading == SHADING_GIVEN) continue;
@@ -73,7 +74,7 @@ static std::vector<Corners> light_corners(const Frame& f) {
       glm::vec3 a = direction_to_eye(f.eye, p);
       glm::vec3 n = facing_normal(m, vertex_normal(v[i], face), a);
       glm::vec3 c;
-      SUM_LIGHTS(c, light_of, light_count, m, p, n, a);
+      SUM_LIGHTS(c, light_of, groups, m, p, n, a);
       for (int k = 0; k < 3; ++k) corners[t].c[3 * i + k] = c[k];
     }
   }
@@ -109,8 +110,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   }
   double t_shadows = ms_since(ts);
   auto fetch = [&](uint i) { return shadow_texels[i]; };
-  auto visibility = [&](uint li, glm::vec3 p, glm::vec3 n) {
-    const Light& l = f.lights[li];
+  auto visibility = [&](const Light& l, glm::vec3 p, glm::vec3 n) {
     const ShadowMap& m = f.shadow_maps[shadow_map_of(l.shadow_map - 1, l.shadow_maps, glm::vec3(l.px, l.py, l.pz), p)];
     glm::vec3 to_light;
     incident_light(l, p, to_light);
@@ -124,8 +124,9 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   out.color.resize(n);
   out.rgba8.resize(n);
   if (aovs) out.aovs.assign(n, AovTexel{});
-  const uint light_count = uint(f.lights.size());
-  auto light_of = [&](uint i) { return f.lights[i]; };
+  std::vector<Light> lights = f.lights;
+  const LightGroups groups = group_lights(lights);
+  auto light_of = [&](uint i) { return lights[i]; };
   const TextureInfo* textures = f.textures.data();
   const uint* texels = f.texels ? f.texels->data() : nullptr;
   for (size_t p = 0; p < n; ++p) {
@@ -148,7 +149,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
       glm::vec3 a = direction_to_eye(f.eye, s.p);
       glm::vec3 nf = facing_normal(m, s.n, a);
       if (t.shading == SHADING_PHONG) {
-        SUM_LIGHTS_VIS(c, light_of, light_count, m, s.p, nf, a, visibility);
+        SUM_LIGHTS_VIS(c, light_of, groups, m, s.p, nf, a, visibility);
       } else {
         c = corner_shading(t.shading, corners[id - 1], w) * corner_modulation(m);
       }

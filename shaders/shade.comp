@@ -35,12 +35,12 @@ layout(std430, binding = SHADE_BINDING_TEXELS) readonly buffer Texels { uint tex
 layout(push_constant) uniform Push { ShadePush pc; };
 layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
 layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
+layout(constant_id = 2) const uint kLightTypes = 15u;  // light_types(): bits 1 << LIGHT_*
 
 #define FETCH_SHADOW(i) shadow_texels[i]
 
 // The fraction of light li that reaches p (pass 2 of seed 18.3).
-float light_visibility(uint li, vec3 p, vec3 n) {
-  Light l = LIGHT_AT(li);
+float light_visibility(Light l, vec3 p, vec3 n) {
   ShadowMap m = shadow_maps[shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p)];
   vec3 to_light;
   incident_light(l, p, to_light);
@@ -72,11 +72,13 @@ void shade_pixel(uint p) {
     }
     vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), s.p);
     vec3 nf = facing_normal(m, s.n, a);
-    if (t.shading == SHADING_PHONG) {
+    // Folded by the constants where the frame has one kind of shading only.
+    const bool phong_only = (kFeatures & SHADE_FEATURE_CORNERS) == 0u;
+    if ((kFeatures & SHADE_FEATURE_PHONG) != 0u && (phong_only || t.shading == SHADING_PHONG)) {
       if ((kFeatures & SHADE_FEATURE_SHADOWS) != 0u) {
-        SUM_LIGHTS_VIS(c, LIGHT_AT, pc.light_count, m, s.p, nf, a, light_visibility);
+        SUM_LIGHTS_VIS(c, LIGHT_AT, pc.lights, m, s.p, nf, a, light_visibility);
       } else {
-        SUM_LIGHTS(c, LIGHT_AT, pc.light_count, m, s.p, nf, a);
+        SUM_LIGHTS(c, LIGHT_AT, pc.lights, m, s.p, nf, a);
       }
     } else {
       c = corner_shading(t.shading, corners_at(corner_texels, id - 1u - pc.tri_base), w) * corner_modulation(m);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -33,7 +34,7 @@ uint64_t Gpu::max_storage_buffer_range() const { return ctx_->props.limits.maxSt
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
-  Kernel raster, lines, corners, hemicube;
+  Kernel raster, lines, hemicube;
   std::map<std::pair<KernelId, std::vector<uint32_t>>, Kernel> specialized;  // made when a frame first needs them
 };
 
@@ -49,7 +50,6 @@ GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) 
   k_->raster = create_kernel(ctx, kKernels[kRaster]);
   k_->lines = create_kernel(ctx, kKernels[kRasterLines]);
   k_->hemicube = create_kernel(ctx, kKernels[kHemicubeSum]);
-  k_->corners = create_kernel(ctx, kKernels[kLightCorners]);
 }
 
 GpuRenderer::~GpuRenderer() {
@@ -57,7 +57,6 @@ GpuRenderer::~GpuRenderer() {
   destroy_kernel(ctx, k_->raster);
   destroy_kernel(ctx, k_->lines);
   destroy_kernel(ctx, k_->hemicube);
-  destroy_kernel(ctx, k_->corners);
   for (auto& [key, k] : k_->specialized) destroy_kernel(ctx, k);
 }
 
@@ -67,7 +66,8 @@ struct GpuRenderer::Prepared {
   const Frame& f;
   bool aovs, write_color, wire, any_corners;
   uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
-  const Kernel *classify_kernel = nullptr, *shade_kernel = nullptr;  // specialized for this frame
+  LightGroups light_groups;
+  const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
   uint64_t pixels;
   // Bands of rows when the per-pixel buffers would exceed one binding (one
   // band otherwise); the per-pixel buffers hold the largest band.
@@ -99,12 +99,17 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = f.needs_corners || !f.given_corners.empty();
+  std::vector<Light> lights = f.lights;  // grouped by type (lighting.h)
+  p->light_groups = group_lights(lights);
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
-  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (uses_maps(f) ? SHADE_FEATURE_MAPS : 0u);
+  const bool phong = std::any_of(f.shade.begin(), f.shade.end(), [](const TriShade& t) { return t.shading == SHADING_PHONG; });
+  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (uses_maps(f) ? SHADE_FEATURE_MAPS : 0u) |
+                        (phong ? SHADE_FEATURE_PHONG : 0u) | (p->any_corners ? SHADE_FEATURE_CORNERS : 0u);
   p->classify_kernel = &specialized(kClassify, {p->outputs});
-  p->shade_kernel = &specialized(kShade, {features, p->outputs});
+  p->shade_kernel = &specialized(kShade, {features, p->outputs, light_types(p->light_groups)});
+  p->corners_kernel = &specialized(kLightCorners, {light_types(p->light_groups)});
   BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.max_storage_buffer_range());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
@@ -186,7 +191,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   upload(ctx, *p->shade, f.shade);
   upload(ctx, *p->vertices, f.vertices);
   upload(ctx, *p->materials, f.materials);
-  upload(ctx, *p->lights, f.lights);
+  upload(ctx, *p->lights, lights);
   upload(ctx, *p->corners, f.given_corners);  // light_corners.comp fills in the lit ones
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -203,7 +208,6 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   const Frame& f = p.f;
   const int row0 = p.bands[band].first, rows = p.bands[band].second;  // (clang 14 cannot capture bindings)
   const bool first = band == 0;
-  const uint light_count = uint(f.lights.size());
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};
   const uint64_t pixels = uint64_t(f.width) * uint64_t(rows);
@@ -250,8 +254,8 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
     stamp(cmd, 3);
     for (const Prepared::Pass& pass : p.passes)
       if (first && f.needs_corners)
-        dispatch(ctx, cmd, k_->corners, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
-                 CornersPush{pass.count, light_count, f.eye.x, f.eye.y, f.eye.z, f.eye.w, pass.vertex_base, 0},
+        dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
+                 CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w, p.light_groups},
                  pass.count);
     barrier(cmd);
     stamp(cmd, 4);
@@ -268,10 +272,10 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   });
   for (const Prepared::Pass& pass : p.passes)
     steps.push_back([&](VkCommandBuffer cmd) {
-      const ShadePush sp{uint(f.width), uint(f.height), light_count, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+      const ShadePush sp{uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
                          f.background.r, f.background.g, f.background.b, f.exposure,
                          f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows),
-                         pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base, 0, 0};
+                         pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base, p.light_groups};
       dispatch_indirect(ctx, cmd, *p.shade_kernel,
                         {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
                          p.runs, p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},

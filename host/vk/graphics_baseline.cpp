@@ -14,6 +14,7 @@ struct GraphicsBaseline::State {
   BufferSet buffers;
   Buffer *vertices, *indices, *materials, *lights, *tri_material, *image;
   uint32_t index_count = 0;
+  LightGroups light_groups;
   RenderTarget target;
   GraphicsPipeline pipe;
   State(Context& c, const Frame& frame) : ctx(c), f(frame), buffers(c) {}
@@ -41,7 +42,9 @@ GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   upload(ctx, *s_->vertices, f.vertices);
   upload(ctx, *s_->indices, indices);
   upload(ctx, *s_->materials, f.materials);
-  upload(ctx, *s_->lights, f.lights);
+  std::vector<Light> lights = f.lights;  // grouped by type (lighting.h)
+  s_->light_groups = group_lights(lights);
+  upload(ctx, *s_->lights, lights);
   upload(ctx, *s_->tri_material, tri_material);
   s_->target = create_target(ctx, f.width, f.height, VK_FORMAT_R8G8B8A8_SRGB);
   GraphicsPipelineDesc d;
@@ -52,6 +55,7 @@ GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   d.storage_buffers = BASELINE_BINDING_COUNT;
   d.texel_bindings = BASELINE_TEXEL_BINDINGS;
   d.push_size = sizeof(BaselinePush);
+  d.frag_constants = {light_types(s_->light_groups)};
   s_->pipe = create_graphics_pipeline(ctx, s_->target, d);
 }
 
@@ -65,8 +69,8 @@ void GraphicsBaseline::run() { draw(false); }
 void GraphicsBaseline::draw(bool copy_out) {
   State& s = *s_;
   const Frame& f = s.f;
-  const BaselinePush push{f.clip_from_world, f.eye.x, f.eye.y, f.eye.z, f.eye.w,
-                          uint(f.lights.size()), f.exposure, f.tonemap, 0};
+  const BaselinePush push{f.clip_from_world, f.eye.x, f.eye.y, f.eye.z, f.eye.w, f.exposure, f.tonemap, 0, 0,
+                          s.light_groups};
   submit_and_wait(s.ctx, [&](VkCommandBuffer cmd) {
     VkClearColorValue clear{};
     clear.float32[0] = f.background.r, clear.float32[1] = f.background.g, clear.float32[2] = f.background.b;

@@ -35,6 +35,7 @@ struct GraphicsPipelineDesc {
   uint32_t storage_buffers = 0;    // bindings 0.. for the fragment stage (push descriptors)
   uint64_t texel_bindings = 0;     // those of them that are texel buffers (TEXEL_BINDING, kernels.h)
   uint32_t push_size = 0;          // push constants for both stages
+  std::vector<uint32_t> frag_constants;  // the fragment stage's uint specialization constants 0, 1, ...
 };
 
 struct GraphicsPipeline {

@@ -4,6 +4,7 @@
 #ifndef VKSCAN_BASELINE_H
 #define VKSCAN_BASELINE_H
 #include "bridge.h"
+#include "lighting.h"
 
 #define BASELINE_BINDING_MATERIALS 0
 #define BASELINE_BINDING_LIGHTS 1
@@ -17,11 +18,11 @@
 struct BaselinePush {
   mat4 clip_from_world;
   float eye_x, eye_y, eye_z, eye_w;
-  uint light_count;
   float exposure;
   uint tonemap;
-  uint pad;
+  uint pad0, pad1;
+  LightGroups lights;
 };
-SHARED_STRUCT(BaselinePush, 96);
+SHARED_STRUCT(BaselinePush, 112);
 
 #endif

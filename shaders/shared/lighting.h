@@ -4,6 +4,10 @@
 #ifndef VKSCAN_LIGHTING_H
 #define VKSCAN_LIGHTING_H
 #include "bridge.h"
+#ifdef __cplusplus
+#include <algorithm>
+#include <vector>
+#endif
 
 #define LIGHT_AMBIENT 0u
 #define LIGHT_DIRECTIONAL 1u
@@ -45,45 +49,77 @@ SHARED_STRUCT(Material, 96);
 // A material whose color or normal comes from a map, per pixel.
 SHARED_FN bool has_maps(Material m) { return m.texture != 0u || m.bump != 0u || m.procedural != 0u; }
 
-// What light i delivers at point p: its intensity Ie and the unit direction L
-// towards it. Ambient light has no direction (L = 0).
+// What a light delivers at point p: its intensity Ie and the unit direction L
+// towards it, one function per type.
+SHARED_FN vec3 directional_light(Light l, OUT(vec3) to_light) {
+  to_light = -vec3(l.dx, l.dy, l.dz);
+  return vec3(l.r, l.g, l.b);
+}
+SHARED_FN vec3 point_light(Light l, vec3 p, OUT(vec3) to_light) {
+  vec3 d = vec3(l.px, l.py, l.pz) - p;
+  float r = length(d);
+  to_light = r > 0.0f ? d / r : vec3(0.0f);
+  return vec3(l.r, l.g, l.b) / (l.c1 + l.c2 * r);
+}
+SHARED_FN vec3 spot_light(Light l, vec3 p, OUT(vec3) to_light) {
+  vec3 intensity = point_light(l, p, to_light);
+  float c = dot(-to_light, vec3(l.dx, l.dy, l.dz));  // cos(r, l_d)
+  return c >= l.cos_spread && c > 0.0f ? intensity * pow(c, l.concentration) : vec3(0.0f);
+}
+// Any type; ambient light has no direction (L = 0).
 SHARED_FN vec3 incident_light(Light l, vec3 p, OUT(vec3) to_light) {
-  vec3 intensity = vec3(l.r, l.g, l.b);
   to_light = vec3(0.0f);
-  if (l.type == LIGHT_DIRECTIONAL) {
-    to_light = -vec3(l.dx, l.dy, l.dz);
-    return intensity;
-  }
-  if (l.type == LIGHT_POINT || l.type == LIGHT_SPOT) {
-    vec3 d = vec3(l.px, l.py, l.pz) - p;
-    float r = length(d);
-    to_light = r > 0.0f ? d / r : vec3(0.0f);
-    intensity = intensity / (l.c1 + l.c2 * r);
-    if (l.type == LIGHT_SPOT) {
-      float c = dot(-to_light, vec3(l.dx, l.dy, l.dz));  // cos(r, l_d)
-      intensity = c >= l.cos_spread && c > 0.0f ? intensity * pow(c, l.concentration) : vec3(0.0f);
-    }
-  }
-  return intensity;
+  if (l.type == LIGHT_DIRECTIONAL) return directional_light(l, to_light);
+  if (l.type == LIGHT_POINT) return point_light(l, p, to_light);
+  if (l.type == LIGHT_SPOT) return spot_light(l, p, to_light);
+  return vec3(l.r, l.g, l.b);
 }
 
-// One light's term of C = sum_i (C_ai + C_di + C_si), per RGB channel:
-// C_a = ka Ia Od, C_d = kd Ie Od cos(L, N), C_s = ks Ie Os cos(R, A)^Oe with R
-// the mirrored light direction and A the unit direction to the eye. Both cosines
-// are clamped at 0, and a light behind the surface gives no highlight.
-SHARED_FN vec3 phong_term(Light l, Material m, vec3 p, vec3 n, vec3 to_eye) {
-  vec3 od = vec3(m.odr, m.odg, m.odb);
-  vec3 to_light;
-  vec3 ie = incident_light(l, p, to_light);
-  if (l.type == LIGHT_AMBIENT) return m.ka * ie * od;
+// The terms of C = sum_i (C_ai + C_di + C_si), per RGB channel: C_a = ka Ia Od
+// (ambient lights), C_d = kd Ie Od cos(L, N) and C_s = ks Ie Os cos(R, A)^Oe
+// (the others) with R the mirrored light direction and A the unit direction to
+// the eye. Both cosines are clamped at 0, and a light behind the surface gives
+// no highlight.
+SHARED_FN vec3 ambient_term(Light l, Material m) {
+  return m.ka * vec3(l.r, l.g, l.b) * vec3(m.odr, m.odg, m.odb);
+}
+SHARED_FN vec3 lit_term(vec3 ie, vec3 to_light, Material m, vec3 n, vec3 to_eye) {
   float cos_ln = dot(to_light, n);
   if (cos_ln <= 0.0f) return vec3(0.0f);
   vec3 r = 2.0f * cos_ln * n - to_light;
   float cos_ra = dot(r, to_eye);
   float highlight = cos_ra > 0.0f ? pow(cos_ra, m.oe) : 0.0f;  // GLSL's pow(0, y) is undefined
-  vec3 os = vec3(m.osr, m.osg, m.osb);
-  return m.kd * ie * od * cos_ln + m.ks * ie * os * highlight;
+  return m.kd * ie * vec3(m.odr, m.odg, m.odb) * cos_ln + m.ks * ie * vec3(m.osr, m.osg, m.osb) * highlight;
 }
+
+// A light array grouped by type (group_lights): ambient lights [0,
+// ambient_end), directional [ambient_end, directional_end), point
+// [directional_end, point_end), spot [point_end, spot_end), each group in
+// scene order. lavapipe runs every branch, so a loop over mixed lights ran
+// every type's code for each light; grouped, each loop runs its own only.
+struct LightGroups {
+  uint ambient_end, directional_end, point_end, spot_end;
+};
+SHARED_STRUCT(LightGroups, 16);
+
+// The types a LightGroups holds, as bits 1 << LIGHT_* (a specialization constant).
+SHARED_FN uint light_types(LightGroups g) {
+  return (g.ambient_end > 0u ? 1u << LIGHT_AMBIENT : 0u) |
+         (g.directional_end > g.ambient_end ? 1u << LIGHT_DIRECTIONAL : 0u) |
+         (g.point_end > g.directional_end ? 1u << LIGHT_POINT : 0u) | (g.spot_end > g.point_end ? 1u << LIGHT_SPOT : 0u);
+}
+
+#ifdef __cplusplus
+// The lights grouped by type (a stable sort), and where each group ends.
+inline LightGroups group_lights(std::vector<Light>& lights) {
+  std::stable_sort(lights.begin(), lights.end(), [](const Light& a, const Light& b) { return a.type < b.type; });
+  auto end_of = [&](uint type) {
+    return uint(std::partition_point(lights.begin(), lights.end(), [&](const Light& l) { return l.type <= type; }) -
+                lights.begin());
+  };
+  return {end_of(LIGHT_AMBIENT), end_of(LIGHT_DIRECTIONAL), end_of(LIGHT_POINT), uint(lights.size())};
+}
+#endif
 
 // The unit direction from p to the eye: eye.w = 0 is a parallel camera's
 // direction towards the viewer.
@@ -97,22 +133,47 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
   return m.two_sided != 0u && dot(n, to_eye) < 0.0f ? -n : n;
 }
 
-// C = sum over the lights of phong_term, written once for both sides: LIGHTS(i)
-// is light i (a kernel's load, or the reference's lights[i]); VIS(i, p, n)
-// is the fraction of light i that reaches p (its shadow test, seed 18.3):
-// a shadowed point keeps only the ambient terms.
-#define SUM_LIGHTS_VIS(result, LIGHTS, count, m, p, n, to_eye, VIS)   \
-  {                                                                   \
-    result = vec3(0.0f);                                              \
-    for (uint li_ = 0u; li_ < (count); ++li_) {                       \
-      Light l_ = LIGHTS(li_);                                         \
-      vec3 term_ = phong_term(l_, m, p, n, to_eye);                   \
-      if (l_.shadow_map != 0u) term_ *= VIS(li_, p, n);               \
-      result += term_;                                                \
-    }                                                                 \
+// HAS_LIGHTS(directional_light) etc.: false where the shader is specialized
+// for a frame without lights of that type (lavapipe runs a loop's body once
+// even for no iterations); the shader declares the constant kLightTypes
+// (light_types()). The reference loops over every group.
+#ifdef __cplusplus
+#define HAS_LIGHTS(kind) true
+#else
+#define HAS_LIGHTS(kind) ((kLightTypes & HAS_##kind) != 0u)
+#define HAS_ambient_light (1u << LIGHT_AMBIENT)
+#define HAS_directional_light (1u << LIGHT_DIRECTIONAL)
+#define HAS_point_light (1u << LIGHT_POINT)
+#define HAS_spot_light (1u << LIGHT_SPOT)
+#endif
+
+// C = the sum of the lights' terms, written once for both sides: LIGHTS(i) is
+// light i of the grouped array (a kernel's load, or the reference's
+// lights[i]), G its LightGroups; VIS(l, p, n) is the fraction of light l that
+// reaches p (its shadow test, seed 18.3): a shadowed point keeps only the
+// ambient terms.
+#define LIGHTS_OF_TYPE_(KIND, ARGS, begin, end, LIGHTS, m, p, n, to_eye, VIS, result) \
+  for (uint li_ = (begin); HAS_LIGHTS(KIND) && li_ < (end); ++li_) {                     \
+    Light l_ = LIGHTS(li_);                                                              \
+    vec3 to_light_;                                                                      \
+    vec3 ie_ = KIND ARGS;                                                                \
+    vec3 term_ = lit_term(ie_, to_light_, m, n, to_eye);                                 \
+    if (l_.shadow_map != 0u) term_ *= VIS(l_, p, n);                                     \
+    result += term_;                                                                     \
   }
-#define SUM_LIGHTS(result, LIGHTS, count, m, p, n, to_eye) \
-  SUM_LIGHTS_VIS(result, LIGHTS, count, m, p, n, to_eye, NO_SHADOWS)
-#define NO_SHADOWS(i, p, n) 1.0f
+#define SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, VIS)                                             \
+  {                                                                                                      \
+    result = vec3(0.0f);                                                                                 \
+    for (uint li_ = 0u; HAS_LIGHTS(ambient_light) && li_ < (G).ambient_end; ++li_)                      \
+      result += ambient_term(LIGHTS(li_), m);                                                            \
+    LIGHTS_OF_TYPE_(directional_light, (l_, to_light_), (G).ambient_end, (G).directional_end, LIGHTS, m, \
+                    p, n, to_eye, VIS, result)                                                           \
+    LIGHTS_OF_TYPE_(point_light, (l_, p, to_light_), (G).directional_end, (G).point_end, LIGHTS, m, p,  \
+                    n, to_eye, VIS, result)                                                              \
+    LIGHTS_OF_TYPE_(spot_light, (l_, p, to_light_), (G).point_end, (G).spot_end, LIGHTS, m, p, n,       \
+                    to_eye, VIS, result)                                                                 \
+  }
+#define SUM_LIGHTS(result, LIGHTS, G, m, p, n, to_eye) SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, NO_SHADOWS)
+#define NO_SHADOWS(l, p, n) 1.0f
 
 #endif

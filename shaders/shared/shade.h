@@ -75,6 +75,8 @@
 // code a constant switches off costs nothing.
 #define SHADE_FEATURE_SHADOWS 1u
 #define SHADE_FEATURE_MAPS 2u
+#define SHADE_FEATURE_PHONG 4u    // some triangle is shaded Phong
+#define SHADE_FEATURE_CORNERS 8u  // some triangle is shaded flat, Gouraud or by given corner colors
 
 
 #define TONEMAP_CLAMP 0u
@@ -122,12 +124,13 @@ struct AovTexel {
 SHARED_STRUCT(AovTexel, 24);
 
 struct CornersPush {
-  uint tri_count, light_count;
+  uint tri_count;
+  uint vertex_base;  // the first vertex bound (a chunk's, see ShadePush)
+  uint pad0, pad1;
   float eye_x, eye_y, eye_z, eye_w;  // homogeneous eye: w = 0 for a parallel camera
-  uint vertex_base;                  // the first vertex bound (a chunk's, see ShadePush)
-  uint pad0;
+  LightGroups lights;
 };
-SHARED_STRUCT(CornersPush, 32);
+SHARED_STRUCT(CornersPush, 48);
 
 // Output bits (the specialization constants above).
 #define SHADE_WRITE_AOVS 1u
@@ -137,7 +140,6 @@ SHARED_STRUCT(CornersPush, 32);
 
 struct ShadePush {
   uint width, height;
-  uint light_count, pad2;
   float eye_x, eye_y, eye_z, eye_w;
   float bg_r, bg_g, bg_b;
   float exposure;  // linear scale, 2^EV
@@ -152,7 +154,7 @@ struct ShadePush {
   // corners bound from record tri_base on, the vertices from vertex_base on.
   uint id_begin, id_end;
   uint tri_base, vertex_base;
-  uint pad0, pad1;
+  LightGroups lights;
 };
 SHARED_STRUCT(ShadePush, 96);
 
