@@ -23,10 +23,12 @@ row() {  # SCENE_NAME JSON
     echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     first=0
   fi
-  local graphics ratio match
-  graphics=$(median baseline_ms "$json"); ratio=$(field ratio "$json"); match=$(field image_match "$json")
-  [ -z "$graphics" ] && graphics="-" && ratio="-" && match="-"
-  printf "| %s | %sx%s | %s | %.1f | %s | %s | %.1f | %.0f%% | %s | %s |\n" "$1" \
+  local graphics="-" ratio="-" match="-"
+  if [ -n "$(median baseline_ms "$json")" ]; then
+    graphics=$(printf %.1f "$(median baseline_ms "$json")"); ratio=$(printf %.2f "$(field ratio "$json")")
+    match=$(printf %.4f "$(field image_match "$json")")
+  fi
+  printf "| %s | %sx%s | %s | %.1f | %s | %s | %.1f | %.0f%% | %s | %.1f |\n" "$1" \
     "$(field width "$json")" "$(field height "$json")" "$(field triangles "$json")" "$(median compute_ms "$json")" \
     "$graphics" "$ratio" "$(median host_ms "$json")" "$(awk "BEGIN{print 100*$(field host_share "$json")}")" \
     "$match" "$(field bytes_per_pixel "$json")"

@@ -90,6 +90,25 @@ TEST_F(GpuVsCpu, LargeDispatchUsesTwoDimensionalGrid) {
   EXPECT_EQ(g.rgba8.back(), r.rgba8.back());
 }
 
+// classify.comp lists the runs of pixels to shade and shade.comp walks the list
+// in one indirect dispatch of at most RUN_LIST_MAX_GROUPS groups; a longer list
+// is walked by each group again a dispatch further on. A grid covering every
+// pixel of 2400 x 2400 lists 720,000 runs: every pixel must still be shaded
+// once and match the reference.
+TEST_F(GpuVsCpu, RunListLongerThanOneDispatchIsWalkedWhole) {
+  FrameSettings s = test::settings(2400, 2400, {0, 0, 1}, {0, 0, 0}, Cull::none);
+  Frame f = build_frame({test::grid(64, 4.0f)}, s);
+  const uint64_t pixels = uint64_t(s.width) * s.height;
+  ASSERT_GT(pixels / RUN_PIXELS, uint64_t(RUN_LIST_MAX_GROUPS) * RUNS_PER_GROUP) << "one dispatch would hold the list";
+  FrameImages g = GpuRenderer(*gpu).render(f), r = render_cpu(f);
+  EXPECT_EQ(g.covered, pixels) << "the grid covers every pixel";
+  int worst = 0;
+  for (size_t p = 0; p < pixels; ++p)
+    for (int k = 0; k < 24; k += 8) worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+  EXPECT_LE(worst, 1);
+  EXPECT_NE(g.rgba8.back(), pack_srgb8(tone_map(f.background, f.exposure, f.tonemap))) << "the last run was shaded";
+}
+
 // Every scenes/ file in every shading mode: the same picture from both.
 TEST_F(GpuVsCpu, EveryScenesFileInEveryShadingMode) {
   int scenes = 0;
