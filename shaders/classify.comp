@@ -17,6 +17,8 @@ layout(std430, binding = CLASSIFY_BINDING_AOVS) writeonly buffer Aovs { AovTexel
 layout(std430, binding = CLASSIFY_BINDING_COUNTERS) buffer Counters { uint covered; };
 layout(std430, binding = CLASSIFY_BINDING_RUNS) buffer Runs { uint runs[]; };
 
+#include "shared/shade_words.h"
+
 layout(push_constant) uniform Push { ClassifyPush pc; };
 layout(constant_id = 0) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
 
@@ -29,8 +31,7 @@ void main() {
   for (uint k = 0u; k < RUN_PIXELS; ++k) {
     uint p = run * RUN_PIXELS + k;
     bool in_band = inside && p < pc.pixels;
-    uint id = in_band ? key_id(packUint2x32(texelFetch(zbuf_texels, int(p)).xy))
-                      : 0u;
+    uint id = in_band ? key_id(zbuf_key(zbuf_texels, p)) : 0u;
     uint line = in_band && (kOutputs & SHADE_SHOW_LINES) != 0u ? texelFetch(lbuf_texels, int(p)).x : 0u;
     covered_here += subgroupBallotBitCount(subgroupBallot(id != 0u));
     if (!in_band) continue;
@@ -44,7 +45,7 @@ void main() {
   // One atomic per subgroup for the count (covered_here is the subgroup's).
   if (subgroupElect() && covered_here != 0u) atomicAdd(covered, covered_here);
   if (!any) return;
-  uint slot = atomicAdd(runs[3], 1u);
+  uint slot = atomicAdd(runs[RUN_LIST_COUNT], 1u);
   runs[RUN_LIST_HEADER + slot] = run;
   // Each RUNS_PER_GROUP-th run opens a workgroup of the shading pass, up to the
   // dispatch limit; beyond it the shading groups loop over the list.

@@ -39,7 +39,7 @@ layout(constant_id = 2) const uint kLightTypes = 15u;  // light_types(): bits 1 
 
 #define FETCH_SHADOW(i) shadow_texels[i]
 
-// The fraction of light li that reaches p (pass 2 of seed 18.3).
+// The fraction of light l that reaches p (pass 2 of seed 18.3).
 float light_visibility(Light l, vec3 p, vec3 n) {
   ShadowMap m = shadow_maps[shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p)];
   vec3 to_light;
@@ -62,8 +62,9 @@ void shade_pixel(uint p) {
     vec2 ndc = pixel_ndc(int(p % pc.width), int(pc.row0 + p / pc.width), pc.width, pc.height);
     vec3 w = perspective_barycentrics(t, ndc);
     Material m = material_at(material_texels, t.material);
-    Vertex v0 = vertex_at(vertex_texels, t.v0 - pc.vertex_base), v1 = vertex_at(vertex_texels, t.v1 - pc.vertex_base),
-           v2 = vertex_at(vertex_texels, t.v2 - pc.vertex_base);
+    Vertex v0 = vertex_at(vertex_texels, t.v0 - pc.vertex_base);
+    Vertex v1 = vertex_at(vertex_texels, t.v1 - pc.vertex_base);
+    Vertex v2 = vertex_at(vertex_texels, t.v2 - pc.vertex_base);
     SurfacePoint s = surface_point(v0, v1, v2, w);
     if ((kFeatures & SHADE_FEATURE_MAPS) != 0u && has_maps(m)) {
       vec3 dw_dx, dw_dy;
@@ -85,7 +86,8 @@ void shade_pixel(uint p) {
     }
     aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
   }
-  if (line != 0u) c = line == LINE_EDGE ? vec3(pc.line_r, pc.line_g, pc.line_b) : albedo(material_at(material_texels, line - LINE_MATERIAL));
+  if (line != 0u)
+    c = line == LINE_EDGE ? vec3(pc.line_r, pc.line_g, pc.line_b) : albedo(material_at(material_texels, line - LINE_MATERIAL));
   image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));
   if ((kOutputs & SHADE_WRITE_COLOR) != 0u) color[p] = vec4(c, 1.0);
   if ((kOutputs & SHADE_WRITE_AOVS) != 0u) aovs[p] = aov;
@@ -97,7 +99,7 @@ void shade_pixel(uint p) {
 void main() {
   uint lane = gl_LocalInvocationID.x % RUN_PIXELS;
   uint stride = gl_NumWorkGroups.x * RUNS_PER_GROUP;
-  for (uint slot = gl_WorkGroupID.x * RUNS_PER_GROUP + gl_LocalInvocationID.x / RUN_PIXELS; slot < runs[3];
+  for (uint slot = gl_WorkGroupID.x * RUNS_PER_GROUP + gl_LocalInvocationID.x / RUN_PIXELS; slot < runs[RUN_LIST_COUNT];
        slot += stride) {
     uint p = runs[RUN_LIST_HEADER + slot] * RUN_PIXELS + lane;
     if (p < pc.width * pc.rows) shade_pixel(p);

@@ -56,6 +56,7 @@
 #define RUN_PIXELS 8u
 #define RUNS_PER_GROUP (SHADE_GROUP_SIZE / RUN_PIXELS)
 #define RUN_LIST_HEADER 4u  // groups x, y, z of the shading dispatch; runs listed
+#define RUN_LIST_COUNT 3u   // the header word that counts the runs listed
 #define RUN_LIST_MAX_GROUPS 65535u  // the least maxComputeWorkGroupCount[0] allowed
 
 #define CLASSIFY_BINDING_ZBUF 0
