@@ -57,12 +57,10 @@ std::vector<uint32_t> raster_lines(const Frame& f, const std::vector<uint64_t>& 
 }  // namespace
 
 // light_corners.comp, one triangle at a time.
-static std::vector<Corners> light_corners(const Frame& f) {
+static std::vector<Corners> light_corners(const Frame& f, const GroupedLights& lights) {
   std::vector<Corners> corners = f.given_corners;
   corners.resize(f.shade.size());
-  std::vector<Light> lights = f.lights;
-  const LightGroups groups = group_lights(lights);
-  auto light_of = [&](uint i) { return lights[i]; };
+  auto light_of = [&](uint i) { return lights.lights[i]; };
   for (size_t t = 0; t < f.shade.size(); ++t) {
     const TriShade& tri = f.shade[t];
     if (tri.shading == SHADING_PHONG || tri.shading == SHADING_GIVEN) continue;
@@ -74,7 +72,7 @@ static std::vector<Corners> light_corners(const Frame& f) {
       glm::vec3 a = direction_to_eye(f.eye, p);
       glm::vec3 n = facing_normal(m, vertex_normal(v[i], face), a);
       glm::vec3 c;
-      SUM_LIGHTS(c, light_of, groups, m, p, n, a);
+      SUM_LIGHTS(c, light_of, lights.groups, m, p, n, a);
       for (int k = 0; k < 3; ++k) corners[t].c[3 * i + k] = c[k];
     }
   }
@@ -98,7 +96,8 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
 
   auto t2 = Clock::now();
   std::vector<Corners> corners;
-  if (f.needs_corners || !f.given_corners.empty()) corners = light_corners(f);
+  const GroupedLights lights = group_lights(f.lights);
+  if (f.needs_corners || !f.given_corners.empty()) corners = light_corners(f, lights);
   double t_corners = ms_since(t2);
 
   // Pass 1 of the shadows: every map rasterized into one buffer.
@@ -124,9 +123,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   out.color.resize(n);
   out.rgba8.resize(n);
   if (aovs) out.aovs.assign(n, AovTexel{});
-  std::vector<Light> lights = f.lights;
-  const LightGroups groups = group_lights(lights);
-  auto light_of = [&](uint i) { return lights[i]; };
+  auto light_of = [&](uint i) { return lights.lights[i]; };
   const TextureInfo* textures = f.textures.data();
   const uint* texels = f.texels ? f.texels->data() : nullptr;
   for (size_t p = 0; p < n; ++p) {
@@ -149,7 +146,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
       glm::vec3 a = direction_to_eye(f.eye, s.p);
       glm::vec3 nf = facing_normal(m, s.n, a);
       if (t.shading == SHADING_PHONG) {
-        SUM_LIGHTS_VIS(c, light_of, groups, m, s.p, nf, a, visibility);
+        SUM_LIGHTS_VIS(c, light_of, lights.groups, m, s.p, nf, a, visibility);
       } else {
         c = corner_shading(t.shading, corners[id - 1], w) * corner_modulation(m);
       }

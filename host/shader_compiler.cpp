@@ -110,7 +110,7 @@ std::vector<uint32_t> compile_kernel(const std::string& path, const std::vector<
       throw std::runtime_error(path + ": buffer '" + name + "' at binding " + std::to_string(binding) +
                                " does not match the host, which binds " + std::to_string(spec.bindings) +
                                " buffers (0 to " + std::to_string(spec.bindings - 1) + ") to " + file);
-    const bool host_texel = ((spec.texel_bindings >> (4 * binding)) & 15u) != 0;
+    const bool host_texel = texel_words(spec.texel_bindings, uint32_t(binding)) != 0;
     if (texel != host_texel)
       throw std::runtime_error(path + ": '" + name + "' at binding " + std::to_string(binding) + " is a " +
                                (texel ? "texel" : "storage") + " buffer, the host binds a " +

@@ -8,6 +8,7 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/context.h"
+#include "../shaders/shared/bridge.h"
 
 namespace vks {
 
@@ -27,11 +28,7 @@ struct Buffer {
   mutable std::vector<TexelView> views;  // a cache: made on first use, freed with the buffer
 };
 
-// Words per texel of binding `binding` in a TEXEL_BINDING mask (0: a storage
-// buffer), and the descriptor type it takes.
-inline uint32_t texel_words(uint64_t texel_bindings, uint32_t binding) {
-  return uint32_t(texel_bindings >> (4 * binding)) & 15u;
-}
+// The descriptor type of `binding` in a TEXEL_BINDING mask (texel_words, bridge.h).
 inline VkDescriptorType descriptor_type(uint64_t texel_bindings, uint32_t binding) {
   return texel_words(texel_bindings, binding) ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
                                               : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;

@@ -99,8 +99,8 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = f.needs_corners || !f.given_corners.empty();
-  std::vector<Light> lights = f.lights;  // grouped by type (lighting.h)
-  p->light_groups = group_lights(lights);
+  const GroupedLights lights = group_lights(f.lights);
+  p->light_groups = lights.groups;
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
@@ -191,7 +191,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   upload(ctx, *p->shade, f.shade);
   upload(ctx, *p->vertices, f.vertices);
   upload(ctx, *p->materials, f.materials);
-  upload(ctx, *p->lights, lights);
+  upload(ctx, *p->lights, lights.lights);
   upload(ctx, *p->corners, f.given_corners);  // light_corners.comp fills in the lit ones
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;

@@ -3,6 +3,7 @@
 #include "../shaders/shared/baseline.h"
 #include "vk/buffer.h"
 #include "vk/gpu.h"
+#include "vk/kernel.h"
 #include "vk/raster_pipeline.h"
 #include "vk/spirv.h"
 
@@ -42,9 +43,9 @@ GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   upload(ctx, *s_->vertices, f.vertices);
   upload(ctx, *s_->indices, indices);
   upload(ctx, *s_->materials, f.materials);
-  std::vector<Light> lights = f.lights;  // grouped by type (lighting.h)
-  s_->light_groups = group_lights(lights);
-  upload(ctx, *s_->lights, lights);
+  const GroupedLights lights = group_lights(f.lights);
+  s_->light_groups = lights.groups;
+  upload(ctx, *s_->lights, lights.lights);
   upload(ctx, *s_->tri_material, tri_material);
   s_->target = create_target(ctx, f.width, f.height, VK_FORMAT_R8G8B8A8_SRGB);
   GraphicsPipelineDesc d;
@@ -77,18 +78,8 @@ void GraphicsBaseline::draw(bool copy_out) {
     clear.float32[3] = 1;
     record_pass(cmd, s.target, clear, [&](VkCommandBuffer c) {
       vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
-      const Buffer* bound[BASELINE_BINDING_COUNT] = {s.materials, s.lights, s.tri_material};
-      VkBufferView views[BASELINE_BINDING_COUNT];
-      VkWriteDescriptorSet writes[BASELINE_BINDING_COUNT];
-      for (uint32_t i = 0; i < BASELINE_BINDING_COUNT; ++i) {
-        views[i] = texel_view(s.ctx, *bound[i], 0, VK_WHOLE_SIZE, texel_words(BASELINE_TEXEL_BINDINGS, i));
-        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[i].dstBinding = i;
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-        writes[i].pTexelBufferView = &views[i];
-      }
-      s.ctx.push_descriptors(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, 0, 3, writes);
+      push_buffers(s.ctx, c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, BASELINE_TEXEL_BINDINGS,
+                   {s.materials, s.lights, s.tri_material});
       vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                          sizeof(push), &push);
       VkDeviceSize offset = 0;

@@ -45,10 +45,8 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
   cpi.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   cpi.stage.module = module;
   cpi.stage.pName = "main";
-  std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < constants.size(); ++i) entries.push_back({i, i * 4u, 4});
-  VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), constants.size_bytes(), constants.data()};
-  if (!constants.empty()) cpi.stage.pSpecializationInfo = &spec;
+  const Specialization spec(constants);
+  cpi.stage.pSpecializationInfo = spec.get();
   cpi.layout = k.layout;
   VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &cpi, nullptr, &k.pipeline);
   vkDestroyShaderModule(ctx.device, module, nullptr);
@@ -69,6 +67,37 @@ void destroy_kernel(Context& ctx, Kernel& k) {
   k = Kernel{};
 }
 
+Specialization::Specialization(std::span<const uint32_t> constants) {
+  for (uint32_t i = 0; i < constants.size(); ++i) entries.push_back({i, i * 4u, 4});
+  info = {uint32_t(entries.size()), entries.data(), constants.size_bytes(), constants.data()};
+}
+
+void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipelineLayout layout,
+                  uint64_t texel_bindings, std::initializer_list<BufferRange> buffers) {
+  std::vector<VkDescriptorBufferInfo> infos;
+  std::vector<VkBufferView> views;
+  std::vector<VkWriteDescriptorSet> writes;
+  infos.reserve(buffers.size());
+  views.reserve(buffers.size());
+  for (const BufferRange& b : buffers) {
+    infos.push_back({b.buffer->buffer, b.offset, b.size});
+    const uint32_t words = texel_words(texel_bindings, uint32_t(infos.size() - 1));
+    views.push_back(words ? texel_view(ctx, *b.buffer, b.offset, b.size, words) : VK_NULL_HANDLE);
+  }
+  for (uint32_t i = 0; i < infos.size(); ++i) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstBinding = i;
+    w.descriptorCount = 1;
+    w.descriptorType = descriptor_type(texel_bindings, i);
+    if (views[i])
+      w.pTexelBufferView = &views[i];
+    else
+      w.pBufferInfo = &infos[i];
+    writes.push_back(w);
+  }
+  ctx.push_descriptors(cmd, point, layout, 0, uint32_t(writes.size()), writes.data());
+}
+
 namespace {
 
 // Binds the kernel, its buffers (checked against its declared interface) and push constants.
@@ -80,30 +109,8 @@ void bind(Context& ctx, VkCommandBuffer cmd, const Kernel& k, std::initializer_l
   if (push_size != k.push_size)
     throw std::logic_error(k.name + ": push constants of " + std::to_string(push_size) +
                            " bytes, the kernel declares " + std::to_string(k.push_size));
-  std::vector<VkDescriptorBufferInfo> infos;
-  std::vector<VkBufferView> views;
-  std::vector<VkWriteDescriptorSet> writes;
-  infos.reserve(buffers.size());
-  views.reserve(buffers.size());
-  for (const BufferRange& b : buffers) {
-    infos.push_back({b.buffer->buffer, b.offset, b.size});
-    const uint32_t words = texel_words(k.texel_bindings, uint32_t(infos.size() - 1));
-    views.push_back(words ? texel_view(ctx, *b.buffer, b.offset, b.size, words) : VK_NULL_HANDLE);
-  }
-  for (uint32_t i = 0; i < infos.size(); ++i) {
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstBinding = i;
-    w.descriptorCount = 1;
-    w.descriptorType = descriptor_type(k.texel_bindings, i);
-    if (views[i])
-      w.pTexelBufferView = &views[i];
-    else
-      w.pBufferInfo = &infos[i];
-    writes.push_back(w);
-  }
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.pipeline);
-  ctx.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.layout, 0, uint32_t(writes.size()),
-                       writes.data());
+  push_buffers(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.layout, k.texel_bindings, buffers);
   if (push_size) vkCmdPushConstants(cmd, k.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_size, push);
 }
 

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <span>
 #include <string>
+#include <vector>
 #include <vulkan/vulkan.h>
 
 #include "vk/buffer.h"
@@ -43,6 +44,21 @@ struct BufferRange {
   BufferRange(const Buffer* b) : buffer(b) {}
   BufferRange(const Buffer* b, VkDeviceSize o, VkDeviceSize s) : buffer(b), offset(o), size(s) {}
 };
+
+// uint specialization constants 0, 1, ... as a pipeline takes them (get() is
+// null for none; it points into this object, which is not copied).
+struct Specialization {
+  std::vector<VkSpecializationMapEntry> entries;
+  VkSpecializationInfo info{};
+  explicit Specialization(std::span<const uint32_t> constants);
+  Specialization(const Specialization&) = delete;
+  const VkSpecializationInfo* get() const { return entries.empty() ? nullptr : &info; }
+};
+
+// Pushes `buffers` as bindings 0, 1, ...: storage buffers, or texel buffer
+// views where `texel_bindings` says so (TEXEL_BINDING).
+void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipelineLayout layout,
+                  uint64_t texel_bindings, std::initializer_list<BufferRange> buffers);
 
 // Records one dispatch of `invocations` threads (spread over a 2D grid of groups
 // when it exceeds the 65,535-group limit; kernels index with LINEAR_INVOCATION).

@@ -1,6 +1,7 @@
 #include "vk/raster_pipeline.h"
 
 #include "vk/check.h"
+#include "vk/kernel.h"
 
 namespace vks {
 namespace {
@@ -106,11 +107,8 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"}};
-  std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < d.frag_constants.size(); ++i) entries.push_back({i, i * 4u, 4});
-  const VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), d.frag_constants.size() * 4,
-                                  d.frag_constants.data()};
-  if (!entries.empty()) stages[1].pSpecializationInfo = &spec;
+  const Specialization spec(d.frag_constants);
+  stages[1].pSpecializationInfo = spec.get();
   VkVertexInputBindingDescription binding{0, d.vertex_stride, VK_VERTEX_INPUT_RATE_VERTEX};
   VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vin.vertexBindingDescriptionCount = 1;

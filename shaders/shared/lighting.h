@@ -110,14 +110,19 @@ SHARED_FN uint light_types(LightGroups g) {
 }
 
 #ifdef __cplusplus
-// The lights grouped by type (a stable sort), and where each group ends.
-inline LightGroups group_lights(std::vector<Light>& lights) {
+// A scene's lights grouped by type (a stable sort), and where each group ends.
+struct GroupedLights {
+  std::vector<Light> lights;
+  LightGroups groups;
+};
+inline GroupedLights group_lights(std::vector<Light> lights) {
   std::stable_sort(lights.begin(), lights.end(), [](const Light& a, const Light& b) { return a.type < b.type; });
   auto end_of = [&](uint type) {
     return uint(std::partition_point(lights.begin(), lights.end(), [&](const Light& l) { return l.type <= type; }) -
                 lights.begin());
   };
-  return {end_of(LIGHT_AMBIENT), end_of(LIGHT_DIRECTIONAL), end_of(LIGHT_POINT), uint(lights.size())};
+  const LightGroups groups{end_of(LIGHT_AMBIENT), end_of(LIGHT_DIRECTIONAL), end_of(LIGHT_POINT), uint(lights.size())};
+  return {std::move(lights), groups};
 }
 #endif
 
