@@ -34,7 +34,7 @@ foreach(shader ${SHADERS})
   add_custom_command(
     OUTPUT ${out}
     COMMAND ${GLSLANG} -V --target-env vulkan1.2 -x -I${CMAKE_SOURCE_DIR}/shaders
-            --depfile ${out}.d -o ${out} ${src} > /dev/null
+            --quiet --depfile ${out}.d -o ${out} ${src}
     DEPENDS ${src}
     DEPFILE ${out}.d
     COMMENT "glslang ${shader}")

@@ -16,7 +16,7 @@ layout(binding = BASELINE_BINDING_TRI_MATERIAL) uniform usamplerBuffer tri_mater
 #define LIGHT_AT(i) light_at(light_texels, i)
 
 layout(push_constant) uniform Push { BaselinePush pc; };
-layout(constant_id = 0) const uint kLightTypes = 15u;  // light_types(), as shade.comp's
+LIGHT_GROUP_CONSTANTS(0)  // constant_id 0-3: kLightGroups, as shade.comp's
 
 void main() {
   Material m = material_at(material_texels, texelFetch(tri_material, gl_PrimitiveID).x);
@@ -31,6 +31,6 @@ void main() {
   n = normalize(n);
   vec3 nf = facing_normal(m, n, a);
   vec3 c;
-  SUM_LIGHTS(c, LIGHT_AT, pc.lights, m, world_position, nf, a);
+  SUM_LIGHTS(c, LIGHT_AT, kLightGroups, m, world_position, nf, a);
   color = vec4(tone_map(c, pc.exposure, pc.tonemap), 1.0);  // the sRGB attachment encodes
 }

@@ -14,7 +14,7 @@ layout(std430, binding = CORNERS_BINDING_LIGHTS) readonly buffer Lights { Light 
 layout(std430, binding = CORNERS_BINDING_CORNERS) writeonly buffer CornerColors { Corners corners[]; };
 
 layout(push_constant) uniform Push { CornersPush pc; };
-layout(constant_id = 0) const uint kLightTypes = 15u;  // light_types(): bits 1 << LIGHT_*
+LIGHT_GROUP_CONSTANTS(0)  // constant_id 0-3: kLightGroups
 
 void main() {
   uint t = LINEAR_INVOCATION;
@@ -32,7 +32,7 @@ void main() {
     vec3 a = direction_to_eye(eye, p);
     vec3 n = facing_normal(m, vertex_normal(v[i], face), a);
     vec3 c;
-    SUM_LIGHTS(c, LIGHT_SSBO, pc.lights, m, p, n, a);
+    SUM_LIGHTS(c, LIGHT_SSBO, kLightGroups, m, p, n, a);
     out_c.c[3 * i] = c.x;
     out_c.c[3 * i + 1] = c.y;
     out_c.c[3 * i + 2] = c.z;

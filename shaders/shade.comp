@@ -35,7 +35,7 @@ layout(std430, binding = SHADE_BINDING_TEXELS) readonly buffer Texels { uint tex
 layout(push_constant) uniform Push { ShadePush pc; };
 layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
 layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
-layout(constant_id = 2) const uint kLightTypes = 15u;  // light_types(): bits 1 << LIGHT_*
+LIGHT_GROUP_CONSTANTS(2)  // constant_id 2-5: kLightGroups
 
 #define FETCH_SHADOW(i) shadow_texels[i]
 
@@ -77,9 +77,9 @@ void shade_pixel(uint p) {
     const bool phong_only = (kFeatures & SHADE_FEATURE_CORNERS) == 0u;
     if ((kFeatures & SHADE_FEATURE_PHONG) != 0u && (phong_only || t.shading == SHADING_PHONG)) {
       if ((kFeatures & SHADE_FEATURE_SHADOWS) != 0u) {
-        SUM_LIGHTS_VIS(c, LIGHT_AT, pc.lights, m, s.p, nf, a, light_visibility);
+        SUM_LIGHTS_VIS(c, LIGHT_AT, kLightGroups, m, s.p, nf, a, light_visibility);
       } else {
-        SUM_LIGHTS(c, LIGHT_AT, pc.lights, m, s.p, nf, a);
+        SUM_LIGHTS(c, LIGHT_AT, kLightGroups, m, s.p, nf, a);
       }
     } else {
       c = corner_shading(t.shading, corners_at(corner_texels, id - 1u - pc.tri_base), w) * corner_modulation(m);

@@ -148,6 +148,34 @@ TEST(Lighting, LightsSum) {
   for (size_t p = 0; p < cab.size(); ++p) expect_color(cab[p], glm::vec3(ca[p] + cb[p]), "sum of lights");
 }
 
+// Many lights of every type in mixed scene order: the kernels loop over each
+// type's group with bounds fixed when the pipeline is made (specialization
+// constants), 40 point lights being more than glslang or NIR unroll. The
+// frame lit by all of them is the sum of the frames lit by each type alone.
+TEST(Lighting, ManyLightsOfEveryTypeInAnyOrderSum) {
+  const Material m = material(0.2f, 0.5f, 0.3f, {0.7f, 0.6f, 0.5f}, {1, 1, 1}, 12);
+  std::vector<Light> all;
+  for (int i = 0; i < 40; ++i) {
+    const float a = 0.157f * float(i);
+    all.push_back(point(glm::vec3(0.02f + 0.001f * float(i)), {2 * std::cos(a), 2 * std::sin(a), 0.5f + 0.05f * float(i)}, 1,
+                        0.2f));
+    if (i % 8 == 3) all.push_back(ambient(glm::vec3(0.01f * float(i % 5 + 1))));
+    if (i % 7 == 2) all.push_back(directional(glm::vec3(0.05f), {0.1f * float(i % 3), -0.2f, -1}));
+    if (i % 9 == 5) all.push_back(spot(glm::vec3(0.3f), {0.2f * float(i % 4), 0, 2}, {0, 0, -1}, 30, 2));
+  }
+  std::vector<glm::vec4> sum(64 * 64, glm::vec4(0));
+  for (uint type : {LIGHT_AMBIENT, LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT}) {
+    std::vector<Light> some;
+    for (const Light& l : all)
+      if (l.type == type) some.push_back(l);
+    ASSERT_FALSE(some.empty());
+    auto c = render_color({square()}, parallel_view(some, m));
+    for (size_t p = 0; p < c.size(); ++p) sum[p] += c[p];
+  }
+  auto c = render_color({square()}, parallel_view(all, m));
+  for (size_t p = 0; p < c.size(); ++p) expect_color(c[p], glm::vec3(sum[p]), "all lights: the sum of each type's");
+}
+
 // One triangle with three different vertex normals under a point light.
 TEST(Lighting, FlatIsTheMeanOfTheVertexColorsGouraudInterpolates) {
   Mesh t;

@@ -132,7 +132,7 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
   std::ofstream(kernels / "shade.comp") << text;
   Outcome r = render("", out);
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("push constants of 112 bytes do not match the host's 96 bytes for shade.comp"),
+  EXPECT_NE(r.output.find("push constants of 96 bytes do not match the host's 80 bytes for shade.comp"),
             std::string::npos) << r.output;
 
   edit(kStore, std::string(kStore) + "\n  extra_out[0] = 1u;");

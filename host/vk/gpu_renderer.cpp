@@ -66,7 +66,6 @@ struct GpuRenderer::Prepared {
   const Frame& f;
   bool aovs, write_color, wire, any_corners;
   uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
-  LightGroups light_groups;
   const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
   uint64_t pixels;
   // Bands of rows when the per-pixel buffers would exceed one binding (one
@@ -100,7 +99,6 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = f.needs_corners || !f.given_corners.empty();
   const GroupedLights lights = group_lights(f.lights);
-  p->light_groups = lights.groups;
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
@@ -108,8 +106,9 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (uses_maps(f) ? SHADE_FEATURE_MAPS : 0u) |
                         (phong ? SHADE_FEATURE_PHONG : 0u) | (p->any_corners ? SHADE_FEATURE_CORNERS : 0u);
   p->classify_kernel = &specialized(kClassify, {p->outputs});
-  p->shade_kernel = &specialized(kShade, {features, p->outputs, light_types(p->light_groups)});
-  p->corners_kernel = &specialized(kLightCorners, {light_types(p->light_groups)});
+  const LightGroups& g = lights.groups;  // specialization constants: constant light loops
+  p->shade_kernel = &specialized(kShade, {features, p->outputs, g.ambient_end, g.directional_end, g.point_end, g.spot_end});
+  p->corners_kernel = &specialized(kLightCorners, {g.ambient_end, g.directional_end, g.point_end, g.spot_end});
   BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.max_storage_buffer_range());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
@@ -255,7 +254,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
     for (const Prepared::Pass& pass : p.passes)
       if (first && f.needs_corners)
         dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
-                 CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w, p.light_groups},
+                 CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w},
                  pass.count);
     barrier(cmd);
     stamp(cmd, 4);
@@ -275,7 +274,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
       const ShadePush sp{uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
                          f.background.r, f.background.g, f.background.b, f.exposure,
                          f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows),
-                         pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base, p.light_groups};
+                         pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base};
       dispatch_indirect(ctx, cmd, *p.shade_kernel,
                         {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
                          p.runs, p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},

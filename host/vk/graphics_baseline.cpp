@@ -15,7 +15,6 @@ struct GraphicsBaseline::State {
   BufferSet buffers;
   Buffer *vertices, *indices, *materials, *lights, *tri_material, *image;
   uint32_t index_count = 0;
-  LightGroups light_groups;
   RenderTarget target;
   GraphicsPipeline pipe;
   State(Context& c, const Frame& frame) : ctx(c), f(frame), buffers(c) {}
@@ -44,7 +43,6 @@ GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   upload(ctx, *s_->indices, indices);
   upload(ctx, *s_->materials, f.materials);
   const GroupedLights lights = group_lights(f.lights);
-  s_->light_groups = lights.groups;
   upload(ctx, *s_->lights, lights.lights);
   upload(ctx, *s_->tri_material, tri_material);
   s_->target = create_target(ctx, f.width, f.height, VK_FORMAT_R8G8B8A8_SRGB);
@@ -56,7 +54,8 @@ GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   d.storage_buffers = BASELINE_BINDING_COUNT;
   d.texel_bindings = BASELINE_TEXEL_BINDINGS;
   d.push_size = sizeof(BaselinePush);
-  d.frag_constants = {light_types(s_->light_groups)};
+  const LightGroups& g = lights.groups;  // as the compute path's
+  d.frag_constants = {g.ambient_end, g.directional_end, g.point_end, g.spot_end};
   s_->pipe = create_graphics_pipeline(ctx, s_->target, d);
 }
 
@@ -70,8 +69,7 @@ void GraphicsBaseline::run() { draw(false); }
 void GraphicsBaseline::draw(bool copy_out) {
   State& s = *s_;
   const Frame& f = s.f;
-  const BaselinePush push{f.clip_from_world, f.eye.x, f.eye.y, f.eye.z, f.eye.w, f.exposure, f.tonemap, 0, 0,
-                          s.light_groups};
+  const BaselinePush push{f.clip_from_world, f.eye.x, f.eye.y, f.eye.z, f.eye.w, f.exposure, f.tonemap, 0, 0};
   submit_and_wait(s.ctx, [&](VkCommandBuffer cmd) {
     VkClearColorValue clear{};
     clear.float32[0] = f.background.r, clear.float32[1] = f.background.g, clear.float32[2] = f.background.b;

@@ -21,8 +21,7 @@ struct BaselinePush {
   float exposure;
   uint tonemap;
   uint pad0, pad1;
-  LightGroups lights;
 };
-SHARED_STRUCT(BaselinePush, 112);
+SHARED_STRUCT(BaselinePush, 96);
 
 #endif

@@ -102,13 +102,6 @@ struct LightGroups {
 };
 SHARED_STRUCT(LightGroups, 16);
 
-// The types a LightGroups holds, as bits 1 << LIGHT_* (a specialization constant).
-SHARED_FN uint light_types(LightGroups g) {
-  return (g.ambient_end > 0u ? 1u << LIGHT_AMBIENT : 0u) |
-         (g.directional_end > g.ambient_end ? 1u << LIGHT_DIRECTIONAL : 0u) |
-         (g.point_end > g.directional_end ? 1u << LIGHT_POINT : 0u) | (g.spot_end > g.point_end ? 1u << LIGHT_SPOT : 0u);
-}
-
 #ifdef __cplusplus
 // A scene's lights grouped by type (a stable sort), and where each group ends.
 struct GroupedLights {
@@ -138,18 +131,19 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
   return m.two_sided != 0u && dot(n, to_eye) < 0.0f ? -n : n;
 }
 
-// HAS_LIGHTS(directional_light) etc.: false where the shader is specialized
-// for a frame without lights of that type (lavapipe runs a loop's body once
-// even for no iterations); the shader declares the constant kLightTypes
-// (light_types()). The reference loops over every group.
-#ifdef __cplusplus
-#define HAS_LIGHTS(kind) true
-#else
-#define HAS_LIGHTS(kind) ((kLightTypes & HAS_##kind) != 0u)
-#define HAS_ambient_light (1u << LIGHT_AMBIENT)
-#define HAS_directional_light (1u << LIGHT_DIRECTIONAL)
-#define HAS_point_light (1u << LIGHT_POINT)
-#define HAS_spot_light (1u << LIGHT_SPOT)
+// GLSL: the frame's LightGroups as four specialization constants from
+// constant_id FIRST on (the host passes the groups' ends), so that every light
+// loop has constant bounds: glslang and NIR unroll it, each light's words are
+// loaded at constant offsets, and a type the frame has none of costs nothing.
+// lavapipe runs a loop with runtime bounds at least once, every branch too:
+// constant bounds made the 4K Cornell box's shading 16% faster.
+#ifndef __cplusplus
+#define LIGHT_GROUP_CONSTANTS(FIRST)                                            \
+  layout(constant_id = FIRST) const uint kAmbientEnd = 0u;                      \
+  layout(constant_id = FIRST + 1) const uint kDirectionalEnd = 0u;              \
+  layout(constant_id = FIRST + 2) const uint kPointEnd = 0u;                    \
+  layout(constant_id = FIRST + 3) const uint kSpotEnd = 0u;
+#define kLightGroups LightGroups(kAmbientEnd, kDirectionalEnd, kPointEnd, kSpotEnd)
 #endif
 
 // C = the sum of the lights' terms, written once for both sides: LIGHTS(i) is
@@ -158,7 +152,7 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 // reaches p (its shadow test, seed 18.3): a shadowed point keeps only the
 // ambient terms.
 #define LIGHTS_OF_TYPE_(KIND, ARGS, begin, end, LIGHTS, m, p, n, to_eye, VIS, result) \
-  for (uint li_ = (begin); HAS_LIGHTS(KIND) && li_ < (end); ++li_) {                     \
+  for (uint li_ = (begin); li_ < (end); ++li_) {                                       \
     Light l_ = LIGHTS(li_);                                                              \
     vec3 to_light_;                                                                      \
     vec3 ie_ = KIND ARGS;                                                                \
@@ -169,7 +163,7 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 #define SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, VIS)                                             \
   {                                                                                                      \
     result = vec3(0.0f);                                                                                 \
-    for (uint li_ = 0u; HAS_LIGHTS(ambient_light) && li_ < (G).ambient_end; ++li_)                      \
+    for (uint li_ = 0u; li_ < (G).ambient_end; ++li_)                                                 \
       result += ambient_term(LIGHTS(li_), m);                                                            \
     LIGHTS_OF_TYPE_(directional_light, (l_, to_light_), (G).ambient_end, (G).directional_end, LIGHTS, m, \
                     p, n, to_eye, VIS, result)                                                           \

@@ -129,9 +129,8 @@ struct CornersPush {
   uint vertex_base;  // the first vertex bound (a chunk's, see ShadePush)
   uint pad0, pad1;
   float eye_x, eye_y, eye_z, eye_w;  // homogeneous eye: w = 0 for a parallel camera
-  LightGroups lights;
 };
-SHARED_STRUCT(CornersPush, 48);
+SHARED_STRUCT(CornersPush, 32);
 
 // Output bits (the specialization constants above).
 #define SHADE_WRITE_AOVS 1u
@@ -155,9 +154,8 @@ struct ShadePush {
   // corners bound from record tri_base on, the vertices from vertex_base on.
   uint id_begin, id_end;
   uint tri_base, vertex_base;
-  LightGroups lights;
 };
-SHARED_STRUCT(ShadePush, 96);
+SHARED_STRUCT(ShadePush, 80);
 
 // What the classify pass needs of a band (a subset of ShadePush).
 struct ClassifyPush {
