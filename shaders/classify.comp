@@ -44,10 +44,20 @@ void main() {
   }
   // One atomic per subgroup for the count (covered_here is the subgroup's).
   if (subgroupElect() && covered_here != 0u) atomicAdd(covered, covered_here);
-  if (!any) return;
-  uint slot = atomicAdd(runs[RUN_LIST_COUNT], 1u);
-  runs[RUN_LIST_HEADER + slot] = run;
-  // Each RUNS_PER_GROUP-th run opens a workgroup of the shading pass, up to the
-  // dispatch limit; beyond it the shading groups loop over the list.
-  if (slot % RUNS_PER_GROUP == 0u && slot / RUNS_PER_GROUP < RUN_LIST_MAX_GROUPS) atomicAdd(runs[0], 1u);
+  // One atomic per subgroup for the list too: the subgroup's runs that need
+  // shading take consecutive slots from base on.
+  uvec4 listed = subgroupBallot(any);
+  uint count = subgroupBallotBitCount(listed);
+  if (count == 0u) return;
+  uint base = 0u;
+  if (subgroupElect()) {
+    base = atomicAdd(runs[RUN_LIST_COUNT], count);
+    // Every RUNS_PER_GROUP-th slot opens a workgroup of the shading pass, up to
+    // the dispatch limit; beyond it the shading groups loop over the list.
+    uint opened = min((base + count + RUNS_PER_GROUP - 1u) / RUNS_PER_GROUP, RUN_LIST_MAX_GROUPS) -
+                  min((base + RUNS_PER_GROUP - 1u) / RUNS_PER_GROUP, RUN_LIST_MAX_GROUPS);
+    if (opened != 0u) atomicAdd(runs[0], opened);
+  }
+  base = subgroupBroadcastFirst(base);
+  if (any) runs[RUN_LIST_HEADER + base + subgroupBallotExclusiveBitCount(listed)] = run;
 }
