@@ -4,6 +4,8 @@
 // closed meshes have no holes and no double hits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <random>
 
 #include "cpu_reference.h"
@@ -66,6 +68,29 @@ TEST(Span, EqualsPerPixelEdgeTest) {
     }
   }
   EXPECT_GT(checked, 100000);
+}
+
+// The division behind every span end, against exact integer division: random
+// operands as large as the guard band allows (|n| < 2^62, d up to 2^40) and
+// quotients just below, at and above an integer, inside and around [lo, hi].
+TEST(Span, ClampedFloorDivisionIsExact) {
+  std::mt19937_64 rng(11);
+  auto exact = [](int64_t n, int64_t d, int lo, int hi) {
+    int64_t q = n >= 0 ? n / d : -((-n + d - 1) / d);
+    return int(std::clamp<int64_t>(q, lo, hi));
+  };
+  int near_ends = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const int64_t d = 256 * int64_t(1 + rng() % (int64_t(1) << (i % 33)));
+    const int lo = int(rng() % 40000) - 20000, hi = lo + int(rng() % 20000);
+    const int64_t end = i % 3 == 0 ? lo : hi, q = i % 3 == 2 ? int64_t(lo) - 3 + int64_t(rng() % uint64_t(hi - lo + 7))
+                                                           : end - 1 + int64_t(rng() % 3);  // at, or around, [lo, hi]
+    const int64_t r = std::array<int64_t, 5>{-1, 0, 1, d - 1, int64_t(rng() % uint64_t(d))}[i % 5];
+    const int64_t n = i % 7 == 6 ? int64_t(rng() >> 2) - (int64_t(1) << 61) : q * d + r;  // or anywhere
+    ASSERT_EQ(clamped_floor_div(n, d, lo, hi), exact(n, d, lo, hi)) << n << " / " << d << " in [" << lo << ", " << hi << "]";
+    near_ends += q == lo || q == hi;
+  }
+  EXPECT_GT(near_ends, 80000);
 }
 
 TEST(Span, SliversAndZeroArea) {

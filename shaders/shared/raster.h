@@ -59,6 +59,20 @@ SHARED_FN int64_t floor_div_pos(int64_t n, int64_t d) {
   return -((-n + d - int64_t(1)) / d);
 }
 
+// clamp(floor(n / d), lo, hi) for d > 0 and lo <= hi, exactly, without a
+// 64-bit division (lavapipe runs those lane by lane: they were 40% of the
+// bunny's raster pass, 50% of the 1M-triangle one). A float estimate is
+// clamped, then corrected by one exact step: wherever floor(n / d) lies in
+// [lo, hi] (pixel columns, |n / d| < 2^16), the estimate's relative error of
+// 3 * 2^-24 keeps it within 1; outside, the clamp alone is exact.
+SHARED_FN int clamped_floor_div(int64_t n, int64_t d, int lo, int hi) {
+  int c = int(clamp(floor(float(n) / float(d)), float(lo), float(hi)));
+  int64_t cd = int64_t(c) * d;
+  if (c > lo && cd > n) return c - 1;
+  if (c < hi && cd + d <= n) return c + 1;
+  return c;
+}
+
 // True for a top edge (horizontal, interior below in y-down images) or a
 // left edge (the interior to its right), for the canonical orientation.
 SHARED_FN bool is_top_left(int64_t dx, int64_t dy) {
@@ -79,11 +93,9 @@ SHARED_FN void clip_span_to_edge(int ax, int ay, int bx, int by, int y,
   if (dy == 0) {
     if (k < 0) xr = xl - 1;  // the whole row fails this edge
   } else if (dy > 0) {
-    int64_t bound = floor_div_pos(k, dy * SUBPIXEL_ONE);
-    if (bound < int64_t(xr)) xr = int(max(bound, int64_t(xl) - int64_t(1)));
+    xr = clamped_floor_div(k, dy * SUBPIXEL_ONE, xl - 1, xr);  // x <= floor(k / (256 dy))
   } else {
-    int64_t bound = -floor_div_pos(k, -dy * SUBPIXEL_ONE);  // ceil(-k / (256|dy|))
-    if (bound > int64_t(xl)) xl = int(min(bound, int64_t(xr) + int64_t(1)));
+    xl = -clamped_floor_div(k, -dy * SUBPIXEL_ONE, -(xr + 1), -xl);  // x >= ceil(-k / (256 |dy|))
   }
 }
 
