@@ -49,6 +49,14 @@ float light_visibility(Light l, vec3 p, vec3 n) {
   return v;
 }
 
+// p / width without an integer division (lavapipe divides lane by lane): a
+// band holds at most 2^24 pixels (GpuRenderer::prepare), so float(p) is exact
+// and the float quotient is within 1 of the row, which one step corrects.
+uint row_of(uint p) {
+  uint y = uint((float(p) + 0.5) / float(pc.width));
+  return y * pc.width > p ? y - 1u : (y + 1u) * pc.width <= p ? y + 1u : y;
+}
+
 // Pixel p of the band holds a triangle or a line (classify.comp).
 void shade_pixel(uint p) {
   uint id = key_id(zbuf_key(zbuf_texels, p));
@@ -59,7 +67,8 @@ void shade_pixel(uint p) {
   AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) {
     TriShade t = tri_shade_at(tri_texels, id - 1u - pc.tri_base);
-    vec2 ndc = pixel_ndc(int(p % pc.width), int(pc.row0 + p / pc.width), pc.width, pc.height);
+    uint y = row_of(p);
+    vec2 ndc = pixel_ndc(int(p - y * pc.width), int(pc.row0 + y), pc.width, pc.height);
     vec3 w = perspective_barycentrics(t, ndc);
     Material m = material_at(material_texels, t.material);
     Vertex v0 = vertex_at(vertex_texels, t.v0 - pc.vertex_base);
