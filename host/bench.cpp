@@ -85,7 +85,7 @@ int run_bench(const Command& c) {
   std::vector<double> baseline;
   double match = -1;  // fraction of pixels within 1/255 of the baseline's image
   if (c.bench_baseline == "graphics") {
-    const bool maps = uses_maps(frame);
+    const bool maps = map_features(frame) != 0;
     if (maps || !frame.shadow_maps.empty())
       std::fprintf(stderr, "vkscan: warning: the graphics baseline draws no %s: its image differs from the "
                    "compute path's (set render.shadows false in the scene, or use --baseline none)\n",

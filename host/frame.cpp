@@ -70,10 +70,15 @@ static bool is_back_face(glm::uvec3 tri, const std::vector<glm::dvec3>& world,
   return true;
 }
 
-bool uses_maps(const Frame& f) {
-  for (const Material& m : f.materials)
-    if (has_maps(m)) return true;
-  return false;
+uint map_features(const Frame& f) {
+  uint features = 0;
+  for (const Material& m : f.materials) {
+    if (m.texture != 0) features |= SHADE_FEATURE_TEXTURE;
+    if (m.texture != 0 && f.textures[m.texture - 1].max_aniso > 1) features |= SHADE_FEATURE_ANISO;
+    if (m.procedural != PROC_NONE) features |= SHADE_FEATURE_PROCEDURAL;
+    if (m.bump != 0) features |= SHADE_FEATURE_BUMP;
+  }
+  return features == 0 ? 0 : features | SHADE_FEATURE_MAPS;
 }
 
 double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc) {

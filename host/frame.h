@@ -138,8 +138,10 @@ struct FrameImages {
 // raster records, jobs) keep their memory for this one, as in a render loop.
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings, Frame reuse = {});
 
-// Whether some material of the frame takes its color or normal from a map.
-bool uses_maps(const Frame& frame);
+// The maps the frame's materials use, as SHADE_FEATURE_* bits (with
+// SHADE_FEATURE_MAPS where there is any): 0 if no material takes its color or
+// normal from a map.
+uint map_features(const Frame& frame);
 
 // The seed's back-face test (17.1): the plane (n, -n.a) dotted with the eye,
 // which in NPC is (0, 0, 1, 0); pulled back to WC that is the column

@@ -28,14 +28,14 @@ layout(std430, binding = SHADE_BINDING_SHADOW_MAPS) readonly buffer ShadowMaps {
 layout(std430, binding = SHADE_BINDING_SHADOW_TEXELS) readonly buffer ShadowTexels { uint64_t shadow_texels[]; };
 layout(std430, binding = SHADE_BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
 layout(std430, binding = SHADE_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
+layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
+LIGHT_GROUP_CONSTANTS(2)  // constant_id 2-5: kLightGroups
 #include "shared/texture_sample.h"
 #include "shared/shade_words.h"
 #define LIGHT_AT(i) light_at(light_texels, i)
 
 layout(push_constant) uniform Push { ShadePush pc; };
-layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
-layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
-LIGHT_GROUP_CONSTANTS(2)  // constant_id 2-5: kLightGroups
 
 #define FETCH_SHADOW(i) shadow_texels[i]
 

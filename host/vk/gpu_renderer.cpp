@@ -103,7 +103,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
   const bool phong = std::any_of(f.shade.begin(), f.shade.end(), [](const TriShade& t) { return t.shading == SHADING_PHONG; });
-  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | (uses_maps(f) ? SHADE_FEATURE_MAPS : 0u) |
+  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | map_features(f) |
                         (phong ? SHADE_FEATURE_PHONG : 0u) | (p->any_corners ? SHADE_FEATURE_CORNERS : 0u);
   p->classify_kernel = &specialized(kClassify, {p->outputs});
   const LightGroups& g = lights.groups;  // specialization constants: constant light loops

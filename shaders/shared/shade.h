@@ -78,6 +78,14 @@
 #define SHADE_FEATURE_MAPS 2u
 #define SHADE_FEATURE_PHONG 4u    // some triangle is shaded Phong
 #define SHADE_FEATURE_CORNERS 8u  // some triangle is shaded flat, Gouraud or by given corner colors
+// Which maps the frame's materials use (SHADE_FEATURE_MAPS: any of them), so
+// that a pixel runs only those: each pixel ran every kind before, a textured
+// one also the anisotropic loop and four more trilinear lookups for the bump
+// map it did not have (the bunny with shadows and a texture: shading 750 -> 350 ms).
+#define SHADE_FEATURE_TEXTURE 16u
+#define SHADE_FEATURE_PROCEDURAL 32u
+#define SHADE_FEATURE_BUMP 64u
+#define SHADE_FEATURE_ANISO 128u  // a texture is filtered anisotropically (max_aniso > 1)
 
 
 #define TONEMAP_CLAMP 0u

@@ -8,14 +8,19 @@
 #include "texture.h"
 #include "shade.h"
 
+// FRAME_HAS(SHADE_FEATURE_*): false where the kernel is specialized for a frame
+// without that kind of map (shade.comp's constant kFeatures); the reference
+// tests each material's fields alone, which gives the same answers.
 #ifdef __cplusplus
 #define TEXTURE_PARAMS , const TextureInfo *textures, const uint *texels
 #define TEXTURE_ARGS , textures, texels
+#define FRAME_HAS(feature) true
 #include <glm/gtc/packing.hpp>
 using glm::unpackHalf2x16;
 #else
 #define TEXTURE_PARAMS
 #define TEXTURE_ARGS
+#define FRAME_HAS(feature) ((kFeatures & (feature)) != 0u)
 #endif
 
 SHARED_FN vec4 fetch_texel(uint tex, uint level, int x, int y TEXTURE_PARAMS) {
@@ -63,7 +68,7 @@ SHARED_FN vec4 sample_texture(uint tex, vec2 st, vec2 dst_dx, vec2 dst_dy TEXTUR
   vec2 size = vec2(float(textures[tex].width), float(textures[tex].height));
   uint probes;
   float lod = footprint_lod(dst_dx * size, dst_dy * size, textures[tex].max_aniso, probes);
-  if (probes <= 1u) return trilinear(tex, st, lod TEXTURE_ARGS);
+  if (!FRAME_HAS(SHADE_FEATURE_ANISO) || probes <= 1u) return trilinear(tex, st, lod TEXTURE_ARGS);
   vec2 major = dot(dst_dx * size, dst_dx * size) >= dot(dst_dy * size, dst_dy * size) ? dst_dx : dst_dy;
   vec4 sum = vec4(0.0f);
   for (uint i = 0u; i < probes; ++i)
@@ -81,10 +86,10 @@ SHARED_FN void apply_maps(INOUT(Material) m, INOUT(vec3) n, Vertex a, Vertex b, 
   vec2 t0 = vertex_st(a) * scale, t1 = vertex_st(b) * scale, t2 = vertex_st(c) * scale;
   vec2 st = t0 * w.x + t1 * w.y + t2 * w.z;
   vec2 st_dx = t0 * dw_dx.x + t1 * dw_dx.y + t2 * dw_dx.z, st_dy = t0 * dw_dy.x + t1 * dw_dy.y + t2 * dw_dy.z;
-  if (m.texture != 0u) {
+  if (FRAME_HAS(SHADE_FEATURE_TEXTURE) && m.texture != 0u) {
     vec4 t = sample_texture(m.texture - 1u, st, st_dx, st_dy TEXTURE_ARGS);
     m.odr = t.x, m.odg = t.y, m.odb = t.z;
-  } else if (m.procedural != PROC_NONE) {
+  } else if (FRAME_HAS(SHADE_FEATURE_PROCEDURAL) && m.procedural != PROC_NONE) {
     vec3 q, q_dx, q_dy;
     if (m.procedural == PROC_CHECKER) {
       q = vec3(st, 0.0f) * m.proc_scale;
@@ -98,7 +103,7 @@ SHARED_FN void apply_maps(INOUT(Material) m, INOUT(vec3) n, Vertex a, Vertex b, 
     float k = procedural_weight(m.procedural, q, abs(q_dx) + abs(q_dy), m.turbulence);
     m.odr += (m.od2r - m.odr) * k, m.odg += (m.od2g - m.odg) * k, m.odb += (m.od2b - m.odb) * k;
   }
-  if (m.bump != 0u) {
+  if (FRAME_HAS(SHADE_FEATURE_BUMP) && m.bump != 0u) {
     // Central differences of the filtered height one texel of the pixel's level apart.
     uint tex = m.bump - 1u;
     vec2 size = vec2(float(textures[tex].width), float(textures[tex].height));
