@@ -75,6 +75,21 @@ FrameImages render_both(const Frame& f, bool aovs = false) {
 
 int channel(uint32_t rgba, int k) { return int((rgba >> (8 * k)) & 255u); }
 
+// Repeat addressing's i mod n against integer arithmetic, for indices far
+// outside the texture (tiled coordinates) and next to multiples of n.
+TEST(Textures, WrappedIndexIsTheExactModulus) {
+  std::mt19937 rng(5);
+  for (int k = 0; k < 300000; ++k) {
+    const int n = k % 3 == 0 ? 1 << (k % 15) : 1 + int(rng() % 16384);
+    const int64_t i = k % 2 ? int64_t(rng() % (1u << 31)) - (int64_t(1) << 30)
+                            : int64_t(n) * (int64_t(rng() % 131072) - 65536) + int64_t(k % 5) - 2;
+    if (i <= -(int64_t(1) << 30) || i >= (int64_t(1) << 30)) continue;
+    const int64_t want = ((i % n) + n) % n;
+    ASSERT_EQ(wrap_index(int(i), n), want) << i << " mod " << n;
+    ASSERT_EQ(address_texel(int(i), n, TEX_ADDRESS_REPEAT), want);
+  }
+}
+
 TEST(Mipmaps, LevelsAreExactBoxFilters) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(0, 1);
