@@ -31,6 +31,7 @@ layout(std430, binding = SHADE_BINDING_TEXELS) readonly buffer Texels { uint tex
 layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
 layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
 LIGHT_GROUP_CONSTANTS(2)  // constant_id 2-5: kLightGroups
+layout(constant_id = 6) const uint kShadowPcf = 0u;  // every shadow map's pcf (shadow.h)
 #include "shared/texture_sample.h"
 #include "shared/shade_words.h"
 #define LIGHT_AT(i) light_at(light_texels, i)

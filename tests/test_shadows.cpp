@@ -37,7 +37,7 @@ struct Outcome {
   int checked = 0, wrong = 0, shadowed = 0;
 };
 
-Outcome check(const Light& light, float margin, bool enabled = true) {
+Outcome check(const Light& light, float margin, bool enabled = true, int pcf = 1) {
   Mesh ground;
   ground.positions = {{-4, 0, 4}, {4, 0, 4}, {4, 0, -4}, {-4, 0, -4}};
   add_polygon(ground, {0, 1, 2, 3});
@@ -55,6 +55,7 @@ Outcome check(const Light& light, float margin, bool enabled = true) {
   l.shadow_maps = 1;  // casts
   s.lights = {Light{LIGHT_AMBIENT, 1, 1, 1}, l};
   s.shadows.enabled = enabled;
+  s.shadows.pcf = pcf;
   Frame f = build_frame({ground, box}, s);
   FrameImages im = render_cpu(f);
   if (test::shared_gpu().gpu) {
@@ -115,6 +116,21 @@ TEST(Shadows, PointLightSixFacesWithoutSeams) {
   EXPECT_GT(o.checked, 40000);
   EXPECT_GT(o.shadowed, 2000);
   EXPECT_EQ(o.wrong, 0);
+}
+
+// The filter's radius is a specialization constant of the shading kernel: a
+// single sample and a 7 x 7 filter match the reference as the default 3 x 3
+// does, and the shadow stays where the projection puts it (the margin grows
+// with the filter).
+TEST(Shadows, FilterRadiiZeroAndThree) {
+  glm::vec3 d = glm::normalize(glm::vec3(0.9f, -1.0f, 0.6f));
+  for (int pcf : {0, 3}) {
+    Outcome o = check(Light{LIGHT_DIRECTIONAL, 1, 1, 1, 0, 0, 0, d.x, d.y, d.z, 1, 0},
+                      1.0f / 32 + 0.04f * float(2 * pcf + 1) / 3, true, pcf);
+    EXPECT_GT(o.checked, 40000) << "pcf " << pcf;
+    EXPECT_GT(o.shadowed, 1500) << "pcf " << pcf;
+    EXPECT_EQ(o.wrong, 0) << "pcf " << pcf;
+  }
 }
 
 TEST(Shadows, SwitchedOffEverythingIsLit) {

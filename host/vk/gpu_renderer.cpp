@@ -107,7 +107,11 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
                         (phong ? SHADE_FEATURE_PHONG : 0u) | (p->any_corners ? SHADE_FEATURE_CORNERS : 0u);
   p->classify_kernel = &specialized(kClassify, {p->outputs});
   const LightGroups& g = lights.groups;  // specialization constants: constant light loops
-  p->shade_kernel = &specialized(kShade, {features, p->outputs, g.ambient_end, g.directional_end, g.point_end, g.spot_end});
+  const uint pcf = f.shadow_maps.empty() ? 0u : f.shadow_maps[0].pcf;  // one for all (shadow.h)
+  for (const ShadowMap& m : f.shadow_maps)
+    if (m.pcf != pcf) throw std::logic_error("shadow maps of one frame with different pcf radii");
+  p->shade_kernel =
+      &specialized(kShade, {features, p->outputs, g.ambient_end, g.directional_end, g.point_end, g.spot_end, pcf});
   p->corners_kernel = &specialized(kLightCorners, {g.ambient_end, g.directional_end, g.point_end, g.spot_end});
   BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.max_storage_buffer_range());

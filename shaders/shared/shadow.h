@@ -68,12 +68,19 @@ SHARED_FN uint shadow_map_of(uint first, uint count, vec3 light_position, vec3 p
 
 // The (2 pcf + 1)^2 samples around p's texel, as a fraction lit; FETCH(i) is
 // the shadow buffer entry i (the kernel's buffer or the reference's vector).
+// Every map of a frame has the same pcf (ShadowSettings): shade.comp takes it
+// as a specialization constant, kShadowPcf, so that the loops are unrolled.
+#ifdef __cplusplus
+#define PCF_RADIUS(MAP) int(MAP.pcf)
+#else
+#define PCF_RADIUS(MAP) int(kShadowPcf)
+#endif
 #define SHADOW_VISIBILITY(result, MAP, p, cos_ln, FETCH)                                    \
   {                                                                                         \
     vec3 q_ = shadow_project(MAP, p);                                                       \
     float d_ = shadow_distance(MAP, q_.z);                                                  \
     float bias_ = shadow_bias(MAP, d_, cos_ln);                                             \
-    int r_ = int(MAP.pcf), n_ = int(MAP.size);                                              \
+    int r_ = PCF_RADIUS(MAP), n_ = int(MAP.size);                                           \
     int cx_ = int(floor(q_.x)), cy_ = int(floor(q_.y));                                     \
     float lit_ = 0.0f;                                                                      \
     for (int dy_ = -r_; dy_ <= r_; ++dy_)                                                   \
