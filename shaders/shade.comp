@@ -24,7 +24,7 @@ layout(std430, binding = SHADE_BINDING_AOVS) writeonly buffer Aovs { AovTexel ao
 layout(std430, binding = SHADE_BINDING_RUNS) readonly buffer Runs { uint runs[]; };
 layout(binding = SHADE_BINDING_LBUF) uniform usamplerBuffer lbuf_texels;
 layout(std430, binding = SHADE_BINDING_IMAGE) writeonly buffer Image { uint image[]; };
-layout(std430, binding = SHADE_BINDING_SHADOW_MAPS) readonly buffer ShadowMaps { ShadowMap shadow_maps[]; };
+layout(binding = SHADE_BINDING_SHADOW_MAPS) uniform usamplerBuffer shadow_map_texels;
 layout(std430, binding = SHADE_BINDING_SHADOW_TEXELS) readonly buffer ShadowTexels { uint64_t shadow_texels[]; };
 layout(std430, binding = SHADE_BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
 layout(std430, binding = SHADE_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
@@ -42,7 +42,7 @@ layout(push_constant) uniform Push { ShadePush pc; };
 
 // The fraction of light l that reaches p (pass 2 of seed 18.3).
 float light_visibility(Light l, vec3 p, vec3 n) {
-  ShadowMap m = shadow_maps[shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p)];
+  ShadowMap m = shadow_map_at(shadow_map_texels, shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p));
   vec3 to_light;
   incident_light(l, p, to_light);
   float v;

@@ -43,4 +43,13 @@ Corners corners_at(usamplerBuffer corner_texels, uint i) {
   return Corners(float[9](a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, c), float[3](0.0, 0.0, 0.0));
 }
 
+ShadowMap shadow_map_at(usamplerBuffer map_texels, uint i) {
+  mat4 clip = mat4(F4_(TEXEL_(map_texels, 7u * i)), F4_(TEXEL_(map_texels, 7u * i + 1u)),
+                   F4_(TEXEL_(map_texels, 7u * i + 2u)), F4_(TEXEL_(map_texels, 7u * i + 3u)));
+  uvec4 a = TEXEL_(map_texels, 7u * i + 4u);
+  vec4 b = F4_(TEXEL_(map_texels, 7u * i + 5u));
+  float c = F4_(TEXEL_(map_texels, 7u * i + 6u).x);
+  return ShadowMap(clip, a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, c, 0.0, 0.0, 0.0);
+}
+
 #endif

@@ -20,7 +20,7 @@ struct ShadowMap {
   float near, far;
   float texel;   // a texel's world size: absolute (ortho) or per unit distance (perspective)
   float bias_constant, bias_slope;  // in texels: constant, and times tan(angle of incidence)
-  float pad0, pad1, pad2;
+  float pad0, pad1, pad2;  // to 7 texels of 16 bytes (shade_words.h)
 };
 SHARED_STRUCT(ShadowMap, 112);
 
