@@ -41,6 +41,9 @@ class Gpu {
   std::string driver() const;  // driver name and version string
   uint32_t max_image_dimension() const;
   uint64_t max_storage_buffer_range() const;
+  // The bytes one binding of the renderer may hold: a storage buffer's range,
+  // and a texel buffer's element limit at the smallest texels (4 bytes).
+  uint64_t binding_limit() const;
   uint64_t validation_messages() const;
   Context& context() { return *ctx_; }
 

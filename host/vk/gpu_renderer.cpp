@@ -31,6 +31,9 @@ std::string Gpu::driver() const {
 }
 uint32_t Gpu::max_image_dimension() const { return ctx_->props.limits.maxImageDimension2D; }
 uint64_t Gpu::max_storage_buffer_range() const { return ctx_->props.limits.maxStorageBufferRange; }
+uint64_t Gpu::binding_limit() const {
+  return std::min<uint64_t>(max_storage_buffer_range(), uint64_t(ctx_->props.limits.maxTexelBufferElements) * 4);
+}
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
 struct GpuRenderer::Kernels {
@@ -114,7 +117,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
       &specialized(kShade, {features, p->outputs, g.ambient_end, g.directional_end, g.point_end, g.spot_end, pcf});
   p->corners_kernel = &specialized(kLightCorners, {g.ambient_end, g.directional_end, g.point_end, g.spot_end});
   BufferSet& b = p->buffers;
-  const uint64_t limit = std::min(band_limit_, gpu_.max_storage_buffer_range());
+  const uint64_t limit = std::min(band_limit_, gpu_.binding_limit());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
   const uint64_t widest = aovs ? sizeof(AovTexel) : color ? sizeof(glm::vec4) : sizeof(uint64_t);
   // At most 2^24 pixels per band (one submit each), so that a submit's work stays
