@@ -28,7 +28,7 @@ struct KernelSpec {
 enum KernelId { kRaster, kRasterLines, kLightCorners, kHemicubeSum, kClassify, kShade, kKernelCount };
 
 inline constexpr KernelSpec kKernels[kKernelCount] = {
-    {"raster.comp", RASTER_BINDING_COUNT, 0, sizeof(RasterPush), RASTER_GROUP_SIZE},
+    {"raster.comp", RASTER_BINDING_COUNT, RASTER_TEXEL_BINDINGS, sizeof(RasterPush), RASTER_GROUP_SIZE},
     {"raster_lines.comp", LINES_BINDING_COUNT, 0, sizeof(LinePush), LINES_GROUP_SIZE},
     {"light_corners.comp", CORNERS_BINDING_COUNT, 0, sizeof(CornersPush), SHADE_GROUP_SIZE},
     {"hemicube_sum.comp", HEMICUBE_BINDING_COUNT, 0, sizeof(HemicubePush), HEMICUBE_GROUP_SIZE},

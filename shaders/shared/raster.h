@@ -16,6 +16,10 @@
 #define RASTER_BINDING_JOBS 1
 #define RASTER_BINDING_ZBUF 2
 #define RASTER_BINDING_COUNT 3
+// The triangles and jobs are read as texel buffers of one word per texel
+// (raster.comp): lavapipe loads a storage buffer's struct word by word, lane
+// by lane, with two branches each.
+#define RASTER_TEXEL_BINDINGS (TEXEL_BINDING(RASTER_BINDING_TRIS, 1) | TEXEL_BINDING(RASTER_BINDING_JOBS, 1))
 #define RASTER_GROUP_SIZE 64
 
 // Rows of a large triangle are split into jobs of at most about this many
