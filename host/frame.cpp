@@ -75,7 +75,7 @@ uint map_features(const Frame& f) {
   for (const Material& m : f.materials) {
     if (m.texture != 0) features |= SHADE_FEATURE_TEXTURE;
     if (m.texture != 0 && f.textures[m.texture - 1].max_aniso > 1) features |= SHADE_FEATURE_ANISO;
-    if (m.procedural != PROC_NONE) features |= SHADE_FEATURE_PROCEDURAL;
+    if (m.procedural != PROC_NONE) features |= (1u << m.procedural) << SHADE_FEATURE_PROC_SHIFT;
     if (m.bump != 0) features |= SHADE_FEATURE_BUMP;
   }
   return features == 0 ? 0 : features | SHADE_FEATURE_MAPS;

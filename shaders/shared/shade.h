@@ -83,9 +83,12 @@
 // one also the anisotropic loop and four more trilinear lookups for the bump
 // map it did not have (the bunny with shadows and a texture: shading 750 -> 350 ms).
 #define SHADE_FEATURE_TEXTURE 16u
-#define SHADE_FEATURE_PROCEDURAL 32u
-#define SHADE_FEATURE_BUMP 64u
-#define SHADE_FEATURE_ANISO 128u  // a texture is filtered anisotropically (max_aniso > 1)
+#define SHADE_FEATURE_BUMP 32u
+#define SHADE_FEATURE_ANISO 64u  // a texture is filtered anisotropically (max_aniso > 1)
+// Bit 8 + PROC_* for each kind of procedural texture in the frame (texture.h):
+// wood and marble each sum eight octaves of noise.
+#define SHADE_FEATURE_PROC_SHIFT 8u
+#define SHADE_FEATURE_PROCEDURAL (((1u << PROC_CHECKER) | (1u << PROC_WOOD) | (1u << PROC_MARBLE)) << SHADE_FEATURE_PROC_SHIFT)
 
 
 #define TONEMAP_CLAMP 0u

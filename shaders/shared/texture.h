@@ -124,17 +124,18 @@ SHARED_FN float filtered_square(float x, float w) {
 // checker: the box-filtered checker is separable, 1/2 - 1/2 s(x) s(y), exact.
 // wood: rings around the y axis, their radius perturbed by turbulence; marble:
 // a sine across x perturbed by turbulence. Both fade to their mean where the
-// rings or veins get finer than a pixel.
-SHARED_FN float procedural_weight(uint type, vec3 q, vec3 fw, float amount) {
+// rings or veins get finer than a pixel. `kinds` (bits 1 << PROC_*) holds at
+// least the frame's kinds: a kernel specialized for fewer skips the others.
+SHARED_FN float procedural_weight(uint type, vec3 q, vec3 fw, float amount, uint kinds) {
   float width = max(fw.x, max(fw.y, fw.z));
-  if (type == PROC_CHECKER) return 0.5f - 0.5f * filtered_square(q.x, fw.x) * filtered_square(q.y, fw.y);
-  if (type == PROC_WOOD) {
+  if ((kinds & (1u << PROC_CHECKER)) != 0u && type == PROC_CHECKER) return 0.5f - 0.5f * filtered_square(q.x, fw.x) * filtered_square(q.y, fw.y);
+  if ((kinds & (1u << PROC_WOOD)) != 0u && type == PROC_WOOD) {
     float r = length(vec2(q.x, q.z)) + amount * turbulence(q * 2.0f, width * 2.0f);
     float ring = r - floor(r);
     float late = ring * ring * ring;  // early wood light, late wood dark at the ring's end
     return late + (0.25f - late) * clamp(2.0f * width - 1.0f, 0.0f, 1.0f);
   }
-  if (type == PROC_MARBLE) {
+  if ((kinds & (1u << PROC_MARBLE)) != 0u && type == PROC_MARBLE) {
     float s = 0.5f + 0.5f * sin(6.2831853f * q.x + 8.0f * amount * turbulence(q, width));
     float vein = pow(1.0f - s, 4.0f);
     return vein + (0.2734375f - vein) * clamp(4.0f * width - 1.0f, 0.0f, 1.0f);

@@ -15,12 +15,14 @@
 #define TEXTURE_PARAMS , const TextureInfo *textures, const uint *texels
 #define TEXTURE_ARGS , textures, texels
 #define FRAME_HAS(feature) true
+#define PROCEDURAL_KINDS 0xFFFFFFFFu
 #include <glm/gtc/packing.hpp>
 using glm::unpackHalf2x16;
 #else
 #define TEXTURE_PARAMS
 #define TEXTURE_ARGS
 #define FRAME_HAS(feature) ((kFeatures & (feature)) != 0u)
+#define PROCEDURAL_KINDS (kFeatures >> SHADE_FEATURE_PROC_SHIFT)
 #endif
 
 SHARED_FN vec4 fetch_texel(uint tex, uint level, int x, int y TEXTURE_PARAMS) {
@@ -100,7 +102,7 @@ SHARED_FN void apply_maps(INOUT(Material) m, INOUT(vec3) n, Vertex a, Vertex b, 
       q_dx = (o0 * dw_dx.x + o1 * dw_dx.y + o2 * dw_dx.z) * m.proc_scale;
       q_dy = (o0 * dw_dy.x + o1 * dw_dy.y + o2 * dw_dy.z) * m.proc_scale;
     }
-    float k = procedural_weight(m.procedural, q, abs(q_dx) + abs(q_dy), m.turbulence);
+    float k = procedural_weight(m.procedural, q, abs(q_dx) + abs(q_dy), m.turbulence, PROCEDURAL_KINDS);
     m.odr += (m.od2r - m.odr) * k, m.odg += (m.od2g - m.odg) * k, m.odb += (m.od2b - m.odb) * k;
   }
   if (FRAME_HAS(SHADE_FEATURE_BUMP) && m.bump != 0u) {
