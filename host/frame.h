@@ -143,6 +143,11 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings
 // normal from a map.
 uint map_features(const Frame& frame);
 
+// shade.comp's specialization constants in constant_id order: what the frame
+// needs of it (SHADE_FEATURE_*), what it writes (SHADE_WRITE_*, SHADE_SHOW_*),
+// the ends of the light groups (group_lights) and the shadow filter's radius.
+std::vector<uint32_t> shade_constants(const Frame& frame, const LightGroups& lights, uint outputs);
+
 // The seed's back-face test (17.1): the plane (n, -n.a) dotted with the eye,
 // which in NPC is (0, 0, 1, 0); pulled back to WC that is the column
 // inverse(P V) * (0, 0, 1, 0). e >= 0 is a front face.

@@ -105,16 +105,9 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
-  const bool phong = std::any_of(f.shade.begin(), f.shade.end(), [](const TriShade& t) { return t.shading == SHADING_PHONG; });
-  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | map_features(f) |
-                        (phong ? SHADE_FEATURE_PHONG : 0u) | (p->any_corners ? SHADE_FEATURE_CORNERS : 0u);
   p->classify_kernel = &specialized(kClassify, {p->outputs});
-  const LightGroups& g = lights.groups;  // specialization constants: constant light loops
-  const uint pcf = f.shadow_maps.empty() ? 0u : f.shadow_maps[0].pcf;  // one for all (shadow.h)
-  for (const ShadowMap& m : f.shadow_maps)
-    if (m.pcf != pcf) throw std::logic_error("shadow maps of one frame with different pcf radii");
-  p->shade_kernel =
-      &specialized(kShade, {features, p->outputs, g.ambient_end, g.directional_end, g.point_end, g.spot_end, pcf});
+  p->shade_kernel = &specialized(kShade, shade_constants(f, lights.groups, p->outputs));
+  const LightGroups& g = lights.groups;  // constant light loops, as shade.comp's
   p->corners_kernel = &specialized(kLightCorners, {g.ambient_end, g.directional_end, g.point_end, g.spot_end});
   BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.binding_limit());
