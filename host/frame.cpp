@@ -89,7 +89,10 @@ std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint
   const uint pcf = f.shadow_maps.empty() ? 0u : f.shadow_maps[0].pcf;  // one for all maps (shadow.h)
   for (const ShadowMap& m : f.shadow_maps)
     if (m.pcf != pcf) throw std::logic_error("shadow maps of one frame with different pcf radii");
-  return {features, outputs, g.ambient_end, g.directional_end, g.point_end, g.spot_end, pcf};
+  std::vector<uint32_t> constants{features, outputs};
+  for (uint32_t end : light_group_constants(g)) constants.push_back(end);
+  constants.push_back(pcf);
+  return constants;
 }
 
 double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc) {

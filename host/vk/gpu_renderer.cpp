@@ -107,8 +107,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
   p->classify_kernel = &specialized(kClassify, {p->outputs});
   p->shade_kernel = &specialized(kShade, shade_constants(f, lights.groups, p->outputs));
-  const LightGroups& g = lights.groups;  // constant light loops, as shade.comp's
-  p->corners_kernel = &specialized(kLightCorners, {g.ambient_end, g.directional_end, g.point_end, g.spot_end});
+  p->corners_kernel = &specialized(kLightCorners, light_group_constants(lights.groups));  // as shade.comp's
   BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.binding_limit());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.

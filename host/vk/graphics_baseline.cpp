@@ -54,8 +54,7 @@ GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   d.storage_buffers = BASELINE_BINDING_COUNT;
   d.texel_bindings = BASELINE_TEXEL_BINDINGS;
   d.push_size = sizeof(BaselinePush);
-  const LightGroups& g = lights.groups;  // as the compute path's
-  d.frag_constants = {g.ambient_end, g.directional_end, g.point_end, g.spot_end};
+  d.frag_constants = light_group_constants(lights.groups);  // as the compute path's
   s_->pipe = create_graphics_pipeline(ctx, s_->target, d);
 }
 

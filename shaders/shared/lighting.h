@@ -117,6 +117,10 @@ inline GroupedLights group_lights(std::vector<Light> lights) {
   const LightGroups groups{end_of(LIGHT_AMBIENT), end_of(LIGHT_DIRECTIONAL), end_of(LIGHT_POINT), uint(lights.size())};
   return {std::move(lights), groups};
 }
+// The groups' ends as LIGHT_GROUP_CONSTANTS declares them, in constant_id order.
+inline std::vector<uint32_t> light_group_constants(const LightGroups& g) {
+  return {g.ambient_end, g.directional_end, g.point_end, g.spot_end};
+}
 #endif
 
 // The unit direction from p to the eye: eye.w = 0 is a parallel camera's
