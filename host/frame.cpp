@@ -81,7 +81,7 @@ uint map_features(const Frame& f) {
   return features == 0 ? 0 : features | SHADE_FEATURE_MAPS;
 }
 
-std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint outputs) {
+std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint outputs, uint passes) {
   const bool phong = std::any_of(f.shade.begin(), f.shade.end(), [](const TriShade& t) { return t.shading == SHADING_PHONG; });
   const bool corners = f.needs_corners || !f.given_corners.empty();
   const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | map_features(f) |
@@ -92,6 +92,7 @@ std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint
   std::vector<uint32_t> constants{features, outputs};
   for (uint32_t end : light_group_constants(g)) constants.push_back(end);
   constants.push_back(pcf);
+  constants.push_back(passes);
   return constants;
 }
 

@@ -145,8 +145,9 @@ uint map_features(const Frame& frame);
 
 // shade.comp's specialization constants in constant_id order: what the frame
 // needs of it (SHADE_FEATURE_*), what it writes (SHADE_WRITE_*, SHADE_SHOW_*),
-// the ends of the light groups (group_lights) and the shadow filter's radius.
-std::vector<uint32_t> shade_constants(const Frame& frame, const LightGroups& lights, uint outputs);
+// the ends of the light groups (group_lights), the shadow filter's radius and
+// the passes of a group over the run list (shade.h).
+std::vector<uint32_t> shade_constants(const Frame& frame, const LightGroups& lights, uint outputs, uint passes);
 
 // The seed's back-face test (17.1): the plane (n, -n.a) dotted with the eye,
 // which in NPC is (0, 0, 1, 0); pulled back to WC that is the column

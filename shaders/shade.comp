@@ -32,6 +32,7 @@ layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
 layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
 LIGHT_GROUP_CONSTANTS(2)  // constant_id 2-5: kLightGroups
 layout(constant_id = 6) const uint kShadowPcf = 0u;  // every shadow map's pcf (shadow.h)
+layout(constant_id = 7) const uint kPasses = 1u;  // of a group over the run list (shade.h)
 #include "shared/texture_sample.h"
 #include "shared/shade_words.h"
 #define LIGHT_AT(i) light_at(light_texels, i)
@@ -103,15 +104,19 @@ void shade_pixel(uint p) {
   if ((kOutputs & SHADE_WRITE_AOVS) != 0u) aovs[p] = aov;
 }
 
-// Each group of RUNS_PER_GROUP x RUN_PIXELS invocations takes RUNS_PER_GROUP
-// runs of the list, and the next ones a dispatch later while the list is longer
-// than the dispatch (RUN_LIST_MAX_GROUPS).
+// Each group of RUNS_PER_PASS x RUN_PIXELS invocations takes kPasses x
+// RUNS_PER_PASS consecutive runs of the list, RUNS_PER_PASS at a time, and the
+// next ones a dispatch further on while the list is longer than the dispatch
+// (RUN_LIST_MAX_GROUPS).
 void main() {
   uint lane = gl_LocalInvocationID.x % RUN_PIXELS;
-  uint stride = gl_NumWorkGroups.x * RUNS_PER_GROUP;
-  for (uint slot = gl_WorkGroupID.x * RUNS_PER_GROUP + gl_LocalInvocationID.x / RUN_PIXELS; slot < runs[RUN_LIST_COUNT];
-       slot += stride) {
+  const uint per_group = kPasses * RUNS_PER_PASS;
+  uint next_chunk = gl_NumWorkGroups.x * per_group - (kPasses - 1u) * RUNS_PER_PASS;
+  uint pass = 0u;
+  for (uint slot = gl_WorkGroupID.x * per_group + gl_LocalInvocationID.x / RUN_PIXELS; slot < runs[RUN_LIST_COUNT];) {
     uint p = runs[RUN_LIST_HEADER + slot] * RUN_PIXELS + lane;
     if (p < pc.width * pc.rows) shade_pixel(p);
+    pass = pass + 1u == kPasses ? 0u : pass + 1u;
+    slot += pass == 0u ? next_chunk : RUNS_PER_PASS;
   }
 }

@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <tuple>
 
 #include "cpu_reference.h"
 #include "render.h"
@@ -91,22 +92,34 @@ TEST_F(GpuVsCpu, LargeDispatchUsesTwoDimensionalGrid) {
 }
 
 // classify.comp lists the runs of pixels to shade and shade.comp walks the list
-// in one indirect dispatch of at most RUN_LIST_MAX_GROUPS groups; a longer list
-// is walked by each group again a dispatch further on. A grid covering every
-// pixel of 2400 x 2400 lists 720,000 runs: every pixel must still be shaded
+// in one indirect dispatch of at most RUN_LIST_MAX_GROUPS groups, each taking
+// `passes` x RUNS_PER_PASS consecutive runs; a longer list is walked by each
+// group again a dispatch further on. A grid covering every pixel lists one run
+// per 8 pixels: more than one dispatch holds at 1 pass (2400 x 2400) and at 2
+// (3000 x 2900, the jump to the next chunk after a group's passes; without the
+// linear color, so that one band holds it); every pixel must still be shaded
 // once and match the reference.
 TEST_F(GpuVsCpu, RunListLongerThanOneDispatchIsWalkedWhole) {
-  FrameSettings s = test::settings(2400, 2400, {0, 0, 1}, {0, 0, 0}, Cull::none);
-  Frame f = build_frame({test::grid(64, 4.0f)}, s);
-  const uint64_t pixels = uint64_t(s.width) * s.height;
-  ASSERT_GT(pixels / RUN_PIXELS, uint64_t(RUN_LIST_MAX_GROUPS) * RUNS_PER_GROUP) << "one dispatch would hold the list";
-  FrameImages g = GpuRenderer(*gpu).render(f), r = render_cpu(f);
-  EXPECT_EQ(g.covered, pixels) << "the grid covers every pixel";
-  int worst = 0;
-  for (size_t p = 0; p < pixels; ++p)
-    for (int k = 0; k < 24; k += 8) worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
-  EXPECT_LE(worst, 1);
-  EXPECT_NE(g.rgba8.back(), pack_srgb8(tone_map(f.background, f.exposure, f.tonemap))) << "the last run was shaded";
+  for (auto [passes, width, height] : {std::tuple{1u, 2400, 2400}, std::tuple{2u, 3000, 2900}}) {
+    SCOPED_TRACE(std::to_string(passes) + " passes");
+    FrameSettings s = test::settings(width, height, {0, 0, 1}, {0, 0, 0}, Cull::none);
+    s.background = {1.0f, 0.0f, 1.0f};  // an unshaded pixel (left with the background) stands out
+    Frame f = build_frame({test::grid(64, 4.0f)}, s);
+    const uint64_t pixels = uint64_t(s.width) * s.height;
+    ASSERT_GT(pixels / RUN_PIXELS, uint64_t(RUN_LIST_MAX_GROUPS) * RUNS_PER_PASS * passes)
+        << "one dispatch would hold the list";
+    GpuRenderer renderer(*gpu);
+    renderer.set_shade_passes(passes);
+    auto prepared = renderer.prepare(f, false, false);  // the image only: one band of rows holds it
+    renderer.run(*prepared);
+    FrameImages g = renderer.read(*prepared), r = render_cpu(f);
+    EXPECT_EQ(g.covered, pixels) << "the grid covers every pixel";
+    int worst = 0;
+    for (size_t p = 0; p < pixels; ++p)
+      for (int k = 0; k < 24; k += 8) worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+    EXPECT_LE(worst, 1);
+    EXPECT_NE(g.rgba8.back(), pack_srgb8(tone_map(f.background, f.exposure, f.tonemap))) << "the last run was shaded";
+  }
 }
 
 // Every scenes/ file in every shading mode: the same picture from both.

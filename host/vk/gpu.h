@@ -73,6 +73,9 @@ class GpuRenderer {
   // into bands of rows (the device's largest storage binding, or less: tests
   // lower it to render in bands at small sizes).
   void set_band_limit(uint64_t bytes) { band_limit_ = bytes; }
+  // The passes of a shading group over the run list (shade.h: SHADE_PASSES_CPU
+  // on a CPU device, 1 on a GPU); tests set 1 to walk a list longer than one dispatch.
+  void set_shade_passes(uint32_t passes) { shade_passes_ = passes; }
 
   // A hemicube's form-factor row: the five item-buffer frames rasterized, each
   // cell's fixed-point delta form factor (`weights`: top N x N, then a side
@@ -87,6 +90,7 @@ class GpuRenderer {
   void download_rows(Prepared& p, int row0, int rows, FrameImages& out);
   Gpu& gpu_;
   uint64_t band_limit_ = UINT64_MAX;
+  uint32_t shade_passes_;
   std::unique_ptr<Kernels> k_;
 };
 

@@ -48,7 +48,10 @@ const Kernel& GpuRenderer::specialized(KernelId id, const std::vector<uint32_t>&
   return k;
 }
 
-GpuRenderer::GpuRenderer(Gpu& gpu) : gpu_(gpu), k_(std::make_unique<Kernels>()) {
+GpuRenderer::GpuRenderer(Gpu& gpu)
+    : gpu_(gpu),
+      shade_passes_(gpu.context().props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? SHADE_PASSES_CPU : 1u),
+      k_(std::make_unique<Kernels>()) {
   Context& ctx = gpu.context();
   k_->raster = create_kernel(ctx, kKernels[kRaster]);
   k_->lines = create_kernel(ctx, kKernels[kRasterLines]);
@@ -105,8 +108,8 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
-  p->classify_kernel = &specialized(kClassify, {p->outputs});
-  p->shade_kernel = &specialized(kShade, shade_constants(f, lights.groups, p->outputs));
+  p->classify_kernel = &specialized(kClassify, {p->outputs, shade_passes_});
+  p->shade_kernel = &specialized(kShade, shade_constants(f, lights.groups, p->outputs, shade_passes_));
   p->corners_kernel = &specialized(kLightCorners, light_group_constants(lights.groups));  // as shade.comp's
   BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.binding_limit());
@@ -154,7 +157,9 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
         c.end + 1, c.first, c.vertex_base, {}});
     add_jobs(pass, c.jobs);
   }
-  p->zbuf = &b.add(px * sizeof(uint64_t), 0, "the z-buffer (8 bytes per pixel)");
+  // Padded to an even pixel count: classify.comp reads it as texels of two entries.
+  // (An odd band still fits its binding: the limits are powers of two.)
+  p->zbuf = &b.add((px + px % 2) * sizeof(uint64_t), 0, "the z-buffer (8 bytes per pixel)");
   p->color = &b.add(color ? px * sizeof(glm::vec4) : 0, 0, "the linear color (16 bytes per pixel)");
   p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
   p->image = &b.add(px * sizeof(uint32_t));
@@ -264,7 +269,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
     barrier(cmd);
     dispatch(ctx, cmd, *p.classify_kernel, {p.zbuf, p.lbuf, p.color, p.aov, p.counters, p.runs},
              ClassifyPush{uint(pixels), f.background.r, f.background.g, f.background.b},
-             (pixels + RUN_PIXELS - 1) / RUN_PIXELS);
+             (pixels + RUN_PIXELS * CLASSIFY_RUNS - 1) / (RUN_PIXELS * CLASSIFY_RUNS));
     barrier(cmd);
     stamp(cmd, 5);
   });

@@ -54,11 +54,21 @@
 // on the background too (88% of the bunny's 1080p frame). The list starts
 // with the indirect dispatch of the shading pass and the run count.
 #define RUN_PIXELS 8u
-#define RUNS_PER_GROUP (SHADE_GROUP_SIZE / RUN_PIXELS)
+#define RUNS_PER_PASS (SHADE_GROUP_SIZE / RUN_PIXELS)  // the runs a group's invocations shade at once
+// Each group of the shading pass walks `passes` x RUNS_PER_PASS consecutive
+// runs of the list (a specialization constant of classify.comp and
+// shade.comp). lavapipe pays for every invocation it starts, about 100 ns per
+// 8 lanes, which is more than a run's shading costs: on a CPU device a group
+// makes SHADE_PASSES_CPU passes (bunny shade pass 9.8 -> 6 ms, 4K Cornell box
+// 133 -> 76 ms); a GPU wants many groups in flight, so one pass there.
+#define SHADE_PASSES_CPU 32u
 #define RUN_LIST_HEADER 4u  // groups x, y, z of the shading dispatch; runs listed
 #define RUN_LIST_COUNT 3u   // the header word that counts the runs listed
 #define RUN_LIST_MAX_GROUPS 65535u  // the least maxComputeWorkGroupCount[0] allowed
 
+// Runs per invocation of the classify pass (for lavapipe's cost per
+// invocation: bunny classify 2.4 -> 1.9 ms, 4K Cornell box 18 -> 11 ms).
+#define CLASSIFY_RUNS 4u
 #define CLASSIFY_BINDING_ZBUF 0
 #define CLASSIFY_BINDING_LBUF 1
 #define CLASSIFY_BINDING_COLOR 2
@@ -66,7 +76,8 @@
 #define CLASSIFY_BINDING_COUNTERS 4
 #define CLASSIFY_BINDING_RUNS 5
 #define CLASSIFY_BINDING_COUNT 6
-#define CLASSIFY_TEXEL_BINDINGS (TEXEL_BINDING(CLASSIFY_BINDING_ZBUF, 2) | TEXEL_BINDING(CLASSIFY_BINDING_LBUF, 1))
+// The z-buffer as texels of two pixels' entries (it is padded to an even pixel count).
+#define CLASSIFY_TEXEL_BINDINGS (TEXEL_BINDING(CLASSIFY_BINDING_ZBUF, 4) | TEXEL_BINDING(CLASSIFY_BINDING_LBUF, 1))
 
 // The shading kernel's specialization constants: what a frame needs of it
 // (constant_id 0, SHADE_FEATURE_*) and what it writes (constant_id 1, and
