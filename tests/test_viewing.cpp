@@ -9,6 +9,7 @@
 
 #include "clip.h"
 #include "cpu_reference.h"
+#include "parallel.h"
 #include "render.h"
 #include "support.h"
 
@@ -21,6 +22,32 @@ Mesh facing_square(float d, float half) {
   m.positions = {{-half, -half, -d}, {half, -half, -d}, {half, half, -d}, {-half, half, -d}};
   add_polygon(m, {0, 1, 2, 3});
   return m;
+}
+
+// The host stages' parallel_for runs its blocks on a pool of threads kept
+// between calls: every index exactly once, call after call (each call a new
+// round for the workers), at sizes below, at and above a thread's minimum
+// share; an exception on the calling thread's block reaches the caller after
+// the workers are done.
+TEST(HostStages, ParallelForVisitsEveryIndexOnceCallAfterCall) {
+  for (int round = 0; round < 20; ++round)
+    for (size_t n : {size_t(0), size_t(1), size_t(4095), size_t(4096), size_t(8193), size_t(100003)}) {
+      std::vector<int> visits(n, 0);
+      vks::parallel_for(n, [&](size_t i) { ++visits[i]; });
+      ASSERT_EQ(std::count(visits.begin(), visits.end(), 1), std::ptrdiff_t(n)) << n << " indices, round " << round;
+    }
+  std::vector<int> visits(100000, 0);
+  EXPECT_THROW(vks::parallel_for(visits.size(), [&](size_t i) {
+                 if (i == 0) throw std::runtime_error("block 0");
+                 ++visits[i];
+               }),
+               std::runtime_error);
+  const size_t threads = std::min<size_t>(vks::WorkerPool::get().workers() + 1, (visits.size() + 4095) / 4096);
+  const size_t block = (visits.size() + threads - 1) / threads;  // block 0 stopped at its first index
+  EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), std::ptrdiff_t(visits.size() - block))
+      << "the other blocks ran whole";
+  vks::parallel_for(visits.size(), [&](size_t i) { visits[i] = 2; });
+  EXPECT_EQ(std::count(visits.begin(), visits.end(), 2), std::ptrdiff_t(visits.size())) << "the pool works after it";
 }
 
 TEST(Viewing, ReversedDepthMatchesTheFormula) {
