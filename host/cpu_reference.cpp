@@ -97,7 +97,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   auto t2 = Clock::now();
   std::vector<Corners> corners;
   const GroupedLights lights = group_lights(f.lights);
-  if (f.needs_corners || !f.given_corners.empty()) corners = light_corners(f, lights);
+  if (has_corners(f)) corners = light_corners(f, lights);
   double t_corners = ms_since(t2);
 
   // Pass 1 of the shadows: every map rasterized into one buffer.

@@ -143,6 +143,10 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings
 // normal from a map.
 uint map_features(const Frame& frame);
 
+// Whether some triangle takes its color from corners: lit ones (flat, Gouraud)
+// or given ones (radiosity).
+inline bool has_corners(const Frame& f) { return f.needs_corners || !f.given_corners.empty(); }
+
 // shade.comp's specialization constants in constant_id order: what the frame
 // needs of it (SHADE_FEATURE_*), what it writes (SHADE_WRITE_*, SHADE_SHOW_*),
 // the ends of the light groups (group_lights), the shadow filter's radius and
