@@ -3,6 +3,7 @@
 // on the CPU reference and, where a device exists, the kernels.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 
 #include "cpu_reference.h"
@@ -262,6 +263,33 @@ TEST(Lighting, GouraudIsPerspectiveCorrect) {
   }
   EXPECT_GT(checked, 5);
   EXPECT_GT(f.stats.clipped, 0u) << "the near end of the floor crosses the guard band";
+}
+
+// The 8-bit encode (shade.h) against the sRGB curve (IEC 61966-2-1) in double
+// precision, for every float of the curve's power segment (70 million) and a
+// sample of the linear one: the rounded code, wrong only where the curve is
+// within 2e-5 of a rounding tie (where float arithmetic cannot decide; the
+// pow() form it replaced erred there too).
+TEST(ToneMap, EightBitSrgbIsTheRoundedCurveForEveryFloat) {
+  auto exact = [](float c) {
+    const double d = c;
+    return d <= 0.0031308 ? 255 * 12.92 * d : 255 * (1.055 * std::pow(d, 1 / 2.4) - 0.055);
+  };
+  size_t wrong = 0, near_tie = 0;
+  auto check = [&](float c) {
+    const double v = exact(c);
+    if (srgb8(c) == uint32_t(std::floor(v + 0.5))) return;
+    ++(std::abs(v - std::floor(v) - 0.5) < 2e-5 ? near_tie : wrong);
+  };
+  const uint32_t knee = std::bit_cast<uint32_t>(0.0031308f), one = std::bit_cast<uint32_t>(1.0f);
+  for (uint32_t b = knee + 1; b <= one; ++b) check(std::bit_cast<float>(b));
+  for (uint32_t b = 0; b <= knee; b += 101) check(std::bit_cast<float>(b));
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_LT(near_tie, 1000u) << "of 70 million";
+  EXPECT_EQ(srgb8(-1.0f), 0u);
+  EXPECT_EQ(srgb8(2.0f), 255u);
+  EXPECT_EQ(srgb8(1.0f), 255u);
+  EXPECT_EQ(pack_srgb8(glm::vec3(0.0f, 0.5f, 1.0f)), 0xffff'bc'00u);  // 0.5 -> 187.5 -> 188
 }
 
 }  // namespace

@@ -291,12 +291,29 @@ SHARED_FN vec3 tone_map(vec3 c, float exposure, uint tonemap) {
   return tonemap == TONEMAP_REINHARD ? c / (vec3(1.0f) + c) : c;
 }
 
+// The 8-bit code of linear c, round(255 linear_to_srgb(c)), without pow()
+// (lavapipe's pow is a log2 and an exp2 polynomial, and the encode was a sixth
+// of the 4K Cornell box's shading pass). With q = c^(1/4) the curve's power
+// c^(1/2.4) is q^(5/3), smooth enough on [0.0031308, 1] for a cubic in q (the
+// interpolant at 4 Chebyshev nodes) to stay within 0.075 of 255
+// linear_to_srgb(c). The one code boundary that close to the estimate is the
+// half-integer h next to it, and c lies above h's linear value exactly when
+// c^(1/2.4) >= T = (h / 255 + 0.055) / 1.055, that is c^5 >= T^12: products
+// only, so the code is exact but within a few float ulps of a boundary.
+SHARED_FN uint srgb8(float c) {
+  c = clamp(c, 0.0f, 1.0f);
+  if (c <= 0.0031308f) return uint(12.92f * c * 255.0f + 0.5f);
+  float q = sqrt(sqrt(c));
+  float estimate = ((-33.652938f * q + 240.58535f) * q + 66.545207f) * q - 18.516744f;
+  float h = floor(estimate) + 0.5f;
+  precise float t = (h + 14.025f) / 269.025f;  // (h / 255 + 0.055) / 1.055
+  precise float t3 = t * t * t, t6 = t3 * t3, c2 = c * c;
+  return uint(h) + (c2 * c2 * c >= t6 * t6 ? 1u : 0u);
+}
+
 // Linear RGB -> 8-bit sRGB packed as RGBA in little-endian byte order.
 SHARED_FN uint pack_srgb8(vec3 c) {
-  uint r = uint(linear_to_srgb(c.x) * 255.0f + 0.5f);
-  uint g = uint(linear_to_srgb(c.y) * 255.0f + 0.5f);
-  uint b = uint(linear_to_srgb(c.z) * 255.0f + 0.5f);
-  return r | (g << 8) | (b << 16) | (255u << 24);
+  return srgb8(c.x) | (srgb8(c.y) << 8) | (srgb8(c.z) << 16) | (255u << 24);
 }
 
 #endif
