@@ -25,21 +25,24 @@ layout(std430, binding = SHADE_BINDING_RUNS) readonly buffer Runs { uint runs[];
 layout(binding = SHADE_BINDING_LBUF) uniform usamplerBuffer lbuf_texels;
 layout(std430, binding = SHADE_BINDING_IMAGE) writeonly buffer Image { uint image[]; };
 layout(binding = SHADE_BINDING_SHADOW_MAPS) uniform usamplerBuffer shadow_map_texels;
-layout(std430, binding = SHADE_BINDING_SHADOW_TEXELS) readonly buffer ShadowTexels { uint64_t shadow_texels[]; };
-layout(std430, binding = SHADE_BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
-layout(std430, binding = SHADE_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+layout(binding = SHADE_BINDING_SHADOW_TEXELS) uniform usamplerBuffer shadow_texels;
+layout(binding = SHADE_BINDING_TEXTURES) uniform usamplerBuffer texture_texels;
+layout(binding = SHADE_BINDING_TEXELS) uniform usamplerBuffer texel_words;
 layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
 layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
 LIGHT_GROUP_CONSTANTS(2)  // constant_id 2-5: kLightGroups
 layout(constant_id = 6) const uint kShadowPcf = 0u;  // every shadow map's pcf (shadow.h)
 layout(constant_id = 7) const uint kPasses = 1u;  // of a group over the run list (shade.h)
-#include "shared/texture_sample.h"
 #include "shared/shade_words.h"
+#define TEXTURE_HEAD(i) texture_head_at(texture_texels, i)
+#define TEXTURE_LEVEL_OFFSET(i, level) texture_level_offset_at(texture_texels, i, level)
+#define TEXEL_WORD(i) texelFetch(texel_words, int(i)).x
+#include "shared/texture_sample.h"
 #define LIGHT_AT(i) light_at(light_texels, i)
 
 layout(push_constant) uniform Push { ShadePush pc; };
 
-#define FETCH_SHADOW(i) shadow_texels[i]
+#define FETCH_SHADOW(i) packUint2x32(texelFetch(shadow_texels, int(i)).xy)
 
 // The fraction of light l that reaches p (pass 2 of seed 18.3).
 float light_visibility(Light l, vec3 p, vec3 n) {

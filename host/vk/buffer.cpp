@@ -74,6 +74,11 @@ Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_u
 VkBufferView texel_view(Context& ctx, const Buffer& b, VkDeviceSize offset, VkDeviceSize size, uint32_t words) {
   if (size == VK_WHOLE_SIZE) size = b.size - offset;
   size -= size % (4 * words);
+  if (size / (4 * words) > ctx.props.limits.maxTexelBufferElements)
+    throw std::runtime_error("a buffer read as " + std::to_string(size / (4 * words)) + " texels of " +
+                             std::to_string(words) + " words exceeds the device's " +
+                             std::to_string(ctx.props.limits.maxTexelBufferElements) +
+                             " texels per texel buffer (maxTexelBufferElements): the scene's textures or shadow maps are too large for it");
   for (const TexelView& v : b.views)
     if (v.offset == offset && v.size == size && v.words == words) return v.view;
   VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};

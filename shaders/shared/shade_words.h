@@ -43,6 +43,16 @@ Corners corners_at(usamplerBuffer corner_texels, uint i) {
   return Corners(float[9](a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, c), float[3](0.0, 0.0, 0.0));
 }
 
+// A TextureInfo's first six words, and level `level`'s offset (its
+// level_offset array starts at the third texel).
+TextureHead texture_head_at(usamplerBuffer texture_texels, uint i) {
+  uvec4 a = TEXEL_(texture_texels, 6u * i), b = TEXEL_(texture_texels, 6u * i + 1u);
+  return TextureHead(a.x, a.y, a.z, a.w, b.x, b.y);
+}
+uint texture_level_offset_at(usamplerBuffer texture_texels, uint i, uint level) {
+  return TEXEL_(texture_texels, 6u * i + 2u + level / 4u)[level % 4u];
+}
+
 ShadowMap shadow_map_at(usamplerBuffer map_texels, uint i) {
   mat4 clip = mat4(F4_(TEXEL_(map_texels, 7u * i)), F4_(TEXEL_(map_texels, 7u * i + 1u)),
                    F4_(TEXEL_(map_texels, 7u * i + 2u)), F4_(TEXEL_(map_texels, 7u * i + 3u)));

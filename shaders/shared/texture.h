@@ -30,6 +30,15 @@ struct TextureInfo {
 };
 SHARED_STRUCT(TextureInfo, 96);
 
+// What a lookup needs of a TextureInfo besides its level offsets, loaded once
+// per lookup (its first six words; texture_sample.h).
+struct TextureHead {
+  uint width, height, levels, address, format, max_aniso;
+};
+SHARED_FN TextureHead texture_head(TextureInfo t) {
+  return TextureHead(t.width, t.height, t.levels, t.address, t.format, t.max_aniso);
+}
+
 SHARED_FN int level_size(uint size, uint level) { return max(1, int(size >> level)); }
 
 // i mod n in [0, n) for |i| < 2^30 and 0 < n <= 2^14, exactly, without an

@@ -1,8 +1,13 @@
 // Texture lookups (seed 18.4): the pixel's color is the weighted average of the
 // texels its footprint covers, approximated by trilinear filtering between mip
 // levels (or several trilinear probes along an anisotropic footprint). Shared
-// by shade.comp, which declares the buffers `textures` and `texels` before it
-// includes this, and the CPU reference, which passes them (TEXTURE_ARGS).
+// by shade.comp, which defines TEXTURE_HEAD(i), TEXTURE_LEVEL_OFFSET(i, level)
+// and TEXEL_WORD(i) before it includes this (texel fetches: lavapipe loads a
+// storage buffer word by word, lane by lane, and the texture's fields were
+// loaded again for each texel a lookup reads), and the CPU reference, which
+// passes the arrays (TEXTURE_ARGS). A lookup loads its texture's TextureHead
+// once and each level's offset once; a local copy of the whole TextureInfo
+// doubled the cost, as lavapipe indexes a local array lane by lane.
 #ifndef VKSCAN_TEXTURE_SAMPLE_H
 #define VKSCAN_TEXTURE_SAMPLE_H
 #include "texture.h"
@@ -14,6 +19,11 @@
 #ifdef __cplusplus
 #define TEXTURE_PARAMS , const TextureInfo *textures, const uint *texels
 #define TEXTURE_ARGS , textures, texels
+#define TEXEL_PARAMS , const uint *texels
+#define TEXEL_ARGS , texels
+#define TEXTURE_HEAD(i) texture_head(textures[i])
+#define TEXTURE_LEVEL_OFFSET(i, level) textures[i].level_offset[level]
+#define TEXEL_WORD(i) texels[i]
 #define FRAME_HAS(feature) true
 #define PROCEDURAL_KINDS 0xFFFFFFFFu
 #include <glm/gtc/packing.hpp>
@@ -21,45 +31,48 @@ using glm::unpackHalf2x16;
 #else
 #define TEXTURE_PARAMS
 #define TEXTURE_ARGS
+#define TEXEL_PARAMS
+#define TEXEL_ARGS
 #define FRAME_HAS(feature) ((kFeatures & (feature)) != 0u)
 #define PROCEDURAL_KINDS (kFeatures >> SHADE_FEATURE_PROC_SHIFT)
 #endif
 
-SHARED_FN vec4 fetch_texel(uint tex, uint level, int x, int y TEXTURE_PARAMS) {
-  int w = level_size(textures[tex].width, level), h = level_size(textures[tex].height, level);
-  x = address_texel(x, w, textures[tex].address);
-  y = address_texel(y, h, textures[tex].address);
+// Texel (x, y) of the level whose texels start at word `base`.
+SHARED_FN vec4 fetch_texel(TextureHead ti, uint base, uint level, int x, int y TEXEL_PARAMS) {
+  int w = level_size(ti.width, level), h = level_size(ti.height, level);
+  x = address_texel(x, w, ti.address);
+  y = address_texel(y, h, ti.address);
   uint i = uint(y * w + x);
-  uint base = textures[tex].level_offset[level];
-  if (textures[tex].format == TEX_FORMAT_R32F) {
-    float v = uintBitsToFloat(texels[base + i]);
+  if (ti.format == TEX_FORMAT_R32F) {
+    float v = uintBitsToFloat(TEXEL_WORD(base + i));
     return vec4(v, v, v, 1.0f);
   }
-  vec2 rg = unpackHalf2x16(texels[base + 2u * i]), ba = unpackHalf2x16(texels[base + 2u * i + 1u]);
+  vec2 rg = unpackHalf2x16(TEXEL_WORD(base + 2u * i)), ba = unpackHalf2x16(TEXEL_WORD(base + 2u * i + 1u));
   return vec4(rg.x, rg.y, ba.x, ba.y);
 }
 
 // Bilinear at texture coordinates st (texel centres at (i + 1/2) / size).
-SHARED_FN vec4 bilinear(uint tex, uint level, vec2 st TEXTURE_PARAMS) {
-  float w = float(level_size(textures[tex].width, level)), h = float(level_size(textures[tex].height, level));
+SHARED_FN vec4 bilinear(TextureHead ti, uint base, uint level, vec2 st TEXEL_PARAMS) {
+  float w = float(level_size(ti.width, level)), h = float(level_size(ti.height, level));
   float x = st.x * w - 0.5f, y = st.y * h - 0.5f;
   float x0 = floor(x), y0 = floor(y);
   float fx = x - x0, fy = y - y0;
   int ix = int(x0), iy = int(y0);
-  vec4 a = fetch_texel(tex, level, ix, iy TEXTURE_ARGS), b = fetch_texel(tex, level, ix + 1, iy TEXTURE_ARGS);
-  vec4 c = fetch_texel(tex, level, ix, iy + 1 TEXTURE_ARGS), d = fetch_texel(tex, level, ix + 1, iy + 1 TEXTURE_ARGS);
+  vec4 a = fetch_texel(ti, base, level, ix, iy TEXEL_ARGS), b = fetch_texel(ti, base, level, ix + 1, iy TEXEL_ARGS);
+  vec4 c = fetch_texel(ti, base, level, ix, iy + 1 TEXEL_ARGS), d = fetch_texel(ti, base, level, ix + 1, iy + 1 TEXEL_ARGS);
   vec4 top = a + (b - a) * fx, bottom = c + (d - c) * fx;
   return top + (bottom - top) * fy;
 }
 
 // Trilinear: bilinear in the two levels around lod, blended.
-SHARED_FN vec4 trilinear(uint tex, vec2 st, float lod TEXTURE_PARAMS) {
-  float top = float(textures[tex].levels - 1u);
+SHARED_FN vec4 trilinear(uint tex, TextureHead ti, vec2 st, float lod TEXTURE_PARAMS) {
+  float top = float(ti.levels - 1u);
   lod = clamp(lod, 0.0f, top);
   float l0 = floor(lod), f = lod - l0;
-  vec4 a = bilinear(tex, uint(l0), st TEXTURE_ARGS);
+  uint level = uint(l0);
+  vec4 a = bilinear(ti, TEXTURE_LEVEL_OFFSET(tex, level), level, st TEXEL_ARGS);
   if (f == 0.0f) return a;
-  vec4 b = bilinear(tex, uint(l0) + 1u, st TEXTURE_ARGS);
+  vec4 b = bilinear(ti, TEXTURE_LEVEL_OFFSET(tex, level + 1u), level + 1u, st TEXEL_ARGS);
   return a + (b - a) * f;
 }
 
@@ -67,14 +80,15 @@ SHARED_FN vec4 trilinear(uint tex, vec2 st, float lod TEXTURE_PARAMS) {
 // texture coordinates): trilinear, or the mean of N trilinear probes spread
 // along the footprint's major axis (EXT_texture_filter_anisotropic).
 SHARED_FN vec4 sample_texture(uint tex, vec2 st, vec2 dst_dx, vec2 dst_dy TEXTURE_PARAMS) {
-  vec2 size = vec2(float(textures[tex].width), float(textures[tex].height));
+  TextureHead ti = TEXTURE_HEAD(tex);
+  vec2 size = vec2(float(ti.width), float(ti.height));
   uint probes;
-  float lod = footprint_lod(dst_dx * size, dst_dy * size, textures[tex].max_aniso, probes);
-  if (!FRAME_HAS(SHADE_FEATURE_ANISO) || probes <= 1u) return trilinear(tex, st, lod TEXTURE_ARGS);
+  float lod = footprint_lod(dst_dx * size, dst_dy * size, ti.max_aniso, probes);
+  if (!FRAME_HAS(SHADE_FEATURE_ANISO) || probes <= 1u) return trilinear(tex, ti, st, lod TEXTURE_ARGS);
   vec2 major = dot(dst_dx * size, dst_dx * size) >= dot(dst_dy * size, dst_dy * size) ? dst_dx : dst_dy;
   vec4 sum = vec4(0.0f);
   for (uint i = 0u; i < probes; ++i)
-    sum += trilinear(tex, st + major * ((float(i) + 0.5f) / float(probes) - 0.5f), lod TEXTURE_ARGS);
+    sum += trilinear(tex, ti, st + major * ((float(i) + 0.5f) / float(probes) - 0.5f), lod TEXTURE_ARGS);
   return sum / float(probes);
 }
 
@@ -108,15 +122,15 @@ SHARED_FN void apply_maps(INOUT(Material) m, INOUT(vec3) n, Vertex a, Vertex b, 
   if (FRAME_HAS(SHADE_FEATURE_BUMP) && m.bump != 0u) {
     // Central differences of the filtered height one texel of the pixel's level apart.
     uint tex = m.bump - 1u;
-    vec2 size = vec2(float(textures[tex].width), float(textures[tex].height));
+    TextureHead ti = TEXTURE_HEAD(tex);
+    vec2 size = vec2(float(ti.width), float(ti.height));
     uint probes;
-    float lod = clamp(footprint_lod(st_dx * size, st_dy * size, 1u, probes), 0.0f,
-                      float(textures[tex].levels - 1u));
+    float lod = clamp(footprint_lod(st_dx * size, st_dy * size, 1u, probes), 0.0f, float(ti.levels - 1u));
     vec2 step = exp2(floor(lod)) / size;
-    float hs = trilinear(tex, st + vec2(step.x, 0.0f), lod TEXTURE_ARGS).x -
-               trilinear(tex, st - vec2(step.x, 0.0f), lod TEXTURE_ARGS).x;
-    float ht = trilinear(tex, st + vec2(0.0f, step.y), lod TEXTURE_ARGS).x -
-               trilinear(tex, st - vec2(0.0f, step.y), lod TEXTURE_ARGS).x;
+    float hs = trilinear(tex, ti, st + vec2(step.x, 0.0f), lod TEXTURE_ARGS).x -
+               trilinear(tex, ti, st - vec2(step.x, 0.0f), lod TEXTURE_ARGS).x;
+    float ht = trilinear(tex, ti, st + vec2(0.0f, step.y), lod TEXTURE_ARGS).x -
+               trilinear(tex, ti, st - vec2(0.0f, step.y), lod TEXTURE_ARGS).x;
     vec3 ps, pt;
     triangle_tangents(vertex_position(a), vertex_position(b), vertex_position(c), t0, t1, t2, ps, pt);
     n = bumped_normal(n, ps, pt, m.bump_scale * hs / (2.0f * step.x), m.bump_scale * ht / (2.0f * step.y));
