@@ -294,14 +294,14 @@ SHARED_FN vec3 tone_map(vec3 c, float exposure, uint tonemap) {
 }
 
 // The 8-bit code of linear c, round(255 linear_to_srgb(c)), without pow()
-// (lavapipe's pow is a log2 and an exp2 polynomial, and the encode was a sixth
-// of the 4K Cornell box's shading pass). With q = c^(1/4) the curve's power
+// (lavapipe's pow is a log2 and an exp2 polynomial per channel; this is 3-4%
+// faster over the 4K Cornell box's shading pass). With q = c^(1/4) the curve's power
 // c^(1/2.4) is q^(5/3), smooth enough on [0.0031308, 1] for a cubic in q (the
 // interpolant at 4 Chebyshev nodes) to stay within 0.075 of 255
 // linear_to_srgb(c). The one code boundary that close to the estimate is the
 // half-integer h next to it, and c lies above h's linear value exactly when
 // c^(1/2.4) >= T = (h / 255 + 0.055) / 1.055, that is c^5 >= T^12: products
-// only, so the code is exact but within a few float ulps of a boundary.
+// only, so the code is exact except within a few float ulps of a boundary.
 SHARED_FN uint srgb8(float c) {
   c = clamp(c, 0.0f, 1.0f);
   if (c <= 0.0031308f) return uint(12.92f * c * 255.0f + 0.5f);
