@@ -36,7 +36,10 @@ struct TextureHead {
   uint width, height, levels, address, format, max_aniso;
 };
 SHARED_FN TextureHead texture_head(TextureInfo t) {
-  return TextureHead(t.width, t.height, t.levels, t.address, t.format, t.max_aniso);
+  TextureHead h;  // field by field: clang 14 has no C++20 parenthesized aggregate init
+  h.width = t.width, h.height = t.height, h.levels = t.levels;
+  h.address = t.address, h.format = t.format, h.max_aniso = t.max_aniso;
+  return h;
 }
 
 SHARED_FN int level_size(uint size, uint level) { return max(1, int(size >> level)); }
