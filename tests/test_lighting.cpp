@@ -289,7 +289,7 @@ TEST(ToneMap, EightBitSrgbIsTheRoundedCurveForEveryFloat) {
   EXPECT_EQ(srgb8(-1.0f), 0u);
   EXPECT_EQ(srgb8(2.0f), 255u);
   EXPECT_EQ(srgb8(1.0f), 255u);
-  EXPECT_EQ(pack_srgb8(glm::vec3(0.0f, 0.5f, 1.0f)), 0xffff'bc'00u);  // 0.5 -> 187.5 -> 188
+  EXPECT_EQ(pack_srgb8(glm::vec3(0.0f, 0.5f, 1.0f)), 0xffff'bc'00u);  // 0.5 -> 187.516 -> 188
 }
 
 }  // namespace
