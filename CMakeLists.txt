@@ -24,7 +24,7 @@ find_program(GLSLANG glslangValidator REQUIRED)
 # Kernels: GLSL -> SPIR-V words (glslang's -x: a comma-separated list) that
 # host/vk/spirv.cpp includes. The depfile makes a change to a shaders/shared/
 # header rebuild the kernels that include it.
-set(SHADERS raster.comp raster_lines.comp light_corners.comp hemicube_sum.comp classify.comp shade.comp peer.vert peer.frag baseline.vert baseline.frag)
+set(SHADERS raster.comp raster_lines.comp light_corners.comp hemicube_sum.comp classify.comp shade.comp tiles.comp peer.vert peer.frag baseline.vert baseline.frag)
 set(SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${SPIRV_DIR})
 set(SPIRV_INCS)
@@ -43,7 +43,7 @@ endforeach()
 
 add_library(vkscan_core STATIC
   host/bands.cpp host/bench.cpp host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/diff.cpp host/frame.cpp
-  host/aovs.cpp host/gltf.cpp host/image_io.cpp host/shader_compiler.cpp host/watch.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp
+  host/aovs.cpp host/gltf.cpp host/image_io.cpp host/shader_compiler.cpp host/watch.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp host/tiles.cpp
   host/hemicube.cpp host/patches.cpp host/radiosity.cpp host/radiosity_run.cpp host/scene.cpp
   host/scene_json.cpp host/scene_objects.cpp host/setup.cpp host/shadows.cpp host/wireframe.cpp
   host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/graphics_peer.cpp

@@ -10,6 +10,7 @@
 #include "parallel.h"
 #include "setup.h"
 #include "shadows.h"
+#include "tiles.h"
 #include "wireframe.h"
 
 namespace vks {
@@ -285,12 +286,18 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     if (kept) f.tris.push_back(rt);
   }
   for (size_t i = 0; i < f.tris.size(); ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, f.jobs);
+  const double t_setup = ms_since(t4);
+  auto t6 = Clock::now();
+  f.tiles.clear(), f.tile_tris.clear(), f.tiles_with_triangles = 0;
+  if (!s.raster_only && f.segs.empty() && all_triangles_large(f)) tile_frame(f);
   if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());
   st.rasterized = f.tris.size();
   st.jobs = f.jobs.size();
+  st.tiles = f.tiles.size(), st.tiles_shaded = f.tiles_with_triangles, st.tile_entries = f.tile_tris.size();
   st.edges = f.edges.size();
   st.line_segments = f.segs.size();
-  st.host = {{"transform", t_transform}, {"cull", t_cull}, {"clip", t_clip}, {"setup", ms_since(t4)}};
+  st.host = {{"transform", t_transform}, {"cull", t_cull}, {"clip", t_clip}, {"setup", t_setup},
+             {"tiles", ms_since(t6)}};
   const size_t texture_count = s.textures ? s.textures->infos.size() : 0;
   for (const Material& m : s.materials)  // the kernels must never index past the texture records
     if (m.texture > texture_count || m.bump > texture_count)

@@ -17,6 +17,7 @@
 #include "../shaders/shared/raster.h"
 #include "../shaders/shared/shade.h"
 #include "../shaders/shared/shadow.h"
+#include "../shaders/shared/tiles.h"
 
 namespace vks {
 
@@ -79,6 +80,9 @@ struct FrameStats {
   uint64_t pieces = 0;            // triangles the clipped ones became
   uint64_t rasterized = 0;        // triangles and pieces sent to the rasterizer
   uint64_t jobs = 0;              // raster jobs (bands of rows)
+  uint64_t tiles = 0;             // the tile path's tiles (0: the raster path)
+  uint64_t tiles_shaded = 0;      // of them, those a triangle may cover
+  uint64_t tile_entries = 0;      // triangles listed, summed over the tiles
   uint64_t edges = 0;             // edges drawn (wireframe)
   uint64_t line_segments = 0;     // after clipping
   std::vector<StageTime> host;    // host stage times
@@ -91,6 +95,12 @@ struct Frame {
   glm::mat4 clip_from_world{1.0f};
   std::vector<RasterTri> tris;     // after setup, possibly several per original triangle
   std::vector<RasterJob> jobs;     // bands of rows of `tris`
+  // The tile path (shaders/shared/tiles.h), where every triangle is large and
+  // no line is drawn (else empty): every tile of the image, the first
+  // tiles_with_triangles with triangles listed in tile_tris (indices into `tris`).
+  std::vector<TileEntry> tiles;
+  uint32_t tiles_with_triangles = 0;
+  std::vector<uint32_t> tile_tris;
   std::vector<Vertex> vertices;    // WC, of every object not culled by its box
   std::vector<TriShade> shade;     // per original triangle, indexed by id - 1
   std::vector<Material> materials;

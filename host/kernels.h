@@ -9,6 +9,7 @@
 #include "../shaders/shared/lines.h"
 #include "../shaders/shared/raster.h"
 #include "../shaders/shared/shade.h"
+#include "../shaders/shared/tiles.h"
 
 namespace vks {
 
@@ -25,7 +26,7 @@ struct KernelSpec {
   uint32_t group_size;
 };
 
-enum KernelId { kRaster, kRasterLines, kLightCorners, kHemicubeSum, kClassify, kShade, kKernelCount };
+enum KernelId { kRaster, kRasterLines, kLightCorners, kHemicubeSum, kClassify, kShade, kTiles, kKernelCount };
 
 inline constexpr KernelSpec kKernels[kKernelCount] = {
     {"raster.comp", RASTER_BINDING_COUNT, RASTER_TEXEL_BINDINGS, sizeof(RasterPush), RASTER_GROUP_SIZE},
@@ -34,6 +35,7 @@ inline constexpr KernelSpec kKernels[kKernelCount] = {
     {"hemicube_sum.comp", HEMICUBE_BINDING_COUNT, 0, sizeof(HemicubePush), HEMICUBE_GROUP_SIZE},
     {"classify.comp", CLASSIFY_BINDING_COUNT, CLASSIFY_TEXEL_BINDINGS, sizeof(ClassifyPush), SHADE_GROUP_SIZE},
     {"shade.comp", SHADE_BINDING_COUNT, SHADE_TEXEL_BINDINGS, sizeof(ShadePush), SHADE_GROUP_SIZE},
+    {"tiles.comp", TILES_BINDING_COUNT, TILES_TEXEL_BINDINGS, sizeof(TilesPush), SHADE_GROUP_SIZE},
 };
 
 }  // namespace vks

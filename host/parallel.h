@@ -80,11 +80,12 @@ class WorkerPool {
   std::vector<std::thread> threads_;
 };
 
+// `min_per_thread`: the fewest i worth a thread of their own (4096 suits a
+// few dozen instructions per i; below that a thread costs more than it saves).
 template <class Fn>
-void parallel_for(size_t n, Fn&& fn) {
-  constexpr size_t kMinPerThread = 4096;  // below this a thread costs more than it saves
+void parallel_for(size_t n, Fn&& fn, size_t min_per_thread = 4096) {
   WorkerPool& pool = WorkerPool::get();
-  const size_t threads = std::min<size_t>(pool.workers() + 1, (n + kMinPerThread - 1) / kMinPerThread);
+  const size_t threads = std::min<size_t>(pool.workers() + 1, (n + min_per_thread - 1) / min_per_thread);
   if (threads <= 1) {
     for (size_t i = 0; i < n; ++i) fn(i);
     return;

@@ -46,18 +46,20 @@ bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, Ra
   return true;
 }
 
-void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs) {
+PixelBox pixel_box(const RasterTri& t, int width, int height) {
   // Pixel x is a candidate if its centre 256x + 128 lies within the box.
   auto first = [](int lo) { return int(floor_div_pos(int64_t(lo) - SUBPIXEL_HALF + SUBPIXEL_ONE - 1, SUBPIXEL_ONE)); };
   auto last = [](int hi) { return int(floor_div_pos(int64_t(hi) - SUBPIXEL_HALF, SUBPIXEL_ONE)); };
-  int c0 = std::max(first(std::min({t.x0, t.x1, t.x2})), 0);
-  int c1 = std::min(last(std::max({t.x0, t.x1, t.x2})), width - 1);
-  int r0 = std::max(first(std::min({t.y0, t.y1, t.y2})), 0);
-  int r1 = std::min(last(std::max({t.y0, t.y1, t.y2})), height - 1);
-  if (c0 > c1 || r0 > r1) return;
-  int rows = std::max(1, RASTER_JOB_PIXELS / (c1 - c0 + 1));
-  for (int r = r0; r <= r1; r += rows)
-    jobs.push_back({index, r, std::min(r + rows - 1, r1), c0, c1});
+  return {std::max(first(std::min({t.x0, t.x1, t.x2})), 0), std::min(last(std::max({t.x0, t.x1, t.x2})), width - 1),
+          std::max(first(std::min({t.y0, t.y1, t.y2})), 0), std::min(last(std::max({t.y0, t.y1, t.y2})), height - 1)};
+}
+
+void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs) {
+  const PixelBox b = pixel_box(t, width, height);
+  if (b.c0 > b.c1 || b.r0 > b.r1) return;
+  int rows = std::max(1, RASTER_JOB_PIXELS / (b.c1 - b.c0 + 1));
+  for (int r = b.r0; r <= b.r1; r += rows)
+    jobs.push_back({index, r, std::min(r + rows - 1, b.r1), b.c0, b.c1});
 }
 
 }  // namespace vks

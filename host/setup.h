@@ -20,6 +20,13 @@ int snap_y(float y, float w, int height);
 // (zero area after snapping).
 bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, RasterTri& out);
 
+// The pixels whose centres lie inside t's box, clamped to the image: columns
+// [c0, c1], rows [r0, r1]; empty (c0 > c1 or r0 > r1) where it holds none.
+struct PixelBox {
+  int c0, c1, r0, r1;
+};
+PixelBox pixel_box(const RasterTri& t, int width, int height);
+
 // Appends the jobs of triangle `index`; none if its box misses every pixel centre.
 void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs);
 

@@ -11,6 +11,7 @@
 #include "cpu_reference.h"
 #include "setup.h"
 #include "support.h"
+#include "tiles.h"
 
 namespace vks {
 namespace {
@@ -68,6 +69,37 @@ TEST(Span, EqualsPerPixelEdgeTest) {
     }
   }
   EXPECT_GT(checked, 100000);
+}
+
+// The tile path's per-pixel test (tiles.h) against the same independent test,
+// and the tiles' lists: a pixel a triangle covers lies in a tile that lists it.
+TEST(Span, TilePathCoverageAndListsMissNothing) {
+  std::mt19937 rng(11);
+  int checked = 0;
+  for (int scale : {40, 300, 2000, 12000}) {
+    Frame f;
+    f.width = 43, f.height = 37;  // partial tiles at the right and bottom
+    for (int n = 0; n < 200; ++n) f.tris.push_back(random_tri(rng, scale));
+    tile_frame(f);
+    ASSERT_EQ(f.tiles.size(), size_t((43 + 7) / 8) * ((37 + 7) / 8)) << "every tile once";
+    std::vector<std::vector<uint32_t>> listed(f.tiles.size());
+    for (size_t k = 0; k < f.tiles.size(); ++k) {
+      const TileEntry& e = f.tiles[k];
+      EXPECT_EQ(e.first == e.end, k >= f.tiles_with_triangles) << "the tiles with triangles come first";
+      listed[(e.y0 / TILE_ROWS) * 6 + e.x0 / TILE_WIDTH].assign(f.tile_tris.begin() + e.first, f.tile_tris.begin() + e.end);
+    }
+    for (uint32_t i = 0; i < f.tris.size(); ++i)
+      for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) {
+          const bool inside = inside_brute(f.tris[i], x, y);
+          ASSERT_EQ(covers_pixel(f.tris[i], x, y), inside) << "pixel " << x << "," << y;
+          if (!inside) continue;
+          const auto& l = listed[(y / TILE_ROWS) * 6 + x / TILE_WIDTH];
+          ASSERT_TRUE(std::binary_search(l.begin(), l.end(), i)) << "triangle " << i << " at " << x << "," << y;
+          ++checked;
+        }
+  }
+  EXPECT_GT(checked, 10000);
 }
 
 // The division behind every span end, against exact integer division: random

@@ -146,7 +146,7 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
 
   // Each binding of the kind the host binds: a texel buffer where it binds a
   // storage buffer, and the other way round.
-  const std::string lights = "layout(binding = SHADE_BINDING_LIGHTS) uniform usamplerBuffer light_texels;";
+  const std::string lights = "layout(binding = SHADE_BINDING_LBUF) uniform usamplerBuffer lbuf_texels;";
   const struct {
     const char* declaration;
     const char* use;

@@ -76,6 +76,10 @@ class GpuRenderer {
   // The passes of a shading group over the run list (shade.h: SHADE_PASSES_CPU
   // on a CPU device, 1 on a GPU); tests set 1 to walk a list longer than one dispatch.
   void set_shade_passes(uint32_t passes) { shade_passes_ = passes; }
+  // Whether frames of large triangles take the tile path (shaders/shared/tiles.h;
+  // on by default); tests turn it off to compare it with the raster path.
+  void set_tile_path(bool on) { tile_path_ = on; }
+  static constexpr uint32_t kStages = 6;  // timed per frame (FrameImages::times)
 
   // A hemicube's form-factor row: the five item-buffer frames rasterized, each
   // cell's fixed-point delta form factor (`weights`: top N x N, then a side
@@ -87,10 +91,12 @@ class GpuRenderer {
   struct Kernels;
   const struct Kernel& specialized(KernelId id, const std::vector<uint32_t>& constants);
   std::vector<StageTime> run_band(Prepared& p, size_t band);
+  std::vector<StageTime> run_tiles(Prepared& p);
   void download_rows(Prepared& p, int row0, int rows, FrameImages& out);
   Gpu& gpu_;
   uint64_t band_limit_ = UINT64_MAX;
   uint32_t shade_passes_;
+  bool tile_path_ = true;
   std::unique_ptr<Kernels> k_;
 };
 

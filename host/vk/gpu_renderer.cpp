@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -71,8 +72,10 @@ struct GpuRenderer::Prepared {
   Context& ctx;
   const Frame& f;
   bool aovs, write_color, wire, any_corners;
+  bool tiled;  // the tile path (shaders/shared/tiles.h) instead of raster, classify and shade
   uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
   const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
+  const Kernel *tiles_kernel = nullptr, *background_kernel = nullptr;
   uint64_t pixels;
   // Bands of rows when the per-pixel buffers would exceed one binding (one
   // band otherwise); the per-pixel buffers hold the largest band.
@@ -88,9 +91,9 @@ struct GpuRenderer::Prepared {
   FrameImages banded;  // with several bands, the images gathered band by band
   BufferSet buffers;
   Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
-      *counters, *runs, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
+      *counters, *runs, *tile_entries, *tile_tris, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
   std::vector<Buffer*> shadow_tris, shadow_jobs;
-  static constexpr uint32_t kStamps = 7;
+  static constexpr uint32_t kStamps = kStages + 1;
   VkQueryPool queries = VK_NULL_HANDLE;
   Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
   ~Prepared() {
@@ -121,6 +124,15 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   for (int row0 = 0; row0 < f.height; row0 += rows) p->bands.push_back({row0, std::min(rows, f.height - row0)});
   const std::vector<Chunk> chunks = split_into_chunks(f, limit);
   const bool windowed = !chunks.empty();
+  // The tile path takes a frame of large triangles in one band and one chunk.
+  p->tiled = tile_path_ && !f.tiles.empty() && p->bands.size() == 1 && !windowed;
+  if (p->tiled) {
+    std::vector<uint32_t> constants = shade_constants(f, lights.groups, p->outputs, shade_passes_);
+    constants.push_back(0);
+    p->tiles_kernel = &specialized(kTiles, constants);
+    constants.back() = 1;  // kBackground
+    p->background_kernel = &specialized(kTiles, constants);
+  }
   const uint64_t px = uint64_t(f.width) * uint64_t(rows);
   p->tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles", windowed);
   p->shade = &b.add(f.shade.size() * sizeof(TriShade), 0, "the shading records of the triangles", windowed);
@@ -166,6 +178,9 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->counters = &b.add(sizeof(uint32_t));
   p->runs = &b.add((RUN_LIST_HEADER + (px + RUN_PIXELS - 1) / RUN_PIXELS) * sizeof(uint32_t),
                    VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "the list of runs to shade");
+  p->tile_entries = &b.add(p->tiled ? f.tiles.size() * sizeof(TileEntry) : 0);
+  p->tile_tris = &b.add(p->tiled ? f.tile_tris.size() * sizeof(uint32_t) : 0);
+  if (p->tiled) upload(ctx, *p->tile_entries, f.tiles), upload(ctx, *p->tile_tris, f.tile_tris);
   p->segs = &b.add(f.segs.size() * sizeof(LineSeg));
   p->line_jobs = &b.add(f.line_jobs.size() * sizeof(LineJob));
   p->edges = &b.add(f.edges.size() * sizeof(EdgeFaces));
@@ -201,6 +216,18 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   qpi.queryCount = Prepared::kStamps;
   VK_CHECK(vkCreateQueryPool(ctx.device, &qpi, nullptr, &p->queries));
   return p;
+}
+
+// The times between the frame's consecutive timestamps, one name each.
+static std::vector<StageTime> stage_times(Context& ctx, VkQueryPool queries,
+                                          const std::array<const char*, GpuRenderer::kStages>& names) {
+  uint64_t ticks[GpuRenderer::kStages + 1];
+  VK_CHECK(vkGetQueryPoolResults(ctx.device, queries, 0, GpuRenderer::kStages + 1, sizeof(ticks), ticks,
+                                 sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  const double ms = ctx.props.limits.timestampPeriod * 1e-6;
+  std::vector<StageTime> times;
+  for (uint32_t i = 0; i < GpuRenderer::kStages; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
+  return times;
 }
 
 // One band of rows: clear, raster, lines, shade, each over every chunk of
@@ -293,14 +320,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   } else {
     for (const Step& step : steps) submit_and_wait(ctx, step);
   }
-  uint64_t ticks[Prepared::kStamps];
-  VK_CHECK(vkGetQueryPoolResults(ctx.device, p.queries, 0, Prepared::kStamps, sizeof(ticks), ticks,
-                                 sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-  const double ms = ctx.props.limits.timestampPeriod * 1e-6;
-  const char* names[] = {"clear", "raster", "lines", "corners", "classify", "shade"};
-  std::vector<StageTime> times;
-  for (uint32_t i = 0; i + 1 < Prepared::kStamps; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
-  return times;
+  return stage_times(ctx, p.queries, {"clear", "raster", "lines", "corners", "classify", "shade"});
 }
 
 // The per-pixel buffers' first `rows` rows, downloaded to row `row0` of `out`
@@ -321,7 +341,64 @@ void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& ou
   if (p.aovs) download(ctx, *p.aov, out.aovs.data() + at, px * sizeof(AovTexel));
 }
 
+// The tile path: shadow maps and lit corners as run_band makes them, then the
+// tiles no triangle touches (the background) and the others (tiles.comp).
+std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
+  Context& ctx = gpu_.context();
+  const Frame& f = p.f;
+  const Prepared::Pass& pass = p.passes[0];
+  const ShadePush sp{uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+                     f.background.r, f.background.g, f.background.b, f.exposure,
+                     f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, 0u, uint(f.height),
+                     pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base};
+  auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
+    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
+  };
+  auto tiles = [&](VkCommandBuffer cmd, const Kernel& k, uint32_t first, uint32_t count) {
+    if (count == 0) return;
+    dispatch(ctx, cmd, k,
+             {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
+              p.tile_entries, p.tile_tris, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels, pass.tris,
+              p.counters},
+             TilesPush{sp, first, count, 0, 0}, uint64_t(count) * TILE_WIDTH);
+  };
+  const uint32_t background_tiles = uint32_t(f.tiles.size()) - f.tiles_with_triangles;
+  submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+    vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
+    stamp(cmd, 0);
+    vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
+    if (background_tiles != 0) {  // a fill is several times faster than a kernel's stores
+      vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+      vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
+    }
+    barrier(cmd);
+    stamp(cmd, 1);
+    for (size_t k = 0; k < f.shadow_frames.size(); ++k) {  // pass 1 of the shadows
+      const Frame& sf = f.shadow_frames[k];
+      dispatch(ctx, cmd, k_->raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
+               RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), f.shadow_maps[k].offset},
+               sf.jobs.size());
+    }
+    barrier(cmd);
+    stamp(cmd, 2);
+    stamp(cmd, 3);
+    if (f.needs_corners)
+      dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
+               CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w}, pass.count);
+    barrier(cmd);
+    stamp(cmd, 4);
+    if (p.aovs || p.write_color) tiles(cmd, *p.background_kernel, f.tiles_with_triangles, background_tiles);
+    stamp(cmd, 5);
+    tiles(cmd, *p.tiles_kernel, 0, f.tiles_with_triangles);
+    barrier(cmd);
+    stamp(cmd, 6);
+  });
+  return stage_times(ctx, p.queries, {"clear", "shadows", "lines", "corners", "background", "tiles"});
+}
+
 std::vector<StageTime> GpuRenderer::run(Prepared& p) {
+  if (p.tiled) return run_tiles(p);
   if (p.bands.size() == 1) return run_band(p, 0);
   // Several bands: each band's rows are read back before the next reuses the buffers.
   std::vector<StageTime> total;

@@ -24,6 +24,9 @@ const uint32_t classify_words[] = {
 const uint32_t shade_words[] = {
 #include "shade.comp.inc"
 };
+const uint32_t tiles_words[] = {
+#include "tiles.comp.inc"
+};
 const uint32_t baseline_vert_words[] = {
 #include "baseline.vert.inc"
 };
@@ -57,6 +60,7 @@ std::span<const uint32_t> hemicube_sum() { return hemicube_sum_words; }
 std::span<const uint32_t> light_corners() { return light_corners_words; }
 std::span<const uint32_t> classify() { return classify_words; }
 std::span<const uint32_t> shade() { return shade_words; }
+std::span<const uint32_t> tiles() { return tiles_words; }
 std::span<const uint32_t> baseline_vert() { return baseline_vert_words; }
 std::span<const uint32_t> baseline_frag() { return baseline_frag_words; }
 std::span<const uint32_t> peer_vert() { return peer_vert_words; }
@@ -64,7 +68,8 @@ std::span<const uint32_t> peer_frag() { return peer_frag_words; }
 std::vector<std::pair<std::string, std::span<const uint32_t>>> all() {
   return {{"raster.comp.spv", raster()},         {"raster_lines.comp.spv", raster_lines()},
           {"light_corners.comp.spv", light_corners()}, {"hemicube_sum.comp.spv", hemicube_sum()},
-          {"classify.comp.spv", classify()},     {"shade.comp.spv", shade()},           {"peer.vert.spv", peer_vert()},
+          {"classify.comp.spv", classify()},     {"shade.comp.spv", shade()},           {"tiles.comp.spv", tiles()},
+          {"peer.vert.spv", peer_vert()},
           {"peer.frag.spv", peer_frag()},        {"baseline.vert.spv", baseline_vert()},
           {"baseline.frag.spv", baseline_frag()}};
 }

@@ -47,8 +47,11 @@ inline uint floatBitsToUint(float f) { uint u; std::memcpy(&u, &f, 4); return u;
 // Binding `binding` of a kernel is read as a texel buffer of `words` 32-bit
 // words per texel (host/kernels.h): 4 bits per binding of a 64-bit mask.
 #define TEXEL_BINDING(binding, words) (uint64_t(words) << (4 * (binding)))
-// Words per texel of `binding` in such a mask (0: a storage buffer).
-inline uint texel_words(uint64_t texel_bindings, uint binding) { return uint(texel_bindings >> (4 * binding)) & 15u; }
+// Words per texel of `binding` in such a mask (0: a storage buffer); bindings
+// from 16 on are storage buffers.
+inline uint texel_words(uint64_t texel_bindings, uint binding) {
+  return binding < 16 ? uint(texel_bindings >> (4 * binding)) & 15u : 0u;
+}
 #else
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #define SHARED_FN

@@ -1,0 +1,72 @@
+#version 460
+// The tile path (shared/tiles.h): a group of TILE_WIDTH invocations takes a
+// tile, each invocation a column of TILE_ROWS pixels. For each triangle the
+// tile lists, the exact edge functions (raster.h's fill rule) are stepped down
+// the column and the nearest fragment kept as the z-buffer would keep it;
+// then each pixel is shaded as shade.comp shades it (shared/shade_kernel.h).
+// kBackground: the tiles no triangle touches, where only the linear color and
+// the AOVs are written (the host fills the z-buffer and the image).
+#extension GL_GOOGLE_include_directive : require
+#include "shared/tiles.h"
+#extension GL_KHR_shader_subgroup_ballot : require
+
+layout(local_size_x = SHADE_GROUP_SIZE) in;
+
+layout(std430, binding = TILES_BINDING_ZBUF) writeonly buffer ZBuf { uint64_t zbuf[]; };
+layout(binding = TILES_BINDING_ENTRIES) uniform usamplerBuffer tile_texels;
+layout(binding = TILES_BINDING_TILE_TRIS) uniform usamplerBuffer tile_tri_texels;
+layout(binding = TILES_BINDING_RASTER_TRIS) uniform usamplerBuffer raster_tri_texels;
+layout(std430, binding = TILES_BINDING_COUNTERS) buffer Counters { uint covered; };
+layout(push_constant) uniform Push {
+  ShadePush pc;
+  uint tile_first, tile_count;
+};
+#include "shared/shade_kernel.h"
+layout(constant_id = 8) const bool kBackground = false;
+
+RasterTri raster_tri_at(uint i) {
+  uvec2 a = texelFetch(raster_tri_texels, int(5u * i)).xy, b = texelFetch(raster_tri_texels, int(5u * i + 1u)).xy;
+  uvec2 c = texelFetch(raster_tri_texels, int(5u * i + 2u)).xy, d = texelFetch(raster_tri_texels, int(5u * i + 3u)).xy;
+  uvec2 e = texelFetch(raster_tri_texels, int(5u * i + 4u)).xy;
+  return RasterTri(int(a.x), int(a.y), int(b.x), int(b.y), int(c.x), int(c.y), uintBitsToFloat(d.x),
+                   uintBitsToFloat(d.y), uintBitsToFloat(e.x), e.y);
+}
+
+void main() {
+  uint tile = LINEAR_INVOCATION / TILE_WIDTH;
+  if (tile >= tile_count) return;
+  uvec4 entry = texelFetch(tile_texels, int(tile_first + tile));
+  int x = int(entry.x + gl_LocalInvocationID.x % TILE_WIDTH), y0 = int(entry.y);
+  uint64_t key[TILE_ROWS];
+  for (uint r = 0u; r < TILE_ROWS; ++r) key[r] = uint64_t(0);
+  for (uint k = entry.z; !kBackground && k < entry.w; ++k) {
+    RasterTri t = raster_tri_at(texelFetch(tile_tri_texels, int(k)).x);
+    int64_t e0 = edge_at(t.x0, t.y0, t.x1, t.y1, x, y0), e1 = edge_at(t.x1, t.y1, t.x2, t.y2, x, y0),
+            e2 = edge_at(t.x2, t.y2, t.x0, t.y0, x, y0);
+    int64_t s0 = (int64_t(t.x1) - int64_t(t.x0)) * SUBPIXEL_ONE, s1 = (int64_t(t.x2) - int64_t(t.x1)) * SUBPIXEL_ONE,
+            s2 = (int64_t(t.x0) - int64_t(t.x2)) * SUBPIXEL_ONE;
+    for (uint r = 0u; r < TILE_ROWS; ++r) {  // constant bounds: unrolled, key[] in registers
+      if (e0 >= 0 && e1 >= 0 && e2 >= 0) key[r] = max(key[r], depth_key(depth_at(t, x, y0 + int(r)), t.id));
+      e0 += s0, e1 += s1, e2 += s2;
+    }
+  }
+  uint covered_here = 0u;
+  for (uint r = 0u; r < TILE_ROWS; ++r) {
+    uint y = uint(y0) + r;
+    bool inside = uint(x) < pc.width && y < pc.rows;
+    uint id = key_id(key[r]);
+    covered_here += subgroupBallotBitCount(subgroupBallot(inside && id != 0u));
+    if (!inside) continue;
+    uint p = y * pc.width + uint(x);
+    AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
+    if (!kBackground) {  // else the host fills the z-buffer and the image
+      zbuf[p] = key[r];
+      c = shade_visible(uint(x), y, id, 0u, aov);
+      image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));
+    }
+    if ((kOutputs & SHADE_WRITE_COLOR) != 0u) color[p] = vec4(c, 1.0);
+    if ((kOutputs & SHADE_WRITE_AOVS) != 0u) aovs[p] = aov;
+  }
+  if (subgroupElect() && covered_here != 0u) atomicAdd(covered, covered_here);
+}
