@@ -19,11 +19,13 @@ layout(std430, binding = CLASSIFY_BINDING_RUNS) buffer Runs { uint runs[]; };
 
 #include "shared/shade_words.h"
 
-layout(push_constant) uniform Push { ClassifyPush pc; };
+layout(push_constant) uniform Push { ClassifyPush push; };
+ClassifyPush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 layout(constant_id = 0) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
 layout(constant_id = 1) const uint kPasses = 1u;  // of a shading group (shade.h)
 
 void main() {
+  pc = push;
   uint first = LINEAR_INVOCATION * CLASSIFY_RUNS;  // the invocation's first run
   vec3 bg = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
   uint covered_here = 0u;

@@ -12,9 +12,11 @@ layout(std430, binding = HEMICUBE_BINDING_TRI_PATCH) readonly buffer TriPatch { 
 layout(std430, binding = HEMICUBE_BINDING_WEIGHTS) readonly buffer Weights { uint64_t weights[]; };
 layout(std430, binding = HEMICUBE_BINDING_ROW) buffer Row { uint64_t row[]; };
 
-layout(push_constant) uniform Push { HemicubePush pc; };
+layout(push_constant) uniform Push { HemicubePush push; };
+HemicubePush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 
 void main() {
+  pc = push;
   uint p = LINEAR_INVOCATION;
   if (p >= pc.width * pc.height) return;
   uint id = key_id(zbuf[p]);

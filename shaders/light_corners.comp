@@ -13,10 +13,12 @@ layout(std430, binding = CORNERS_BINDING_LIGHTS) readonly buffer Lights { Light 
 #define LIGHT_SSBO(i) lights[i]
 layout(std430, binding = CORNERS_BINDING_CORNERS) writeonly buffer CornerColors { Corners corners[]; };
 
-layout(push_constant) uniform Push { CornersPush pc; };
+layout(push_constant) uniform Push { CornersPush push; };
+CornersPush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 LIGHT_GROUP_CONSTANTS(0)  // constant_id 0-3: kLightGroups
 
 void main() {
+  pc = push;
   uint t = LINEAR_INVOCATION;
   if (t >= pc.tri_count) return;
   TriShade tri = tris[t];

@@ -12,7 +12,8 @@ layout(binding = RASTER_BINDING_TRIS) uniform usamplerBuffer tri_words;
 layout(binding = RASTER_BINDING_JOBS) uniform usamplerBuffer job_words;
 layout(std430, binding = RASTER_BINDING_ZBUF) buffer ZBuf { uint64_t zbuf[]; };
 
-layout(push_constant) uniform Push { RasterPush pc; };
+layout(push_constant) uniform Push { RasterPush push; };
+RasterPush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 
 #define WORD_(buf, i) texelFetch(buf, int(i)).x
 RasterJob job_at(uint i) {
@@ -29,6 +30,7 @@ RasterTri tri_at(uint i) {
 }
 
 void main() {
+  pc = push;
   uint j = LINEAR_INVOCATION;
   if (j >= pc.job_count) return;
   RasterJob job = job_at(j);

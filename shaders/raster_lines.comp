@@ -14,9 +14,11 @@ layout(std430, binding = LINES_BINDING_TRI_FACES) readonly buffer TriFaces { uin
 layout(std430, binding = LINES_BINDING_EDGES) readonly buffer Edges { EdgeFaces edges[]; };
 layout(std430, binding = LINES_BINDING_LBUF) buffer LBuf { uint lbuf[]; };
 
-layout(push_constant) uniform Push { LinePush pc; };
+layout(push_constant) uniform Push { LinePush push; };
+LinePush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 
 void main() {
+  pc = push;
   uint j = LINEAR_INVOCATION;
   if (j >= pc.job_count) return;
   LineJob job = jobs[j];

@@ -14,7 +14,8 @@ layout(local_size_x = SHADE_GROUP_SIZE) in;
 layout(binding = SHADE_BINDING_ZBUF) uniform usamplerBuffer zbuf_texels;
 layout(std430, binding = SHADE_BINDING_RUNS) readonly buffer Runs { uint runs[]; };
 layout(binding = SHADE_BINDING_LBUF) uniform usamplerBuffer lbuf_texels;
-layout(push_constant) uniform Push { ShadePush pc; };
+layout(push_constant) uniform Push { ShadePush push; };
+ShadePush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 #include "shared/shade_kernel.h"
 
 // p / width without an integer division (lavapipe divides lane by lane): a
@@ -44,6 +45,7 @@ void shade_pixel(uint p) {
 // next ones a dispatch further on while the list is longer than the dispatch
 // (RUN_LIST_MAX_GROUPS).
 void main() {
+  pc = push;
   uint lane = gl_LocalInvocationID.x % RUN_PIXELS;
   const uint per_group = kPasses * RUNS_PER_PASS;
   uint next_chunk = gl_NumWorkGroups.x * per_group - (kPasses - 1u) * RUNS_PER_PASS;

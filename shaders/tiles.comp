@@ -17,10 +17,8 @@ layout(binding = TILES_BINDING_ENTRIES) uniform usamplerBuffer tile_texels;
 layout(binding = TILES_BINDING_TILE_TRIS) uniform usamplerBuffer tile_tri_texels;
 layout(binding = TILES_BINDING_RASTER_TRIS) uniform usamplerBuffer raster_tri_texels;
 layout(std430, binding = TILES_BINDING_COUNTERS) buffer Counters { uint covered; };
-layout(push_constant) uniform Push {
-  ShadePush pc;
-  uint tile_first, tile_count;
-};
+layout(push_constant) uniform Push { TilesPush push; };
+ShadePush pc;  // = push.shade, read at the top of main() (bridge.h: PUSH_ONCE)
 #include "shared/shade_kernel.h"
 layout(constant_id = 8) const bool kBackground = false;
 
@@ -33,9 +31,10 @@ RasterTri raster_tri_at(uint i) {
 }
 
 void main() {
+  pc = push.shade;
   uint tile = LINEAR_INVOCATION / TILE_WIDTH;
-  if (tile >= tile_count) return;
-  uvec4 entry = texelFetch(tile_texels, int(tile_first + tile));
+  if (tile >= push.tile_count) return;
+  uvec4 entry = texelFetch(tile_texels, int(push.tile_first + tile));
   int x = int(entry.x + gl_LocalInvocationID.x % TILE_WIDTH), y0 = int(entry.y);
   uint64_t key[TILE_ROWS];
   for (uint r = 0u; r < TILE_ROWS; ++r) key[r] = uint64_t(0);

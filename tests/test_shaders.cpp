@@ -125,8 +125,8 @@ TEST_F(Shaders, ErrorsNameTheFileAndLine) {
 }
 
 TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
-  const std::string push = "layout(push_constant) uniform Push { ShadePush pc; };";
-  edit(push, "layout(push_constant) uniform Push { ShadePush pc; vec4 extra; };");
+  const std::string push = "layout(push_constant) uniform Push { ShadePush push; };";
+  edit(push, "layout(push_constant) uniform Push { ShadePush push; vec4 extra; };");
   std::string text = slurp(kernels / "shade.comp");
   text.replace(text.find(kStore), std::strlen(kStore), "  image[p] = pack_srgb8(tone_map(c * extra.xyz, pc.exposure, pc.tonemap));");
   std::ofstream(kernels / "shade.comp") << text;
