@@ -7,6 +7,7 @@
 #include "vk/buffer.h"
 #include "vk/check.h"
 #include "vk/gpu.h"
+#include "vk/gpu_prepared.h"
 #include "vk/kernel.h"
 #include "vk/spirv.h"
 #include "bands.h"
@@ -37,11 +38,6 @@ uint64_t Gpu::binding_limit() const {
 }
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
 
-struct GpuRenderer::Kernels {
-  Kernel raster, lines, hemicube;
-  std::map<std::pair<KernelId, std::vector<uint32_t>>, Kernel> specialized;  // made when a frame first needs them
-};
-
 // Kernel `id` with these specialization constants (see create_kernel).
 const Kernel& GpuRenderer::specialized(KernelId id, const std::vector<uint32_t>& constants) {
   Kernel& k = k_->specialized[{id, constants}];
@@ -66,40 +62,6 @@ GpuRenderer::~GpuRenderer() {
   destroy_kernel(ctx, k_->hemicube);
   for (auto& [key, k] : k_->specialized) destroy_kernel(ctx, k);
 }
-
-// A frame's device buffers and timestamp queries: uploaded once, run any number of times.
-struct GpuRenderer::Prepared {
-  Context& ctx;
-  const Frame& f;
-  bool aovs, write_color, wire, any_corners;
-  bool tiled;  // the tile path (shaders/shared/tiles.h) instead of raster, classify and shade
-  uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
-  const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
-  const Kernel *tiles_kernel = nullptr, *background_kernel = nullptr;
-  uint64_t pixels;
-  // Bands of rows when the per-pixel buffers would exceed one binding (one
-  // band otherwise); the per-pixel buffers hold the largest band.
-  std::vector<std::pair<int, int>> bands;  // first row, rows
-  // Chunks of triangles when their buffers would exceed one binding (one
-  // pass over all of them otherwise), each with its jobs per band.
-  struct Pass {
-    BufferRange tris, shade, vertices, corners;
-    uint32_t count, id_begin, id_end, tri_base, vertex_base;
-    std::vector<std::pair<const Buffer*, uint32_t>> jobs;  // per band: the buffer, the job count
-  };
-  std::vector<Pass> passes;
-  FrameImages banded;  // with several bands, the images gathered band by band
-  BufferSet buffers;
-  Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
-      *counters, *runs, *tile_entries, *tile_tris, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
-  std::vector<Buffer*> shadow_tris, shadow_jobs;
-  static constexpr uint32_t kStamps = kStages + 1;
-  VkQueryPool queries = VK_NULL_HANDLE;
-  Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
-  ~Prepared() {
-    if (queries) vkDestroyQueryPool(ctx.device, queries, nullptr);
-  }
-};
 
 std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color) {
   Context& ctx = gpu_.context();
@@ -218,111 +180,6 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   return p;
 }
 
-// The times between the frame's consecutive timestamps, one name each.
-static std::vector<StageTime> stage_times(Context& ctx, VkQueryPool queries,
-                                          const std::array<const char*, GpuRenderer::kStages>& names) {
-  uint64_t ticks[GpuRenderer::kStages + 1];
-  VK_CHECK(vkGetQueryPoolResults(ctx.device, queries, 0, GpuRenderer::kStages + 1, sizeof(ticks), ticks,
-                                 sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-  const double ms = ctx.props.limits.timestampPeriod * 1e-6;
-  std::vector<StageTime> times;
-  for (uint32_t i = 0; i < GpuRenderer::kStages; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
-  return times;
-}
-
-// One band of rows: clear, raster, lines, shade, each over every chunk of
-// triangles. The first band also clears the covered-pixel count, renders the
-// shadow maps and lights the corners, which the later bands reuse.
-std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
-  Context& ctx = gpu_.context();
-  const Frame& f = p.f;
-  const int row0 = p.bands[band].first, rows = p.bands[band].second;  // (clang 14 cannot capture bindings)
-  const bool first = band == 0;
-  const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
-                    f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};
-  const uint64_t pixels = uint64_t(f.width) * uint64_t(rows);
-  // The band's steps, each ending in a barrier. With several chunks each
-  // chunk's raster and shading is a submit of its own, so that no submit's
-  // work grows with the triangle count (a GPU watchdog's concern).
-  using Step = std::function<void(VkCommandBuffer)>;
-  std::vector<Step> steps;
-  auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
-    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
-  };
-  steps.push_back([&](VkCommandBuffer cmd) {
-    vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
-    stamp(cmd, 0);
-    vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
-    vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
-    vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
-    if (first) {
-      vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
-      vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
-    }
-    barrier(cmd);
-    stamp(cmd, 1);
-    for (size_t k = 0; first && k < f.shadow_frames.size(); ++k) {  // pass 1 of the shadows
-      const Frame& sf = f.shadow_frames[k];
-      dispatch(ctx, cmd, k_->raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
-               RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), f.shadow_maps[k].offset},
-               sf.jobs.size());
-    }
-    barrier(cmd);
-  });
-  for (const Prepared::Pass& pass : p.passes)
-    steps.push_back([&](VkCommandBuffer cmd) {
-      const auto [jobs, count] = pass.jobs[band];
-      dispatch(ctx, cmd, k_->raster, {pass.tris, jobs, p.zbuf},
-               RasterPush{uint(f.width), uint(f.height), count, 0u - uint(row0) * uint(f.width)}, count);
-      barrier(cmd);
-    });
-  steps.push_back([&](VkCommandBuffer cmd) {
-    stamp(cmd, 2);
-    if (p.wire)
-      dispatch(ctx, cmd, k_->lines, {p.segs, p.line_jobs, p.zbuf, p.tri_faces, p.edges, p.lbuf}, lp,
-               f.line_jobs.size());
-    stamp(cmd, 3);
-    for (const Prepared::Pass& pass : p.passes)
-      if (first && f.needs_corners)
-        dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
-                 CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w},
-                 pass.count);
-    barrier(cmd);
-    stamp(cmd, 4);
-  });
-  steps.push_back([&](VkCommandBuffer cmd) {
-    const uint32_t header[RUN_LIST_HEADER] = {0, 1, 1, 0};  // no groups yet, no runs
-    vkCmdUpdateBuffer(cmd, p.runs->buffer, 0, sizeof(header), header);
-    barrier(cmd);
-    dispatch(ctx, cmd, *p.classify_kernel, {p.zbuf, p.lbuf, p.color, p.aov, p.counters, p.runs},
-             ClassifyPush{uint(pixels), f.background.r, f.background.g, f.background.b},
-             (pixels + RUN_PIXELS * CLASSIFY_RUNS - 1) / (RUN_PIXELS * CLASSIFY_RUNS));
-    barrier(cmd);
-    stamp(cmd, 5);
-  });
-  for (const Prepared::Pass& pass : p.passes)
-    steps.push_back([&](VkCommandBuffer cmd) {
-      const ShadePush sp{uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
-                         f.background.r, f.background.g, f.background.b, f.exposure,
-                         f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows),
-                         pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base};
-      dispatch_indirect(ctx, cmd, *p.shade_kernel,
-                        {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
-                         p.runs, p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
-                        sp, *p.runs);
-      barrier(cmd);
-    });
-  steps.push_back([&](VkCommandBuffer cmd) { stamp(cmd, 6); });
-  if (p.passes.size() == 1) {
-    submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
-      for (const Step& step : steps) step(cmd);
-    });
-  } else {
-    for (const Step& step : steps) submit_and_wait(ctx, step);
-  }
-  return stage_times(ctx, p.queries, {"clear", "raster", "lines", "corners", "classify", "shade"});
-}
-
 // The per-pixel buffers' first `rows` rows, downloaded to row `row0` of `out`
 // (sized for the whole frame on first use).
 void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& out) {
@@ -339,62 +196,6 @@ void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& ou
   download(ctx, *p.image, out.rgba8.data() + at, px * sizeof(uint32_t));
   if (p.wire) download(ctx, *p.lbuf, out.lines.data() + at, px * sizeof(uint32_t));
   if (p.aovs) download(ctx, *p.aov, out.aovs.data() + at, px * sizeof(AovTexel));
-}
-
-// The tile path: shadow maps and lit corners as run_band makes them, then the
-// tiles no triangle touches (the background) and the others (tiles.comp).
-std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
-  Context& ctx = gpu_.context();
-  const Frame& f = p.f;
-  const Prepared::Pass& pass = p.passes[0];
-  const ShadePush sp{uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
-                     f.background.r, f.background.g, f.background.b, f.exposure,
-                     f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, 0u, uint(f.height),
-                     pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base};
-  auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
-    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
-  };
-  auto tiles = [&](VkCommandBuffer cmd, const Kernel& k, uint32_t first, uint32_t count) {
-    if (count == 0) return;
-    dispatch(ctx, cmd, k,
-             {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
-              p.tile_entries, p.tile_tris, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels, pass.tris,
-              p.counters},
-             TilesPush{sp, first, count, 0, 0}, uint64_t(count) * TILE_WIDTH);
-  };
-  const uint32_t background_tiles = uint32_t(f.tiles.size()) - f.tiles_with_triangles;
-  submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
-    vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
-    stamp(cmd, 0);
-    vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
-    vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
-    if (background_tiles != 0) {  // a fill is several times faster than a kernel's stores
-      vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
-      vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
-    }
-    barrier(cmd);
-    stamp(cmd, 1);
-    for (size_t k = 0; k < f.shadow_frames.size(); ++k) {  // pass 1 of the shadows
-      const Frame& sf = f.shadow_frames[k];
-      dispatch(ctx, cmd, k_->raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
-               RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), f.shadow_maps[k].offset},
-               sf.jobs.size());
-    }
-    barrier(cmd);
-    stamp(cmd, 2);
-    stamp(cmd, 3);
-    if (f.needs_corners)
-      dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
-               CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w}, pass.count);
-    barrier(cmd);
-    stamp(cmd, 4);
-    if (p.aovs || p.write_color) tiles(cmd, *p.background_kernel, f.tiles_with_triangles, background_tiles);
-    stamp(cmd, 5);
-    tiles(cmd, *p.tiles_kernel, 0, f.tiles_with_triangles);
-    barrier(cmd);
-    stamp(cmd, 6);
-  });
-  return stage_times(ctx, p.queries, {"clear", "shadows", "lines", "corners", "background", "tiles"});
 }
 
 std::vector<StageTime> GpuRenderer::run(Prepared& p) {

@@ -1,0 +1,180 @@
+// Recording a prepared frame's commands: the raster path band by band
+// (run_band) and the tile path (run_tiles), each stage between timestamps.
+#include <array>
+#include <functional>
+
+#include "vk/check.h"
+#include "vk/gpu_prepared.h"
+
+namespace vks {
+namespace {
+
+// The times between the frame's consecutive timestamps, one name each.
+std::vector<StageTime> stage_times(Context& ctx, VkQueryPool queries,
+                                          const std::array<const char*, GpuRenderer::kStages>& names) {
+  uint64_t ticks[GpuRenderer::kStages + 1];
+  VK_CHECK(vkGetQueryPoolResults(ctx.device, queries, 0, GpuRenderer::kStages + 1, sizeof(ticks), ticks,
+                                 sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  const double ms = ctx.props.limits.timestampPeriod * 1e-6;
+  std::vector<StageTime> times;
+  for (uint32_t i = 0; i < GpuRenderer::kStages; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
+  return times;
+}
+
+// Pass 1 of the shadows (seed 18.3): every shadow map's z-buffer.
+void record_shadow_maps(Context& ctx, VkCommandBuffer cmd, const Kernel& raster, GpuRenderer::Prepared& p) {
+  const Frame& f = p.f;
+  for (size_t k = 0; k < f.shadow_frames.size(); ++k) {
+    const Frame& sf = f.shadow_frames[k];
+    dispatch(ctx, cmd, raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
+             RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), f.shadow_maps[k].offset},
+             sf.jobs.size());
+  }
+}
+
+// The lit corners of every flat or Gouraud triangle, chunk by chunk.
+void record_corners(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p) {
+  const Frame& f = p.f;
+  for (const GpuRenderer::Prepared::Pass& pass : p.passes)
+    if (f.needs_corners)
+      dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
+               CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w}, pass.count);
+}
+
+ShadePush shade_push(const Frame& f, const GpuRenderer::Prepared::Pass& pass, int row0, int rows) {
+  return {uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
+          f.background.r, f.background.g, f.background.b, f.exposure,
+          f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows),
+          pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base};
+}
+
+}  // namespace
+
+// One band of rows: clear, raster, lines, shade, each over every chunk of
+// triangles. The first band also clears the covered-pixel count, renders the
+// shadow maps and lights the corners, which the later bands reuse.
+std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
+  Context& ctx = gpu_.context();
+  const Frame& f = p.f;
+  const int row0 = p.bands[band].first, rows = p.bands[band].second;  // (clang 14 cannot capture bindings)
+  const bool first = band == 0;
+  const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
+                    f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};
+  const uint64_t pixels = uint64_t(f.width) * uint64_t(rows);
+  // The band's steps, each ending in a barrier. With several chunks each
+  // chunk's raster and shading is a submit of its own, so that no submit's
+  // work grows with the triangle count (a GPU watchdog's concern).
+  using Step = std::function<void(VkCommandBuffer)>;
+  std::vector<Step> steps;
+  auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
+    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
+  };
+  steps.push_back([&](VkCommandBuffer cmd) {
+    vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
+    stamp(cmd, 0);
+    vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
+    vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
+    if (first) {
+      vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
+      vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
+    }
+    barrier(cmd);
+    stamp(cmd, 1);
+    if (first) record_shadow_maps(ctx, cmd, k_->raster, p);
+    barrier(cmd);
+  });
+  for (const Prepared::Pass& pass : p.passes)
+    steps.push_back([&](VkCommandBuffer cmd) {
+      const auto [jobs, count] = pass.jobs[band];
+      dispatch(ctx, cmd, k_->raster, {pass.tris, jobs, p.zbuf},
+               RasterPush{uint(f.width), uint(f.height), count, 0u - uint(row0) * uint(f.width)}, count);
+      barrier(cmd);
+    });
+  steps.push_back([&](VkCommandBuffer cmd) {
+    stamp(cmd, 2);
+    if (p.wire)
+      dispatch(ctx, cmd, k_->lines, {p.segs, p.line_jobs, p.zbuf, p.tri_faces, p.edges, p.lbuf}, lp,
+               f.line_jobs.size());
+    stamp(cmd, 3);
+    if (first) record_corners(ctx, cmd, p);
+    barrier(cmd);
+    stamp(cmd, 4);
+  });
+  steps.push_back([&](VkCommandBuffer cmd) {
+    const uint32_t header[RUN_LIST_HEADER] = {0, 1, 1, 0};  // no groups yet, no runs
+    vkCmdUpdateBuffer(cmd, p.runs->buffer, 0, sizeof(header), header);
+    barrier(cmd);
+    dispatch(ctx, cmd, *p.classify_kernel, {p.zbuf, p.lbuf, p.color, p.aov, p.counters, p.runs},
+             ClassifyPush{uint(pixels), f.background.r, f.background.g, f.background.b},
+             (pixels + RUN_PIXELS * CLASSIFY_RUNS - 1) / (RUN_PIXELS * CLASSIFY_RUNS));
+    barrier(cmd);
+    stamp(cmd, 5);
+  });
+  for (const Prepared::Pass& pass : p.passes)
+    steps.push_back([&](VkCommandBuffer cmd) {
+      const ShadePush sp = shade_push(f, pass, row0, rows);
+      dispatch_indirect(ctx, cmd, *p.shade_kernel,
+                        {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
+                         p.runs, p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
+                        sp, *p.runs);
+      barrier(cmd);
+    });
+  steps.push_back([&](VkCommandBuffer cmd) { stamp(cmd, 6); });
+  if (p.passes.size() == 1) {
+    submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+      for (const Step& step : steps) step(cmd);
+    });
+  } else {
+    for (const Step& step : steps) submit_and_wait(ctx, step);
+  }
+  return stage_times(ctx, p.queries, {"clear", "raster", "lines", "corners", "classify", "shade"});
+}
+
+// The tile path: shadow maps and lit corners as run_band makes them, then the
+// tiles no triangle touches (the background) and the others (tiles.comp).
+std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
+  Context& ctx = gpu_.context();
+  const Frame& f = p.f;
+  const Prepared::Pass& pass = p.passes[0];
+  const ShadePush sp = shade_push(f, pass, 0, f.height);
+  auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
+    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
+  };
+  auto tiles = [&](VkCommandBuffer cmd, const Kernel& k, uint32_t first, uint32_t count) {
+    if (count == 0) return;
+    dispatch(ctx, cmd, k,
+             {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
+              p.tile_entries, p.tile_tris, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels, pass.tris,
+              p.counters},
+             TilesPush{sp, first, count, 0, 0}, uint64_t(count) * TILE_WIDTH);
+  };
+  const uint32_t background_tiles = uint32_t(f.tiles.size()) - f.tiles_with_triangles;
+  submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
+    vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
+    stamp(cmd, 0);
+    vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
+    if (background_tiles != 0) {  // a fill is several times faster than a kernel's stores
+      vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+      vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
+    }
+    barrier(cmd);
+    stamp(cmd, 1);
+    record_shadow_maps(ctx, cmd, k_->raster, p);
+    barrier(cmd);
+    stamp(cmd, 2);
+    stamp(cmd, 3);
+    record_corners(ctx, cmd, p);
+    barrier(cmd);
+    stamp(cmd, 4);
+    if (p.aovs || p.write_color) tiles(cmd, *p.background_kernel, f.tiles_with_triangles, background_tiles);
+    stamp(cmd, 5);
+    tiles(cmd, *p.tiles_kernel, 0, f.tiles_with_triangles);
+    barrier(cmd);
+    stamp(cmd, 6);
+  });
+  return stage_times(ctx, p.queries, {"clear", "shadows", "lines", "corners", "background", "tiles"});
+}
+
+}  // namespace vks

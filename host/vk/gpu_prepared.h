@@ -1,0 +1,53 @@
+// GpuRenderer's insides, shared by gpu_renderer.cpp (preparing, running and
+// reading back a frame) and gpu_frame.cpp (recording a frame's commands).
+#pragma once
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "vk/buffer.h"
+#include "vk/gpu.h"
+#include "vk/kernel.h"
+
+namespace vks {
+
+struct GpuRenderer::Kernels {
+  Kernel raster, lines, hemicube;
+  std::map<std::pair<KernelId, std::vector<uint32_t>>, Kernel> specialized;  // made when a frame first needs them
+};
+
+// A frame's device buffers and timestamp queries: uploaded once, run any number of times.
+struct GpuRenderer::Prepared {
+  Context& ctx;
+  const Frame& f;
+  bool aovs, write_color, wire, any_corners;
+  bool tiled;  // the tile path (shaders/shared/tiles.h) instead of raster, classify and shade
+  uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
+  const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
+  const Kernel *tiles_kernel = nullptr, *background_kernel = nullptr;
+  uint64_t pixels;
+  // Bands of rows when the per-pixel buffers would exceed one binding (one
+  // band otherwise); the per-pixel buffers hold the largest band.
+  std::vector<std::pair<int, int>> bands;  // first row, rows
+  // Chunks of triangles when their buffers would exceed one binding (one
+  // pass over all of them otherwise), each with its jobs per band.
+  struct Pass {
+    BufferRange tris, shade, vertices, corners;
+    uint32_t count, id_begin, id_end, tri_base, vertex_base;
+    std::vector<std::pair<const Buffer*, uint32_t>> jobs;  // per band: the buffer, the job count
+  };
+  std::vector<Pass> passes;
+  FrameImages banded;  // with several bands, the images gathered band by band
+  BufferSet buffers;
+  Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
+      *counters, *runs, *tile_entries, *tile_tris, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
+  std::vector<Buffer*> shadow_tris, shadow_jobs;
+  static constexpr uint32_t kStamps = kStages + 1;
+  VkQueryPool queries = VK_NULL_HANDLE;
+  Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
+  ~Prepared() {
+    if (queries) vkDestroyQueryPool(ctx.device, queries, nullptr);
+  }
+};
+
+}  // namespace vks
