@@ -13,14 +13,17 @@ layout(binding = BASELINE_BINDING_MATERIALS) uniform usamplerBuffer material_tex
 layout(binding = BASELINE_BINDING_LIGHTS) uniform usamplerBuffer light_texels;
 layout(binding = BASELINE_BINDING_TRI_MATERIAL) uniform usamplerBuffer tri_material;
 #include "shared/shade_words.h"
-#define LIGHT_AT(i) light_at(light_texels, i)
 
 layout(push_constant) uniform Push { BaselinePush push; };
 BaselinePush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 LIGHT_GROUP_CONSTANTS(0)  // constant_id 0-3: kLightGroups, as shade.comp's
+#define FETCH_LIGHT(i) light_at(light_texels, i)
+LIGHT_CACHE(FETCH_LIGHT)  // as shade.comp reads them
+#define LIGHT_AT(i) light_cache[i]
 
 void main() {
   pc = push;
+  load_lights();
   Material m = material_at(material_texels, texelFetch(tri_material, gl_PrimitiveID).x);
   vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), world_position);
   // Vertices without normals (zero) use the face normal, as shade.comp does;

@@ -32,6 +32,7 @@ RasterTri raster_tri_at(uint i) {
 
 void main() {
   pc = push.shade;
+  load_lights();
   uint tile = LINEAR_INVOCATION / TILE_WIDTH;
   if (tile >= push.tile_count) return;
   uvec4 entry = texelFetch(tile_texels, int(push.tile_first + tile));

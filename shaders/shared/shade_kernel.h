@@ -1,8 +1,9 @@
 // GLSL only: what shade.comp and tiles.comp share: the bindings and
 // specialization constants of the shading pass and the shading of one pixel
 // once its visible triangle is known. A kernel declares, before including it,
-// its push constants as `pc` (a ShadePush, shade.h) and, after, how it finds
-// each pixel's triangle: shade.comp reads the z-buffer, tiles.comp computes it.
+// its push constants as `pc` (a ShadePush, shade.h), calls load_lights() at
+// the top of main() and then finds each pixel's triangle: shade.comp reads
+// the z-buffer, tiles.comp computes it.
 #ifndef VKSCAN_SHADE_KERNEL_H
 #define VKSCAN_SHADE_KERNEL_H
 
@@ -30,7 +31,9 @@ layout(constant_id = 7) const uint kPasses = 1u;  // of a group over the run lis
 #define TEXTURE_LEVEL_OFFSET(i, level) texture_level_offset_at(texture_texels, i, level)
 #define TEXEL_WORD(i) texelFetch(texel_words, int(i)).x
 #include "shared/texture_sample.h"
-#define LIGHT_AT(i) light_at(light_texels, i)
+#define FETCH_LIGHT(i) light_at(light_texels, i)
+LIGHT_CACHE(FETCH_LIGHT)
+#define LIGHT_AT(i) light_cache[i]
 
 #define FETCH_SHADOW(i) packUint2x32(texelFetch(shadow_texels, int(i)).xy)
 
