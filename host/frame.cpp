@@ -288,7 +288,6 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   for (size_t i = 0; i < f.tris.size(); ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, f.jobs);
   const double t_setup = ms_since(t4);
   auto t6 = Clock::now();
-  f.tiles.clear(), f.tile_tris.clear(), f.tiles_with_triangles = 0;
   if (!s.raster_only && f.segs.empty() && all_triangles_large(f)) tile_frame(f);
   if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());
   st.rasterized = f.tris.size();

@@ -1,6 +1,7 @@
 #include "tiles.h"
 
 #include <algorithm>
+#include <array>
 
 #include "parallel.h"
 #include "setup.h"

@@ -11,7 +11,7 @@ namespace {
 
 // The times between the frame's consecutive timestamps, one name each.
 std::vector<StageTime> stage_times(Context& ctx, VkQueryPool queries,
-                                          const std::array<const char*, GpuRenderer::kStages>& names) {
+                                   const std::array<const char*, GpuRenderer::kStages>& names) {
   uint64_t ticks[GpuRenderer::kStages + 1];
   VK_CHECK(vkGetQueryPoolResults(ctx.device, queries, 0, GpuRenderer::kStages + 1, sizeof(ticks), ticks,
                                  sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
@@ -19,6 +19,11 @@ std::vector<StageTime> stage_times(Context& ctx, VkQueryPool queries,
   std::vector<StageTime> times;
   for (uint32_t i = 0; i < GpuRenderer::kStages; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
   return times;
+}
+
+// Timestamp i of the frame, once the work recorded before it is done.
+void stamp(VkCommandBuffer cmd, VkQueryPool queries, uint32_t i) {
+  vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, i);
 }
 
 // Pass 1 of the shadows (seed 18.3): every shadow map's z-buffer.
@@ -35,10 +40,10 @@ void record_shadow_maps(Context& ctx, VkCommandBuffer cmd, const Kernel& raster,
 // The lit corners of every flat or Gouraud triangle, chunk by chunk.
 void record_corners(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p) {
   const Frame& f = p.f;
+  if (!f.needs_corners) return;
   for (const GpuRenderer::Prepared::Pass& pass : p.passes)
-    if (f.needs_corners)
-      dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
-               CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w}, pass.count);
+    dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
+             CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w}, pass.count);
 }
 
 ShadePush shade_push(const Frame& f, const GpuRenderer::Prepared::Pass& pass, int row0, int rows) {
@@ -66,12 +71,9 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   // work grows with the triangle count (a GPU watchdog's concern).
   using Step = std::function<void(VkCommandBuffer)>;
   std::vector<Step> steps;
-  auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
-    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
-  };
   steps.push_back([&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
-    stamp(cmd, 0);
+    stamp(cmd, p.queries, 0);
     vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
     vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
     vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
@@ -80,7 +82,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
       vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
     }
     barrier(cmd);
-    stamp(cmd, 1);
+    stamp(cmd, p.queries, 1);
     if (first) record_shadow_maps(ctx, cmd, k_->raster, p);
     barrier(cmd);
   });
@@ -92,14 +94,14 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
       barrier(cmd);
     });
   steps.push_back([&](VkCommandBuffer cmd) {
-    stamp(cmd, 2);
+    stamp(cmd, p.queries, 2);
     if (p.wire)
       dispatch(ctx, cmd, k_->lines, {p.segs, p.line_jobs, p.zbuf, p.tri_faces, p.edges, p.lbuf}, lp,
                f.line_jobs.size());
-    stamp(cmd, 3);
+    stamp(cmd, p.queries, 3);
     if (first) record_corners(ctx, cmd, p);
     barrier(cmd);
-    stamp(cmd, 4);
+    stamp(cmd, p.queries, 4);
   });
   steps.push_back([&](VkCommandBuffer cmd) {
     const uint32_t header[RUN_LIST_HEADER] = {0, 1, 1, 0};  // no groups yet, no runs
@@ -109,7 +111,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
              ClassifyPush{uint(pixels), f.background.r, f.background.g, f.background.b},
              (pixels + RUN_PIXELS * CLASSIFY_RUNS - 1) / (RUN_PIXELS * CLASSIFY_RUNS));
     barrier(cmd);
-    stamp(cmd, 5);
+    stamp(cmd, p.queries, 5);
   });
   for (const Prepared::Pass& pass : p.passes)
     steps.push_back([&](VkCommandBuffer cmd) {
@@ -120,7 +122,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
                         sp, *p.runs);
       barrier(cmd);
     });
-  steps.push_back([&](VkCommandBuffer cmd) { stamp(cmd, 6); });
+  steps.push_back([&](VkCommandBuffer cmd) { stamp(cmd, p.queries, 6); });
   if (p.passes.size() == 1) {
     submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
       for (const Step& step : steps) step(cmd);
@@ -138,9 +140,6 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
   const Frame& f = p.f;
   const Prepared::Pass& pass = p.passes[0];
   const ShadePush sp = shade_push(f, pass, 0, f.height);
-  auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
-    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, p.queries, i);
-  };
   auto tiles = [&](VkCommandBuffer cmd, const Kernel& k, uint32_t first, uint32_t count) {
     if (count == 0) return;
     dispatch(ctx, cmd, k,
@@ -152,7 +151,7 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
   const uint32_t background_tiles = uint32_t(f.tiles.size()) - f.tiles_with_triangles;
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
-    stamp(cmd, 0);
+    stamp(cmd, p.queries, 0);
     vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
     vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
     if (background_tiles != 0) {  // a fill is several times faster than a kernel's stores
@@ -160,19 +159,19 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
       vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
     }
     barrier(cmd);
-    stamp(cmd, 1);
+    stamp(cmd, p.queries, 1);
     record_shadow_maps(ctx, cmd, k_->raster, p);
     barrier(cmd);
-    stamp(cmd, 2);
-    stamp(cmd, 3);
+    stamp(cmd, p.queries, 2);
+    stamp(cmd, p.queries, 3);
     record_corners(ctx, cmd, p);
     barrier(cmd);
-    stamp(cmd, 4);
+    stamp(cmd, p.queries, 4);
     if (p.aovs || p.write_color) tiles(cmd, *p.background_kernel, f.tiles_with_triangles, background_tiles);
-    stamp(cmd, 5);
+    stamp(cmd, p.queries, 5);
     tiles(cmd, *p.tiles_kernel, 0, f.tiles_with_triangles);
     barrier(cmd);
-    stamp(cmd, 6);
+    stamp(cmd, p.queries, 6);
   });
   return stage_times(ctx, p.queries, {"clear", "shadows", "lines", "corners", "background", "tiles"});
 }

@@ -1,6 +1,4 @@
 #include <algorithm>
-#include <array>
-#include <functional>
 #include <map>
 #include <stdexcept>
 
@@ -73,8 +71,6 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
-  p->classify_kernel = &specialized(kClassify, {p->outputs, shade_passes_});
-  p->shade_kernel = &specialized(kShade, shade_constants(f, lights.groups, p->outputs, shade_passes_));
   p->corners_kernel = &specialized(kLightCorners, light_group_constants(lights.groups));  // as shade.comp's
   BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.binding_limit());
@@ -87,13 +83,17 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const std::vector<Chunk> chunks = split_into_chunks(f, limit);
   const bool windowed = !chunks.empty();
   // The tile path takes a frame of large triangles in one band and one chunk.
+  // Only the kernels the frame's path dispatches are made (lavapipe compiles each).
   p->tiled = tile_path_ && !f.tiles.empty() && p->bands.size() == 1 && !windowed;
+  std::vector<uint32_t> constants = shade_constants(f, lights.groups, p->outputs, shade_passes_);
   if (p->tiled) {
-    std::vector<uint32_t> constants = shade_constants(f, lights.groups, p->outputs, shade_passes_);
     constants.push_back(0);
     p->tiles_kernel = &specialized(kTiles, constants);
-    constants.back() = 1;  // kBackground
-    p->background_kernel = &specialized(kTiles, constants);
+    constants.back() = 1;  // kBackground: only for the color and AOVs of the tiles without triangles
+    if (aovs || color) p->background_kernel = &specialized(kTiles, constants);
+  } else {
+    p->classify_kernel = &specialized(kClassify, {p->outputs, shade_passes_});
+    p->shade_kernel = &specialized(kShade, constants);
   }
   const uint64_t px = uint64_t(f.width) * uint64_t(rows);
   p->tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles", windowed);
