@@ -2,6 +2,7 @@
 // either backend. MC -> WC -> clip space, per-object box culling, back-face
 // culling by the seed's NPC test, homogeneous clipping, snapping and setup.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -83,6 +84,7 @@ struct FrameStats {
   uint64_t tiles = 0;             // the tile path's tiles (0: the raster path)
   uint64_t tiles_shaded = 0;      // of them, those a triangle may cover
   uint64_t tile_entries = 0;      // triangles listed, summed over the tiles
+  uint64_t tiles_preloaded = 0;   // tiles listing 1 to TILE_PRELOAD_MAX triangles
   uint64_t edges = 0;             // edges drawn (wireframe)
   uint64_t line_segments = 0;     // after clipping
   std::vector<StageTime> host;    // host stage times
@@ -96,9 +98,11 @@ struct Frame {
   std::vector<RasterTri> tris;     // after setup, possibly several per original triangle
   std::vector<RasterJob> jobs;     // bands of rows of `tris`
   // The tile path (shaders/shared/tiles.h), where every triangle is large and
-  // no line is drawn (else empty): every tile of the image, the first
-  // tiles_with_triangles with triangles listed in tile_tris (indices into `tris`).
+  // no line is drawn (else empty): every tile of the image, grouped by the
+  // number of triangles listed (host/tiles.h), those in tile_tris (indices
+  // into `tris`); tiles_in_group[g] counts group g's tiles.
   std::vector<TileEntry> tiles;
+  std::array<uint32_t, TILE_GROUPS> tiles_in_group{};
   uint32_t tiles_with_triangles = 0;
   std::vector<uint32_t> tile_tris;
   std::vector<Vertex> vertices;    // WC, of every object not culled by its box

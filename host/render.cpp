@@ -42,6 +42,7 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
     j["tiles"] = st.tiles;
     j["tiles_shaded"] = st.tiles_shaded;
     j["tile_entries"] = st.tile_entries;
+    j["tiles_preloaded"] = st.tiles_preloaded;
     j["edges"] = st.edges;
     j["line_segments"] = st.line_segments;
     j["pixels_covered"] = im.covered;
@@ -61,8 +62,9 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
   std::printf("rasterized        %llu (%llu jobs)\n", (unsigned long long)st.rasterized,
               (unsigned long long)st.jobs);
   if (st.tiles != 0)
-    std::printf("tile path         %llu of %llu tiles shaded (%llu triangles listed)\n",
-                (unsigned long long)st.tiles_shaded, (unsigned long long)st.tiles, (unsigned long long)st.tile_entries);
+    std::printf("tile path         %llu of %llu tiles shaded (%llu triangles listed, %llu tiles list at most %u)\n",
+                (unsigned long long)st.tiles_shaded, (unsigned long long)st.tiles, (unsigned long long)st.tile_entries,
+                (unsigned long long)st.tiles_preloaded, TILE_PRELOAD_MAX);
   if (fs.wireframe != Wireframe::off)
     std::printf("edges drawn       %llu (%llu segments after clipping)\n", (unsigned long long)st.edges,
                 (unsigned long long)st.line_segments);

@@ -26,7 +26,7 @@ void tile_frame(Frame& f) {
   struct Row {
     std::vector<uint32_t> count;  // per tile
     std::vector<uint32_t> tris;   // the tiles' lists, one after the other
-    uint32_t shaded = 0;          // tiles with a triangle
+    std::array<uint32_t, TILE_GROUPS> in_group{};  // tiles per group (tile_group)
   };
   std::vector<Row> rows(static_cast<size_t>(tiles_y));
   parallel_for(size_t(tiles_y), [&](size_t ty) {
@@ -52,33 +52,42 @@ void tile_frame(Frame& f) {
       sum += int(row.count[size_t(tx)]);
       row.count[size_t(tx)] = uint32_t(sum);
       at[size_t(tx) + 1] = at[size_t(tx)] + uint32_t(sum);
-      row.shaded += sum != 0;
+      ++row.in_group[tile_group(uint(sum))];
     }
     row.tris.resize(at[size_t(tiles_x)]);
     for (const auto& [i, first, last] : ranges)
       for (uint32_t tx = first; tx <= last; ++tx) row.tris[at[tx]++] = i;
   }, 16);
-  // The rows' tiles in place: those with triangles first, then the others.
-  std::vector<uint32_t> shaded_before(rows.size() + 1, 0), tris_before(rows.size() + 1, 0);
+  // The rows' tiles in place, group by group; each row's tiles of a group
+  // after the rows above it.
+  std::vector<std::array<uint32_t, TILE_GROUPS>> before(rows.size() + 1);  // per row, per group
+  std::vector<uint32_t> tris_before(rows.size() + 1, 0);
   for (size_t ty = 0; ty < rows.size(); ++ty) {
-    shaded_before[ty + 1] = shaded_before[ty] + rows[ty].shaded;
+    for (uint g = 0; g < TILE_GROUPS; ++g) before[ty + 1][g] = before[ty][g] + rows[ty].in_group[g];
     tris_before[ty + 1] = tris_before[ty] + uint32_t(rows[ty].tris.size());
   }
-  f.tiles_with_triangles = shaded_before.back();
+  f.tiles_in_group = before.back();
+  f.tiles_with_triangles = uint32_t(size_t(tiles_x) * size_t(tiles_y)) - f.tiles_in_group[0];
   f.tiles.resize(size_t(tiles_x) * size_t(tiles_y));
   f.tile_tris.resize(tris_before.back());
   parallel_for(rows.size(), [&](size_t ty) {
     const Row& row = rows[ty];
     std::copy(row.tris.begin(), row.tris.end(), f.tile_tris.begin() + tris_before[ty]);
-    size_t shaded = shaded_before[ty], empty = f.tiles_with_triangles + ty * size_t(tiles_x) - shaded_before[ty];
+    std::array<uint32_t, TILE_GROUPS> at;
+    for (uint g = 0; g < TILE_GROUPS; ++g) at[g] = first_tile_of_group(f, g) + before[ty][g];
     uint32_t first = tris_before[ty];
     for (int tx = 0; tx < tiles_x; ++tx) {
       const uint32_t n = row.count[size_t(tx)];
-      const TileEntry e{uint(tx) * TILE_WIDTH, uint(ty) * TILE_ROWS, first, first + n};
-      f.tiles[n != 0 ? shaded++ : empty++] = e;
+      f.tiles[at[tile_group(n)]++] = TileEntry{uint(tx) * TILE_WIDTH, uint(ty) * TILE_ROWS, first, first + n};
       first += n;
     }
   }, 16);
+}
+
+uint32_t first_tile_of_group(const Frame& f, uint g) {
+  uint32_t first = 0;
+  for (uint h = 1; h < (g == 0 ? TILE_GROUPS : g); ++h) first += f.tiles_in_group[h];
+  return first;
 }
 
 }  // namespace vks

@@ -9,9 +9,14 @@ namespace vks {
 // there is no line to draw; tile_frame's caller checks that).
 bool all_triangles_large(const Frame& f);
 
-// Fills f.tiles and f.tile_tris: the tiles some triangle may cover first
-// (f.tiles_with_triangles of them, in row-major order, each listing its
-// triangles in raster-record order), then the others (empty lists).
+// Fills f.tiles, f.tiles_in_group and f.tile_tris: the tiles some triangle
+// may cover first (f.tiles_with_triangles of them, each listing its triangles
+// in raster-record order), group by group (tile_group: those that list one
+// triangle, then two, ..., then several), then the others (empty lists); each
+// group in row-major order.
 void tile_frame(Frame& f);
+
+// Where group g's tiles begin in f.tiles.
+uint32_t first_tile_of_group(const Frame& f, uint g);
 
 }  // namespace vks

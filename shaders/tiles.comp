@@ -4,8 +4,11 @@
 // tile lists, the exact edge functions (raster.h's fill rule) are stepped down
 // the column and the nearest fragment kept as the z-buffer would keep it;
 // then each pixel is shaded as shade.comp shades it (shared/shade_kernel.h).
-// kBackground: the tiles no triangle touches, where only the linear color and
-// the AOVs are written (the host fills the z-buffer and the image).
+// A dispatch takes one group of tiles (kListed, tiles.h): where a tile lists
+// at most TILE_PRELOAD_MAX triangles, their shading inputs are loaded once
+// for the column and each pixel picks its triangle's; where it lists more,
+// each pixel loads its own; where none, only the linear color and the AOVs
+// are written (the host fills the z-buffer and the image).
 #extension GL_GOOGLE_include_directive : require
 #include "shared/tiles.h"
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -20,7 +23,8 @@ layout(std430, binding = TILES_BINDING_COUNTERS) buffer Counters { uint covered;
 layout(push_constant) uniform Push { TilesPush push; };
 ShadePush pc;  // = push.shade, read at the top of main() (bridge.h: PUSH_ONCE)
 #include "shared/shade_kernel.h"
-layout(constant_id = 8) const bool kBackground = false;
+layout(constant_id = 8) const uint kListed = TILE_LISTED_SEVERAL;
+const bool kPreloaded = kListed != 0u && kListed <= TILE_PRELOAD_MAX;
 
 RasterTri raster_tri_at(uint i) {
   uvec2 a = texelFetch(raster_tri_texels, int(5u * i)).xy, b = texelFetch(raster_tri_texels, int(5u * i + 1u)).xy;
@@ -39,8 +43,12 @@ void main() {
   int x = int(entry.x + gl_LocalInvocationID.x % TILE_WIDTH), y0 = int(entry.y);
   uint64_t key[TILE_ROWS];
   for (uint r = 0u; r < TILE_ROWS; ++r) key[r] = uint64_t(0);
-  for (uint k = entry.z; !kBackground && k < entry.w; ++k) {
-    RasterTri t = raster_tri_at(texelFetch(tile_tri_texels, int(k)).x);
+  uint ids[TILE_PRELOAD_MAX];  // kPreloaded: the listed triangles' ids
+  // A constant count for the preloaded groups: the loop is unrolled.
+  uint listed = kPreloaded || kListed == 0u ? kListed : entry.w - entry.z;
+  for (uint k = 0u; k < listed; ++k) {
+    RasterTri t = raster_tri_at(texelFetch(tile_tri_texels, int(entry.z + k)).x);
+    if (kPreloaded) ids[k] = t.id;
     int64_t e0 = edge_at(t.x0, t.y0, t.x1, t.y1, x, y0), e1 = edge_at(t.x1, t.y1, t.x2, t.y2, x, y0),
             e2 = edge_at(t.x2, t.y2, t.x0, t.y0, x, y0);
     int64_t s0 = (int64_t(t.x1) - int64_t(t.x0)) * SUBPIXEL_ONE, s1 = (int64_t(t.x2) - int64_t(t.x1)) * SUBPIXEL_ONE,
@@ -50,6 +58,9 @@ void main() {
       e0 += s0, e1 += s1, e2 += s2;
     }
   }
+  ShadeInputs inputs[TILE_PRELOAD_MAX];
+  for (uint j = 0u; j < TILE_PRELOAD_MAX; ++j)
+    if (kPreloaded && j < kListed) inputs[j] = shade_inputs(ids[j]);
   uint covered_here = 0u;
   for (uint r = 0u; r < TILE_ROWS; ++r) {
     uint y = uint(y0) + r;
@@ -60,9 +71,16 @@ void main() {
     uint p = y * pc.width + uint(x);
     AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
-    if (!kBackground) {  // else the host fills the z-buffer and the image
+    if (kListed != 0u) {  // else the host fills the z-buffer and the image
       zbuf[p] = key[r];
-      c = shade_visible(uint(x), y, id, 0u, aov);
+      if (!kPreloaded) {
+        c = shade_visible(uint(x), y, id, 0u, aov);
+      } else if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) {
+        ShadeInputs s = inputs[0];
+        for (uint j = 1u; j < TILE_PRELOAD_MAX; ++j)
+          if (j < kListed && id == ids[j]) s = inputs[j];
+        c = shade_surface(uint(x), y, s, aov);
+      }
       image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));
     }
     if ((kOutputs & SHADE_WRITE_COLOR) != 0u) color[p] = vec4(c, 1.0);

@@ -72,10 +72,12 @@ TEST(Span, EqualsPerPixelEdgeTest) {
 }
 
 // The tile path's per-pixel test (tiles.h) against the same independent test,
-// and the tiles' lists: a pixel a triangle covers lies in a tile that lists it.
+// and the tiles' lists: a pixel a triangle covers lies in a tile that lists it;
+// every tile is there once, its group's (tile_group) where the frame says.
 TEST(Span, TilePathCoverageAndListsMissNothing) {
   std::mt19937 rng(11);
   int checked = 0;
+  std::array<uint32_t, TILE_GROUPS> groups_seen{};
   for (int scale : {40, 300, 2000, 12000}) {
     Frame f;
     f.width = 43, f.height = 37;  // partial tiles at the right and bottom
@@ -83,11 +85,22 @@ TEST(Span, TilePathCoverageAndListsMissNothing) {
     tile_frame(f);
     ASSERT_EQ(f.tiles.size(), size_t((43 + 7) / 8) * ((37 + 7) / 8)) << "every tile once";
     std::vector<std::vector<uint32_t>> listed(f.tiles.size());
+    std::vector<int> seen(f.tiles.size(), 0);
+    std::array<uint32_t, TILE_GROUPS> in_group{};
     for (size_t k = 0; k < f.tiles.size(); ++k) {
       const TileEntry& e = f.tiles[k];
+      const uint g = tile_group(e.end - e.first);
       EXPECT_EQ(e.first == e.end, k >= f.tiles_with_triangles) << "the tiles with triangles come first";
-      listed[(e.y0 / TILE_ROWS) * 6 + e.x0 / TILE_WIDTH].assign(f.tile_tris.begin() + e.first, f.tile_tris.begin() + e.end);
+      EXPECT_GE(k, first_tile_of_group(f, g)) << "tile " << k << " of group " << g;
+      EXPECT_LT(k, first_tile_of_group(f, g) + f.tiles_in_group[g]) << "tile " << k << " of group " << g;
+      ++in_group[g];
+      const size_t at = (e.y0 / TILE_ROWS) * 6 + e.x0 / TILE_WIDTH;
+      ++seen[at];
+      listed[at].assign(f.tile_tris.begin() + e.first, f.tile_tris.begin() + e.end);
     }
+    EXPECT_EQ(in_group, f.tiles_in_group);
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), ptrdiff_t(seen.size())) << "every tile once";
+    for (uint g = 0; g < TILE_GROUPS; ++g) groups_seen[g] += f.tiles_in_group[g];
     for (uint32_t i = 0; i < f.tris.size(); ++i)
       for (int y = 0; y < f.height; ++y)
         for (int x = 0; x < f.width; ++x) {
@@ -100,6 +113,7 @@ TEST(Span, TilePathCoverageAndListsMissNothing) {
         }
   }
   EXPECT_GT(checked, 10000);
+  for (uint g = 0; g < TILE_GROUPS; ++g) EXPECT_GT(groups_seen[g], 0u) << "no tile of group " << g;
 }
 
 // The division behind every span end, against exact integer division: random

@@ -3,6 +3,7 @@
 // pixel, so every output must agree bit for bit; and which frames take it.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <filesystem>
 
@@ -18,6 +19,7 @@ class TilePath : public test::GpuTest {
   // Renders f both ways (with AOVs, and the image alone) and compares.
   void expect_same_as_raster_path(const Frame& f) {
     ASSERT_FALSE(f.tiles.empty()) << "the frame must take the tile path";
+    for (uint g = 0; g < TILE_GROUPS; ++g) tiles_in_group[g] += f.tiles_in_group[g];
     GpuRenderer tiled(*gpu), raster(*gpu);
     raster.set_tile_path(false);
     FrameImages t = tiled.render(f, true), r = raster.render(f, true), c = render_cpu(f);
@@ -43,6 +45,11 @@ class TilePath : public test::GpuTest {
     EXPECT_TRUE(alone.rgba8 == t.rgba8);
     EXPECT_TRUE(alone.zbuf == t.zbuf);
   }
+  // Every group of tiles (tiles.h: tile_group), and so each of its kernels, was seen.
+  void expect_every_group() {
+    for (uint g = 0; g < TILE_GROUPS; ++g) EXPECT_GT(tiles_in_group[g], 0u) << "no tile of group " << g;
+  }
+  std::array<uint64_t, TILE_GROUPS> tiles_in_group{};
 };
 
 TEST_F(TilePath, SameAsRasterPathOnLargeTriangles) {
@@ -67,6 +74,7 @@ TEST_F(TilePath, SameAsRasterPathOnLargeTriangles) {
   par.camera.window = {3, 2};
   SCOPED_TRACE("parallel");
   expect_same_as_raster_path(build_frame({test::grid(2, 1.0f)}, par));
+  expect_every_group();
 }
 
 // The scene files whose triangles are all large (the Cornell box; textures,
@@ -101,6 +109,7 @@ TEST_F(TilePath, SameAsRasterPathOnTheSceneFiles) {
   EXPECT_GE(tiled, 9) << "frames that took the tile path";
   EXPECT_GE(maps, 3) << "with texture, bump or procedural maps";
   EXPECT_GE(shadows, 3) << "with shadow maps";
+  expect_every_group();
 }
 
 TEST(TileChoice, SmallTrianglesOrLinesTakeTheRasterPath) {

@@ -79,7 +79,7 @@ class GpuRenderer {
   // Whether frames of large triangles take the tile path (shaders/shared/tiles.h;
   // on by default); tests turn it off to compare it with the raster path.
   void set_tile_path(bool on) { tile_path_ = on; }
-  static constexpr uint32_t kStages = 6;  // timed per frame (FrameImages::times)
+  static constexpr uint32_t kMaxStages = 7;  // timed per frame (FrameImages::times)
 
   // A hemicube's form-factor row: the five item-buffer frames rasterized, each
   // cell's fixed-point delta form factor (`weights`: top N x N, then a side

@@ -1,23 +1,25 @@
 // Recording a prepared frame's commands: the raster path band by band
 // (run_band) and the tile path (run_tiles), each stage between timestamps.
-#include <array>
 #include <functional>
+#include <stdexcept>
 
 #include "vk/check.h"
 #include "vk/gpu_prepared.h"
+#include "tiles.h"
 
 namespace vks {
 namespace {
 
 // The times between the frame's consecutive timestamps, one name each.
-std::vector<StageTime> stage_times(Context& ctx, VkQueryPool queries,
-                                   const std::array<const char*, GpuRenderer::kStages>& names) {
-  uint64_t ticks[GpuRenderer::kStages + 1];
-  VK_CHECK(vkGetQueryPoolResults(ctx.device, queries, 0, GpuRenderer::kStages + 1, sizeof(ticks), ticks,
-                                 sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+std::vector<StageTime> stage_times(Context& ctx, VkQueryPool queries, const std::vector<const char*>& names) {
+  uint64_t ticks[GpuRenderer::kMaxStages + 1];
+  const uint32_t stamps = uint32_t(names.size()) + 1;
+  if (stamps > GpuRenderer::kMaxStages + 1) throw std::logic_error("stage_times: more stages than timestamps");
+  VK_CHECK(vkGetQueryPoolResults(ctx.device, queries, 0, stamps, sizeof(ticks), ticks, sizeof(uint64_t),
+                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
   const double ms = ctx.props.limits.timestampPeriod * 1e-6;
   std::vector<StageTime> times;
-  for (uint32_t i = 0; i < GpuRenderer::kStages; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
+  for (uint32_t i = 0; i + 1 < stamps; ++i) times.push_back({names[i], double(ticks[i + 1] - ticks[i]) * ms});
   return times;
 }
 
@@ -134,27 +136,28 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
 }
 
 // The tile path: shadow maps and lit corners as run_band makes them, then the
-// tiles no triangle touches (the background) and the others (tiles.comp).
+// tiles no triangle touches (the background), those one triangle touches and
+// those several do (tiles.comp, TILE_KIND_*).
 std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
   Context& ctx = gpu_.context();
   const Frame& f = p.f;
   const Prepared::Pass& pass = p.passes[0];
   const ShadePush sp = shade_push(f, pass, 0, f.height);
-  auto tiles = [&](VkCommandBuffer cmd, const Kernel& k, uint32_t first, uint32_t count) {
-    if (count == 0) return;
-    dispatch(ctx, cmd, k,
+  auto tiles = [&](VkCommandBuffer cmd, uint g) {  // group g's tiles
+    const uint32_t count = f.tiles_in_group[g];
+    if (!p.tile_kernels[g] || count == 0) return;
+    dispatch(ctx, cmd, *p.tile_kernels[g],
              {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
               p.tile_entries, p.tile_tris, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels, pass.tris,
               p.counters},
-             TilesPush{sp, first, count, 0, 0}, uint64_t(count) * TILE_WIDTH);
+             TilesPush{sp, first_tile_of_group(f, g), count, 0, 0}, uint64_t(count) * TILE_WIDTH);
   };
-  const uint32_t background_tiles = uint32_t(f.tiles.size()) - f.tiles_with_triangles;
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
     stamp(cmd, p.queries, 0);
     vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
     vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
-    if (background_tiles != 0) {  // a fill is several times faster than a kernel's stores
+    if (f.tiles_in_group[0] != 0) {  // a fill is several times faster than a kernel's stores
       vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
       vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
     }
@@ -163,17 +166,16 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
     record_shadow_maps(ctx, cmd, k_->raster, p);
     barrier(cmd);
     stamp(cmd, p.queries, 2);
+    record_corners(ctx, cmd, p);  // no lines on this path
+    barrier(cmd);
     stamp(cmd, p.queries, 3);
-    record_corners(ctx, cmd, p);
-    barrier(cmd);
-    stamp(cmd, p.queries, 4);
-    if (p.aovs || p.write_color) tiles(cmd, *p.background_kernel, f.tiles_with_triangles, background_tiles);
-    stamp(cmd, p.queries, 5);
-    tiles(cmd, *p.tiles_kernel, 0, f.tiles_with_triangles);
-    barrier(cmd);
-    stamp(cmd, p.queries, 6);
+    for (uint g = 0; g < TILE_GROUPS; ++g) {  // TILE_GROUPS + 3 stages
+      tiles(cmd, g);
+      stamp(cmd, p.queries, 4 + g);
+    }
   });
-  return stage_times(ctx, p.queries, {"clear", "shadows", "lines", "corners", "background", "tiles"});
+  static_assert(TILE_GROUPS == 4, "one stage name per group");
+  return stage_times(ctx, p.queries, {"clear", "shadows", "corners", "background", "tiles 1", "tiles 2", "tiles 3+"});
 }
 
 }  // namespace vks

@@ -24,7 +24,8 @@ struct GpuRenderer::Prepared {
   bool tiled;  // the tile path (shaders/shared/tiles.h) instead of raster, classify and shade
   uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
   const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
-  const Kernel *tiles_kernel = nullptr, *background_kernel = nullptr;
+  // The tile path's kernel per group of tiles (tiles.h: tile_group), those the frame has.
+  std::array<const Kernel*, TILE_GROUPS> tile_kernels{};
   uint64_t pixels;
   // Bands of rows when the per-pixel buffers would exceed one binding (one
   // band otherwise); the per-pixel buffers hold the largest band.
@@ -42,7 +43,7 @@ struct GpuRenderer::Prepared {
   Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
       *counters, *runs, *tile_entries, *tile_tris, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
   std::vector<Buffer*> shadow_tris, shadow_jobs;
-  static constexpr uint32_t kStamps = kStages + 1;
+  static constexpr uint32_t kStamps = kMaxStages + 1;
   VkQueryPool queries = VK_NULL_HANDLE;
   Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
   ~Prepared() {

@@ -88,9 +88,10 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   std::vector<uint32_t> constants = shade_constants(f, lights.groups, p->outputs, shade_passes_);
   if (p->tiled) {
     constants.push_back(0);
-    p->tiles_kernel = &specialized(kTiles, constants);
-    constants.back() = 1;  // kBackground: only for the color and AOVs of the tiles without triangles
-    if (aovs || color) p->background_kernel = &specialized(kTiles, constants);
+    for (uint g = 0; g < TILE_GROUPS; ++g) {
+      constants.back() = g;  // kListed; group 0 only for the color and AOVs of the tiles without triangles
+      if (f.tiles_in_group[g] != 0 && (g != 0 || aovs || color)) p->tile_kernels[g] = &specialized(kTiles, constants);
+    }
   } else {
     p->classify_kernel = &specialized(kClassify, {p->outputs, shade_passes_});
     p->shade_kernel = &specialized(kShade, constants);

@@ -47,41 +47,63 @@ float light_visibility(Light l, vec3 p, vec3 n) {
   return v;
 }
 
-// The linear color of pixel (x, y) of the band (y counts the band's rows)
-// showing triangle `id` (0: the background) and line buffer entry `line`, and
-// its normal and albedo AOVs; the kernel stores them.
+// What shading a pixel of triangle `id` (> 0) reads of it: its record, its
+// material, its three vertices and (where the frame has flat or Gouraud
+// triangles) its lit corners. The tile path loads them once per tile where a
+// tile shows one triangle; unused fields cost nothing (their fetches are dead).
+struct ShadeInputs {
+  TriShade t;
+  Material m;
+  Vertex v0, v1, v2;
+  Corners corners;
+};
+ShadeInputs shade_inputs(uint id) {
+  ShadeInputs s;
+  s.t = tri_shade_at(tri_texels, id - 1u - pc.tri_base);
+  s.m = material_at(material_texels, s.t.material);
+  s.v0 = vertex_at(vertex_texels, s.t.v0 - pc.vertex_base);
+  s.v1 = vertex_at(vertex_texels, s.t.v1 - pc.vertex_base);
+  s.v2 = vertex_at(vertex_texels, s.t.v2 - pc.vertex_base);
+  if ((kFeatures & SHADE_FEATURE_CORNERS) != 0u) s.corners = corners_at(corner_texels, id - 1u - pc.tri_base);
+  return s;
+}
+
+// The linear color of pixel (x, y) of the band (y counts the band's rows) of
+// the triangle whose inputs are `s`, and its normal and albedo AOVs.
+vec3 shade_surface(uint x, uint y, ShadeInputs s, out AovTexel aov) {
+  vec3 c;
+  vec2 ndc = pixel_ndc(int(x), int(pc.row0 + y), pc.width, pc.height);
+  vec3 w = perspective_barycentrics(s.t, ndc);
+  Material m = s.m;
+  SurfacePoint sp = surface_point(s.v0, s.v1, s.v2, w);
+  if ((kFeatures & SHADE_FEATURE_MAPS) != 0u && has_maps(m)) {
+    vec3 dw_dx, dw_dy;
+    barycentric_steps(s.t, ndc, pc.width, pc.height, dw_dx, dw_dy);
+    apply_maps(m, sp.n, s.v0, s.v1, s.v2, w, dw_dx, dw_dy);
+  }
+  vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), sp.p);
+  vec3 nf = facing_normal(m, sp.n, a);
+  // Folded by the constants where the frame has one kind of shading only.
+  const bool phong_only = (kFeatures & SHADE_FEATURE_CORNERS) == 0u;
+  if ((kFeatures & SHADE_FEATURE_PHONG) != 0u && (phong_only || s.t.shading == SHADING_PHONG)) {
+    if ((kFeatures & SHADE_FEATURE_SHADOWS) != 0u) {
+      SUM_LIGHTS_VIS(c, LIGHT_AT, kLightGroups, m, sp.p, nf, a, light_visibility);
+    } else {
+      SUM_LIGHTS(c, LIGHT_AT, kLightGroups, m, sp.p, nf, a);
+    }
+  } else {
+    c = corner_shading(s.t.shading, s.corners, w) * corner_modulation(m);
+  }
+  aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
+  return c;
+}
+
+// The linear color of pixel (x, y) of the band showing triangle `id` (0: the
+// background) and line buffer entry `line`, and its AOVs; the kernel stores them.
 vec3 shade_visible(uint x, uint y, uint id, uint line, out AovTexel aov) {
   vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
   aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-  if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) {
-    TriShade t = tri_shade_at(tri_texels, id - 1u - pc.tri_base);
-    vec2 ndc = pixel_ndc(int(x), int(pc.row0 + y), pc.width, pc.height);
-    vec3 w = perspective_barycentrics(t, ndc);
-    Material m = material_at(material_texels, t.material);
-    Vertex v0 = vertex_at(vertex_texels, t.v0 - pc.vertex_base);
-    Vertex v1 = vertex_at(vertex_texels, t.v1 - pc.vertex_base);
-    Vertex v2 = vertex_at(vertex_texels, t.v2 - pc.vertex_base);
-    SurfacePoint s = surface_point(v0, v1, v2, w);
-    if ((kFeatures & SHADE_FEATURE_MAPS) != 0u && has_maps(m)) {
-      vec3 dw_dx, dw_dy;
-      barycentric_steps(t, ndc, pc.width, pc.height, dw_dx, dw_dy);
-      apply_maps(m, s.n, v0, v1, v2, w, dw_dx, dw_dy);
-    }
-    vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), s.p);
-    vec3 nf = facing_normal(m, s.n, a);
-    // Folded by the constants where the frame has one kind of shading only.
-    const bool phong_only = (kFeatures & SHADE_FEATURE_CORNERS) == 0u;
-    if ((kFeatures & SHADE_FEATURE_PHONG) != 0u && (phong_only || t.shading == SHADING_PHONG)) {
-      if ((kFeatures & SHADE_FEATURE_SHADOWS) != 0u) {
-        SUM_LIGHTS_VIS(c, LIGHT_AT, kLightGroups, m, s.p, nf, a, light_visibility);
-      } else {
-        SUM_LIGHTS(c, LIGHT_AT, kLightGroups, m, s.p, nf, a);
-      }
-    } else {
-      c = corner_shading(t.shading, corners_at(corner_texels, id - 1u - pc.tri_base), w) * corner_modulation(m);
-    }
-    aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
-  }
+  if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) c = shade_surface(x, y, shade_inputs(id), aov);
   if (line != 0u)
     c = line == LINE_EDGE ? vec3(pc.line_r, pc.line_g, pc.line_b) : albedo(material_at(material_texels, line - LINE_MATERIAL));
   return c;

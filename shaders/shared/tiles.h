@@ -19,6 +19,18 @@
 // its own pixels.
 #define TILE_LARGE_PIXELS 1024
 
+// The tiles are grouped by the number of triangles they list (tiles.comp's
+// constant_id 8, kListed, says which group a dispatch takes): 1 to
+// TILE_PRELOAD_MAX, whose shading inputs an invocation loads once for its
+// column (a pixel picks its triangle's by id) instead of once per pixel;
+// TILE_LISTED_SEVERAL, more than that; 0, none (the background, where only
+// the linear color and the AOVs are written). The 4K Cornell box lists one
+// triangle in 77% of its tiles with triangles and two in 21%.
+#define TILE_PRELOAD_MAX 2u
+#define TILE_LISTED_SEVERAL (TILE_PRELOAD_MAX + 1u)
+#define TILE_GROUPS (TILE_LISTED_SEVERAL + 1u)
+SHARED_FN uint tile_group(uint listed) { return min(listed, TILE_LISTED_SEVERAL); }
+
 #define TILES_BINDING_ZBUF SHADE_BINDING_ZBUF
 #define TILES_BINDING_ENTRIES SHADE_BINDING_RUNS
 #define TILES_BINDING_TILE_TRIS SHADE_BINDING_LBUF
