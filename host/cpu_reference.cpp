@@ -96,7 +96,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
 
   auto t2 = Clock::now();
   std::vector<Corners> corners;
-  const GroupedLights lights = group_lights(f.lights);
+  const GroupedLights lights = group_lights(f.lights, f.highlights);
   if (has_corners(f)) corners = light_corners(f, lights);
   double t_corners = ms_since(t2);
 

@@ -90,7 +90,7 @@ std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint
   for (const ShadowMap& m : f.shadow_maps)
     if (m.pcf != pcf) throw std::logic_error("shadow maps of one frame with different pcf radii");
   std::vector<uint32_t> constants{features, outputs};
-  for (uint32_t end : light_group_constants(g)) constants.push_back(end);
+  for (uint32_t c : light_group_constants(g)) constants.push_back(c);
   constants.push_back(pcf);
   constants.push_back(passes);
   return constants;
@@ -221,6 +221,9 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
                                          given ? std::nullopt : std::optional<Shading>(shading));
         f.tri_faces[base + k] = first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]);
       });
+      auto highlight = [&](uint m) { return f.materials[m].ks != 0.0f; };
+      f.highlights |= !given && (mesh.tri_materials.empty() ? highlight(mesh.material)
+                                 : std::any_of(mesh.tri_materials.begin(), mesh.tri_materials.end(), highlight));
     }
     const bool cull = s.cull == Cull::back && mesh.cull;
     if (s.wireframe != Wireframe::off)

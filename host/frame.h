@@ -110,6 +110,7 @@ struct Frame {
   std::vector<Material> materials;
   std::vector<Light> lights;
   bool needs_corners = false;      // some triangle is shaded flat or Gouraud
+  bool highlights = false;         // some lit triangle's material has ks != 0 (lighting.h: lit_term)
   // Corner colors given by the host (SHADING_GIVEN: radiosity), else empty.
   std::vector<Corners> given_corners;
   float exposure = 1.0f;
@@ -163,7 +164,7 @@ inline bool has_corners(const Frame& f) { return f.needs_corners || !f.given_cor
 
 // shade.comp's specialization constants in constant_id order: what the frame
 // needs of it (SHADE_FEATURE_*), what it writes (SHADE_WRITE_*, SHADE_SHOW_*),
-// the ends of the light groups (group_lights), the shadow filter's radius and
+// the light groups (group_lights: their ends, whether any highlight), the shadow filter's radius and
 // the passes of a group over the run list (shade.h).
 std::vector<uint32_t> shade_constants(const Frame& frame, const LightGroups& lights, uint outputs, uint passes);
 

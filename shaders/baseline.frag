@@ -16,7 +16,7 @@ layout(binding = BASELINE_BINDING_TRI_MATERIAL) uniform usamplerBuffer tri_mater
 
 layout(push_constant) uniform Push { BaselinePush push; };
 BaselinePush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
-LIGHT_GROUP_CONSTANTS(0)  // constant_id 0-3: kLightGroups, as shade.comp's
+LIGHT_GROUP_CONSTANTS(0)  // constant_id 0-4: kLightGroups, as shade.comp's
 #define FETCH_LIGHT(i) light_at(light_texels, i)
 LIGHT_CACHE(FETCH_LIGHT)  // as shade.comp reads them
 #define LIGHT_AT(i) light_cache[i]

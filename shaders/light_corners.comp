@@ -15,7 +15,7 @@ layout(std430, binding = CORNERS_BINDING_CORNERS) writeonly buffer CornerColors 
 
 layout(push_constant) uniform Push { CornersPush push; };
 CornersPush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
-LIGHT_GROUP_CONSTANTS(0)  // constant_id 0-3: kLightGroups
+LIGHT_GROUP_CONSTANTS(0)  // constant_id 0-4: kLightGroups
 
 void main() {
   pc = push;

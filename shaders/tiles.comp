@@ -23,7 +23,7 @@ layout(std430, binding = TILES_BINDING_COUNTERS) buffer Counters { uint covered;
 layout(push_constant) uniform Push { TilesPush push; };
 ShadePush pc;  // = push.shade, read at the top of main() (bridge.h: PUSH_ONCE)
 #include "shared/shade_kernel.h"
-layout(constant_id = 8) const uint kListed = TILE_LISTED_SEVERAL;
+layout(constant_id = 9) const uint kListed = TILE_LISTED_SEVERAL;
 const bool kPreloaded = kListed != 0u && kListed <= TILE_PRELOAD_MAX;
 
 RasterTri raster_tri_at(uint i) {

@@ -82,6 +82,31 @@ TEST_F(GpuVsCpu, SameIdsDepthAndImage) {
   }
 }
 
+// A frame whose lit triangles all have ks = 0 computes no highlight
+// (lighting.h: lit_term's `specular`, a kernel constant); the default
+// material, unused, has ks = 0.2 and must not count. Skipping C_s must change
+// no pixel: the same frame computed with the highlight gives the same bits.
+TEST_F(GpuVsCpu, NoHighlightComputedWhereNoLitMaterialHasOne) {
+  FrameSettings s = test::settings(160, 120, {0.5f, 1, 4}, {0, 0, 0}, Cull::none);
+  Material matte = FrameSettings::default_material();
+  matte.ks = 0.0f;
+  s.materials.push_back(matte);
+  Mesh m = test::sphere(24, 31, 1.2f);
+  m.material = 1;
+  Frame f = build_frame({m}, s);
+  EXPECT_FALSE(f.highlights);
+  GpuRenderer renderer(*gpu);
+  FrameImages without = renderer.render(f, true), cpu_without = render_cpu(f);
+  f.highlights = true;
+  FrameImages with = renderer.render(f, true), cpu_with = render_cpu(f);
+  EXPECT_TRUE(without.rgba8 == with.rgba8);
+  ASSERT_EQ(without.color.size(), with.color.size());
+  EXPECT_EQ(std::memcmp(without.color.data(), with.color.data(), with.color.size() * sizeof(glm::vec4)), 0);
+  EXPECT_TRUE(cpu_without.rgba8 == cpu_with.rgba8);
+  m.material = 0;
+  EXPECT_TRUE(build_frame({m}, s).highlights) << "the default material has ks = 0.2";
+}
+
 TEST_F(GpuVsCpu, LargeDispatchUsesTwoDimensionalGrid) {
   // 3000 x 1500 pixels is 70,313 groups of 64: more than one grid dimension holds.
   FrameSettings s = test::settings(3000, 1500, {0, 0, 3}, {0, 0, 0}, Cull::none);

@@ -67,7 +67,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = has_corners(f);
-  const GroupedLights lights = group_lights(f.lights);
+  const GroupedLights lights = group_lights(f.lights, f.highlights);
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);

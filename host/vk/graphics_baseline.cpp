@@ -42,7 +42,7 @@ GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   upload(ctx, *s_->vertices, f.vertices);
   upload(ctx, *s_->indices, indices);
   upload(ctx, *s_->materials, f.materials);
-  const GroupedLights lights = group_lights(f.lights);
+  const GroupedLights lights = group_lights(f.lights, f.highlights);
   upload(ctx, *s_->lights, lights.lights);
   upload(ctx, *s_->tri_material, tri_material);
   s_->target = create_target(ctx, f.width, f.height, VK_FORMAT_R8G8B8A8_SRGB);

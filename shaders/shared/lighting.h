@@ -83,13 +83,18 @@ SHARED_FN vec3 incident_light(Light l, vec3 p, OUT(vec3) to_light) {
 SHARED_FN vec3 ambient_term(Light l, Material m) {
   return m.ka * vec3(l.r, l.g, l.b) * vec3(m.odr, m.odg, m.odb);
 }
-SHARED_FN vec3 lit_term(vec3 ie, vec3 to_light, Material m, vec3 n, vec3 to_eye) {
+// `specular` false: no material of the frame has ks != 0, so C_s is 0 and is
+// not computed (a kernel's constant; the highlight's pow was a fifth of the
+// 4K Cornell box's tile pass).
+SHARED_FN vec3 lit_term(vec3 ie, vec3 to_light, Material m, vec3 n, vec3 to_eye, bool specular) {
   float cos_ln = dot(to_light, n);
   if (cos_ln <= 0.0f) return vec3(0.0f);
+  vec3 diffuse = m.kd * ie * vec3(m.odr, m.odg, m.odb) * cos_ln;
+  if (!specular) return diffuse;
   vec3 r = 2.0f * cos_ln * n - to_light;
   float cos_ra = dot(r, to_eye);
   float highlight = cos_ra > 0.0f ? pow(cos_ra, m.oe) : 0.0f;  // GLSL's pow(0, y) is undefined
-  return m.kd * ie * vec3(m.odr, m.odg, m.odb) * cos_ln + m.ks * ie * vec3(m.osr, m.osg, m.osb) * highlight;
+  return diffuse + m.ks * ie * vec3(m.osr, m.osg, m.osb) * highlight;
 }
 
 // A light array grouped by type (group_lights): ambient lights [0,
@@ -97,10 +102,12 @@ SHARED_FN vec3 lit_term(vec3 ie, vec3 to_light, Material m, vec3 n, vec3 to_eye)
 // [directional_end, point_end), spot [point_end, spot_end), each group in
 // scene order. lavapipe runs every branch, so a loop over mixed lights ran
 // every type's code for each light; grouped, each loop runs its own only.
+// `specular`: whether some triangle's material has a highlight (lit_term).
 struct LightGroups {
   uint ambient_end, directional_end, point_end, spot_end;
+  uint specular;
 };
-SHARED_STRUCT(LightGroups, 16);
+SHARED_STRUCT(LightGroups, 20);
 
 #ifdef __cplusplus
 // A scene's lights grouped by type (a stable sort), and where each group ends.
@@ -108,18 +115,19 @@ struct GroupedLights {
   std::vector<Light> lights;
   LightGroups groups;
 };
-inline GroupedLights group_lights(std::vector<Light> lights) {
+inline GroupedLights group_lights(std::vector<Light> lights, bool specular) {
   std::stable_sort(lights.begin(), lights.end(), [](const Light& a, const Light& b) { return a.type < b.type; });
   auto end_of = [&](uint type) {
     return uint(std::partition_point(lights.begin(), lights.end(), [&](const Light& l) { return l.type <= type; }) -
                 lights.begin());
   };
-  const LightGroups groups{end_of(LIGHT_AMBIENT), end_of(LIGHT_DIRECTIONAL), end_of(LIGHT_POINT), uint(lights.size())};
+  const LightGroups groups{end_of(LIGHT_AMBIENT), end_of(LIGHT_DIRECTIONAL), end_of(LIGHT_POINT), uint(lights.size()),
+                           specular ? 1u : 0u};
   return {std::move(lights), groups};
 }
-// The groups' ends as LIGHT_GROUP_CONSTANTS declares them, in constant_id order.
+// The groups as LIGHT_GROUP_CONSTANTS declares them, in constant_id order.
 inline std::vector<uint32_t> light_group_constants(const LightGroups& g) {
-  return {g.ambient_end, g.directional_end, g.point_end, g.spot_end};
+  return {g.ambient_end, g.directional_end, g.point_end, g.spot_end, g.specular};
 }
 #endif
 
@@ -135,7 +143,7 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
   return m.two_sided != 0u && dot(n, to_eye) < 0.0f ? -n : n;
 }
 
-// GLSL: the frame's LightGroups as four specialization constants from
+// GLSL: the frame's LightGroups as five specialization constants from
 // constant_id FIRST on (the host passes the groups' ends), so that every light
 // loop has constant bounds: glslang and NIR unroll it, each light's words are
 // loaded at constant offsets, and a type the frame has none of costs nothing.
@@ -146,8 +154,9 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
   layout(constant_id = FIRST) const uint kAmbientEnd = 0u;                      \
   layout(constant_id = FIRST + 1) const uint kDirectionalEnd = 0u;              \
   layout(constant_id = FIRST + 2) const uint kPointEnd = 0u;                    \
-  layout(constant_id = FIRST + 3) const uint kSpotEnd = 0u;
-#define kLightGroups LightGroups(kAmbientEnd, kDirectionalEnd, kPointEnd, kSpotEnd)
+  layout(constant_id = FIRST + 3) const uint kSpotEnd = 0u;                     \
+  layout(constant_id = FIRST + 4) const uint kSpecular = 1u;
+#define kLightGroups LightGroups(kAmbientEnd, kDirectionalEnd, kPointEnd, kSpotEnd, kSpecular)
 // The frame's lights in a local array that load_lights() fills from
 // FETCH(i), called at the top of main() (before any branch): the light loops
 // then read them at constant indices instead of fetching every light again
@@ -165,26 +174,26 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 // lights[i]), G its LightGroups; VIS(l, p, n) is the fraction of light l that
 // reaches p (its shadow test, seed 18.3): a shadowed point keeps only the
 // ambient terms.
-#define LIGHTS_OF_TYPE_(KIND, ARGS, begin, end, LIGHTS, m, p, n, to_eye, VIS, result) \
-  for (uint li_ = (begin); li_ < (end); ++li_) {                                       \
-    Light l_ = LIGHTS(li_);                                                              \
-    vec3 to_light_;                                                                      \
-    vec3 ie_ = KIND ARGS;                                                                \
-    vec3 term_ = lit_term(ie_, to_light_, m, n, to_eye);                                 \
-    if (l_.shadow_map != 0u) term_ *= VIS(l_, p, n);                                     \
-    result += term_;                                                                     \
+#define LIGHTS_OF_TYPE_(KIND, ARGS, begin, end, LIGHTS, m, p, n, to_eye, VIS, spec, result)  \
+  for (uint li_ = (begin); li_ < (end); ++li_) {                                             \
+    Light l_ = LIGHTS(li_);                                                                  \
+    vec3 to_light_;                                                                          \
+    vec3 ie_ = KIND ARGS;                                                                    \
+    vec3 term_ = lit_term(ie_, to_light_, m, n, to_eye, spec);                               \
+    if (l_.shadow_map != 0u) term_ *= VIS(l_, p, n);                                         \
+    result += term_;                                                                         \
   }
-#define SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, VIS)                                             \
-  {                                                                                                      \
-    result = vec3(0.0f);                                                                                 \
-    for (uint li_ = 0u; li_ < (G).ambient_end; ++li_)                                                 \
-      result += ambient_term(LIGHTS(li_), m);                                                            \
-    LIGHTS_OF_TYPE_(directional_light, (l_, to_light_), (G).ambient_end, (G).directional_end, LIGHTS, m, \
-                    p, n, to_eye, VIS, result)                                                           \
-    LIGHTS_OF_TYPE_(point_light, (l_, p, to_light_), (G).directional_end, (G).point_end, LIGHTS, m, p,  \
-                    n, to_eye, VIS, result)                                                              \
-    LIGHTS_OF_TYPE_(spot_light, (l_, p, to_light_), (G).point_end, (G).spot_end, LIGHTS, m, p, n,       \
-                    to_eye, VIS, result)                                                                 \
+#define SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, VIS)                                               \
+  {                                                                                                           \
+    result = vec3(0.0f);                                                                                      \
+    for (uint li_ = 0u; li_ < (G).ambient_end; ++li_)                                                         \
+      result += ambient_term(LIGHTS(li_), m);                                                                 \
+    LIGHTS_OF_TYPE_(directional_light, (l_, to_light_), (G).ambient_end, (G).directional_end, LIGHTS, m,      \
+                    p, n, to_eye, VIS, (G).specular != 0u, result)                                            \
+    LIGHTS_OF_TYPE_(point_light, (l_, p, to_light_), (G).directional_end, (G).point_end, LIGHTS, m, p,        \
+                    n, to_eye, VIS, (G).specular != 0u, result)                                               \
+    LIGHTS_OF_TYPE_(spot_light, (l_, p, to_light_), (G).point_end, (G).spot_end, LIGHTS, m, p, n,             \
+                    to_eye, VIS, (G).specular != 0u, result)                                                  \
   }
 #define SUM_LIGHTS(result, LIGHTS, G, m, p, n, to_eye) SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, NO_SHADOWS)
 #define NO_SHADOWS(l, p, n) 1.0f

@@ -20,7 +20,7 @@
 #define TILE_LARGE_PIXELS 1024
 
 // The tiles are grouped by the number of triangles they list (tiles.comp's
-// constant_id 8, kListed, says which group a dispatch takes): 1 to
+// constant_id 9, kListed, says which group a dispatch takes): 1 to
 // TILE_PRELOAD_MAX, whose shading inputs an invocation loads once for its
 // column (a pixel picks its triangle's by id) instead of once per pixel;
 // TILE_LISTED_SEVERAL, more than that; 0, none (the background, where only
