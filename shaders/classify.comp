@@ -7,6 +7,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared/shade.h"
 #extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 
 layout(local_size_x = SHADE_GROUP_SIZE) in;
 
@@ -40,7 +41,7 @@ void main() {
       if (k % 2u == 0u) pair = texelFetch(zbuf_texels, int(min(p, pc.pixels - 1u) / 2u));
       uint id = in_band ? key_id(packUint2x32(k % 2u == 0u ? pair.xy : pair.zw)) : 0u;
       uint line = in_band && (kOutputs & SHADE_SHOW_LINES) != 0u ? texelFetch(lbuf_texels, int(p)).x : 0u;
-      covered_here += subgroupBallotBitCount(subgroupBallot(id != 0u));
+      covered_here += id != 0u ? 1u : 0u;
       if (!in_band) continue;
       if (needs_shading(id, line, kOutputs)) {
         any |= 1u << r;
@@ -50,18 +51,15 @@ void main() {
       if ((kOutputs & SHADE_WRITE_AOVS) != 0u) aovs[p] = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     }
   }
-  // One atomic per subgroup for the count (covered_here is the subgroup's).
-  if (subgroupElect() && covered_here != 0u) atomicAdd(covered, covered_here);
+  // One sum and one atomic per subgroup for the count (covered_here is the
+  // lane's; a ballot per pixel cost more: lavapipe builds one lane by lane).
+  uint covered_by_subgroup = subgroupAdd(covered_here);
+  if (subgroupElect() && covered_by_subgroup != 0u) atomicAdd(covered, covered_by_subgroup);
   // One atomic per subgroup for the list too: the subgroup's runs that need
   // shading take consecutive slots from base on, in pixel order (lane by lane,
   // each lane's runs in turn): a lane's runs start after all runs of the lanes
-  // before it, which is the sum over r of the ballots' exclusive counts.
-  uint count = 0u, before = 0u;
-  for (uint r = 0u; r < CLASSIFY_RUNS; ++r) {
-    uvec4 listed = subgroupBallot((any & (1u << r)) != 0u);
-    count += subgroupBallotBitCount(listed);
-    before += subgroupBallotExclusiveBitCount(listed);
-  }
+  // before it.
+  uint count = subgroupAdd(uint(bitCount(any))), before = subgroupExclusiveAdd(uint(bitCount(any)));
   if (count == 0u) return;
   uint base = 0u;
   if (subgroupElect()) {

@@ -11,7 +11,7 @@
 // are written (the host fills the z-buffer and the image).
 #extension GL_GOOGLE_include_directive : require
 #include "shared/tiles.h"
-#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 
 layout(local_size_x = SHADE_GROUP_SIZE) in;
 
@@ -61,12 +61,12 @@ void main() {
   ShadeInputs inputs[TILE_PRELOAD_MAX];
   for (uint j = 0u; j < TILE_PRELOAD_MAX; ++j)
     if (kPreloaded && j < kListed) inputs[j] = shade_inputs(ids[j]);
-  uint covered_here = 0u;
+  uint covered_here = 0u;  // this lane's, summed over the subgroup at the end
   for (uint r = 0u; r < TILE_ROWS; ++r) {
     uint y = uint(y0) + r;
     bool inside = uint(x) < pc.width && y < pc.rows;
     uint id = key_id(key[r]);
-    covered_here += subgroupBallotBitCount(subgroupBallot(inside && id != 0u));
+    covered_here += inside && id != 0u ? 1u : 0u;
     if (!inside) continue;
     uint p = y * pc.width + uint(x);
     AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
@@ -86,5 +86,8 @@ void main() {
     if ((kOutputs & SHADE_WRITE_COLOR) != 0u) color[p] = vec4(c, 1.0);
     if ((kOutputs & SHADE_WRITE_AOVS) != 0u) aovs[p] = aov;
   }
-  if (subgroupElect() && covered_here != 0u) atomicAdd(covered, covered_here);
+  // One sum and one atomic per subgroup (a ballot per row was 8-10% of the
+  // tile pass: lavapipe builds a ballot lane by lane).
+  uint covered_by_subgroup = subgroupAdd(covered_here);
+  if (subgroupElect() && covered_by_subgroup != 0u) atomicAdd(covered, covered_by_subgroup);
 }
