@@ -1,6 +1,6 @@
 #version 460
-// The tile path (shared/tiles.h): a group of TILE_WIDTH invocations takes a
-// tile, each invocation a column of TILE_ROWS pixels. For each triangle the
+// The tile path (shared/tiles.h): a subgroup of TILE_WIDTH invocations takes
+// kPasses consecutive tiles, each invocation a column of TILE_ROWS pixels of each. For each triangle the
 // tile lists, the exact edge functions (raster.h's fill rule) are stepped down
 // the column and the nearest fragment kept as the z-buffer would keep it;
 // then each pixel is shaded as shade.comp shades it (shared/shade_kernel.h).
@@ -12,6 +12,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared/tiles.h"
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_EXT_control_flow_attributes : require
 
 layout(local_size_x = SHADE_GROUP_SIZE) in;
 
@@ -34,11 +35,9 @@ RasterTri raster_tri_at(uint i) {
                    uintBitsToFloat(d.y), uintBitsToFloat(e.x), e.y);
 }
 
-void main() {
-  pc = push.shade;
-  load_lights();
-  uint tile = LINEAR_INVOCATION / TILE_WIDTH;
-  if (tile >= push.tile_count) return;
+// Column gl_LocalInvocationID.x % TILE_WIDTH of tile `tile` of the dispatch's
+// entries; returns how many of its pixels show a triangle.
+uint shade_tile_column(uint tile) {
   uvec4 entry = texelFetch(tile_texels, int(push.tile_first + tile));
   int x = int(entry.x + gl_LocalInvocationID.x % TILE_WIDTH), y0 = int(entry.y);
   uint64_t key[TILE_ROWS];
@@ -61,7 +60,7 @@ void main() {
   ShadeInputs inputs[TILE_PRELOAD_MAX];
   for (uint j = 0u; j < TILE_PRELOAD_MAX; ++j)
     if (kPreloaded && j < kListed) inputs[j] = shade_inputs(ids[j]);
-  uint covered_here = 0u;  // this lane's, summed over the subgroup at the end
+  uint covered_here = 0u;
   for (uint r = 0u; r < TILE_ROWS; ++r) {
     uint y = uint(y0) + r;
     bool inside = uint(x) < pc.width && y < pc.rows;
@@ -86,6 +85,18 @@ void main() {
     if ((kOutputs & SHADE_WRITE_COLOR) != 0u) color[p] = vec4(c, 1.0);
     if ((kOutputs & SHADE_WRITE_AOVS) != 0u) aovs[p] = aov;
   }
+  return covered_here;
+}
+
+// Each subgroup takes kPasses consecutive tiles (SHADE_PASSES_CPU on a CPU
+// device, whose cost per invocation was about a tenth of a tile's; 1 on a GPU).
+void main() {
+  pc = push.shade;
+  load_lights();
+  uint first = LINEAR_INVOCATION / TILE_WIDTH * kPasses;
+  uint covered_here = 0u;  // this lane's, summed over the subgroup at the end
+  [[dont_unroll]] for (uint i = 0u; i < kPasses && first + i < push.tile_count; ++i)
+    covered_here += shade_tile_column(first + i);
   // One sum and one atomic per subgroup (a ballot per row was 8-10% of the
   // tile pass: lavapipe builds a ballot lane by lane).
   uint covered_by_subgroup = subgroupAdd(covered_here);

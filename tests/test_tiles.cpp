@@ -44,6 +44,11 @@ class TilePath : public test::GpuTest {
     FrameImages alone = tiled.read(*prepared);
     EXPECT_TRUE(alone.rgba8 == t.rgba8);
     EXPECT_TRUE(alone.zbuf == t.zbuf);
+    // One tile per subgroup (as on a GPU) instead of a CPU device's several.
+    GpuRenderer one_pass(*gpu);
+    one_pass.set_shade_passes(1);
+    FrameImages o = one_pass.render(f, true);
+    EXPECT_TRUE(o.rgba8 == t.rgba8 && o.zbuf == t.zbuf && o.covered == t.covered) << "one tile per subgroup";
   }
   // Every group of tiles (tiles.h: tile_group), and so each of its kernels, was seen.
   void expect_every_group() {

@@ -150,7 +150,8 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
              {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
               p.tile_entries, p.tile_tris, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels, pass.tris,
               p.counters},
-             TilesPush{sp, first_tile_of_group(f, g), count, 0, 0}, uint64_t(count) * TILE_WIDTH);
+             TilesPush{sp, first_tile_of_group(f, g), count, 0, 0},
+             (uint64_t(count) + shade_passes_ - 1) / shade_passes_ * TILE_WIDTH);  // kPasses tiles each
   };
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);

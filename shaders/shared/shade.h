@@ -62,7 +62,9 @@
 // shade.comp). lavapipe pays for every invocation it starts, about 100 ns per
 // 8 lanes, which is more than a run's shading costs: on a CPU device a group
 // makes SHADE_PASSES_CPU passes (bunny shade pass 9.8 -> 6 ms, 4K Cornell box
-// 133 -> 76 ms); a GPU wants many groups in flight, so one pass there.
+// 133 -> 76 ms); a GPU wants many groups in flight, so one pass there. The
+// tile path's subgroups take as many tiles each (tiles.comp: one-triangle
+// tiles 29 -> 25 ms at 4K).
 #define SHADE_PASSES_CPU 32u
 #define RUN_LIST_HEADER 4u  // groups x, y, z of the shading dispatch; runs listed
 #define RUN_LIST_COUNT 3u   // the header word that counts the runs listed

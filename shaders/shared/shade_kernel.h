@@ -25,7 +25,7 @@ layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
 layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
 LIGHT_GROUP_CONSTANTS(2)  // constant_id 2-6: kLightGroups
 layout(constant_id = 7) const uint kShadowPcf = 0u;  // every shadow map's pcf (shadow.h)
-layout(constant_id = 8) const uint kPasses = 1u;  // of a group over the run list (shade.h)
+layout(constant_id = 8) const uint kPasses = 1u;  // of a group over the run list (shade.h); tiles per subgroup (tiles.comp)
 #include "shared/shade_words.h"
 #define TEXTURE_HEAD(i) texture_head_at(texture_texels, i)
 #define TEXTURE_LEVEL_OFFSET(i, level) texture_level_offset_at(texture_texels, i, level)
