@@ -295,8 +295,8 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());
   st.rasterized = f.tris.size();
   st.jobs = f.jobs.size();
-  st.tiles = f.tiles.size(), st.tiles_shaded = f.tiles_with_triangles, st.tile_entries = f.tile_tris.size();
-  st.tiles_preloaded = f.tiles_with_triangles - f.tiles_in_group[TILE_LISTED_SEVERAL];
+  st.tiles = f.tiles.size(), st.tiles_shaded = tiles_with_triangles(f), st.tile_entries = f.tile_tris.size();
+  st.tiles_preloaded = st.tiles_shaded - f.tiles_in_group[TILE_LISTED_SEVERAL];
   st.edges = f.edges.size();
   st.line_segments = f.segs.size();
   st.host = {{"transform", t_transform}, {"cull", t_cull}, {"clip", t_clip}, {"setup", t_setup},

@@ -103,7 +103,6 @@ struct Frame {
   // into `tris`); tiles_in_group[g] counts group g's tiles.
   std::vector<TileEntry> tiles;
   std::array<uint32_t, TILE_GROUPS> tiles_in_group{};
-  uint32_t tiles_with_triangles = 0;
   std::vector<uint32_t> tile_tris;
   std::vector<Vertex> vertices;    // WC, of every object not culled by its box
   std::vector<TriShade> shade;     // per original triangle, indexed by id - 1
@@ -161,6 +160,9 @@ uint map_features(const Frame& frame);
 // Whether some triangle takes its color from corners: lit ones (flat, Gouraud)
 // or given ones (radiosity).
 inline bool has_corners(const Frame& f) { return f.needs_corners || !f.given_corners.empty(); }
+
+// The tile path's tiles that list a triangle (they come first in f.tiles).
+inline uint32_t tiles_with_triangles(const Frame& f) { return uint32_t(f.tiles.size()) - f.tiles_in_group[0]; }
 
 // shade.comp's specialization constants in constant_id order: what the frame
 // needs of it (SHADE_FEATURE_*), what it writes (SHADE_WRITE_*, SHADE_SHOW_*),

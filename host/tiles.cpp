@@ -67,7 +67,6 @@ void tile_frame(Frame& f) {
     tris_before[ty + 1] = tris_before[ty] + uint32_t(rows[ty].tris.size());
   }
   f.tiles_in_group = before.back();
-  f.tiles_with_triangles = uint32_t(size_t(tiles_x) * size_t(tiles_y)) - f.tiles_in_group[0];
   f.tiles.resize(size_t(tiles_x) * size_t(tiles_y));
   f.tile_tris.resize(tris_before.back());
   parallel_for(rows.size(), [&](size_t ty) {

@@ -10,7 +10,7 @@ namespace vks {
 bool all_triangles_large(const Frame& f);
 
 // Fills f.tiles, f.tiles_in_group and f.tile_tris: the tiles some triangle
-// may cover first (f.tiles_with_triangles of them, each listing its triangles
+// may cover first (tiles_with_triangles(f) of them, each listing its triangles
 // in raster-record order), group by group (tile_group: those that list one
 // triangle, then two, ..., then several), then the others (empty lists); each
 // group in row-major order.

@@ -1,8 +1,9 @@
 #version 460
 // The tile path (shared/tiles.h): a subgroup of TILE_WIDTH invocations takes
-// kPasses consecutive tiles, each invocation a column of TILE_ROWS pixels of each. For each triangle the
-// tile lists, the exact edge functions (raster.h's fill rule) are stepped down
-// the column and the nearest fragment kept as the z-buffer would keep it;
+// kPasses consecutive tiles, each invocation a column of TILE_ROWS pixels of
+// each. For each triangle a tile lists, the exact edge functions (raster.h's
+// fill rule) are stepped down the column and the nearest fragment kept as the
+// z-buffer would keep it;
 // then each pixel is shaded as shade.comp shades it (shared/shade_kernel.h).
 // A dispatch takes one group of tiles (kListed, tiles.h): where a tile lists
 // at most TILE_PRELOAD_MAX triangles, their shading inputs are loaded once

@@ -90,7 +90,7 @@ TEST(Span, TilePathCoverageAndListsMissNothing) {
     for (size_t k = 0; k < f.tiles.size(); ++k) {
       const TileEntry& e = f.tiles[k];
       const uint g = tile_group(e.end - e.first);
-      EXPECT_EQ(e.first == e.end, k >= f.tiles_with_triangles) << "the tiles with triangles come first";
+      EXPECT_EQ(e.first == e.end, k >= tiles_with_triangles(f)) << "the tiles with triangles come first";
       EXPECT_GE(k, first_tile_of_group(f, g)) << "tile " << k << " of group " << g;
       EXPECT_LT(k, first_tile_of_group(f, g) + f.tiles_in_group[g]) << "tile " << k << " of group " << g;
       ++in_group[g];

@@ -136,8 +136,8 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
 }
 
 // The tile path: shadow maps and lit corners as run_band makes them, then the
-// tiles no triangle touches (the background), those one triangle touches and
-// those several do (tiles.comp, TILE_KIND_*).
+// tiles of each group (tiles.h: tile_group), the background's first, one
+// dispatch of tiles.comp each.
 std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
   Context& ctx = gpu_.context();
   const Frame& f = p.f;
