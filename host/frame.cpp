@@ -291,7 +291,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   for (size_t i = 0; i < f.tris.size(); ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, f.jobs);
   const double t_setup = ms_since(t4);
   auto t6 = Clock::now();
-  if (!s.raster_only && f.segs.empty() && all_triangles_large(f)) tile_frame(f);
+  if (!s.raster_only && f.segs.empty()) tile_frame(f, kTileMeanListMax);
   if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());
   st.rasterized = f.tris.size();
   st.jobs = f.jobs.size();

@@ -97,10 +97,10 @@ struct Frame {
   glm::mat4 clip_from_world{1.0f};
   std::vector<RasterTri> tris;     // after setup, possibly several per original triangle
   std::vector<RasterJob> jobs;     // bands of rows of `tris`
-  // The tile path (shaders/shared/tiles.h), where every triangle is large and
-  // no line is drawn (else empty): every tile of the image, grouped by the
-  // number of triangles listed (host/tiles.h), those in tile_tris (indices
-  // into `tris`); tiles_in_group[g] counts group g's tiles.
+  // The tile path (shaders/shared/tiles.h), where no line is drawn and the
+  // tiles' lists are short enough (host/tiles.h; else empty): every tile of
+  // the image, grouped by the number of triangles listed, those in tile_tris
+  // (indices into `tris`); tiles_in_group[g] counts group g's tiles.
   std::vector<TileEntry> tiles;
   std::array<uint32_t, TILE_GROUPS> tiles_in_group{};
   std::vector<uint32_t> tile_tris;

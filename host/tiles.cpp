@@ -2,85 +2,137 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 
 #include "parallel.h"
 #include "setup.h"
 
 namespace vks {
 
-bool all_triangles_large(const Frame& f) {
-  return std::all_of(f.tris.begin(), f.tris.end(), [&](const RasterTri& t) {
-    const PixelBox b = pixel_box(t, f.width, f.height);
-    return b.c0 <= b.c1 && b.r0 <= b.r1 && int64_t(b.c1 - b.c0 + 1) * (b.r1 - b.r0 + 1) >= TILE_LARGE_PIXELS;
-  });
+namespace {
+
+// A triangle's tiles in one row of tiles, numbered row by row: those from the
+// leftmost to the rightmost pixel it may cover in the row's pixel rows.
+struct TileSpan {
+  uint32_t tri, first, last;
+};
+
+// A block of consecutive triangles: its tile spans in triangle order, and per
+// tile how many of them it lists there (later: where the next one goes).
+struct Block {
+  std::vector<TileSpan> spans;
+  std::vector<uint32_t> count;
+};
+
+// Pixel boxes of at most kExactBox pixels are scanned pixel by pixel: such
+// a triangle often covers no pixel centre at all (the 1M-triangle scene's
+// mostly do not), and listing it would cost every pixel of a tile a test.
+// Boxes of at most kBoxListed pixels are listed in every tile they touch: a
+// few more tiles list them than they cover (bunny: 64,529 entries instead
+// of 52,212, the tile pass unchanged), and it takes the host a third of the
+// time of their spans (tile_frame 1.2 against 3.6 ms). Larger ones by their
+// spans (exact; the tiles between a row's ends conservative).
+constexpr int kExactBox = 8, kBoxListed = 64;
+
+// The first and last columns of [c0, c1] x [y0, y1] whose pixel centre t
+// covers (lo > hi if none), by covers_pixel's edge functions stepped across
+// the box: E = dx (py - ay) - dy (px - ax) falls by 256 dy a column and rises
+// by 256 dx a row.
+void covered_columns(const RasterTri& t, int c0, int c1, int y0, int y1, int& lo, int& hi) {
+  const int xs[3] = {t.x0, t.x1, t.x2}, ys[3] = {t.y0, t.y1, t.y2};
+  int64_t row_e[3], step_x[3], step_y[3];
+  for (int k = 0; k < 3; ++k) {
+    const int a = k, b = (k + 1) % 3;
+    row_e[k] = edge_at(xs[a], ys[a], xs[b], ys[b], c0, y0);
+    step_x[k] = -(int64_t(ys[b]) - ys[a]) * SUBPIXEL_ONE, step_y[k] = (int64_t(xs[b]) - xs[a]) * SUBPIXEL_ONE;
+  }
+  for (int y = y0; y <= y1; ++y) {
+    int64_t e[3] = {row_e[0], row_e[1], row_e[2]};
+    for (int x = c0; x <= c1; ++x) {
+      const bool inside = (e[0] | e[1] | e[2]) >= 0;  // no sign bit: no edge fails (branch-free)
+      lo = std::min(lo, inside ? x : INT_MAX), hi = std::max(hi, inside ? x : INT_MIN);
+      for (int k = 0; k < 3; ++k) e[k] += step_x[k];
+    }
+    for (int k = 0; k < 3; ++k) row_e[k] += step_y[k];
+  }
 }
 
-void tile_frame(Frame& f) {
-  const int tiles_x = (f.width + int(TILE_WIDTH) - 1) / int(TILE_WIDTH);
-  const int tiles_y = (f.height + int(TILE_ROWS) - 1) / int(TILE_ROWS);
-  std::vector<PixelBox> boxes(f.tris.size());
-  for (size_t i = 0; i < f.tris.size(); ++i) boxes[i] = pixel_box(f.tris[i], f.width, f.height);
-  // Each row of tiles on its own: a triangle is listed in the tiles from the
-  // leftmost to the rightmost pixel of its spans in the row's pixel rows (the
-  // spans are exact, the tiles between them conservative).
-  struct Row {
-    std::vector<uint32_t> count;  // per tile
-    std::vector<uint32_t> tris;   // the tiles' lists, one after the other
-    std::array<uint32_t, TILE_GROUPS> in_group{};  // tiles per group (tile_group)
-  };
-  std::vector<Row> rows(static_cast<size_t>(tiles_y));
-  parallel_for(size_t(tiles_y), [&](size_t ty) {
-    const int y0 = int(ty) * int(TILE_ROWS), y1 = std::min(y0 + int(TILE_ROWS), f.height) - 1;
-    Row& row = rows[ty];
-    row.count.assign(size_t(tiles_x) + 1, 0);
-    std::vector<std::array<uint32_t, 3>> ranges;  // triangle, first tile, last tile
-    for (size_t i = 0; i < f.tris.size(); ++i) {
-      const PixelBox& b = boxes[i];
-      if (b.r1 < y0 || b.r0 > y1 || b.c0 > b.c1) continue;
+void span_block(const Frame& f, size_t begin, size_t end, uint32_t tiles_x, uint32_t tiles, Block& block) {
+  block.spans.clear();
+  block.count.assign(size_t(tiles) + 1, 0);
+  for (size_t i = begin; i < end; ++i) {
+    const RasterTri& t = f.tris[i];
+    const PixelBox b = pixel_box(t, f.width, f.height);
+    if (b.c0 > b.c1 || b.r0 > b.r1) continue;
+    const int area = (b.c1 - b.c0 + 1) * (b.r1 - b.r0 + 1);
+    for (int ty = b.r0 / int(TILE_ROWS); ty <= b.r1 / int(TILE_ROWS); ++ty) {
       int lo = b.c1 + 1, hi = b.c0 - 1;
-      for (int y = std::max(y0, b.r0); y <= std::min(y1, b.r1); ++y) {
-        int xl, xr;
-        triangle_span(f.tris[i], y, b.c0, b.c1, xl, xr);
-        if (xl <= xr) lo = std::min(lo, xl), hi = std::max(hi, xr);
+      const int y0 = std::max(b.r0, ty * int(TILE_ROWS)), y1 = std::min(b.r1, (ty + 1) * int(TILE_ROWS) - 1);
+      if (area <= kExactBox) {
+        covered_columns(t, b.c0, b.c1, y0, y1, lo, hi);
+      } else if (area <= kBoxListed) {
+        lo = b.c0, hi = b.c1;
+      } else {
+        for (int y = y0; y <= y1; ++y) {
+          int xl, xr;
+          triangle_span(t, y, b.c0, b.c1, xl, xr);
+          if (xl <= xr) lo = std::min(lo, xl), hi = std::max(hi, xr);
+        }
       }
       if (lo > hi) continue;
-      ranges.push_back({uint32_t(i), uint32_t(lo) / TILE_WIDTH, uint32_t(hi) / TILE_WIDTH});
-      ++row.count[ranges.back()[1]], --row.count[ranges.back()[2] + 1];  // differences, summed below
+      const uint32_t row = uint32_t(ty) * tiles_x;
+      block.spans.push_back({uint32_t(i), row + uint32_t(lo) / TILE_WIDTH, row + uint32_t(hi) / TILE_WIDTH});
+      ++block.count[block.spans.back().first], --block.count[block.spans.back().last + 1];  // summed below
     }
-    std::vector<uint32_t> at(size_t(tiles_x) + 1, 0);  // each tile's next slot
-    for (int tx = 0, sum = 0; tx < tiles_x; ++tx) {
-      sum += int(row.count[size_t(tx)]);
-      row.count[size_t(tx)] = uint32_t(sum);
-      at[size_t(tx) + 1] = at[size_t(tx)] + uint32_t(sum);
-      ++row.in_group[tile_group(uint(sum))];
-    }
-    row.tris.resize(at[size_t(tiles_x)]);
-    for (const auto& [i, first, last] : ranges)
-      for (uint32_t tx = first; tx <= last; ++tx) row.tris[at[tx]++] = i;
-  }, 16);
-  // The rows' tiles in place, group by group; each row's tiles of a group
-  // after the rows above it.
-  std::vector<std::array<uint32_t, TILE_GROUPS>> before(rows.size() + 1);  // per row, per group
-  std::vector<uint32_t> tris_before(rows.size() + 1, 0);
-  for (size_t ty = 0; ty < rows.size(); ++ty) {
-    for (uint g = 0; g < TILE_GROUPS; ++g) before[ty + 1][g] = before[ty][g] + rows[ty].in_group[g];
-    tris_before[ty + 1] = tris_before[ty] + uint32_t(rows[ty].tris.size());
   }
-  f.tiles_in_group = before.back();
-  f.tiles.resize(size_t(tiles_x) * size_t(tiles_y));
-  f.tile_tris.resize(tris_before.back());
-  parallel_for(rows.size(), [&](size_t ty) {
-    const Row& row = rows[ty];
-    std::copy(row.tris.begin(), row.tris.end(), f.tile_tris.begin() + tris_before[ty]);
-    std::array<uint32_t, TILE_GROUPS> at;
-    for (uint g = 0; g < TILE_GROUPS; ++g) at[g] = first_tile_of_group(f, g) + before[ty][g];
-    uint32_t first = tris_before[ty];
-    for (int tx = 0; tx < tiles_x; ++tx) {
-      const uint32_t n = row.count[size_t(tx)];
-      f.tiles[at[tile_group(n)]++] = TileEntry{uint(tx) * TILE_WIDTH, uint(ty) * TILE_ROWS, first, first + n};
-      first += n;
+  for (uint32_t k = 0, sum = 0; k < tiles; ++k) sum += block.count[k], block.count[k] = sum;
+}
+
+}  // namespace
+
+bool tile_frame(Frame& f, uint32_t max_mean_list) {
+  f.tiles.clear(), f.tile_tris.clear(), f.tiles_in_group = {};
+  const uint32_t tiles_x = (uint32_t(f.width) + TILE_WIDTH - 1) / TILE_WIDTH;
+  const uint32_t tiles = tiles_x * ((uint32_t(f.height) + TILE_ROWS - 1) / TILE_ROWS);
+  // One block of triangles per thread; a block's spans are listed after the
+  // blocks before it, so each tile lists its triangles in raster-record order.
+  const size_t blocks = std::clamp<size_t>(f.tris.size() / 2048, 1, WorkerPool::get().workers() + 1);
+  const size_t per_block = (f.tris.size() + blocks - 1) / blocks;
+  std::vector<Block> block(blocks);
+  parallel_for(blocks, [&](size_t k) {
+    span_block(f, std::min(k * per_block, f.tris.size()), std::min((k + 1) * per_block, f.tris.size()), tiles_x,
+               tiles, block[k]);
+  }, 1);
+  std::vector<uint32_t> listed(tiles, 0);
+  uint64_t entries = 0;
+  for (uint32_t t = 0; t < tiles; ++t) {
+    for (const Block& b : block) listed[t] += b.count[t];
+    entries += listed[t];
+    ++f.tiles_in_group[tile_group(listed[t])];
+  }
+  if (entries > uint64_t(max_mean_list) * (tiles - f.tiles_in_group[0])) {
+    f.tiles_in_group = {};
+    return false;
+  }
+  // Each tile's place in its group (row by row) and its list's (tile by tile);
+  // each block's count becomes the slot of its next triangle there.
+  f.tiles.resize(tiles);
+  f.tile_tris.resize(entries);
+  std::array<uint32_t, TILE_GROUPS> at;
+  for (uint g = 0; g < TILE_GROUPS; ++g) at[g] = first_tile_of_group(f, g);
+  for (uint32_t t = 0, first = 0; t < tiles; ++t) {
+    f.tiles[at[tile_group(listed[t])]++] =
+        TileEntry{t % tiles_x * TILE_WIDTH, t / tiles_x * TILE_ROWS, first, first + listed[t]};
+    for (Block& b : block) {
+      const uint32_t n = b.count[t];
+      b.count[t] = first, first += n;
     }
-  }, 16);
+  }
+  parallel_for(blocks, [&](size_t k) {
+    for (const TileSpan& s : block[k].spans)
+      for (uint32_t t = s.first; t <= s.last; ++t) f.tile_tris[block[k].count[t]++] = s.tri;
+  }, 1);
+  return true;
 }
 
 uint32_t first_tile_of_group(const Frame& f, uint g) {

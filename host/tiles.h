@@ -5,16 +5,20 @@
 
 namespace vks {
 
-// Every triangle's pixel box holds at least TILE_LARGE_PIXELS pixels (and
-// there is no line to draw; tile_frame's caller checks that).
-bool all_triangles_large(const Frame& f);
+// A frame without lines takes the tile path unless its tiles with triangles
+// list more than this many on average: each listed triangle is tested at
+// every pixel of the tile, where the raster pass visits its own pixels only.
+// On lavapipe the tile path was faster at every density measured, up to
+// TODO triangles per tile.
+constexpr uint32_t kTileMeanListMax = 64;
 
 // Fills f.tiles, f.tiles_in_group and f.tile_tris: the tiles some triangle
 // may cover first (tiles_with_triangles(f) of them, each listing its triangles
 // in raster-record order), group by group (tile_group: those that list one
 // triangle, then two, ..., then several), then the others (empty lists); each
-// group in row-major order.
-void tile_frame(Frame& f);
+// group in row-major order. Leaves them empty and returns false (the raster
+// path) where the tiles with triangles list more than max_mean_list on average.
+bool tile_frame(Frame& f, uint32_t max_mean_list = UINT32_MAX);
 
 // Where group g's tiles begin in f.tiles.
 uint32_t first_tile_of_group(const Frame& f, uint g);

@@ -33,9 +33,9 @@ std::vector<glm::u8vec3> load_rgb(const std::string& path) {
   return px;
 }
 
-// The mean of each channel, in bytes, over the pixels that shade.comp writes:
+// The mean of each channel, in bytes, over the pixels a shading kernel writes:
 // those of `reference` (a PNG of the same size) that do not have the
-// showcase's background color (classify.comp and a fill write those).
+// showcase's background color (written by a fill or as the background).
 glm::dvec3 mean_shaded_rgb(const std::string& path, const std::string& reference) {
   const uint bg = pack_srgb8(glm::vec3(0.04f, 0.05f, 0.07f));  // scenes/showcase.json
   const glm::u8vec3 bg_rgb(bg & 255u, (bg >> 8) & 255u, (bg >> 16) & 255u);
@@ -55,15 +55,22 @@ class Shaders : public Cli {
     if (!test::shared_gpu().gpu && !test::in_ci()) GTEST_SKIP() << "no Vulkan device";
     kernels = dir / "kernels";
     fs::create_directories(kernels);
-    original = slurp(fs::path(VKSCAN_SCENES) / "../shaders/shade.comp");
+    use_kernel("shade.comp");
   }
-  // Writes shade.comp with `from` replaced by `to` (which must occur).
+  // The kernel edit() copies: shade.comp (whose interface the host checks in
+  // the tests below), or tiles.comp, which shades the showcase's frame (the
+  // tile path: no lines).
+  void use_kernel(const std::string& name) {
+    kernel = name;
+    original = slurp(fs::path(VKSCAN_SCENES) / "../shaders" / name);
+  }
+  // Writes the kernel with `from` replaced by `to` (which must occur).
   void edit(const std::string& from, const std::string& to) {
     std::string text = original;
     size_t at = text.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
-    std::ofstream(kernels / "shade.comp") << text;
+    std::ofstream(kernels / kernel) << text;
   }
   Outcome render(const std::string& extra, const std::string& png) {
     return run("render " VKSCAN_SCENES "/showcase.json --width 160 --height 90 -o " + png + " --shaders " +
@@ -74,20 +81,23 @@ class Shaders : public Cli {
     return 1 + int(std::count(original.begin(), original.begin() + long(at), '\n'));
   }
   fs::path kernels;
-  std::string original;
+  std::string kernel, original;
 };
 
 const char* kStore = "  image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));";
+// The same store, in either kernel.
+const char* kStoreStatement = "image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));";
 
 TEST_F(Shaders, AnEditedKernelChangesThePictureAndDefinesReachIt) {
   const std::string base = (dir / "base.png").string(), same = (dir / "same.png").string(),
                     red = (dir / "red.png").string(), off = (dir / "off.png").string();
   ASSERT_EQ(run("render " VKSCAN_SCENES "/showcase.json --width 160 --height 90 -o " + base).code, 0);
-  edit(kStore, kStore);  // compiled at run time, unchanged: the same picture
+  use_kernel("tiles.comp");
+  edit(kStoreStatement, kStoreStatement);  // compiled at run time, unchanged: the same picture
   Outcome r = render("", same);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(base), slurp(same));
-  edit(kStore, "  image[p] = pack_srgb8(tone_map(c * TINT, pc.exposure, pc.tonemap));");
+  edit(kStoreStatement, "image[p] = pack_srgb8(tone_map(c * TINT, pc.exposure, pc.tonemap));");
   r = render("-D 'TINT=vec3(1,0,0)'", red);
   ASSERT_EQ(r.code, 0) << r.output;
   glm::dvec3 b = mean_shaded_rgb(base, base), t = mean_shaded_rgb(red, base);
@@ -178,7 +188,8 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
 }
 
 TEST_F(Shaders, WatchRendersAgainAndKeepsTheLastGoodPicture) {
-  edit(kStore, kStore);
+  use_kernel("tiles.comp");
+  edit(kStoreStatement, kStoreStatement);
   const std::string log = (dir / "watch.log").string();
   std::string cmd = "timeout 120 " VKSCAN_EXE " render " VKSCAN_SCENES "/showcase.json --width 160 --height 90 -o " +
                     out + " --shaders " + kernels.string() + " --watch > " + log + " 2>&1 & echo $!";
@@ -197,11 +208,11 @@ TEST_F(Shaders, WatchRendersAgainAndKeepsTheLastGoodPicture) {
   const std::string first = slurp(out), first_png = (dir / "first.png").string();
   std::ofstream(first_png, std::ios::binary) << first;
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time
-  edit(kStore, "  image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap)) oops;");
+  edit(kStoreStatement, "image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap)) oops;");
   EXPECT_TRUE(wait_for("frame 2 failed")) << slurp(log);
   EXPECT_EQ(slurp(out), first);  // the last good picture stays
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-  edit(kStore, "  image[p] = pack_srgb8(tone_map(c * vec3(0, 0, 1), pc.exposure, pc.tonemap));");
+  edit(kStoreStatement, "image[p] = pack_srgb8(tone_map(c * vec3(0, 0, 1), pc.exposure, pc.tonemap));");
   EXPECT_TRUE(wait_for("frame 3: ")) << slurp(log);
   EXPECT_EQ(mean_shaded_rgb(out, first_png).x, 0.0);
   std::system(("kill " + std::to_string(pid)).c_str());

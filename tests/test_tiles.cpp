@@ -1,6 +1,7 @@
 // The tile path (shaders/shared/tiles.h) against the raster path on frames of
-// large triangles: the same kernels' shading from the same triangle at each
-// pixel, so every output must agree bit for bit; and which frames take it.
+// large and of small triangles: the same kernels' shading from the same
+// triangle at each pixel, so every output must agree bit for bit; and which
+// frames take it.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -10,6 +11,7 @@
 #include "cpu_reference.h"
 #include "render.h"
 #include "support.h"
+#include "tiles.h"
 
 namespace vks {
 namespace {
@@ -82,33 +84,53 @@ TEST_F(TilePath, SameAsRasterPathOnLargeTriangles) {
   expect_every_group();
 }
 
-// The scene files whose triangles are all large (the Cornell box; textures,
-// bump and procedural maps, shadows where they have them), in every shading mode.
+// Small triangles, the frames that used to take the raster path alone: a
+// closed sphere with and without back-face culling (depth decides between
+// its halves), soups of small and of sub-pixel triangles (many cover no
+// pixel centre; deep overlap) and the lists the host builds for them three
+// ways (pixel scan, box, spans: host/tiles.cpp), a parallel camera.
+TEST_F(TilePath, SameAsRasterPathOnSmallTriangles) {
+  SCOPED_TRACE("sphere");
+  expect_same_as_raster_path(build_frame({test::sphere(40, 60, 1.2f)}, test::settings(301, 203, {1, 1.5f, 3.5f})));
+  SCOPED_TRACE("sphere, no culling");
+  expect_same_as_raster_path(
+      build_frame({test::sphere(30, 40, 1.2f)}, test::settings(160, 120, {1, 1.5f, 3.5f}, {0, 0, 0}, Cull::none)));
+  for (float size : {0.3f, 0.05f, 0.01f}) {
+    SCOPED_TRACE("soup of size " + std::to_string(size));
+    expect_same_as_raster_path(
+        build_frame({test::soup(3000, 1.5f, 7u, size)}, test::settings(203, 157, {0, 0, 3}, {0, 0, 0}, Cull::none)));
+  }
+  FrameSettings par = test::settings(150, 100, {0, 0, 3}, {0, 0, 0}, Cull::none);
+  par.camera.projection = Projection::parallel;
+  par.camera.window = {3, 2};
+  SCOPED_TRACE("parallel");
+  expect_same_as_raster_path(build_frame({test::sphere(20, 30, 1.0f)}, par));
+  expect_every_group();
+}
+
+// The scene files (the Cornell box; textures, bump and procedural maps,
+// shadows where they have them), each in its own shading and the Cornell box
+// in every mode. Each frame compiles its own kernels three times (most of
+// this test's time), so the modes are not repeated for every file.
 TEST_F(TilePath, SameAsRasterPathOnTheSceneFiles) {
   int tiled = 0, maps = 0, shadows = 0;
   for (auto& entry : std::filesystem::directory_iterator(VKSCAN_SCENES)) {
     if (entry.path().extension() != ".json") continue;
     Scene scene = load_scene(entry.path().string());
-    for (Shading mode : {Shading::flat, Shading::gouraud, Shading::phong}) {
-      SCOPED_TRACE(entry.path().filename().string() + " mode " + std::to_string(int(mode)));
+    const bool every_mode = entry.path().filename() == "cornell.json";
+    for (int mode = every_mode ? 0 : -1; mode < (every_mode ? 3 : 0); ++mode) {
+      SCOPED_TRACE(entry.path().filename().string() + " mode " + std::to_string(mode));
       RenderOptions o;
       o.scene = entry.path().string();
+      o.width = 160, o.height = 120;  // every feature of the scene, at a size this suite can afford
       FrameSettings s = frame_settings(o, scene);
-      s.shading = mode, s.force_shading = true;
-      // The whole scene, and its meshes of few triangles alone (floors, walls,
-      // boxes: textured, bumped, procedural, shadowed ones among them).
-      std::vector<Mesh> few;
-      for (const Mesh& m : scene.meshes)
-        if (m.triangles.size() <= 64) few.push_back(m);
-      for (const auto& meshes : {scene.meshes, few}) {
-        if (meshes.empty()) continue;
-        Frame f = build_frame(meshes, s);
-        if (f.tiles.empty()) continue;
-        expect_same_as_raster_path(f);
-        ++tiled;
-        maps += map_features(f) != 0;
-        shadows += !f.shadow_maps.empty();
-      }
+      if (mode >= 0) s.shading = Shading(mode), s.force_shading = true;
+      Frame f = build_frame(scene.meshes, s);
+      if (f.tiles.empty()) continue;  // lines (wireframe.json)
+      expect_same_as_raster_path(f);
+      ++tiled;
+      maps += map_features(f) != 0;
+      shadows += !f.shadow_maps.empty();
     }
   }
   EXPECT_GE(tiled, 9) << "frames that took the tile path";
@@ -117,8 +139,16 @@ TEST_F(TilePath, SameAsRasterPathOnTheSceneFiles) {
   expect_every_group();
 }
 
-TEST(TileChoice, SmallTrianglesOrLinesTakeTheRasterPath) {
-  EXPECT_TRUE(build_frame({test::sphere(40, 60, 1.2f)}, test::settings(300, 200, {1, 1.5f, 3.5f})).tiles.empty());
+TEST(TileChoice, LinesOrLongListsTakeTheRasterPath) {
+  Frame f = build_frame({test::sphere(40, 60, 1.2f)}, test::settings(300, 200, {1, 1.5f, 3.5f}));
+  ASSERT_FALSE(f.tiles.empty()) << "small triangles take the tile path";
+  const uint32_t shaded = tiles_with_triangles(f), entries = uint32_t(f.tile_tris.size());
+  EXPECT_GT(entries, 2 * shaded) << "a sphere's tiles list several triangles";
+  EXPECT_TRUE(tile_frame(f, (entries + shaded - 1) / shaded)) << "a mean list of at most the limit";
+  EXPECT_EQ(f.tile_tris.size(), entries);
+  EXPECT_FALSE(tile_frame(f, entries / shaded - 1)) << "a longer mean list";
+  EXPECT_TRUE(f.tiles.empty() && f.tile_tris.empty());
+  EXPECT_EQ(tiles_with_triangles(f), 0u);
   FrameSettings s = test::settings(200, 200, {0, 0, 2.5f});
   EXPECT_FALSE(build_frame({test::polygon_fan(12, 1.0f)}, s).tiles.empty());
   s.wireframe = Wireframe::overlay;

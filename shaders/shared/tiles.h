@@ -1,7 +1,7 @@
-// The tile path for frames of large triangles (seed ch. 18's scanline
+// The tile path for frames of triangles (seed ch. 18's scanline
 // rasterization, tile by tile), shared by tiles.comp, the host's binning
-// (host/tiles.cpp) and the tests. Where every triangle is large, one kernel
-// finds each pixel's nearest triangle and shades it: no z-buffer to clear,
+// (host/tiles.cpp) and the tests. One kernel finds each pixel's nearest
+// triangle and shades it: no z-buffer to clear,
 // no 64-bit atomics and no second pass over the pixels. Each tile of
 // TILE_WIDTH x TILE_ROWS pixels lists the triangles that may cover it; a
 // pixel's winner is the largest depth_key of those covering it, as the
@@ -13,11 +13,6 @@
 
 #define TILE_WIDTH 8u  // pixels across: one per invocation
 #define TILE_ROWS 8u   // rows each invocation walks
-// A frame takes the tile path if every triangle's pixel box holds at least
-// this many pixels (and it draws no lines): a small triangle would be tested
-// at every pixel of each tile it touches, where the raster pass visits only
-// its own pixels.
-#define TILE_LARGE_PIXELS 1024
 
 // The tiles are grouped by the number of triangles they list (tiles.comp's
 // constant_id 9, kListed, says which group a dispatch takes): 1 to
