@@ -7,10 +7,10 @@ namespace vks {
 
 // A frame without lines takes the tile path unless its tiles with triangles
 // list more than this many on average: each listed triangle is tested at
-// every pixel of the tile, where the raster pass visits its own pixels only.
-// On lavapipe the tile path was faster at every density measured, up to
-// TODO triangles per tile.
-constexpr uint32_t kTileMeanListMax = 64;
+// every pixel of its tile, where the raster pass visits its own pixels only.
+// On lavapipe the tile path was the faster at every density measured (stacks
+// of spheres listing 128, 275 and 429 on average; README, How a frame is made).
+constexpr uint32_t kTileMeanListMax = 256;
 
 // Fills f.tiles, f.tiles_in_group and f.tile_tris: the tiles some triangle
 // may cover first (tiles_with_triangles(f) of them, each listing its triangles
