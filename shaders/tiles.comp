@@ -8,11 +8,14 @@
 // A dispatch takes one group of tiles (kListed, tiles.h): where a tile lists
 // at most TILE_PRELOAD_MAX triangles, their shading inputs are loaded once
 // for the column and each pixel picks its triangle's; where it lists more,
-// each pixel loads its own; where none, only the linear color and the AOVs
-// are written (the host fills the z-buffer and the image).
+// each pixel loads its own (the triangles' raster records, though, are
+// loaded a subgroup's worth at a time and handed round); where none, only
+// the linear color and the AOVs are written (the host fills the z-buffer and
+// the image).
 #extension GL_GOOGLE_include_directive : require
 #include "shared/tiles.h"
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_shuffle : require
 #extension GL_EXT_control_flow_attributes : require
 
 layout(local_size_x = SHADE_GROUP_SIZE) in;
@@ -28,34 +31,69 @@ ShadePush pc;  // = push.shade, read at the top of main() (bridge.h: PUSH_ONCE)
 layout(constant_id = 9) const uint kListed = TILE_LISTED_SEVERAL;
 const bool kPreloaded = kListed != 0u && kListed <= TILE_PRELOAD_MAX;
 
-RasterTri raster_tri_at(uint i) {
-  uvec2 a = texelFetch(raster_tri_texels, int(5u * i)).xy, b = texelFetch(raster_tri_texels, int(5u * i + 1u)).xy;
-  uvec2 c = texelFetch(raster_tri_texels, int(5u * i + 2u)).xy, d = texelFetch(raster_tri_texels, int(5u * i + 3u)).xy;
-  uvec2 e = texelFetch(raster_tri_texels, int(5u * i + 4u)).xy;
-  return RasterTri(int(a.x), int(a.y), int(b.x), int(b.y), int(c.x), int(c.y), uintBitsToFloat(d.x),
-                   uintBitsToFloat(d.y), uintBitsToFloat(e.x), e.y);
+// A raster record (raster.h: RasterTri) is five texels of two words.
+struct RasterTriTexels {
+  uvec2 t[5];
+};
+RasterTriTexels raster_tri_texels_at(uint i) {
+  RasterTriTexels r;
+  for (uint q = 0u; q < 5u; ++q) r.t[q] = texelFetch(raster_tri_texels, int(5u * i + q)).xy;
+  return r;
+}
+RasterTri raster_tri_of(RasterTriTexels r) {
+  return RasterTri(int(r.t[0].x), int(r.t[0].y), int(r.t[1].x), int(r.t[1].y), int(r.t[2].x), int(r.t[2].y),
+                   uintBitsToFloat(r.t[3].x), uintBitsToFloat(r.t[3].y), uintBitsToFloat(r.t[4].x), r.t[4].y);
 }
 
-// Column gl_LocalInvocationID.x % TILE_WIDTH of tile `tile` of the dispatch's
+// This invocation's place in the dispatch, counted by subgroups, so that the
+// TILE_WIDTH columns of a tile are consecutive lanes of one subgroup (or of
+// TILE_WIDTH / gl_SubgroupSize consecutive subgroups, when those are smaller).
+uint lane_linear;
+
+// Keeps in key[r] the nearest of t's fragments and key[r]'s at pixel
+// (x, y0 + r), r < TILE_ROWS.
+void nearest_in_column(RasterTri t, int x, int y0, inout uint64_t key[TILE_ROWS]) {
+  int64_t e0 = edge_at(t.x0, t.y0, t.x1, t.y1, x, y0), e1 = edge_at(t.x1, t.y1, t.x2, t.y2, x, y0),
+          e2 = edge_at(t.x2, t.y2, t.x0, t.y0, x, y0);
+  int64_t s0 = (int64_t(t.x1) - int64_t(t.x0)) * SUBPIXEL_ONE, s1 = (int64_t(t.x2) - int64_t(t.x1)) * SUBPIXEL_ONE,
+          s2 = (int64_t(t.x0) - int64_t(t.x2)) * SUBPIXEL_ONE;
+  for (uint r = 0u; r < TILE_ROWS; ++r) {  // constant bounds: unrolled, key[] in registers
+    if (e0 >= 0 && e1 >= 0 && e2 >= 0) key[r] = max(key[r], depth_key(depth_at(t, x, y0 + int(r)), t.id));
+    e0 += s0, e1 += s1, e2 += s2;
+  }
+}
+
+// Column lane_linear % TILE_WIDTH of tile `tile` of the dispatch's
 // entries; returns how many of its pixels show a triangle.
 uint shade_tile_column(uint tile) {
   uvec4 entry = texelFetch(tile_texels, int(push.tile_first + tile));
-  int x = int(entry.x + gl_LocalInvocationID.x % TILE_WIDTH), y0 = int(entry.y);
+  int x = int(entry.x + lane_linear % TILE_WIDTH), y0 = int(entry.y);
   uint64_t key[TILE_ROWS];
   for (uint r = 0u; r < TILE_ROWS; ++r) key[r] = uint64_t(0);
   uint ids[TILE_PRELOAD_MAX];  // kPreloaded: the listed triangles' ids
-  // A constant count for the preloaded groups: the loop is unrolled.
-  uint listed = kPreloaded || kListed == 0u ? kListed : entry.w - entry.z;
-  for (uint k = 0u; k < listed; ++k) {
-    RasterTri t = raster_tri_at(texelFetch(tile_tri_texels, int(entry.z + k)).x);
-    if (kPreloaded) ids[k] = t.id;
-    int64_t e0 = edge_at(t.x0, t.y0, t.x1, t.y1, x, y0), e1 = edge_at(t.x1, t.y1, t.x2, t.y2, x, y0),
-            e2 = edge_at(t.x2, t.y2, t.x0, t.y0, x, y0);
-    int64_t s0 = (int64_t(t.x1) - int64_t(t.x0)) * SUBPIXEL_ONE, s1 = (int64_t(t.x2) - int64_t(t.x1)) * SUBPIXEL_ONE,
-            s2 = (int64_t(t.x0) - int64_t(t.x2)) * SUBPIXEL_ONE;
-    for (uint r = 0u; r < TILE_ROWS; ++r) {  // constant bounds: unrolled, key[] in registers
-      if (e0 >= 0 && e1 >= 0 && e2 >= 0) key[r] = max(key[r], depth_key(depth_at(t, x, y0 + int(r)), t.id));
-      e0 += s0, e1 += s1, e2 += s2;
+  if (kPreloaded) {
+    for (uint k = 0u; k < kListed; ++k) {  // a constant count: unrolled
+      RasterTri t = raster_tri_of(raster_tri_texels_at(texelFetch(tile_tri_texels, int(entry.z + k)).x));
+      ids[k] = t.id;
+      nearest_in_column(t, x, y0, key);
+    }
+  } else if (kListed != 0u) {
+    // The tile's w lanes of this subgroup load w listed triangles at once,
+    // one each, and hand them round by subgroupShuffle: lavapipe gathers a
+    // texel fetch lane by lane even where every lane asks for the same one.
+    // Bunny: this group's pass 6.9 -> 5.9 ms, 1M triangles 13.6 -> 10.5.
+    const uint w = min(TILE_WIDTH, gl_SubgroupSize), base = gl_SubgroupInvocationID & ~(w - 1u);
+    uint listed = entry.w - entry.z;
+    for (uint k0 = 0u; k0 < listed; k0 += w) {
+      uint mine = min(k0 + gl_SubgroupInvocationID - base, listed - 1u);
+      RasterTriTexels mine_texels = raster_tri_texels_at(texelFetch(tile_tri_texels, int(entry.z + mine)).x);
+      uint n = min(w, listed - k0);
+      for (uint j = 0u; j < n; ++j) {
+        RasterTriTexels r;
+        for (uint q = 0u; q < 5u; ++q) r.t[q] = subgroupShuffle(mine_texels.t[q], base + j);
+        RasterTri t = raster_tri_of(r);
+        nearest_in_column(t, x, y0, key);
+      }
     }
   }
   ShadeInputs inputs[TILE_PRELOAD_MAX];
@@ -94,7 +132,9 @@ uint shade_tile_column(uint tile) {
 void main() {
   pc = push.shade;
   load_lights();
-  uint first = LINEAR_INVOCATION / TILE_WIDTH * kPasses;
+  uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+  lane_linear = group * SHADE_GROUP_SIZE + gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocationID;
+  uint first = lane_linear / TILE_WIDTH * kPasses;
   uint covered_here = 0u;  // this lane's, summed over the subgroup at the end
   [[dont_unroll]] for (uint i = 0u; i < kPasses && first + i < push.tile_count; ++i)
     covered_here += shade_tile_column(first + i);

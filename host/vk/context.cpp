@@ -67,7 +67,7 @@ VkPhysicalDevice choose_device(VkInstance instance, int index) {
 }  // namespace
 
 // What the compute path needs: 64-bit integers and 64-bit buffer atomics for
-// the z-buffer, push descriptors, and subgroup ballots and arithmetic in compute shaders.
+// the z-buffer, push descriptors, and subgroup ballots, arithmetic and shuffles in compute shaders.
 std::string missing_features(VkPhysicalDevice pd) {
   VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   VkPhysicalDeviceFeatures2 f{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
@@ -80,8 +80,9 @@ std::string missing_features(VkPhysicalDevice pd) {
   if (!f12.shaderBufferInt64Atomics) return "shaderBufferInt64Atomics";
   if (!(sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
       !(sub.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT) ||
-      !(sub.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
-    return "subgroup ballot and arithmetic in compute shaders";
+      !(sub.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT) ||
+      !(sub.supportedOperations & VK_SUBGROUP_FEATURE_SHUFFLE_BIT))
+    return "subgroup ballot, arithmetic and shuffle in compute shaders";
   uint32_t n = 0;
   vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
   std::vector<VkExtensionProperties> ext(n);
