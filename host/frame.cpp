@@ -36,10 +36,19 @@ BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
   return any ? BoxClass::partial : BoxClass::inside;
 }
 
-// The shading record of one triangle (see TriShade in shaders/shared/shade.h).
+// The shading record of one triangle (see TriShade in shaders/shared/shade.h)
+// but its barycentric planes, left zero: set_planes fills them in for the
+// triangles that survive culling (half of a closed mesh's never reach a pixel).
 // `shading` empty: the corner colors are given (SHADING_GIVEN).
-TriShade shade_record(std::span<const glm::dvec4> clip, glm::uvec3 tri, uint vertex_offset,
-                      uint material, std::optional<Shading> shading) {
+TriShade shade_record(glm::uvec3 tri, uint vertex_offset, uint material, std::optional<Shading> shading) {
+  const uint mode = !shading                     ? SHADING_GIVEN
+                    : *shading == Shading::flat    ? SHADING_FLAT
+                    : *shading == Shading::gouraud ? SHADING_GOURAUD
+                                                   : SHADING_PHONG;
+  return {vertex_offset + tri.x, vertex_offset + tri.y, vertex_offset + tri.z, material, mode};
+}
+
+void set_planes(TriShade& r, std::span<const glm::dvec4> clip, glm::uvec3 tri) {
   glm::dvec3 v[3];
   for (int i = 0; i < 3; ++i) {
     const glm::dvec4& c = clip[tri[i]];
@@ -49,14 +58,10 @@ TriShade shade_record(std::span<const glm::dvec4> clip, glm::uvec3 tri, uint ver
   // Only the ratios of the weights matter: scale them into float's comfortable range.
   double scale = 0;
   for (auto& r : e) scale = std::max({scale, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
-  for (auto& r : e) r = scale > 0 ? r / scale : r;
-  const uint mode = !shading                     ? SHADING_GIVEN
-                    : *shading == Shading::flat    ? SHADING_FLAT
-                    : *shading == Shading::gouraud ? SHADING_GOURAUD
-                                                   : SHADING_PHONG;
-  return {vertex_offset + tri.x, vertex_offset + tri.y, vertex_offset + tri.z, material, mode,
-          float(e[0].x), float(e[0].y), float(e[0].z), float(e[1].x), float(e[1].y), float(e[1].z),
-          float(e[2].x), float(e[2].y), float(e[2].z)};
+  for (auto& p : e) p = scale > 0 ? p / scale : p;
+  r.e0x = float(e[0].x), r.e0y = float(e[0].y), r.e0z = float(e[0].z);
+  r.e1x = float(e[1].x), r.e1y = float(e[1].y), r.e1z = float(e[1].z);
+  r.e2x = float(e[2].x), r.e2y = float(e[2].y), r.e2z = float(e[2].z);
 }
 
 }  // namespace
@@ -211,13 +216,14 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
         f.given_corners.push_back(c);
       }
     }
+    const size_t shade_base = f.shade.size();
     if (!s.raster_only) {
-      const size_t base = f.shade.size();
+      const size_t base = shade_base;  // the planes come with the verdicts below
       f.shade.resize(base + mesh.triangles.size());
       f.tri_faces.resize(base + mesh.triangles.size());
       parallel_for(mesh.triangles.size(), [&](size_t k) {
         uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
-        f.shade[base + k] = shade_record(mesh_clip, mesh.triangles[k], vertex_offset, material,
+        f.shade[base + k] = shade_record(mesh.triangles[k], vertex_offset, material,
                                          given ? std::nullopt : std::optional<Shading>(shading));
         f.tri_faces[base + k] = first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]);
       });
@@ -236,20 +242,19 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
 
     // The verdicts in parallel, then the survivors in triangle order.
     verdicts.resize(solid ? mesh.triangles.size() : 0);
+    auto verdict = [&](glm::uvec3 tri) {
+      if (cull && is_back_face(tri, world, world_n, eye_npc)) return kBackFace;
+      if (where == BoxClass::inside) return kDirect;
+      unsigned o0 = outcode(mesh_clip[tri.x]), o1 = outcode(mesh_clip[tri.y]), o2 = outcode(mesh_clip[tri.z]);
+      return o0 & o1 & o2 & OUT_VIEW ? kOutside  // all three outside one plane of the view volume
+             : (o0 | o1 | o2) & NEEDS_CLIP ? kClip
+                                           : kDirect;
+    };
     parallel_for(verdicts.size(), [&](size_t k) {
       const glm::uvec3 tri = mesh.triangles[k];
-      if (cull && is_back_face(tri, world, world_n, eye_npc)) {
-        verdicts[k] = kBackFace;
-        return;
-      }
-      if (where == BoxClass::inside) {
-        verdicts[k] = kDirect;
-        return;
-      }
-      unsigned o0 = outcode(mesh_clip[tri.x]), o1 = outcode(mesh_clip[tri.y]), o2 = outcode(mesh_clip[tri.z]);
-      verdicts[k] = o0 & o1 & o2 & OUT_VIEW ? kOutside  // all three outside one plane of the view volume
-                    : (o0 | o1 | o2) & NEEDS_CLIP ? kClip
-                                                  : kDirect;
+      verdicts[k] = verdict(tri);
+      if (!s.raster_only && (verdicts[k] == kDirect || verdicts[k] == kClip))
+        set_planes(f.shade[shade_base + k], mesh_clip, tri);
     });
     for (size_t k = 0; k < verdicts.size(); ++k) {
       const glm::uvec3 tri = mesh.triangles[k];

@@ -57,28 +57,36 @@ std::vector<Case> cases() {
 
 class GpuVsCpu : public test::GpuTest {};
 
+// Each case through the tile path (the default for a frame without lines)
+// and through the raster path (frames with lines, in bands, or whose tiles
+// list too many triangles).
 TEST_F(GpuVsCpu, SameIdsDepthAndImage) {
-  GpuRenderer renderer(*gpu);
+  GpuRenderer tiled(*gpu), raster(*gpu);
+  raster.set_tile_path(false);
   for (const Case& c : cases()) {
-    SCOPED_TRACE(c.name);
     Frame f = build_frame(c.meshes, c.settings);
-    FrameImages g = renderer.render(f), r = render_cpu(f);
-    ASSERT_EQ(g.zbuf.size(), r.zbuf.size());
-    size_t id_diff = 0, covered = 0;
-    int32_t worst = 0;
-    int worst_color = 0;
-    for (size_t p = 0; p < r.zbuf.size(); ++p) {
-      id_diff += key_id(g.zbuf[p]) != key_id(r.zbuf[p]);
-      covered += key_id(r.zbuf[p]) != 0;
-      worst = std::max(worst, ulps(key_depth(g.zbuf[p]), key_depth(r.zbuf[p])));
-      for (int k = 0; k < 24; k += 8)
-        worst_color = std::max(worst_color, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+    EXPECT_FALSE(f.tiles.empty()) << c.name << ": a frame without lines takes the tile path";
+    const FrameImages r = render_cpu(f);
+    for (GpuRenderer* renderer : {&tiled, &raster}) {
+      SCOPED_TRACE(std::string(c.name) + (renderer == &tiled ? ", tile path" : ", raster path"));
+      FrameImages g = renderer->render(f);
+      ASSERT_EQ(g.zbuf.size(), r.zbuf.size());
+      size_t id_diff = 0, covered = 0;
+      int32_t worst = 0;
+      int worst_color = 0;
+      for (size_t p = 0; p < r.zbuf.size(); ++p) {
+        id_diff += key_id(g.zbuf[p]) != key_id(r.zbuf[p]);
+        covered += key_id(r.zbuf[p]) != 0;
+        worst = std::max(worst, ulps(key_depth(g.zbuf[p]), key_depth(r.zbuf[p])));
+        for (int k = 0; k < 24; k += 8)
+          worst_color = std::max(worst_color, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+      }
+      EXPECT_EQ(id_diff, 0u);
+      EXPECT_LE(worst, 2) << "depth ulps";
+      EXPECT_LE(worst_color, 1);
+      EXPECT_EQ(g.covered, covered) << "the shading pass's covered-pixel counter";
+      EXPECT_GT(covered, 100u) << "the case must draw something";
     }
-    EXPECT_EQ(id_diff, 0u);
-    EXPECT_LE(worst, 2) << "depth ulps";
-    EXPECT_LE(worst_color, 1);
-    EXPECT_EQ(g.covered, covered) << "the shading pass's covered-pixel counter";
-    EXPECT_GT(covered, 100u) << "the case must draw something";
   }
 }
 
@@ -111,9 +119,12 @@ TEST_F(GpuVsCpu, LargeDispatchUsesTwoDimensionalGrid) {
   // 3000 x 1500 pixels is 70,313 groups of 64: more than one grid dimension holds.
   FrameSettings s = test::settings(3000, 1500, {0, 0, 3}, {0, 0, 0}, Cull::none);
   Frame f = build_frame({test::soup(200, 1.0f, 9, 1.5f)}, s);
-  FrameImages g = GpuRenderer(*gpu).render(f), r = render_cpu(f);
-  EXPECT_TRUE(g.zbuf == r.zbuf);
+  GpuRenderer raster(*gpu);
+  raster.set_tile_path(false);
+  FrameImages g = GpuRenderer(*gpu).render(f), gr = raster.render(f), r = render_cpu(f);
+  EXPECT_TRUE(g.zbuf == r.zbuf && gr.zbuf == r.zbuf);
   EXPECT_EQ(g.rgba8.back(), r.rgba8.back());
+  EXPECT_EQ(gr.rgba8.back(), r.rgba8.back());
 }
 
 // classify.comp lists the runs of pixels to shade and shade.comp walks the list
@@ -135,6 +146,7 @@ TEST_F(GpuVsCpu, RunListLongerThanOneDispatchIsWalkedWhole) {
         << "one dispatch would hold the list";
     GpuRenderer renderer(*gpu);
     renderer.set_shade_passes(passes);
+    renderer.set_tile_path(false);  // the run list is the raster path's
     auto prepared = renderer.prepare(f, false, false);  // the image only: one band of rows holds it
     renderer.run(*prepared);
     FrameImages g = renderer.read(*prepared), r = render_cpu(f);
