@@ -67,13 +67,12 @@ void set_planes(TriShade& r, std::span<const glm::dvec4> clip, glm::uvec3 tri) {
 }  // namespace
 
 // Seed 17.1: with vertex normals a face is a back face only if all of them face
-// away (faces with mixed normals are drawn); without, its plane decides.
-static bool is_back_face(glm::uvec3 tri, const std::vector<glm::dvec3>& world,
-                         const std::vector<glm::dvec3>& normals, const glm::dvec4& eye_npc) {
-  if (normals.empty()) return backface_e(world[tri.x], world[tri.y], world[tri.z], eye_npc) < 0;
-  for (unsigned v : {tri.x, tri.y, tri.z})
-    if (backface_e(normals[v], world[v], eye_npc) >= 0) return false;
-  return true;
+// away (faces with mixed normals are drawn; `facing`: per vertex, whether its
+// normal faces the eye, found once per vertex); without, its plane decides.
+static bool is_back_face(glm::uvec3 tri, const std::vector<glm::dvec3>& world, const std::vector<uint8_t>& facing,
+                         const glm::dvec4& eye_npc) {
+  if (facing.empty()) return backface_e(world[tri.x], world[tri.y], world[tri.z], eye_npc) < 0;
+  return !facing[tri.x] && !facing[tri.y] && !facing[tri.z];
 }
 
 uint map_features(const Frame& f) {
@@ -154,6 +153,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   double t_transform = 0, t_cull = 0;
   uint id = 1;
   std::vector<glm::dvec3> world, world_n;
+  std::vector<uint8_t> facing;  // per vertex with a normal: it faces the eye
   std::vector<glm::dvec4> clip;
   size_t total_triangles = 0, total_vertices = 0;
   for (const Mesh& mesh : meshes) total_triangles += mesh.triangles.size(), total_vertices += mesh.positions.size();
@@ -184,6 +184,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
     world.resize(mesh.positions.size());
     world_n.resize(has_normals && !s.raster_only ? mesh.positions.size() : 0);
+    facing.resize(world_n.size());
     const uint clip_base = uint(clip.size());
     clip.resize(clip_base + mesh.positions.size());
     const std::span<glm::dvec4> mesh_clip(clip.data() + clip_base, mesh.positions.size());
@@ -198,6 +199,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
         n = normal_matrix * glm::dvec3(mesh.normals[i]);
         double len = glm::length(n);
         world_n[i] = n = len > 0 ? n / len : n;
+        facing[i] = backface_e(n, world[i], eye_npc) >= 0;
       }
       const glm::vec2 st = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i];
       const glm::vec3 mc = mesh.positions[i];
@@ -243,7 +245,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     // The verdicts in parallel, then the survivors in triangle order.
     verdicts.resize(solid ? mesh.triangles.size() : 0);
     auto verdict = [&](glm::uvec3 tri) {
-      if (cull && is_back_face(tri, world, world_n, eye_npc)) return kBackFace;
+      if (cull && is_back_face(tri, world, facing, eye_npc)) return kBackFace;
       if (where == BoxClass::inside) return kDirect;
       unsigned o0 = outcode(mesh_clip[tri.x]), o1 = outcode(mesh_clip[tri.y]), o2 = outcode(mesh_clip[tri.z]);
       return o0 & o1 & o2 & OUT_VIEW ? kOutside  // all three outside one plane of the view volume
