@@ -219,15 +219,14 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
       }
     }
     const size_t shade_base = f.shade.size();
-    if (!s.raster_only) {
-      const size_t base = shade_base;  // the planes come with the verdicts below
-      f.shade.resize(base + mesh.triangles.size());
-      f.tri_faces.resize(base + mesh.triangles.size());
+    if (!s.raster_only) {  // the records' planes come with the verdicts below
+      f.shade.resize(shade_base + mesh.triangles.size());
+      f.tri_faces.resize(shade_base + mesh.triangles.size());
       parallel_for(mesh.triangles.size(), [&](size_t k) {
         uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
-        f.shade[base + k] = shade_record(mesh.triangles[k], vertex_offset, material,
+        f.shade[shade_base + k] = shade_record(mesh.triangles[k], vertex_offset, material,
                                          given ? std::nullopt : std::optional<Shading>(shading));
-        f.tri_faces[base + k] = first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]);
+        f.tri_faces[shade_base + k] = first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]);
       });
       auto highlight = [&](uint m) { return f.materials[m].ks != 0.0f; };
       f.highlights |= !given && (mesh.tri_materials.empty() ? highlight(mesh.material)

@@ -84,20 +84,19 @@ class Shaders : public Cli {
   std::string kernel, original;
 };
 
-const char* kStore = "  image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));";
-// The same store, in either kernel.
-const char* kStoreStatement = "image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));";
+// The image store, as both kernels write it (their indentation differs).
+const char* kStore = "image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap));";
 
 TEST_F(Shaders, AnEditedKernelChangesThePictureAndDefinesReachIt) {
   const std::string base = (dir / "base.png").string(), same = (dir / "same.png").string(),
                     red = (dir / "red.png").string(), off = (dir / "off.png").string();
   ASSERT_EQ(run("render " VKSCAN_SCENES "/showcase.json --width 160 --height 90 -o " + base).code, 0);
   use_kernel("tiles.comp");
-  edit(kStoreStatement, kStoreStatement);  // compiled at run time, unchanged: the same picture
+  edit(kStore, kStore);  // compiled at run time, unchanged: the same picture
   Outcome r = render("", same);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(base), slurp(same));
-  edit(kStoreStatement, "image[p] = pack_srgb8(tone_map(c * TINT, pc.exposure, pc.tonemap));");
+  edit(kStore, "image[p] = pack_srgb8(tone_map(c * TINT, pc.exposure, pc.tonemap));");
   r = render("-D 'TINT=vec3(1,0,0)'", red);
   ASSERT_EQ(r.code, 0) << r.output;
   glm::dvec3 b = mean_shaded_rgb(base, base), t = mean_shaded_rgb(red, base);
@@ -113,7 +112,7 @@ TEST_F(Shaders, AnEditedKernelChangesThePictureAndDefinesReachIt) {
 }
 
 TEST_F(Shaders, ErrorsNameTheFileAndLine) {
-  edit(kStore, "  image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap)) oops;");
+  edit(kStore, "image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap)) oops;");
   Outcome r = render("", out);
   EXPECT_EQ(r.code, 1);
   const std::string where = (kernels / "shade.comp").string() + ":" + std::to_string(line_of(kStore)) + ":";
@@ -138,7 +137,7 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
   const std::string push = "layout(push_constant) uniform Push { ShadePush push; };";
   edit(push, "layout(push_constant) uniform Push { ShadePush push; vec4 extra; };");
   std::string text = slurp(kernels / "shade.comp");
-  text.replace(text.find(kStore), std::strlen(kStore), "  image[p] = pack_srgb8(tone_map(c * extra.xyz, pc.exposure, pc.tonemap));");
+  text.replace(text.find(kStore), std::strlen(kStore), "image[p] = pack_srgb8(tone_map(c * extra.xyz, pc.exposure, pc.tonemap));");
   std::ofstream(kernels / "shade.comp") << text;
   Outcome r = render("", out);
   EXPECT_EQ(r.code, 1);
@@ -162,10 +161,10 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
     const char* use;
     const char* error;
   } kinds[] = {{"layout(binding = SHADE_BINDING_IMAGE) uniform usamplerBuffer image_texels;",
-                "  image[p] = texelFetch(image_texels, int(p)).x;",
+                "image[p] = texelFetch(image_texels, int(p)).x;",
                 "'image_texels' at binding 10 is a texel buffer, the host binds a storage buffer there"},
                {"layout(std430, binding = SHADE_BINDING_TRIS) readonly buffer T2 { uint t2[]; };",
-                "  image[p] = t2[p];",
+                "image[p] = t2[p];",
                 "'T2' at binding 1 is a storage buffer, the host binds a texel buffer (usamplerBuffer) there"}};
   for (const auto& k : kinds) {
     edit(lights, lights + "\n" + k.declaration);
@@ -189,7 +188,7 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
 
 TEST_F(Shaders, WatchRendersAgainAndKeepsTheLastGoodPicture) {
   use_kernel("tiles.comp");
-  edit(kStoreStatement, kStoreStatement);
+  edit(kStore, kStore);
   const std::string log = (dir / "watch.log").string();
   std::string cmd = "timeout 120 " VKSCAN_EXE " render " VKSCAN_SCENES "/showcase.json --width 160 --height 90 -o " +
                     out + " --shaders " + kernels.string() + " --watch > " + log + " 2>&1 & echo $!";
@@ -208,11 +207,11 @@ TEST_F(Shaders, WatchRendersAgainAndKeepsTheLastGoodPicture) {
   const std::string first = slurp(out), first_png = (dir / "first.png").string();
   std::ofstream(first_png, std::ios::binary) << first;
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time
-  edit(kStoreStatement, "image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap)) oops;");
+  edit(kStore, "image[p] = pack_srgb8(tone_map(c, pc.exposure, pc.tonemap)) oops;");
   EXPECT_TRUE(wait_for("frame 2 failed")) << slurp(log);
   EXPECT_EQ(slurp(out), first);  // the last good picture stays
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-  edit(kStoreStatement, "image[p] = pack_srgb8(tone_map(c * vec3(0, 0, 1), pc.exposure, pc.tonemap));");
+  edit(kStore, "image[p] = pack_srgb8(tone_map(c * vec3(0, 0, 1), pc.exposure, pc.tonemap));");
   EXPECT_TRUE(wait_for("frame 3: ")) << slurp(log);
   EXPECT_EQ(mean_shaded_rgb(out, first_png).x, 0.0);
   std::system(("kill " + std::to_string(pid)).c_str());

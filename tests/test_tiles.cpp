@@ -7,6 +7,7 @@
 #include <array>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "cpu_reference.h"
 #include "render.h"
@@ -117,14 +118,15 @@ TEST_F(TilePath, SameAsRasterPathOnTheSceneFiles) {
   for (auto& entry : std::filesystem::directory_iterator(VKSCAN_SCENES)) {
     if (entry.path().extension() != ".json") continue;
     Scene scene = load_scene(entry.path().string());
-    const bool every_mode = entry.path().filename() == "cornell.json";
-    for (int mode = every_mode ? 0 : -1; mode < (every_mode ? 3 : 0); ++mode) {
-      SCOPED_TRACE(entry.path().filename().string() + " mode " + std::to_string(mode));
+    std::vector<std::optional<Shading>> modes = {std::nullopt};  // the scene's own
+    if (entry.path().filename() == "cornell.json") modes = {Shading::flat, Shading::gouraud, Shading::phong};
+    for (std::optional<Shading> mode : modes) {
+      SCOPED_TRACE(entry.path().filename().string() + " mode " + (mode ? std::to_string(int(*mode)) : "own"));
       RenderOptions o;
       o.scene = entry.path().string();
       o.width = 160, o.height = 120;  // every feature of the scene, at a size this suite can afford
       FrameSettings s = frame_settings(o, scene);
-      if (mode >= 0) s.shading = Shading(mode), s.force_shading = true;
+      if (mode) s.shading = *mode, s.force_shading = true;
       Frame f = build_frame(scene.meshes, s);
       if (f.tiles.empty()) continue;  // lines (wireframe.json)
       expect_same_as_raster_path(f);
