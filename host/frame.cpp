@@ -25,6 +25,10 @@ double ms_since(Clock::time_point t) {
 // outside -> skipped, fully inside -> no clipping for any of its triangles).
 enum class BoxClass { outside, inside, partial };
 
+// What becomes of one triangle: culled as a back face or outside the view
+// volume, set up as it is, or clipped first.
+enum Verdict : uint8_t { kBackFace, kOutside, kDirect, kClip };
+
 BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
   unsigned all = ~0u, any = 0;
   for (int i = 0; i < 8; ++i) {
@@ -39,13 +43,18 @@ BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
 // The shading record of one triangle (see TriShade in shaders/shared/shade.h)
 // but its barycentric planes, left zero: set_planes fills them in for the
 // triangles that survive culling (half of a closed mesh's never reach a pixel).
-// `shading` empty: the corner colors are given (SHADING_GIVEN).
-TriShade shade_record(glm::uvec3 tri, uint vertex_offset, uint material, std::optional<Shading> shading) {
-  const uint mode = !shading                     ? SHADING_GIVEN
-                    : *shading == Shading::flat    ? SHADING_FLAT
-                    : *shading == Shading::gouraud ? SHADING_GOURAUD
-                                                   : SHADING_PHONG;
-  return {vertex_offset + tri.x, vertex_offset + tri.y, vertex_offset + tri.z, material, mode};
+// `shading` empty: the corner colors are given (SHADING_GIVEN). Written field
+// by field in place: a record built aside and copied in stalls on store
+// forwarding (a quarter of the triangle pass's time).
+void set_record(TriShade& r, glm::uvec3 tri, uint vertex_offset, uint material, std::optional<Shading> shading) {
+  r.v0 = vertex_offset + tri.x, r.v1 = vertex_offset + tri.y, r.v2 = vertex_offset + tri.z;
+  r.material = material;
+  r.shading = !shading                     ? SHADING_GIVEN
+              : *shading == Shading::flat    ? SHADING_FLAT
+              : *shading == Shading::gouraud ? SHADING_GOURAUD
+                                             : SHADING_PHONG;
+  r.e0x = r.e0y = r.e0z = r.e1x = r.e1y = r.e1z = r.e2x = r.e2y = r.e2z = 0.0f;
+  r.pad0 = r.pad1 = 0;
 }
 
 void set_planes(TriShade& r, std::span<const glm::dvec4> clip, glm::uvec3 tri) {
@@ -111,9 +120,11 @@ double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
 
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame reuse) {
   Frame f;
+  // The records of one triangle each keep their size from frame to frame, so
+  // resizing them below writes nothing: every element is written once.
   f.vertices = std::move(reuse.vertices), f.shade = std::move(reuse.shade), f.tri_faces = std::move(reuse.tri_faces);
   f.tris = std::move(reuse.tris), f.jobs = std::move(reuse.jobs);
-  f.vertices.clear(), f.shade.clear(), f.tri_faces.clear(), f.tris.clear(), f.jobs.clear();
+  f.tris.clear(), f.jobs.clear();
   f.width = s.width, f.height = s.height;
   f.background = s.background;
   const glm::dmat4 clip_from_world = s.clip_from_world.value_or(
@@ -133,53 +144,65 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   uint first_face = 1;
   FrameStats& st = f.stats;
 
-  // A triangle that survived culling: its vertices in `clip` (every object's
-  // clip-space vertices, one after the other) and its id; a piece that
-  // clipping made carries its own vertices.
+  // A triangle that crossed a clip plane: its vertices in `clip` (every
+  // object's clip-space vertices, one after the other) and its id.
   struct Candidate {
     uint v[3];
     uint id;
   };
-  struct Piece {
-    glm::dvec4 v[3];
-    uint id;
+  // What one block of a mesh's triangles passes on, in triangle order (a
+  // cache line of its own: the blocks are written side by side).
+  struct alignas(64) TriBlock {
+    std::vector<RasterTri> tris;  // set up, not clipped
+    std::vector<Candidate> to_clip;
+    uint64_t backface = 0, outside = 0;
   };
-  std::vector<Candidate> direct, to_clip;
-  std::vector<Piece> pieces;
+  std::vector<Candidate> to_clip;
+  std::vector<TriBlock> blocks(WorkerPool::get().workers() + 1);
 
-  // Transform and cull, per object. Each stage is one pass over the object's
-  // vertices or triangles, spread over the CPU's cores (parallel.h), so that
-  // its time is measured once.
-  double t_transform = 0, t_cull = 0;
+  // Transform, cull and set up, per object. Each stage is one pass over the
+  // object's vertices or triangles, spread over the CPU's cores (parallel.h),
+  // so that its time is measured once.
+  auto t0 = Clock::now();
+  std::vector<BoxClass> where(meshes.size());
+  size_t total_triangles = 0, total_vertices = 0, visible_vertices = 0;
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    const Mesh& mesh = meshes[m];
+    Bounds box;  // in MC; its corners go through the model matrix in classify_box
+    for (auto& p : mesh.positions) box.add(p);
+    where[m] = classify_box(box, clip_from_world * glm::dmat4(mesh.model));
+    total_triangles += mesh.triangles.size(), total_vertices += mesh.positions.size();
+    if (where[m] != BoxClass::outside) visible_vertices += mesh.positions.size();
+  }
+  if (!s.raster_only) {
+    f.vertices.resize(visible_vertices), f.shade.resize(total_triangles), f.tri_faces.resize(total_triangles);
+  } else {
+    f.vertices.clear(), f.shade.clear(), f.tri_faces.clear();
+  }
+  double t_transform = 0, t_cull = ms_since(t0);
   uint id = 1;
   std::vector<glm::dvec3> world, world_n;
   std::vector<uint8_t> facing;  // per vertex with a normal: it faces the eye
   std::vector<glm::dvec4> clip;
-  size_t total_triangles = 0, total_vertices = 0;
-  for (const Mesh& mesh : meshes) total_triangles += mesh.triangles.size(), total_vertices += mesh.positions.size();
   clip.reserve(total_vertices);
-  if (!s.raster_only) f.shade.reserve(total_triangles), f.tri_faces.reserve(total_triangles);
-  direct.reserve(total_triangles);
-  enum Verdict : uint8_t { kBackFace, kOutside, kDirect, kClip };
-  std::vector<Verdict> verdicts;
-  for (const Mesh& mesh : meshes) {
-    auto t0 = Clock::now();
+  uint vertex_offset = 0;
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    const Mesh& mesh = meshes[m];
+    const size_t shade_base = id - 1;  // the mesh's first shading record
     st.triangles_in += mesh.triangles.size();
-    const glm::dmat4 model(mesh.model);
-    Bounds box;  // in MC; its corners go through the model matrix in classify_box
-    for (auto& p : mesh.positions) box.add(p);
-    const BoxClass where = classify_box(box, clip_from_world * model);
     const uint faces = mesh.tri_faces.empty() ? uint(mesh.triangles.size()) : mesh.face_count;
-    if (where == BoxClass::outside) {  // skipped whole; its shading records are never read
+    if (where[m] == BoxClass::outside) {  // skipped whole; its shading records are never read
       st.culled_box += mesh.triangles.size();
-      f.shade.resize(f.shade.size() + mesh.triangles.size(), TriShade{});
-      f.tri_faces.resize(f.tri_faces.size() + mesh.triangles.size(), 0);
+      if (!s.raster_only) {
+        std::fill_n(f.shade.begin() + shade_base, mesh.triangles.size(), TriShade{});
+        std::fill_n(f.tri_faces.begin() + shade_base, mesh.triangles.size(), 0u);
+      }
       first_face += faces;
       id += uint(mesh.triangles.size());
-      t_cull += ms_since(t0);
       continue;
     }
     auto t1 = Clock::now();
+    const glm::dmat4 model(mesh.model);
     const bool has_normals = !mesh.normals.empty();
     const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
     world.resize(mesh.positions.size());
@@ -188,8 +211,6 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     const uint clip_base = uint(clip.size());
     clip.resize(clip_base + mesh.positions.size());
     const std::span<glm::dvec4> mesh_clip(clip.data() + clip_base, mesh.positions.size());
-    const uint vertex_offset = uint(f.vertices.size());
-    if (!s.raster_only) f.vertices.resize(vertex_offset + mesh.positions.size());
     parallel_for(mesh.positions.size(), [&](size_t i) {
       world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
       mesh_clip[i] = clip_from_world * glm::dvec4(world[i], 1.0);
@@ -210,7 +231,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     const bool given = !mesh.colors.empty();  // displayed as given, unlit (radiosity)
     f.needs_corners |= !s.raster_only && !given && shading != Shading::phong;
     if (given && !s.raster_only) {
-      f.given_corners.resize(f.shade.size());
+      f.given_corners.resize(shade_base);
       for (const glm::uvec3& t : mesh.triangles) {
         Corners c;
         for (int i = 0; i < 3; ++i)
@@ -218,16 +239,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
         f.given_corners.push_back(c);
       }
     }
-    const size_t shade_base = f.shade.size();
-    if (!s.raster_only) {  // the records' planes come with the verdicts below
-      f.shade.resize(shade_base + mesh.triangles.size());
-      f.tri_faces.resize(shade_base + mesh.triangles.size());
-      parallel_for(mesh.triangles.size(), [&](size_t k) {
-        uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
-        f.shade[shade_base + k] = shade_record(mesh.triangles[k], vertex_offset, material,
-                                         given ? std::nullopt : std::optional<Shading>(shading));
-        f.tri_faces[shade_base + k] = first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]);
-      });
+    if (!s.raster_only) {
       auto highlight = [&](uint m) { return f.materials[m].ks != 0.0f; };
       f.highlights |= !given && (mesh.tri_materials.empty() ? highlight(mesh.material)
                                  : std::any_of(mesh.tri_materials.begin(), mesh.tri_materials.end(), highlight));
@@ -236,66 +248,89 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     if (s.wireframe != Wireframe::off)
       add_edges(mesh, world, world_n, mesh_clip, cull, eye_npc, first_face, f);
     if (!mesh.lines.empty() && !s.raster_only) add_line_primitives(mesh, mesh_clip, f);
-    first_face += faces;
     auto t2 = Clock::now();
-    t_cull += std::chrono::duration<double, std::milli>(t1 - t0).count();
     t_transform += std::chrono::duration<double, std::milli>(t2 - t1).count();
 
-    // The verdicts in parallel, then the survivors in triangle order.
-    verdicts.resize(solid ? mesh.triangles.size() : 0);
+    // One pass over the triangles: each one's shading record, its verdict,
+    // and for those inside the view volume their setup, block by block.
     auto verdict = [&](glm::uvec3 tri) {
       if (cull && is_back_face(tri, world, facing, eye_npc)) return kBackFace;
-      if (where == BoxClass::inside) return kDirect;
+      if (where[m] == BoxClass::inside) return kDirect;
       unsigned o0 = outcode(mesh_clip[tri.x]), o1 = outcode(mesh_clip[tri.y]), o2 = outcode(mesh_clip[tri.z]);
       return o0 & o1 & o2 & OUT_VIEW ? kOutside  // all three outside one plane of the view volume
              : (o0 | o1 | o2) & NEEDS_CLIP ? kClip
                                            : kDirect;
     };
-    parallel_for(verdicts.size(), [&](size_t k) {
-      const glm::uvec3 tri = mesh.triangles[k];
-      verdicts[k] = verdict(tri);
-      if (!s.raster_only && (verdicts[k] == kDirect || verdicts[k] == kClip))
-        set_planes(f.shade[shade_base + k], mesh_clip, tri);
+    const std::optional<Shading> record_shading = given ? std::nullopt : std::optional<Shading>(shading);
+    const size_t used = parallel_blocks(mesh.triangles.size(), [&](size_t b, size_t begin, size_t end) {
+      TriBlock& out = blocks[b];
+      out.tris.clear(), out.to_clip.clear();
+      if (solid) out.tris.reserve(end - begin);
+      uint64_t backface = 0, outside = 0;
+      for (size_t k = begin; k < end; ++k) {
+        const glm::uvec3 tri = mesh.triangles[k];
+        const Verdict v = solid ? verdict(tri) : kOutside;
+        if (!s.raster_only) {
+          const uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
+          TriShade& r = f.shade[shade_base + k];
+          set_record(r, tri, vertex_offset, material, record_shading);
+          if (v == kDirect || v == kClip) set_planes(r, mesh_clip, tri);
+          f.tri_faces[shade_base + k] = first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]);
+        }
+        if (!solid) continue;
+        backface += v == kBackFace, outside += v == kOutside;
+        if (v == kClip) out.to_clip.push_back({{clip_base + tri.x, clip_base + tri.y, clip_base + tri.z}, id + uint(k)});
+        if (v != kDirect) continue;
+        const glm::dvec4 corners[3] = {mesh_clip[tri.x], mesh_clip[tri.y], mesh_clip[tri.z]};
+        if (!setup_triangle(corners, id + uint(k), s.width, s.height, out.tris.emplace_back())) out.tris.pop_back();
+      }
+      out.backface = backface, out.outside = outside;
     });
-    for (size_t k = 0; k < verdicts.size(); ++k) {
-      const glm::uvec3 tri = mesh.triangles[k];
-      if (verdicts[k] == kBackFace) ++st.culled_backface;
-      if (verdicts[k] == kOutside) ++st.culled_outside;
-      if (verdicts[k] == kDirect || verdicts[k] == kClip)
-        (verdicts[k] == kClip ? to_clip : direct).push_back({{clip_base + tri.x, clip_base + tri.y, clip_base + tri.z}, id + uint(k)});
+    for (size_t b = 0; b < used; ++b) {
+      f.tris.insert(f.tris.end(), blocks[b].tris.begin(), blocks[b].tris.end());
+      to_clip.insert(to_clip.end(), blocks[b].to_clip.begin(), blocks[b].to_clip.end());
+      st.culled_backface += blocks[b].backface, st.culled_outside += blocks[b].outside;
     }
+    first_face += faces;
     id += uint(mesh.triangles.size());
+    if (!s.raster_only) vertex_offset += uint(mesh.positions.size());
     t_cull += ms_since(t2);
   }
 
+  // Clipped triangles' pieces, set up and merged into the others in id order:
+  // a chunk of triangles is then one run of raster records and of jobs
+  // (host/bands.h).
   auto t3 = Clock::now();
   st.clipped = to_clip.size();
+  std::vector<RasterTri> pieces;
   for (const Candidate& c : to_clip) {
     std::vector<glm::dvec4> poly = clip_triangle(clip[c.v[0]], clip[c.v[1]], clip[c.v[2]]);
-    for (size_t k = 1; k + 1 < poly.size(); ++k) pieces.push_back({{poly[0], poly[k], poly[k + 1]}, c.id});
-  }
-  st.pieces = pieces.size();
-  double t_clip = ms_since(t3);
-
-  auto t4 = Clock::now();
-  // In id order (both lists are): a chunk of triangles is then one run of
-  // raster records and of jobs (host/bands.h).
-  for (size_t a = 0, b = 0; a < direct.size() || b < pieces.size();) {
-    const bool take_direct = b == pieces.size() || (a < direct.size() && direct[a].id < pieces[b].id);
-    RasterTri rt;
-    bool kept;
-    if (take_direct) {
-      const Candidate& c = direct[a++];
-      const glm::dvec4 v[3] = {clip[c.v[0]], clip[c.v[1]], clip[c.v[2]]};
-      kept = setup_triangle(v, c.id, s.width, s.height, rt);
-    } else {
-      kept = setup_triangle(pieces[b].v, pieces[b].id, s.width, s.height, rt);
-      ++b;
+    for (size_t k = 1; k + 1 < poly.size(); ++k) {
+      ++st.pieces;
+      const glm::dvec4 corners[3] = {poly[0], poly[k], poly[k + 1]};
+      RasterTri rt;
+      if (setup_triangle(corners, c.id, s.width, s.height, rt)) pieces.push_back(rt);
     }
-    if (kept) f.tris.push_back(rt);
   }
-  for (size_t i = 0; i < f.tris.size(); ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, f.jobs);
-  const double t_setup = ms_since(t4);
+  if (!pieces.empty()) {
+    std::vector<RasterTri> merged(f.tris.size() + pieces.size());
+    std::merge(f.tris.begin(), f.tris.end(), pieces.begin(), pieces.end(), merged.begin(),
+               [](const RasterTri& a, const RasterTri& b) { return a.id < b.id; });
+    f.tris.swap(merged);
+  }
+  const double t_clip = ms_since(t3);
+
+  // The raster jobs, block by block of raster records.
+  auto t4 = Clock::now();
+  std::vector<std::vector<RasterJob>> block_jobs(blocks.size());
+  const size_t job_blocks = parallel_blocks(f.tris.size(), [&](size_t b, size_t begin, size_t end) {
+    std::vector<RasterJob> jobs;  // filled here, not in the vector beside the other block's
+    jobs.reserve(end - begin);
+    for (size_t i = begin; i < end; ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, jobs);
+    block_jobs[b] = std::move(jobs);
+  });
+  for (size_t b = 0; b < job_blocks; ++b) f.jobs.insert(f.jobs.end(), block_jobs[b].begin(), block_jobs[b].end());
+  const double t_jobs = ms_since(t4);
   auto t6 = Clock::now();
   if (!s.raster_only && f.segs.empty()) tile_frame(f, kTileMeanListMax);
   if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());
@@ -305,7 +340,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   st.tiles_preloaded = st.tiles_shaded - f.tiles_in_group[TILE_LISTED_SEVERAL];
   st.edges = f.edges.size();
   st.line_segments = f.segs.size();
-  st.host = {{"transform", t_transform}, {"cull", t_cull}, {"clip", t_clip}, {"setup", t_setup},
+  st.host = {{"transform", t_transform}, {"cull+setup", t_cull}, {"clip", t_clip}, {"jobs", t_jobs},
              {"tiles", ms_since(t6)}};
   const size_t texture_count = s.textures ? s.textures->infos.size() : 0;
   for (const Material& m : s.materials)  // the kernels must never index past the texture records

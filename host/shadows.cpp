@@ -1,5 +1,6 @@
 #include "shadows.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "camera.h"
@@ -15,6 +16,11 @@ glm::vec3 perpendicular(glm::vec3 d) {
 }  // namespace
 
 void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, Frame& f) {
+  auto wanted = [&](const Light& l) { return l.shadow_maps != 0 && s.enabled && l.type != LIGHT_AMBIENT; };
+  if (std::none_of(f.lights.begin(), f.lights.end(), wanted)) {  // the scene's box is not needed
+    for (Light& l : f.lights) l.shadow_map = 0, l.shadow_maps = 0;
+    return;
+  }
   Bounds b;
   for (auto& m : meshes)
     for (auto& p : m.positions) b.add(glm::vec3(m.model * glm::vec4(p, 1.0f)));
@@ -23,7 +29,6 @@ void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, F
   const float radius = std::max(glm::length(b.hi - b.lo) * 0.5f, 1e-6f);
   // All maps share one storage buffer of 8-byte texels: a point light's faces
   // get half the resolution, and all are halved until the buffer fits.
-  auto wanted = [&](const Light& l) { return l.shadow_maps != 0 && s.enabled && l.type != LIGHT_AMBIENT; };
   auto side = [&](const Light& l, int shift) { return std::max(16, (s.resolution >> shift) >> (l.type == LIGHT_POINT)); };
   int shift = 0;
   for (;; ++shift) {
