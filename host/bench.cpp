@@ -62,13 +62,15 @@ int run_bench(const Command& c) {
   check_size(settings, device_limit(&gpu));
   const int frames = c.bench_frames;
 
-  // Host stages: the frame built K times too (they run once per frame in a real loop).
+  // Host stages: after the same warm-up, the frame built K times too (they
+  // run once per frame in a real loop).
   Frame frame;
   std::map<std::string, std::vector<double>> host;
   std::vector<double> host_total;
-  for (int i = 0; i < std::max(1, std::min(frames, 5)); ++i) {
+  for (int i = 0; i < 2 + std::max(1, frames); ++i) {
     auto t = Clock::now();
     frame = build_frame(scene.meshes, settings, std::move(frame));  // its buffers reused, as in a render loop
+    if (i < 2) continue;
     host_total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
     for (auto& st : frame.stats.host) host[st.name].push_back(st.ms);
   }

@@ -158,7 +158,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     uint64_t backface = 0, outside = 0;
   };
   std::vector<Candidate> to_clip;
-  std::vector<TriBlock> blocks(WorkerPool::get().workers() + 1);
+  std::vector<TriBlock> blocks(max_blocks());
 
   // Transform, cull and set up, per object. Each stage is one pass over the
   // object's vertices or triangles, spread over the CPU's cores (parallel.h),

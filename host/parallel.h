@@ -20,9 +20,12 @@ namespace vks {
 
 // hardware_concurrency() - 1 threads started on first use and kept: starting a
 // thread per call cost 60-80 us on this project's virtual machines, a fifth of
-// a small stage. The calling thread runs block 0 itself. A thread that ran out
-// of work spins for kSpin before it sleeps: a frame's stages call run() a few
-// microseconds apart, and waking a sleeping thread cost 27 us a call here.
+// a small stage. The calling thread works too. Every thread claims the next
+// block when it finishes one, so a slower core does fewer (one of these
+// machines' two cores ran the same block 1.6x slower than the other). A thread
+// that ran out of work spins for kSpin before it sleeps: a frame's stages
+// call run() a few microseconds apart, and waking a sleeping thread cost 27 us
+// a call here.
 class WorkerPool {
  public:
   static WorkerPool& get() {
@@ -30,25 +33,22 @@ class WorkerPool {
     return pool;
   }
   size_t workers() const { return threads_.size(); }
-  // block(b) for b in [0, blocks), blocks <= workers() + 1; returns when all are done.
+  // block(b) for every b in [0, blocks); returns when all are done, rethrowing
+  // the first exception a block threw.
   void run(size_t blocks, const std::function<void(size_t)>& block) {
     {
       std::lock_guard<std::mutex> lock(m_);
-      job_ = &block, next_ = 1, blocks_ = blocks, busy_ = blocks - 1;
+      job_ = &block, blocks_ = blocks, failed_ = nullptr;
+      next_.store(0), left_.store(blocks);
       generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
-    std::exception_ptr failed;
-    try {
-      block(0);
-    } catch (...) {
-      failed = std::current_exception();  // rethrown once the workers are done with `block`
-    }
-    spin_while([&] { return busy_.load(std::memory_order_acquire) != 0; });
+    claim_blocks(block, blocks);
+    spin_while([&] { return left_.load(std::memory_order_acquire) != 0; });
     std::unique_lock<std::mutex> lock(m_);
-    done_.wait(lock, [&] { return busy_ == 0; });
+    done_.wait(lock, [&] { return left_ == 0 && joined_ == 0; });  // no worker still holds `block`
     job_ = nullptr;
-    if (failed) std::rethrow_exception(failed);
+    if (failed_) std::rethrow_exception(failed_);
   }
   ~WorkerPool() {
     {
@@ -72,36 +72,58 @@ class WorkerPool {
     const unsigned n = std::max(1u, std::thread::hardware_concurrency()) - 1;
     for (unsigned i = 0; i < n; ++i) threads_.emplace_back([this] { work(); });
   }
+  void claim_blocks(const std::function<void(size_t)>& block, size_t blocks) {
+    for (size_t b; (b = next_.fetch_add(1)) < blocks;) {
+      try {
+        block(b);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m_);
+        if (!failed_) failed_ = std::current_exception();
+      }
+      if (left_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        std::lock_guard<std::mutex> lock(m_);
+        done_.notify_all();
+      }
+    }
+  }
   void work() {
     uint64_t seen = 0;
     for (;;) {
       spin_while([&] { return generation_.load(std::memory_order_acquire) == seen; });
       std::unique_lock<std::mutex> lock(m_);
-      wake_.wait(lock, [&] { return stop_ || (generation_ != seen && next_ < blocks_); });
+      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
-      const size_t b = next_++;
-      if (next_ == blocks_) seen = generation_;  // this call's blocks are all taken
-      const std::function<void(size_t)>* job = job_;
+      seen = generation_;
+      if (!job_) continue;  // that call is over
+      const std::function<void(size_t)>& job = *job_;
+      const size_t blocks = blocks_;
+      ++joined_;
       lock.unlock();
-      (*job)(b);
+      claim_blocks(job, blocks);
       lock.lock();
-      if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) done_.notify_one();
+      if (--joined_ == 0) done_.notify_all();
     }
   }
   std::mutex m_;
   std::condition_variable wake_, done_;
+  // The call in progress (under m_): its blocks, and the workers working on it.
   const std::function<void(size_t)>* job_ = nullptr;
-  size_t next_ = 0, blocks_ = 0;
-  std::atomic<size_t> busy_ = 0;
-  std::atomic<uint64_t> generation_ = 0;  // one more for each run() (and for the stop)
+  size_t blocks_ = 0, joined_ = 0;
+  std::exception_ptr failed_;
+  std::atomic<size_t> next_ = 0, left_ = 0;  // the next block to claim; blocks not yet done
+  std::atomic<uint64_t> generation_ = 0;     // one more for each run() (and for the stop)
   bool stop_ = false;
   std::vector<std::thread> threads_;
 };
 
-// fn(b, begin, end) for block b of [0, n): contiguous blocks in order, one per
-// thread, on up to hardware_concurrency() threads; returns how many blocks.
-// `min_per_thread`: the fewest i worth a thread of their own (4096 suits a
-// few dozen instructions per i; below that a thread costs more than it saves).
+// fn(b, begin, end) for block b of [0, n): contiguous blocks in order,
+// kBlocksPerThread of them for each thread used (up to
+// hardware_concurrency()); returns how many blocks. `min_per_thread`: the
+// fewest i worth a thread of their own (4096 suits a few dozen instructions
+// per i; below that a thread costs more than it saves).
+constexpr size_t kBlocksPerThread = 4;
+inline size_t max_blocks() { return (WorkerPool::get().workers() + 1) * kBlocksPerThread; }
+
 template <class Fn>
 size_t parallel_blocks(size_t n, Fn&& fn, size_t min_per_thread = 4096) {
   WorkerPool& pool = WorkerPool::get();
@@ -110,9 +132,9 @@ size_t parallel_blocks(size_t n, Fn&& fn, size_t min_per_thread = 4096) {
     fn(size_t(0), size_t(0), n);
     return 1;
   }
-  const size_t block = (n + threads - 1) / threads;
-  pool.run(threads, [&](size_t t) { fn(t, std::min(n, t * block), std::min(n, (t + 1) * block)); });
-  return threads;
+  const size_t blocks = threads * kBlocksPerThread, per_block = (n + blocks - 1) / blocks;
+  pool.run(blocks, [&](size_t b) { fn(b, std::min(n, b * per_block), std::min(n, (b + 1) * per_block)); });
+  return blocks;
 }
 
 // fn(i) for every i in [0, n), in parallel_blocks' blocks.
