@@ -205,27 +205,32 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     const glm::dmat4 model(mesh.model);
     const bool has_normals = !mesh.normals.empty();
     const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
-    world.resize(mesh.positions.size());
-    world_n.resize(has_normals && !s.raster_only ? mesh.positions.size() : 0);
-    facing.resize(world_n.size());
+    // Kept past this pass only where read: the WC positions by the plane
+    // back-face test and the edges, the normals by the edges.
+    const bool vertex_facing = has_normals && !s.raster_only, edges = s.wireframe != Wireframe::off;
+    world.resize(edges || !vertex_facing ? mesh.positions.size() : 0);
+    world_n.resize(edges && vertex_facing ? mesh.positions.size() : 0);
+    facing.resize(vertex_facing ? mesh.positions.size() : 0);
     const uint clip_base = uint(clip.size());
     clip.resize(clip_base + mesh.positions.size());
     const std::span<glm::dvec4> mesh_clip(clip.data() + clip_base, mesh.positions.size());
     parallel_for(mesh.positions.size(), [&](size_t i) {
-      world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
-      mesh_clip[i] = clip_from_world * glm::dvec4(world[i], 1.0);
+      const glm::dvec3 w(model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
+      if (!world.empty()) world[i] = w;
+      mesh_clip[i] = clip_from_world * glm::dvec4(w, 1.0);
       if (s.raster_only) return;
       glm::dvec3 n(0.0);
       if (has_normals) {
         n = normal_matrix * glm::dvec3(mesh.normals[i]);
         double len = glm::length(n);
-        world_n[i] = n = len > 0 ? n / len : n;
-        facing[i] = backface_e(n, world[i], eye_npc) >= 0;
+        n = len > 0 ? n / len : n;
+        if (!world_n.empty()) world_n[i] = n;
+        facing[i] = backface_e(n, w, eye_npc) >= 0;
       }
       const glm::vec2 st = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i];
       const glm::vec3 mc = mesh.positions[i];
-      f.vertices[vertex_offset + i] = {float(world[i].x), float(world[i].y), float(world[i].z),
-                                       float(n.x), float(n.y), float(n.z), st.x, st.y, mc.x, mc.y, mc.z, 0.0f};
+      f.vertices[vertex_offset + i] = {float(w.x), float(w.y), float(w.z), float(n.x), float(n.y), float(n.z),
+                                       st.x, st.y, mc.x, mc.y, mc.z, 0.0f};
     });
     const Shading shading = s.force_shading ? s.shading : mesh.shading.value_or(s.shading);
     const bool given = !mesh.colors.empty();  // displayed as given, unlit (radiosity)

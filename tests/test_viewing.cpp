@@ -27,8 +27,8 @@ Mesh facing_square(float d, float half) {
 // The host stages' parallel_for runs its blocks on a pool of threads kept
 // between calls: every index exactly once, call after call (each call a new
 // round for the workers), at sizes below, at and above a thread's minimum
-// share; an exception on the calling thread's block reaches the caller after
-// the workers are done.
+// share; an exception in block 0 reaches the caller after the workers are
+// done, and the other blocks run whole.
 TEST(HostStages, ParallelForVisitsEveryIndexOnceCallAfterCall) {
   for (int round = 0; round < 20; ++round)
     for (size_t n : {size_t(0), size_t(1), size_t(4095), size_t(4096), size_t(8193), size_t(100003)}) {
@@ -43,11 +43,25 @@ TEST(HostStages, ParallelForVisitsEveryIndexOnceCallAfterCall) {
                }),
                std::runtime_error);
   const size_t threads = std::min<size_t>(vks::WorkerPool::get().workers() + 1, (visits.size() + 4095) / 4096);
-  const size_t block = (visits.size() + threads - 1) / threads;  // block 0 stopped at its first index
+  const size_t blocks = threads * vks::kBlocksPerThread;
+  const size_t block = (visits.size() + blocks - 1) / blocks;  // block 0 stopped at its first index
   EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), std::ptrdiff_t(visits.size() - block))
       << "the other blocks ran whole";
   vks::parallel_for(visits.size(), [&](size_t i) { visits[i] = 2; });
   EXPECT_EQ(std::count(visits.begin(), visits.end(), 2), std::ptrdiff_t(visits.size())) << "the pool works after it";
+  // parallel_blocks: blocks in order that tile [0, n), whichever thread claims each.
+  for (size_t n : {size_t(5), size_t(8192), size_t(100003)}) {
+    std::vector<std::pair<size_t, size_t>> range(vks::max_blocks(), {1, 0});
+    const size_t used = vks::parallel_blocks(n, [&](size_t b, size_t begin, size_t end) { range[b] = {begin, end}; });
+    ASSERT_LE(used, range.size());
+    size_t next = 0;
+    for (size_t b = 0; b < used; ++b) {
+      EXPECT_EQ(range[b].first, next) << n << " indices, block " << b;
+      EXPECT_LE(range[b].first, range[b].second);
+      next = range[b].second;
+    }
+    EXPECT_EQ(next, n) << n << " indices";
+  }
 }
 
 TEST(Viewing, ReversedDepthMatchesTheFormula) {
