@@ -3,6 +3,7 @@
 // culling, homogeneous clipping and the default camera.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -61,6 +62,45 @@ TEST(HostStages, ParallelForVisitsEveryIndexOnceCallAfterCall) {
       next = range[b].second;
     }
     EXPECT_EQ(next, n) << n << " indices";
+  }
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// The host stages' blocks go to whichever thread claims them first, so two
+// builds of one frame split the work differently: the frame must not change.
+// Big enough for many blocks in every pass, with vertex normals and without,
+// clipped pieces (the camera inside the soup) merged in by id, reusing the
+// previous build's buffers as a render loop does.
+TEST(HostStages, TheFrameIsTheSameBuildAfterBuild) {
+  Mesh ball = test::sphere(120, 240, 1.0f, {0.5f, 0, -1});
+  compute_normals(ball, 180.0f);
+  const std::vector<Mesh> meshes{ball, test::soup(40000, 3.0f, 7, 0.2f)};
+  const FrameSettings s = test::settings(640, 480, {0, 0, 2}, {0, 0, -1});
+  const Frame first = build_frame(meshes, s);
+  ASSERT_GT(first.stats.pieces, 0u) << "the soup must cross the near plane";
+  ASSERT_GT(first.tris.size(), 2 * 4096u) << "every pass in blocks";
+  ASSERT_FALSE(first.tiles.empty());
+  EXPECT_TRUE(std::is_sorted(first.tris.begin(), first.tris.end(),
+                             [](const RasterTri& a, const RasterTri& b) { return a.id < b.id; }))
+      << "raster records in id order (a chunk of triangles is one run of them)";
+  EXPECT_TRUE(std::is_sorted(first.jobs.begin(), first.jobs.end(),
+                             [](const RasterJob& a, const RasterJob& b) { return a.tri < b.tri; }));
+  Frame f;
+  for (int build = 0; build < 6; ++build) {
+    f = build_frame(meshes, s, std::move(f));
+    EXPECT_TRUE(same_bytes(f.vertices, first.vertices)) << "build " << build;
+    EXPECT_TRUE(same_bytes(f.shade, first.shade)) << "build " << build;
+    EXPECT_TRUE(same_bytes(f.tri_faces, first.tri_faces)) << "build " << build;
+    EXPECT_TRUE(same_bytes(f.tris, first.tris)) << "build " << build;
+    EXPECT_TRUE(same_bytes(f.jobs, first.jobs)) << "build " << build;
+    EXPECT_TRUE(same_bytes(f.tiles, first.tiles)) << "build " << build;
+    EXPECT_TRUE(same_bytes(f.tile_tris, first.tile_tris)) << "build " << build;
+    EXPECT_EQ(f.stats.culled_backface, first.stats.culled_backface);
+    EXPECT_EQ(f.stats.culled_outside, first.stats.culled_outside);
   }
 }
 
