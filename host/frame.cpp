@@ -327,7 +327,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
 
   // The raster jobs, block by block of raster records.
   auto t4 = Clock::now();
-  std::vector<std::vector<RasterJob>> block_jobs(blocks.size());
+  std::vector<std::vector<RasterJob>> block_jobs(max_blocks());
   const size_t job_blocks = parallel_blocks(f.tris.size(), [&](size_t b, size_t begin, size_t end) {
     std::vector<RasterJob> jobs;  // filled here, not in the vector beside the other block's
     jobs.reserve(end - begin);

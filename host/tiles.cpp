@@ -94,8 +94,11 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
   f.tiles.clear(), f.tile_tris.clear(), f.tiles_in_group = {};
   const uint32_t tiles_x = (uint32_t(f.width) + TILE_WIDTH - 1) / TILE_WIDTH;
   const uint32_t tiles = tiles_x * ((uint32_t(f.height) + TILE_ROWS - 1) / TILE_ROWS);
-  // One block of triangles per thread; a block's spans are listed after the
-  // blocks before it, so each tile lists its triangles in raster-record order.
+  // One block of triangles per thread (not parallel_blocks' four: each block
+  // keeps a count per tile, and the serial placement below sums them; with
+  // eight the bunny's lists took 1.5 ms instead of 1.0); a block's spans are
+  // listed after the blocks before it, so each tile lists its triangles in
+  // raster-record order.
   const size_t blocks = std::clamp<size_t>(f.tris.size() / 2048, 1, WorkerPool::get().workers() + 1);
   const size_t per_block = (f.tris.size() + blocks - 1) / blocks;
   std::vector<Block> block(blocks);
