@@ -29,12 +29,17 @@ std::vector<Band> split_into_bands(const std::vector<RasterJob>& jobs, int heigh
   return bands;
 }
 
-std::vector<Chunk> split_into_chunks(const Frame& f, uint64_t limit) {
+bool fits_one_binding(const Frame& f, size_t job_count, uint64_t limit) {
+  auto fits = [limit](uint64_t count, uint64_t bytes) { return count * bytes <= limit; };
+  return fits(f.shade.size(), sizeof(TriShade)) && fits(f.shade.size(), sizeof(Corners)) &&
+         fits(f.tris.size(), sizeof(RasterTri)) && fits(f.vertices.size(), sizeof(Vertex)) &&
+         fits(job_count, sizeof(RasterJob));
+}
+
+std::vector<Chunk> split_into_chunks(const Frame& f, const std::vector<RasterJob>& jobs, uint64_t limit) {
+  if (fits_one_binding(f, jobs.size(), limit)) return {};
   auto fits = [limit](uint64_t count, uint64_t bytes) { return count * bytes <= limit; };
   const uint32_t n = uint32_t(f.shade.size());
-  if (fits(n, sizeof(TriShade)) && fits(n, sizeof(Corners)) && fits(f.tris.size(), sizeof(RasterTri)) &&
-      fits(f.vertices.size(), sizeof(Vertex)) && fits(f.jobs.size(), sizeof(RasterJob)))
-    return {};
   auto down64 = [](uint32_t i) { return i / 64 * 64; };
   // The raster records of ids below `id`, and the jobs of raster records below `t`.
   auto tris_before = [&](uint32_t id) {
@@ -42,8 +47,8 @@ std::vector<Chunk> split_into_chunks(const Frame& f, uint64_t limit) {
                                      [](const RasterTri& t, uint32_t v) { return t.id < v; }) - f.tris.begin());
   };
   auto jobs_before = [&](uint32_t t) {
-    return uint32_t(std::lower_bound(f.jobs.begin(), f.jobs.end(), t,
-                                     [](const RasterJob& j, uint32_t v) { return j.tri < v; }) - f.jobs.begin());
+    return uint32_t(std::lower_bound(jobs.begin(), jobs.end(), t,
+                                     [](const RasterJob& j, uint32_t v) { return j.tri < v; }) - jobs.begin());
   };
   const uint32_t most = std::max<uint32_t>(64, down64(uint32_t(std::min<uint64_t>(limit / sizeof(TriShade), n))));
   std::vector<Chunk> chunks;
@@ -61,7 +66,7 @@ std::vector<Chunk> split_into_chunks(const Frame& f, uint64_t limit) {
       if (fits(c.end - c.first, sizeof(TriShade)) && fits(c.end - c.first, sizeof(Corners)) &&
           fits(c.tri_end - c.tri_base, sizeof(RasterTri)) && fits(c.vertex_end - c.vertex_base, sizeof(Vertex)) &&
           fits(j1 - j0, sizeof(RasterJob))) {
-        c.jobs.assign(f.jobs.begin() + j0, f.jobs.begin() + j1);
+        c.jobs.assign(jobs.begin() + j0, jobs.begin() + j1);
         for (RasterJob& j : c.jobs) j.tri -= c.tri_base;
         chunks.push_back(std::move(c));
         first += size;

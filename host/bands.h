@@ -38,9 +38,13 @@ struct Chunk {
   std::vector<RasterJob> jobs;
 };
 
+// Whether every triangle buffer of the frame, with `job_count` raster jobs, fits `limit` bytes.
+bool fits_one_binding(const Frame& frame, size_t job_count, uint64_t limit);
+
 // No chunks when every triangle buffer fits `limit` bytes; otherwise chunks
-// whose windows each fit (raster records and jobs in id order, as build_frame
-// makes them). Throws when 64 triangles cannot be made to fit.
-std::vector<Chunk> split_into_chunks(const Frame& frame, uint64_t limit);
+// whose windows each fit (raster records and `jobs`, the frame's raster jobs
+// (raster_jobs), in id order, as build_frame makes them). Throws when 64
+// triangles cannot be made to fit.
+std::vector<Chunk> split_into_chunks(const Frame& frame, const std::vector<RasterJob>& jobs, uint64_t limit);
 
 }  // namespace vks

@@ -15,7 +15,8 @@ double ms_since(Clock::time_point t) {
 // Calls fn(x, y, tri) for every pixel of every job's spans, as raster.comp does.
 template <class Fn>
 void for_each_fragment(const Frame& f, Fn&& fn) {
-  for (const RasterJob& job : f.jobs) {
+  std::vector<RasterJob> made;
+  for (const RasterJob& job : raster_jobs(f, made)) {
     const RasterTri& t = f.tris[job.tri];
     for (int y = job.row_begin; y <= job.row_end; ++y) {
       int xl, xr;

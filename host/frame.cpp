@@ -118,6 +118,24 @@ double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
   return backface_e(glm::cross(b - a, c - a), a, eye_npc_in_wc);
 }
 
+void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs) {
+  jobs.clear();
+  std::vector<std::vector<RasterJob>> block_jobs(max_blocks());
+  const size_t blocks = parallel_blocks(f.tris.size(), [&](size_t b, size_t begin, size_t end) {
+    std::vector<RasterJob> mine;  // filled here, not in the vector beside the other block's
+    mine.reserve(end - begin);
+    for (size_t i = begin; i < end; ++i) make_jobs(f.tris[i], uint(i), f.width, f.height, mine);
+    block_jobs[b] = std::move(mine);
+  });
+  for (size_t b = 0; b < blocks; ++b) jobs.insert(jobs.end(), block_jobs[b].begin(), block_jobs[b].end());
+}
+
+const std::vector<RasterJob>& raster_jobs(const Frame& f, std::vector<RasterJob>& made) {
+  if (f.tiles.empty()) return f.jobs;
+  make_raster_jobs(f, made);
+  return made;
+}
+
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame reuse) {
   Frame f;
   // The records of one triangle each keep their size from frame to frame, so
@@ -325,19 +343,14 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   }
   const double t_clip = ms_since(t3);
 
-  // The raster jobs, block by block of raster records.
+  // The tile path's lists, else the raster jobs: a frame on the tile path has
+  // none (the renderers make them where they rasterize it after all).
   auto t4 = Clock::now();
-  std::vector<std::vector<RasterJob>> block_jobs(max_blocks());
-  const size_t job_blocks = parallel_blocks(f.tris.size(), [&](size_t b, size_t begin, size_t end) {
-    std::vector<RasterJob> jobs;  // filled here, not in the vector beside the other block's
-    jobs.reserve(end - begin);
-    for (size_t i = begin; i < end; ++i) make_jobs(f.tris[i], uint(i), s.width, s.height, jobs);
-    block_jobs[b] = std::move(jobs);
-  });
-  for (size_t b = 0; b < job_blocks; ++b) f.jobs.insert(f.jobs.end(), block_jobs[b].begin(), block_jobs[b].end());
-  const double t_jobs = ms_since(t4);
-  auto t6 = Clock::now();
   if (!s.raster_only && f.segs.empty()) tile_frame(f, kTileMeanListMax);
+  const double t_tiles = ms_since(t4);
+  auto t5 = Clock::now();
+  if (f.tiles.empty()) make_raster_jobs(f, f.jobs);
+  const double t_jobs = ms_since(t5);
   if (!f.given_corners.empty()) f.given_corners.resize(f.shade.size());
   st.rasterized = f.tris.size();
   st.jobs = f.jobs.size();
@@ -346,7 +359,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   st.edges = f.edges.size();
   st.line_segments = f.segs.size();
   st.host = {{"transform", t_transform}, {"cull+setup", t_cull}, {"clip", t_clip}, {"jobs", t_jobs},
-             {"tiles", ms_since(t6)}};
+             {"tiles", t_tiles}};
   const size_t texture_count = s.textures ? s.textures->infos.size() : 0;
   for (const Material& m : s.materials)  // the kernels must never index past the texture records
     if (m.texture > texture_count || m.bump > texture_count)
@@ -358,9 +371,9 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     f.texels = std::shared_ptr<const std::vector<uint32_t>>(s.textures, &s.textures->texels);
   }
   if (!s.raster_only) {
-    auto t5 = Clock::now();
+    auto t6 = Clock::now();
     add_shadow_maps(meshes, s.shadows, f);
-    st.host.push_back({"shadows", ms_since(t5)});
+    st.host.push_back({"shadows", ms_since(t6)});
   }
   return f;
 }

@@ -80,7 +80,7 @@ struct FrameStats {
   uint64_t clipped = 0;           // triangles that crossed a clip plane
   uint64_t pieces = 0;            // triangles the clipped ones became
   uint64_t rasterized = 0;        // triangles and pieces sent to the rasterizer
-  uint64_t jobs = 0;              // raster jobs (bands of rows)
+  uint64_t jobs = 0;              // raster jobs (bands of rows; 0 on the tile path)
   uint64_t tiles = 0;             // the tile path's tiles (0: the raster path)
   uint64_t tiles_shaded = 0;      // of them, those a triangle may cover
   uint64_t tile_entries = 0;      // triangles listed, summed over the tiles
@@ -96,7 +96,7 @@ struct Frame {
   glm::vec4 eye{0.0f};             // homogeneous WC eye (w = 0: parallel camera)
   glm::mat4 clip_from_world{1.0f};
   std::vector<RasterTri> tris;     // after setup, possibly several per original triangle
-  std::vector<RasterJob> jobs;     // bands of rows of `tris`
+  std::vector<RasterJob> jobs;     // bands of rows of `tris`; none on the tile path (raster_jobs)
   // The tile path (shaders/shared/tiles.h), where no line is drawn and the
   // tiles' lists are short enough (host/tiles.h; else empty): every tile of
   // the image, grouped by the number of triangles listed, those in tile_tris
@@ -151,6 +151,13 @@ struct FrameImages {
 // `reuse`: a frame built before, whose largest buffers (vertices, shading and
 // raster records, jobs) keep their memory for this one, as in a render loop.
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings, Frame reuse = {});
+
+// The raster jobs of f.tris (setup.h: make_jobs) into `jobs`, in raster-record order.
+void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs);
+
+// f.jobs; or, for a frame on the tile path (it has none: build_frame skips
+// them, 0.2 ms of the bunny's host frame), its jobs made into `made`.
+const std::vector<RasterJob>& raster_jobs(const Frame& f, std::vector<RasterJob>& made);
 
 // The maps the frame's materials use, as SHADE_FEATURE_* bits (with
 // SHADE_FEATURE_MAPS where there is any): 0 if no material takes its color or

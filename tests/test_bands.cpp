@@ -27,11 +27,14 @@ Frame busy_frame(int w, int h, Wireframe wire, Shading shading = Shading::phong)
 
 TEST(Bands, EveryJobRowLandsInExactlyOneBandAndChunk) {
   const Frame f = busy_frame(203, 157, Wireframe::off);
+  std::vector<RasterJob> made;
+  const std::vector<RasterJob>& frame_jobs = raster_jobs(f, made);
+  ASSERT_FALSE(frame_jobs.empty()) << "a frame on the tile path: its jobs made for the raster path";
   for (int rows : {1, 7, 23, 156, 157}) {
-    const std::vector<Band> bands = split_into_bands(f.jobs, f.height, rows);
+    const std::vector<Band> bands = split_into_bands(frame_jobs, f.height, rows);
     ASSERT_EQ(bands.size(), size_t((157 + rows - 1) / rows)) << rows;
     std::vector<int> per_row(157, 0), want(157, 0);
-    for (const RasterJob& j : f.jobs)
+    for (const RasterJob& j : frame_jobs)
       for (int y = j.row_begin; y <= j.row_end; ++y) ++want[y];
     for (const Band& b : bands)
       for (const RasterJob& j : b.jobs) {
@@ -42,8 +45,8 @@ TEST(Bands, EveryJobRowLandsInExactlyOneBandAndChunk) {
     EXPECT_EQ(per_row, want) << rows << " rows per band";
   }
   // Chunks: consecutive, every raster record and job in its chunk's windows.
-  EXPECT_TRUE(split_into_chunks(f, 1 << 30).empty()) << "everything fits one binding";
-  const std::vector<Chunk> chunks = split_into_chunks(f, 16384);
+  EXPECT_TRUE(split_into_chunks(f, frame_jobs, 1 << 30).empty()) << "everything fits one binding";
+  const std::vector<Chunk> chunks = split_into_chunks(f, frame_jobs, 16384);
   ASSERT_GT(chunks.size(), 3u);
   uint32_t next = 0;
   size_t jobs = 0;
@@ -69,8 +72,8 @@ TEST(Bands, EveryJobRowLandsInExactlyOneBandAndChunk) {
     next = c.end;
   }
   EXPECT_EQ(next, f.shade.size());
-  EXPECT_EQ(jobs, f.jobs.size()) << "every job in exactly one chunk";
-  EXPECT_THROW(split_into_chunks(f, 64 * sizeof(TriShade) - 1), std::runtime_error) << "not 64 triangles fit";
+  EXPECT_EQ(jobs, frame_jobs.size()) << "every job in exactly one chunk";
+  EXPECT_THROW(split_into_chunks(f, frame_jobs, 64 * sizeof(TriShade) - 1), std::runtime_error) << "not 64 triangles fit";
   EXPECT_EQ(band_rows(100, 50, 8, 1 << 20), 50) << "fits: one band";
   EXPECT_EQ(band_rows(100, 50, 8, 8 * 100 * 7 + 5), 7);
   EXPECT_THROW(band_rows(100, 50, 24, 2000), std::runtime_error) << "not one row fits";

@@ -87,7 +87,11 @@ TEST(HostStages, TheFrameIsTheSameBuildAfterBuild) {
   EXPECT_TRUE(std::is_sorted(first.tris.begin(), first.tris.end(),
                              [](const RasterTri& a, const RasterTri& b) { return a.id < b.id; }))
       << "raster records in id order (a chunk of triangles is one run of them)";
-  EXPECT_TRUE(std::is_sorted(first.jobs.begin(), first.jobs.end(),
+  EXPECT_TRUE(first.jobs.empty()) << "a frame on the tile path makes no raster jobs";
+  std::vector<RasterJob> first_made, made;
+  const std::vector<RasterJob>& first_jobs = raster_jobs(first, first_made);
+  ASSERT_FALSE(first_jobs.empty());
+  EXPECT_TRUE(std::is_sorted(first_jobs.begin(), first_jobs.end(),
                              [](const RasterJob& a, const RasterJob& b) { return a.tri < b.tri; }));
   Frame f;
   for (int build = 0; build < 6; ++build) {
@@ -96,7 +100,7 @@ TEST(HostStages, TheFrameIsTheSameBuildAfterBuild) {
     EXPECT_TRUE(same_bytes(f.shade, first.shade)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tri_faces, first.tri_faces)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tris, first.tris)) << "build " << build;
-    EXPECT_TRUE(same_bytes(f.jobs, first.jobs)) << "build " << build;
+    EXPECT_TRUE(same_bytes(raster_jobs(f, made), first_jobs)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tiles, first.tiles)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tile_tris, first.tile_tris)) << "build " << build;
     EXPECT_EQ(f.stats.culled_backface, first.stats.culled_backface);

@@ -80,11 +80,14 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   // bounded on a GPU with a watchdog even where the binding would allow more.
   const int rows = band_rows(f.width, f.height, widest, std::min(limit, widest << 24));
   for (int row0 = 0; row0 < f.height; row0 += rows) p->bands.push_back({row0, std::min(rows, f.height - row0)});
-  const std::vector<Chunk> chunks = split_into_chunks(f, limit);
+  // The tile path takes a frame of large triangles in one band, its buffers
+  // each in one binding (it has no raster jobs); only the kernels the frame's
+  // path dispatches are made (lavapipe compiles each).
+  p->tiled = tile_path_ && !f.tiles.empty() && p->bands.size() == 1 && fits_one_binding(f, 0, limit);
+  std::vector<RasterJob> made;  // a tile-path frame's jobs, where it is rasterized after all
+  const std::vector<RasterJob>& jobs = p->tiled ? f.jobs : raster_jobs(f, made);
+  const std::vector<Chunk> chunks = p->tiled ? std::vector<Chunk>{} : split_into_chunks(f, jobs, limit);
   const bool windowed = !chunks.empty();
-  // The tile path takes a frame of large triangles in one band and one chunk.
-  // Only the kernels the frame's path dispatches are made (lavapipe compiles each).
-  p->tiled = tile_path_ && !f.tiles.empty() && p->bands.size() == 1 && !windowed;
   std::vector<uint32_t> constants = shade_constants(f, lights.groups, p->outputs, shade_passes_);
   if (p->tiled) {
     constants.push_back(0);
@@ -122,7 +125,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   if (!windowed) {
     auto& pass = p->passes.emplace_back(Prepared::Pass{p->tris, p->shade, p->vertices, p->corners,
                                                        uint32_t(f.shade.size()), 0, UINT32_MAX, 0, 0, {}});
-    add_jobs(pass, f.jobs);
+    add_jobs(pass, jobs);
   }
   for (const Chunk& c : chunks) {
     auto& pass = p->passes.emplace_back(Prepared::Pass{
