@@ -76,7 +76,9 @@ int run_bench(const Command& c) {
   }
 
   GpuRenderer renderer(gpu);
-  auto prepared = renderer.prepare(frame, false, false);  // the image only, as a real frame
+  // The image only, as a real frame: no linear color, and no z-buffer where
+  // the tile path needs none (the baseline keeps no depth either).
+  auto prepared = renderer.prepare(frame, false, false, false);
   std::map<std::string, std::vector<double>> stages;
   for (int i = 0; i < 2; ++i) renderer.run(*prepared);  // warm-up
   std::vector<double> compute = time_frames("compute", frames, [&] {

@@ -11,7 +11,8 @@
 // each pixel loads its own (the triangles' raster records, though, are
 // loaded a subgroup's worth at a time and handed round); where none, only
 // the linear color and the AOVs are written (the host fills the z-buffer and
-// the image).
+// the image). The z-buffer is written only where the caller reads it back
+// (SHADE_WRITE_ZBUF): the bunny's frame 7.6 -> 6.6 ms without it.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/tiles.h"
 #extension GL_KHR_shader_subgroup_arithmetic : require
@@ -110,7 +111,7 @@ uint shade_tile_column(uint tile) {
     AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
     if (kListed != 0u) {  // else the host fills the z-buffer and the image
-      zbuf[p] = key[r];
+      if ((kOutputs & SHADE_WRITE_ZBUF) != 0u) zbuf[p] = key[r];
       if (!kPreloaded) {
         c = shade_visible(uint(x), y, id, 0u, aov);
       } else if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) {

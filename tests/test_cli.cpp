@@ -209,8 +209,14 @@ TEST_F(Cli, BenchPrintsTheContractedJson) {
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* key : {"\"scene\"", "\"width\":320", "\"height\":180", "\"triangles\":69666", "\"frames\":2",
                           "\"compute_ms\":{\"median\"", "\"baseline\":\"graphics\"", "\"baseline_ms\":{\"median\"",
-                          "\"ratio\"", "\"device\"", "\"gpu_stage_ms\"", "\"host_stage_ms\"", "\"bytes_per_pixel\":12"})
+                          "\"ratio\"", "\"device\"", "\"gpu_stage_ms\"", "\"host_stage_ms\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << " in " << r.output;
+  // Device memory: the 4-byte image at least, at most issue 7's 16 bytes per
+  // pixel (the tile path keeps no z-buffer for bench: 4.5; the raster path 12.5).
+  size_t bytes = r.output.find("\"bytes_per_pixel\":");
+  ASSERT_NE(bytes, std::string::npos);
+  EXPECT_GE(std::stod(r.output.substr(bytes + 18)), 4.0);
+  EXPECT_LE(std::stod(r.output.substr(bytes + 18)), 16.0);
   // The graphics baseline draws the same picture: at least 99.9% of pixels within 1/255.
   size_t at = r.output.find("\"image_match\":");
   ASSERT_NE(at, std::string::npos);

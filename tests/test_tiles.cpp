@@ -41,12 +41,21 @@ class TilePath : public test::GpuTest {
     EXPECT_EQ(ids, 0u) << "against the CPU reference";
     EXPECT_EQ(t.covered, covered);
     EXPECT_GT(covered, 0u);
-    // The image alone (as `vkscan bench` runs it): the background from fills.
+    // The image alone: the background from fills.
     auto prepared = tiled.prepare(f, false, false);
     tiled.run(*prepared);
     FrameImages alone = tiled.read(*prepared);
     EXPECT_TRUE(alone.rgba8 == t.rgba8);
     EXPECT_TRUE(alone.zbuf == t.zbuf);
+    // Without the z-buffer (as `vkscan bench` runs it): the same image and
+    // count, no z-buffer read back and 8 bytes less per pixel.
+    auto no_zbuf = tiled.prepare(f, false, false, false);
+    tiled.run(*no_zbuf);
+    FrameImages image_only = tiled.read(*no_zbuf);
+    EXPECT_TRUE(image_only.rgba8 == t.rgba8) << "the image without a z-buffer";
+    EXPECT_EQ(image_only.covered, t.covered);
+    EXPECT_TRUE(image_only.zbuf.empty());
+    EXPECT_NEAR(tiled.bytes_per_pixel(*prepared) - tiled.bytes_per_pixel(*no_zbuf), 8.0, 0.01);
     // One tile per subgroup (as on a GPU) instead of a CPU device's several.
     GpuRenderer one_pass(*gpu);
     one_pass.set_shade_passes(1);

@@ -63,8 +63,10 @@ class GpuRenderer {
   // The same in three steps, for benchmarks: upload once, run many frames
   // (returning the GPU stage times from timestamp queries), read back once.
   struct Prepared;
-  // `color`: keep the linear color too (render() always does).
-  std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false, bool color = true);
+  // `color`: keep the linear color too (render() always does). `zbuf`: keep
+  // the z-buffer (depth and id keys) for read(); without it a frame on the
+  // tile path neither clears nor writes one (read() then returns none).
+  std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false, bool color = true, bool zbuf = true);
   std::vector<StageTime> run(Prepared& prepared);
   FrameImages read(Prepared& prepared);
   // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines, run list).

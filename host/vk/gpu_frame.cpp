@@ -159,7 +159,7 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
     vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
     vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
     if (f.tiles_in_group[0] != 0) {  // a fill is several times faster than a kernel's stores
-      vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+      if (p.keep_zbuf) vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
       vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
     }
     barrier(cmd);

@@ -61,9 +61,9 @@ GpuRenderer::~GpuRenderer() {
   for (auto& [key, k] : k_->specialized) destroy_kernel(ctx, k);
 }
 
-std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color) {
+std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color, bool zbuf) {
   Context& ctx = gpu_.context();
-  auto p = std::make_shared<Prepared>(ctx, f, aovs, color);
+  auto p = std::make_shared<Prepared>(ctx, f, aovs, color, zbuf);
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = has_corners(f);
@@ -88,6 +88,8 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const std::vector<RasterJob>& jobs = p->tiled ? f.jobs : raster_jobs(f, made);
   const std::vector<Chunk> chunks = p->tiled ? std::vector<Chunk>{} : split_into_chunks(f, jobs, limit);
   const bool windowed = !chunks.empty();
+  p->keep_zbuf = zbuf || !p->tiled;
+  if (p->keep_zbuf) p->outputs |= SHADE_WRITE_ZBUF;
   std::vector<uint32_t> constants = shade_constants(f, lights.groups, p->outputs, shade_passes_);
   if (p->tiled) {
     constants.push_back(0);
@@ -137,7 +139,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   }
   // Padded to an even pixel count: classify.comp reads it as texels of two entries.
   // (An odd band still fits its binding: the limits are powers of two.)
-  p->zbuf = &b.add((px + px % 2) * sizeof(uint64_t), 0, "the z-buffer (8 bytes per pixel)");
+  p->zbuf = &b.add(p->keep_zbuf ? (px + px % 2) * sizeof(uint64_t) : 0, 0, "the z-buffer (8 bytes per pixel)");
   p->color = &b.add(color ? px * sizeof(glm::vec4) : 0, 0, "the linear color (16 bytes per pixel)");
   p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
   p->image = &b.add(px * sizeof(uint32_t));
@@ -188,14 +190,15 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
 // (sized for the whole frame on first use).
 void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& out) {
   Context& ctx = gpu_.context();
-  if (out.zbuf.size() != p.pixels) {
-    out.zbuf.resize(p.pixels), out.rgba8.resize(p.pixels);
+  if (out.rgba8.size() != p.pixels) {
+    out.rgba8.resize(p.pixels);
+    if (p.keep_zbuf) out.zbuf.resize(p.pixels);
     if (p.write_color) out.color.resize(p.pixels);
     if (p.wire) out.lines.resize(p.pixels);
     if (p.aovs) out.aovs.resize(p.pixels);
   }
   const uint64_t px = uint64_t(p.f.width) * uint64_t(rows), at = uint64_t(p.f.width) * uint64_t(row0);
-  download(ctx, *p.zbuf, out.zbuf.data() + at, px * sizeof(uint64_t));
+  if (p.keep_zbuf) download(ctx, *p.zbuf, out.zbuf.data() + at, px * sizeof(uint64_t));
   if (p.write_color) download(ctx, *p.color, out.color.data() + at, px * sizeof(glm::vec4));
   download(ctx, *p.image, out.rgba8.data() + at, px * sizeof(uint32_t));
   if (p.wire) download(ctx, *p.lbuf, out.lines.data() + at, px * sizeof(uint32_t));
@@ -234,7 +237,7 @@ double GpuRenderer::bytes_per_pixel(const Prepared& p) const {
   double bytes = 0;
   for (const Buffer* b : {p.zbuf, p.color, p.image, p.aov, p.lbuf, p.runs})
     if (b->size > 16) bytes += double(b->size);  // the others are unused (16-byte stand-ins)
-  return bytes / (double(p.zbuf->size) / sizeof(uint64_t));  // per pixel of a band
+  return bytes / (double(p.image->size) / sizeof(uint32_t));  // per pixel of a band
 }
 
 FrameImages GpuRenderer::render(const Frame& f, bool aovs, bool shadow_maps) {

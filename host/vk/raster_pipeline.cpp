@@ -190,7 +190,7 @@ void record_pass(VkCommandBuffer cmd, const RenderTarget& t, VkClearColorValue c
   da.imageView = t.depth.view;
   da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
   da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  da.storeOp = depth_out ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   da.clearValue.depthStencil.depth = 0.0f;
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, {uint32_t(t.width), uint32_t(t.height)}};

@@ -48,7 +48,8 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
 void destroy_graphics_pipeline(Context& ctx, GraphicsPipeline& p);
 
 // Clears the target (color `clear`, depth 0), records `draw` inside dynamic
-// rendering, and copies the color (and the depth, if `depth_out`) into buffers.
+// rendering, and copies the color (and the depth, if `depth_out`; else the
+// depth is not stored: DONT_CARE) into buffers.
 void record_pass(VkCommandBuffer cmd, const RenderTarget& t, VkClearColorValue clear,
                  const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out,
                  const Buffer* depth_out);

@@ -163,6 +163,9 @@ SHARED_STRUCT(CornersPush, 32);
 #define SHADE_WRITE_COLOR 2u   // the linear color (an AOV); the image is always written
 #define SHADE_SHOW_SOLID 4u    // 0: the faces only hide lines (wireframe lines, hidden)
 #define SHADE_SHOW_LINES 8u    // composite the line buffer
+// The tile path: store each pixel's z-buffer key (depth and id) for the caller;
+// the raster path always has its z-buffer, where its passes meet.
+#define SHADE_WRITE_ZBUF 16u
 
 struct ShadePush {
   uint width, height;
