@@ -212,7 +212,7 @@ TEST_F(Cli, BenchPrintsTheContractedJson) {
                           "\"ratio\"", "\"device\"", "\"gpu_stage_ms\"", "\"host_stage_ms\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << " in " << r.output;
   // Device memory: the 4-byte image at least, at most issue 7's 16 bytes per
-  // pixel (the tile path keeps no z-buffer for bench: 4.5; the raster path 12.5).
+  // pixel (the tile path keeps no z-buffer for bench: 4; the raster path 12.5).
   size_t bytes = r.output.find("\"bytes_per_pixel\":");
   ASSERT_NE(bytes, std::string::npos);
   EXPECT_GE(std::stod(r.output.substr(bytes + 18)), 4.0);

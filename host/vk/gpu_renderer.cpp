@@ -144,8 +144,8 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
   p->image = &b.add(px * sizeof(uint32_t));
   p->counters = &b.add(sizeof(uint32_t));
-  p->runs = &b.add((RUN_LIST_HEADER + (px + RUN_PIXELS - 1) / RUN_PIXELS) * sizeof(uint32_t),
-                   VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "the list of runs to shade");
+  p->runs = &b.add(p->tiled ? 0 : (RUN_LIST_HEADER + (px + RUN_PIXELS - 1) / RUN_PIXELS) * sizeof(uint32_t),
+                   VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "the list of runs to shade");  // the raster path's
   p->tile_entries = &b.add(p->tiled ? f.tiles.size() * sizeof(TileEntry) : 0);
   p->tile_tris = &b.add(p->tiled ? f.tile_tris.size() * sizeof(uint32_t) : 0);
   if (p->tiled) upload(ctx, *p->tile_entries, f.tiles), upload(ctx, *p->tile_tris, f.tile_tris);
