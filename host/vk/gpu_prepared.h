@@ -21,7 +21,7 @@ struct GpuRenderer::Prepared {
   Context& ctx;
   const Frame& f;
   bool aovs, write_color, wire, any_corners;
-  bool keep_zbuf;  // the z-buffer is written and read back (always on the raster path)
+  bool keep_zbuf = true;  // the z-buffer is written and read back (always on the raster path)
   bool tiled;  // the tile path (shaders/shared/tiles.h) instead of raster, classify and shade
   uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
   const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
@@ -46,8 +46,7 @@ struct GpuRenderer::Prepared {
   std::vector<Buffer*> shadow_tris, shadow_jobs;
   static constexpr uint32_t kStamps = kMaxStages + 1;
   VkQueryPool queries = VK_NULL_HANDLE;
-  Prepared(Context& c, const Frame& frame, bool a, bool col, bool z)
-      : ctx(c), f(frame), aovs(a), write_color(col), keep_zbuf(z), buffers(c) {}
+  Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
   ~Prepared() {
     if (queries) vkDestroyQueryPool(ctx.device, queries, nullptr);
   }

@@ -63,7 +63,7 @@ GpuRenderer::~GpuRenderer() {
 
 std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color, bool zbuf) {
   Context& ctx = gpu_.context();
-  auto p = std::make_shared<Prepared>(ctx, f, aovs, color, zbuf);
+  auto p = std::make_shared<Prepared>(ctx, f, aovs, color);
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = has_corners(f);
