@@ -29,16 +29,21 @@ std::vector<Band> split_into_bands(const std::vector<RasterJob>& jobs, int heigh
   return bands;
 }
 
-bool fits_one_binding(const Frame& f, size_t job_count, uint64_t limit) {
+// Whether `triangles` shading records and lit corners, `raster` raster records,
+// `vertices` vertices and `jobs` raster jobs each fit `limit` bytes.
+static bool triangle_buffers_fit(uint64_t triangles, uint64_t raster, uint64_t vertices, uint64_t jobs,
+                                 uint64_t limit) {
   auto fits = [limit](uint64_t count, uint64_t bytes) { return count * bytes <= limit; };
-  return fits(f.shade.size(), sizeof(TriShade)) && fits(f.shade.size(), sizeof(Corners)) &&
-         fits(f.tris.size(), sizeof(RasterTri)) && fits(f.vertices.size(), sizeof(Vertex)) &&
-         fits(job_count, sizeof(RasterJob));
+  return fits(triangles, sizeof(TriShade)) && fits(triangles, sizeof(Corners)) && fits(raster, sizeof(RasterTri)) &&
+         fits(vertices, sizeof(Vertex)) && fits(jobs, sizeof(RasterJob));
+}
+
+bool fits_one_binding(const Frame& f, size_t job_count, uint64_t limit) {
+  return triangle_buffers_fit(f.shade.size(), f.tris.size(), f.vertices.size(), job_count, limit);
 }
 
 std::vector<Chunk> split_into_chunks(const Frame& f, const std::vector<RasterJob>& jobs, uint64_t limit) {
   if (fits_one_binding(f, jobs.size(), limit)) return {};
-  auto fits = [limit](uint64_t count, uint64_t bytes) { return count * bytes <= limit; };
   const uint32_t n = uint32_t(f.shade.size());
   auto down64 = [](uint32_t i) { return i / 64 * 64; };
   // The raster records of ids below `id`, and the jobs of raster records below `t`.
@@ -63,9 +68,8 @@ std::vector<Chunk> split_into_chunks(const Frame& f, const std::vector<RasterJob
         for (uint32_t v : {f.shade[t].v0, f.shade[t].v1, f.shade[t].v2}) vmin = std::min(vmin, v), vmax = std::max(vmax, v);
       c.vertex_base = down64(vmin), c.vertex_end = vmax + 1;
       const uint32_t j0 = jobs_before(t0), j1 = jobs_before(c.tri_end);
-      if (fits(c.end - c.first, sizeof(TriShade)) && fits(c.end - c.first, sizeof(Corners)) &&
-          fits(c.tri_end - c.tri_base, sizeof(RasterTri)) && fits(c.vertex_end - c.vertex_base, sizeof(Vertex)) &&
-          fits(j1 - j0, sizeof(RasterJob))) {
+      if (triangle_buffers_fit(c.end - c.first, c.tri_end - c.tri_base, c.vertex_end - c.vertex_base, j1 - j0,
+                               limit)) {
         c.jobs.assign(jobs.begin() + j0, jobs.begin() + j1);
         for (RasterJob& j : c.jobs) j.tri -= c.tri_base;
         chunks.push_back(std::move(c));
