@@ -137,10 +137,12 @@ size_t parallel_blocks(size_t n, Fn&& fn, size_t min_per_thread = 4096) {
   return blocks;
 }
 
-// fn(i) for every i in [0, n), in parallel_blocks' blocks.
+// fn(i) for every i in [0, n), in parallel_blocks' blocks. fn is inlined
+// into the block's loop (flatten): called per i, it reloaded every capture
+// per i (a transform of the bunny's vertices took 1.2x as long).
 template <class Fn>
 void parallel_for(size_t n, Fn&& fn, size_t min_per_thread = 4096) {
-  parallel_blocks(n, [&](size_t, size_t begin, size_t end) {
+  parallel_blocks(n, [&](size_t, size_t begin, size_t end) __attribute__((flatten)) {
     for (size_t i = begin; i < end; ++i) fn(i);
   }, min_per_thread);
 }
