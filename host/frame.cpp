@@ -353,7 +353,10 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   // The tile path's lists, else the raster jobs: a frame on the tile path has
   // none (the renderers make them where they rasterize it after all).
   auto t4 = Clock::now();
-  if (!s.raster_only && f.segs.empty()) tile_frame(f, kTileMeanListMax);
+  if (!s.raster_only && f.segs.empty()) {
+    f.tiles = std::move(reuse.tiles), f.tile_tris = std::move(reuse.tile_tris);  // resized, as the records above
+    tile_frame(f, kTileMeanListMax);
+  }
   const double t_tiles = ms_since(t4);
   auto t5 = Clock::now();
   if (f.tiles.empty()) make_raster_jobs(f, f.jobs);

@@ -59,14 +59,6 @@ bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, Ra
   return true;
 }
 
-PixelBox pixel_box(const RasterTri& t, int width, int height) {
-  // Pixel x is a candidate if its centre 256x + 128 lies within the box.
-  auto first = [](int lo) { return int(floor_div_pos(int64_t(lo) - SUBPIXEL_HALF + SUBPIXEL_ONE - 1, SUBPIXEL_ONE)); };
-  auto last = [](int hi) { return int(floor_div_pos(int64_t(hi) - SUBPIXEL_HALF, SUBPIXEL_ONE)); };
-  return {std::max(first(std::min({t.x0, t.x1, t.x2})), 0), std::min(last(std::max({t.x0, t.x1, t.x2})), width - 1),
-          std::max(first(std::min({t.y0, t.y1, t.y2})), 0), std::min(last(std::max({t.y0, t.y1, t.y2})), height - 1)};
-}
-
 void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs) {
   const PixelBox b = pixel_box(t, width, height);
   if (b.c0 > b.c1 || b.r0 > b.r1) return;

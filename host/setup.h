@@ -2,6 +2,8 @@
 // (as Vulkan devices and lavapipe do), canonical orientation, the depth plane,
 // and the raster jobs (bands of rows) of each triangle.
 #pragma once
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -25,7 +27,14 @@ bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, Ra
 struct PixelBox {
   int c0, c1, r0, r1;
 };
-PixelBox pixel_box(const RasterTri& t, int width, int height);
+// Inline: the tile lists call it once per triangle (out of line, 4% of the host frame).
+inline PixelBox pixel_box(const RasterTri& t, int width, int height) {
+  // Pixel x is a candidate if its centre 256x + 128 lies within the box.
+  auto first = [](int lo) { return int(floor_div_pos(int64_t(lo) - SUBPIXEL_HALF + SUBPIXEL_ONE - 1, SUBPIXEL_ONE)); };
+  auto last = [](int hi) { return int(floor_div_pos(int64_t(hi) - SUBPIXEL_HALF, SUBPIXEL_ONE)); };
+  return {std::max(first(std::min({t.x0, t.x1, t.x2})), 0), std::min(last(std::max({t.x0, t.x1, t.x2})), width - 1),
+          std::max(first(std::min({t.y0, t.y1, t.y2})), 0), std::min(last(std::max({t.y0, t.y1, t.y2})), height - 1)};
+}
 
 // Appends the jobs of triangle `index`; none if its box misses every pixel centre.
 void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <climits>
+#include <memory>
 
 #include "parallel.h"
 #include "setup.h"
@@ -58,8 +59,11 @@ void covered_columns(const RasterTri& t, int c0, int c1, int y0, int y1, int& lo
 }
 
 void span_block(const Frame& f, size_t begin, size_t end, uint32_t tiles_x, uint32_t tiles, Block& block) {
-  block.spans.clear();
+  std::vector<TileSpan>& spans = block.spans;
+  spans.clear();
+  spans.reserve(2 * (end - begin));  // the bunny's triangles: 1.96 spans each
   block.count.assign(size_t(tiles) + 1, 0);
+  uint32_t* const count = block.count.data();
   for (size_t i = begin; i < end; ++i) {
     const RasterTri& t = f.tris[i];
     const PixelBox b = pixel_box(t, f.width, f.height);
@@ -81,17 +85,18 @@ void span_block(const Frame& f, size_t begin, size_t end, uint32_t tiles_x, uint
       }
       if (lo > hi) continue;
       const uint32_t row = uint32_t(ty) * tiles_x;
-      block.spans.push_back({uint32_t(i), row + uint32_t(lo) / TILE_WIDTH, row + uint32_t(hi) / TILE_WIDTH});
-      ++block.count[block.spans.back().first], --block.count[block.spans.back().last + 1];  // summed below
+      const uint32_t first = row + uint32_t(lo) / TILE_WIDTH, last = row + uint32_t(hi) / TILE_WIDTH;
+      spans.push_back({uint32_t(i), first, last});
+      ++count[first], --count[last + 1];  // summed below
     }
   }
-  for (uint32_t k = 0, sum = 0; k < tiles; ++k) sum += block.count[k], block.count[k] = sum;
+  for (uint32_t k = 0, sum = 0; k < tiles; ++k) sum += count[k], count[k] = sum;
 }
 
 }  // namespace
 
 bool tile_frame(Frame& f, uint32_t max_mean_list) {
-  f.tiles.clear(), f.tile_tris.clear(), f.tiles_in_group = {};
+  f.tiles_in_group = {};
   const uint32_t tiles_x = (uint32_t(f.width) + TILE_WIDTH - 1) / TILE_WIDTH;
   const uint32_t tiles = tiles_x * ((uint32_t(f.height) + TILE_ROWS - 1) / TILE_ROWS);
   // One block of triangles per thread (not parallel_blocks' four: each block
@@ -106,29 +111,37 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
     span_block(f, std::min(k * per_block, f.tris.size()), std::min((k + 1) * per_block, f.tris.size()), tiles_x,
                tiles, block[k]);
   }, 1);
-  std::vector<uint32_t> listed(tiles, 0);
+  // Each tile's count over the blocks, and the groups' sizes (counted in
+  // registers: an increment in memory per tile chained store to load).
+  const auto listed = std::make_unique_for_overwrite<uint32_t[]>(tiles);
   uint64_t entries = 0;
+  uint32_t in_group[TILE_GROUPS] = {};
   for (uint32_t t = 0; t < tiles; ++t) {
-    for (const Block& b : block) listed[t] += b.count[t];
-    entries += listed[t];
-    ++f.tiles_in_group[tile_group(listed[t])];
+    uint32_t n = 0;
+    for (const Block& b : block) n += b.count[t];
+    listed[t] = n, entries += n;
+    for (uint g = 0; g < TILE_GROUPS; ++g) in_group[g] += tile_group(n) == g;
   }
-  if (entries > uint64_t(max_mean_list) * (tiles - f.tiles_in_group[0])) {
-    f.tiles_in_group = {};
+  if (entries > uint64_t(max_mean_list) * (tiles - in_group[0])) {
+    f.tiles.clear(), f.tile_tris.clear();
     return false;
   }
+  std::copy(in_group, in_group + TILE_GROUPS, f.tiles_in_group.begin());
   // Each tile's place in its group (row by row) and its list's (tile by tile);
-  // each block's count becomes the slot of its next triangle there.
+  // each block's count becomes the slot of its next triangle there. Every
+  // tile and entry is written below: kept from the last frame, they are
+  // resized, not cleared and zero-filled.
   f.tiles.resize(tiles);
   f.tile_tris.resize(entries);
   std::array<uint32_t, TILE_GROUPS> at;
   for (uint g = 0; g < TILE_GROUPS; ++g) at[g] = first_tile_of_group(f, g);
-  for (uint32_t t = 0, first = 0; t < tiles; ++t) {
-    f.tiles[at[tile_group(listed[t])]++] =
-        TileEntry{t % tiles_x * TILE_WIDTH, t / tiles_x * TILE_ROWS, first, first + listed[t]};
-    for (Block& b : block) {
-      const uint32_t n = b.count[t];
-      b.count[t] = first, first += n;
+  for (uint32_t ty = 0, t = 0, first = 0; t < tiles; ++ty) {
+    for (uint32_t tx = 0; tx < tiles_x; ++tx, ++t) {
+      f.tiles[at[tile_group(listed[t])]++] = TileEntry{tx * TILE_WIDTH, ty * TILE_ROWS, first, first + listed[t]};
+      for (Block& b : block) {
+        const uint32_t n = b.count[t];
+        b.count[t] = first, first += n;
+      }
     }
   }
   parallel_for(blocks, [&](size_t k) {
