@@ -1,6 +1,7 @@
 #include "frame.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <memory>
 #include <span>
@@ -65,10 +66,16 @@ void set_planes(TriShade& r, std::span<const glm::dvec4> clip, glm::uvec3 tri) {
     v[i] = {c.x, c.y, c.w};
   }
   glm::dvec3 e[3] = {glm::cross(v[1], v[2]), glm::cross(v[2], v[0]), glm::cross(v[0], v[1])};
-  // Only the ratios of the weights matter: scale them into float's comfortable range.
-  double scale = 0;
-  for (auto& r : e) scale = std::max({scale, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
-  for (auto& p : e) p = scale > 0 ? p / scale : p;
+  // Only the ratios of the weights matter: scale them into float's comfortable
+  // range, by the power of two that brings the largest into [0.5, 1): exact,
+  // and one multiply each (nine divides were a sixth of this pass).
+  double largest = 0;
+  for (auto& r : e) largest = std::max({largest, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
+  // From the bits (frexp and ldexp are library calls): largest's biased
+  // exponent b, and 2^(1022 - b) built as the double of biased exponent 2045 - b.
+  const uint64_t b = std::clamp<uint64_t>(std::bit_cast<uint64_t>(largest) >> 52, 1, 2044);
+  const double scale = std::bit_cast<double>((2045 - b) << 52);
+  for (auto& p : e) p *= scale;
   r.e0x = float(e[0].x), r.e0y = float(e[0].y), r.e0z = float(e[0].z);
   r.e1x = float(e[1].x), r.e1y = float(e[1].y), r.e1z = float(e[1].z);
   r.e2x = float(e[2].x), r.e2y = float(e[2].y), r.e2z = float(e[2].z);
