@@ -83,6 +83,21 @@ void set_planes(TriShade& r, std::span<const glm::dvec4> clip, glm::uvec3 tri) {
 
 }  // namespace
 
+// The box of an object's MC vertices (its corners go through the model matrix
+// in classify_box), over the CPU's cores.
+static Bounds bounds_of(const std::vector<glm::vec3>& positions) {
+  std::vector<Bounds> part(max_blocks());
+  const size_t used = parallel_blocks(positions.size(), [&](size_t b, size_t begin, size_t end) {
+    Bounds mine;  // kept here, not beside the other blocks' (a cache line each)
+    for (size_t i = begin; i < end; ++i) mine.add(positions[i]);
+    part[b] = mine;
+  });
+  Bounds box;
+  for (size_t b = 0; b < used; ++b)
+    if (!part[b].empty()) box.add(part[b].lo), box.add(part[b].hi);  // a block may hold no vertex
+  return box;
+}
+
 // Seed 17.1: with vertex normals a face is a back face only if all of them face
 // away (faces with mixed normals are drawn; `facing`: per vertex, whether its
 // normal faces the eye, found once per vertex); without, its plane decides.
@@ -150,7 +165,8 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   // resizing them below writes nothing: every element is written once.
   f.vertices = std::move(reuse.vertices), f.shade = std::move(reuse.shade), f.tri_faces = std::move(reuse.tri_faces);
   f.tris = std::move(reuse.tris), f.jobs = std::move(reuse.jobs);
-  f.tris.clear(), f.jobs.clear();
+  f.jobs.clear();
+  size_t tris_used = 0;  // f.tris keeps its size until the end, so that growing it seldom writes
   f.width = s.width, f.height = s.height;
   f.background = s.background;
   const glm::dmat4 clip_from_world = s.clip_from_world.value_or(
@@ -194,9 +210,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   size_t total_triangles = 0, visible_vertices = 0;
   for (size_t m = 0; m < meshes.size(); ++m) {
     const Mesh& mesh = meshes[m];
-    Bounds box;  // in MC; its corners go through the model matrix in classify_box
-    for (auto& p : mesh.positions) box.add(p);
-    where[m] = classify_box(box, clip_from_world * glm::dmat4(mesh.model));
+    where[m] = classify_box(bounds_of(mesh.positions), clip_from_world * glm::dmat4(mesh.model));
     total_triangles += mesh.triangles.size();
     if (where[m] != BoxClass::outside) visible_vertices += mesh.positions.size();
   }
@@ -323,17 +337,25 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
       }
       out.backface = backface, out.outside = outside;
     });
+    // Joined in block order; the blocks' setups copied side by side (one
+    // after another they were a serial 2% of the host frame).
+    std::vector<size_t> tris_at(used);
     for (size_t b = 0; b < used; ++b) {
-      f.tris.insert(f.tris.end(), blocks[b].tris.begin(), blocks[b].tris.end());
+      tris_at[b] = tris_used, tris_used += blocks[b].tris.size();
       to_clip.insert(to_clip.end(), blocks[b].to_clip.begin(), blocks[b].to_clip.end());
       st.culled_backface += blocks[b].backface, st.culled_outside += blocks[b].outside;
     }
+    if (f.tris.size() < tris_used) f.tris.resize(tris_used);
+    parallel_for(used, [&](size_t b) {
+      std::copy(blocks[b].tris.begin(), blocks[b].tris.end(), f.tris.begin() + tris_at[b]);
+    }, 1);
     first_face += faces;
     id += uint(mesh.triangles.size());
     if (!s.raster_only) vertex_offset += uint(mesh.positions.size());
     t_cull += ms_since(t2);
   }
 
+  f.tris.resize(tris_used);
   // Clipped triangles' pieces, set up and merged into the others in id order:
   // a chunk of triangles is then one run of raster records and of jobs
   // (host/bands.h).

@@ -93,6 +93,15 @@ void span_block(const Frame& f, size_t begin, size_t end, uint32_t tiles_x, uint
   for (uint32_t k = 0, sum = 0; k < tiles; ++k) sum += count[k], count[k] = sum;
 }
 
+// Some rows of tiles: how many entries and tiles of each group they hold,
+// then where their first entry and their first tile of each group go.
+struct Band {
+  uint32_t rows_begin, rows_end;
+  uint64_t entries;
+  std::array<uint32_t, TILE_GROUPS> in_group, at;
+  uint32_t first_entry;
+};
+
 }  // namespace
 
 bool tile_frame(Frame& f, uint32_t max_mean_list) {
@@ -111,22 +120,37 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
     span_block(f, std::min(k * per_block, f.tris.size()), std::min((k + 1) * per_block, f.tris.size()), tiles_x,
                tiles, block[k]);
   }, 1);
-  // Each tile's count over the blocks, and the groups' sizes (counted in
-  // registers: an increment in memory per tile chained store to load).
+  // The rows of tiles in bands, one per thread: each band's counts, the
+  // bands' first entries and places in the groups (serial, a few sums), then
+  // each band's tiles placed (one pass after another, 5% of the host frame).
+  const uint32_t tiles_y = tiles / tiles_x;
+  const uint32_t bands = uint32_t(std::min<size_t>(WorkerPool::get().workers() + 1, tiles_y));
+  std::vector<Band> band(bands);
   const auto listed = std::make_unique_for_overwrite<uint32_t[]>(tiles);
+  parallel_for(bands, [&](size_t k) {
+    Band& my = band[k];
+    my.rows_begin = uint32_t(k * tiles_y / bands), my.rows_end = uint32_t((k + 1) * tiles_y / bands);
+    uint64_t entries = 0;
+    uint32_t in_group[TILE_GROUPS] = {};  // in registers: an increment in memory per tile chained store to load
+    for (uint32_t t = my.rows_begin * tiles_x; t < my.rows_end * tiles_x; ++t) {
+      uint32_t n = 0;
+      for (const Block& b : block) n += b.count[t];
+      listed[t] = n, entries += n;
+      for (uint g = 0; g < TILE_GROUPS; ++g) in_group[g] += tile_group(n) == g;
+    }
+    my.entries = entries;
+    std::copy(in_group, in_group + TILE_GROUPS, my.in_group.begin());
+  }, 1);
   uint64_t entries = 0;
-  uint32_t in_group[TILE_GROUPS] = {};
-  for (uint32_t t = 0; t < tiles; ++t) {
-    uint32_t n = 0;
-    for (const Block& b : block) n += b.count[t];
-    listed[t] = n, entries += n;
-    for (uint g = 0; g < TILE_GROUPS; ++g) in_group[g] += tile_group(n) == g;
+  for (const Band& b : band) {
+    entries += b.entries;
+    for (uint g = 0; g < TILE_GROUPS; ++g) f.tiles_in_group[g] += b.in_group[g];
   }
-  if (entries > uint64_t(max_mean_list) * (tiles - in_group[0])) {
+  if (entries > uint64_t(max_mean_list) * (tiles - f.tiles_in_group[0])) {
+    f.tiles_in_group = {};
     f.tiles.clear(), f.tile_tris.clear();
     return false;
   }
-  std::copy(in_group, in_group + TILE_GROUPS, f.tiles_in_group.begin());
   // Each tile's place in its group (row by row) and its list's (tile by tile);
   // each block's count becomes the slot of its next triangle there. Every
   // tile and entry is written below: kept from the last frame, they are
@@ -135,15 +159,25 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
   f.tile_tris.resize(entries);
   std::array<uint32_t, TILE_GROUPS> at;
   for (uint g = 0; g < TILE_GROUPS; ++g) at[g] = first_tile_of_group(f, g);
-  for (uint32_t ty = 0, t = 0, first = 0; t < tiles; ++ty) {
-    for (uint32_t tx = 0; tx < tiles_x; ++tx, ++t) {
-      f.tiles[at[tile_group(listed[t])]++] = TileEntry{tx * TILE_WIDTH, ty * TILE_ROWS, first, first + listed[t]};
-      for (Block& b : block) {
-        const uint32_t n = b.count[t];
-        b.count[t] = first, first += n;
+  uint32_t first = 0;
+  for (Band& b : band) {
+    b.first_entry = first, first += uint32_t(b.entries);
+    b.at = at;
+    for (uint g = 0; g < TILE_GROUPS; ++g) at[g] += b.in_group[g];
+  }
+  parallel_for(bands, [&](size_t k) {
+    std::array<uint32_t, TILE_GROUPS> at = band[k].at;
+    uint32_t first = band[k].first_entry;
+    for (uint32_t ty = band[k].rows_begin, t = ty * tiles_x; ty < band[k].rows_end; ++ty) {
+      for (uint32_t tx = 0; tx < tiles_x; ++tx, ++t) {
+        f.tiles[at[tile_group(listed[t])]++] = TileEntry{tx * TILE_WIDTH, ty * TILE_ROWS, first, first + listed[t]};
+        for (Block& b : block) {
+          const uint32_t n = b.count[t];
+          b.count[t] = first, first += n;
+        }
       }
     }
-  }
+  }, 1);
   parallel_for(blocks, [&](size_t k) {
     for (const TileSpan& s : block[k].spans)
       for (uint32_t t = s.first; t <= s.last; ++t) f.tile_tris[block[k].count[t]++] = s.tri;
