@@ -18,10 +18,20 @@ struct TileSpan {
   uint32_t tri, first, last;
 };
 
+// An allocator whose resize() leaves the new elements unwritten: the spans
+// are written before they are read, and sized ahead (see span_block).
+template <class T>
+struct Unfilled : std::allocator<T> {
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+};
+
 // A block of consecutive triangles: its tile spans in triangle order, and per
 // tile how many of them it lists there (later: where the next one goes).
 struct Block {
-  std::vector<TileSpan> spans;
+  std::vector<TileSpan, Unfilled<TileSpan>> spans;
   std::vector<uint32_t> count;
 };
 
@@ -59,9 +69,12 @@ void covered_columns(const RasterTri& t, int c0, int c1, int y0, int y1, int& lo
 }
 
 void span_block(const Frame& f, size_t begin, size_t end, uint32_t tiles_x, uint32_t tiles, Block& block) {
-  std::vector<TileSpan>& spans = block.spans;
-  spans.clear();
-  spans.reserve(2 * (end - begin));  // the bunny's triangles: 1.96 spans each
+  // Written by index into room sized ahead (the bunny's triangles make 1.96
+  // spans each), not pushed back: a push's size check and store chained
+  // through memory from one span to the next.
+  auto& spans = block.spans;
+  spans.resize(2 * (end - begin) + 2);
+  size_t n = 0;
   block.count.assign(size_t(tiles) + 1, 0);
   uint32_t* const count = block.count.data();
   for (size_t i = begin; i < end; ++i) {
@@ -69,9 +82,24 @@ void span_block(const Frame& f, size_t begin, size_t end, uint32_t tiles_x, uint
     const PixelBox b = pixel_box(t, f.width, f.height);
     if (b.c0 > b.c1 || b.r0 > b.r1) continue;
     const int area = (b.c1 - b.c0 + 1) * (b.r1 - b.r0 + 1);
-    for (int ty = b.r0 / int(TILE_ROWS); ty <= b.r1 / int(TILE_ROWS); ++ty) {
+    const uint32_t ty0 = uint32_t(b.r0) / TILE_ROWS, ty1 = uint32_t(b.r1) / TILE_ROWS;
+    if (n + (ty1 - ty0) + 2 > spans.size()) spans.resize(2 * spans.size() + (ty1 - ty0) + 2);
+    if (area > kExactBox && area <= kBoxListed && ty1 - ty0 <= 1) {
+      // Most of the bunny's triangles: the box listed in one or two rows of
+      // tiles, both rows written and the second kept or not without a branch
+      // (which of the two it is is a coin toss for tiny triangles).
+      const uint32_t second = ty1 - ty0, down = second * tiles_x;
+      const uint32_t first = ty0 * tiles_x + uint32_t(b.c0) / TILE_WIDTH, last = first - uint32_t(b.c0) / TILE_WIDTH +
+                                                                                 uint32_t(b.c1) / TILE_WIDTH;
+      spans[n] = {uint32_t(i), first, last}, spans[n + 1] = {uint32_t(i), first + down, last + down};
+      n += 1 + second;
+      ++count[first], --count[last + 1];  // summed below
+      count[first + down] += second, count[last + down + 1] -= second;
+      continue;
+    }
+    for (uint32_t ty = ty0; ty <= ty1; ++ty) {
       int lo = b.c1 + 1, hi = b.c0 - 1;
-      const int y0 = std::max(b.r0, ty * int(TILE_ROWS)), y1 = std::min(b.r1, (ty + 1) * int(TILE_ROWS) - 1);
+      const int y0 = std::max(b.r0, int(ty * TILE_ROWS)), y1 = std::min(b.r1, int((ty + 1) * TILE_ROWS) - 1);
       if (area <= kExactBox) {
         covered_columns(t, b.c0, b.c1, y0, y1, lo, hi);
       } else if (area <= kBoxListed) {
@@ -84,12 +112,13 @@ void span_block(const Frame& f, size_t begin, size_t end, uint32_t tiles_x, uint
         }
       }
       if (lo > hi) continue;
-      const uint32_t row = uint32_t(ty) * tiles_x;
+      const uint32_t row = ty * tiles_x;
       const uint32_t first = row + uint32_t(lo) / TILE_WIDTH, last = row + uint32_t(hi) / TILE_WIDTH;
-      spans.push_back({uint32_t(i), first, last});
+      spans[n++] = {uint32_t(i), first, last};
       ++count[first], --count[last + 1];  // summed below
     }
   }
+  spans.resize(n);
   for (uint32_t k = 0, sum = 0; k < tiles; ++k) sum += count[k], count[k] = sum;
 }
 
