@@ -316,7 +316,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
       uint64_t backface = 0, outside = 0;
       for (size_t k = begin; k < end; ++k) {
         const glm::uvec3 tri = mesh.triangles[k];
-        if (k + 8 < end) {  // corners fetched ahead: the bunny's jump about (this pass 1.25 -> 1.07 ms)
+        if (k + 8 < end) {  // corners fetched ahead: the bunny's triangles jump about (pass 1.25 -> 1.07 ms)
           const glm::uvec3 ahead = mesh.triangles[k + 8];
           for (int c = 0; c < 3; ++c) __builtin_prefetch(&mesh_clip[ahead[c]]);
         }

@@ -88,9 +88,8 @@ void span_block(const Frame& f, size_t begin, size_t end, uint32_t tiles_x, uint
       // Most of the bunny's triangles: the box listed in one or two rows of
       // tiles, both rows written and the second kept or not without a branch
       // (which of the two it is is a coin toss for tiny triangles).
-      const uint32_t second = ty1 - ty0, down = second * tiles_x;
-      const uint32_t first = ty0 * tiles_x + uint32_t(b.c0) / TILE_WIDTH, last = first - uint32_t(b.c0) / TILE_WIDTH +
-                                                                                 uint32_t(b.c1) / TILE_WIDTH;
+      const uint32_t second = ty1 - ty0, down = second * tiles_x, row = ty0 * tiles_x;
+      const uint32_t first = row + uint32_t(b.c0) / TILE_WIDTH, last = row + uint32_t(b.c1) / TILE_WIDTH;
       spans[n] = {uint32_t(i), first, last}, spans[n + 1] = {uint32_t(i), first + down, last + down};
       n += 1 + second;
       ++count[first], --count[last + 1];  // summed below
@@ -138,8 +137,8 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
   const uint32_t tiles_x = (uint32_t(f.width) + TILE_WIDTH - 1) / TILE_WIDTH;
   const uint32_t tiles = tiles_x * ((uint32_t(f.height) + TILE_ROWS - 1) / TILE_ROWS);
   // One block of triangles per thread (not parallel_blocks' four: each block
-  // keeps a count per tile, and the serial placement below sums them; with
-  // eight the bunny's lists took 1.5 ms instead of 1.0); a block's spans are
+  // keeps a count per tile, and the placement below sums them; with eight the
+  // bunny's lists took 1.5 ms instead of 1.0, with four 1.05x); a block's spans are
   // listed after the blocks before it, so each tile lists its triangles in
   // raster-record order.
   const size_t blocks = std::clamp<size_t>(f.tris.size() / 2048, 1, WorkerPool::get().workers() + 1);
