@@ -21,6 +21,7 @@ struct Camera {
 struct Bounds {
   glm::vec3 lo{1e30f}, hi{-1e30f};
   void add(glm::vec3 p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }
+  void add(const Bounds& b) { lo = glm::min(lo, b.lo), hi = glm::max(hi, b.hi); }  // an empty b adds nothing
   bool empty() const { return lo.x > hi.x; }
 };
 

@@ -93,8 +93,7 @@ static Bounds bounds_of(const std::vector<glm::vec3>& positions) {
     part[b] = mine;
   });
   Bounds box;
-  for (size_t b = 0; b < used; ++b)
-    if (!part[b].empty()) box.add(part[b].lo), box.add(part[b].hi);  // a block may hold no vertex
+  for (size_t b = 0; b < used; ++b) box.add(part[b]);
   return box;
 }
 
