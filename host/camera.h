@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "mesh.h"
+
 namespace vks {
 
 enum class Projection { perspective, parallel };
@@ -24,6 +26,11 @@ struct Bounds {
   void add(const Bounds& b) { lo = glm::min(lo, b.lo), hi = glm::max(hi, b.hi); }  // an empty b adds nothing
   bool empty() const { return lo.x > hi.x; }
 };
+
+// The box of every mesh's vertices in WC (through its model matrix): what the
+// default camera frames, and what the shadow maps and the radiosity patches
+// are sized by.
+Bounds world_bounds(const std::vector<Mesh>& meshes);
 
 // Throws std::invalid_argument naming the offending setting.
 void validate(const Camera& c);

@@ -78,9 +78,7 @@ PatchScene make_patches(const Scene& scene, double max_area, size_t max_patches)
   if (!(max_area > 0) || !std::isfinite(max_area))
     throw std::invalid_argument("--max-patch-area must be a positive number");
   PatchScene out;
-  Bounds b;
-  for (auto& m : scene.meshes)
-    for (auto& p : m.positions) b.add(glm::vec3(m.model * glm::vec4(p, 1.0f)));
+  const Bounds b = world_bounds(scene.meshes);
   out.extent = std::max(double(glm::length(b.hi - b.lo)), 1e-9);
   Builder builder{out, out.extent * 1e-7, {}};
 

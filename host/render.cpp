@@ -172,9 +172,7 @@ FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
     throw std::invalid_argument("--width/--height must be positive (got " +
                                 std::to_string(o.width.value_or(1)) + " x " +
                                 std::to_string(o.height.value_or(1)) + ")");
-  Bounds bounds;
-  for (auto& m : scene.meshes)
-    for (auto& p : m.positions) bounds.add(glm::vec3(m.model * glm::vec4(p, 1.0f)));
+  const Bounds bounds = world_bounds(scene.meshes);
   FrameSettings settings;
   settings.width = o.width.value_or(scene.width);
   settings.height = o.height.value_or(scene.height);

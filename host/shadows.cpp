@@ -21,9 +21,7 @@ void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, F
     for (Light& l : f.lights) l.shadow_map = 0, l.shadow_maps = 0;
     return;
   }
-  Bounds b;
-  for (auto& m : meshes)
-    for (auto& p : m.positions) b.add(glm::vec3(m.model * glm::vec4(p, 1.0f)));
+  const Bounds b = world_bounds(meshes);
   if (b.empty()) return;
   const glm::vec3 center = (b.lo + b.hi) * 0.5f;
   const float radius = std::max(glm::length(b.hi - b.lo) * 0.5f, 1e-6f);

@@ -87,11 +87,13 @@ void expect_same(const FrameImages& a, const FrameImages& b, const char* what) {
   EXPECT_TRUE(a.lines == b.lines) << what;
   EXPECT_EQ(a.covered, b.covered) << what;
   ASSERT_EQ(a.color.size(), b.color.size());
-  if (!a.color.empty())
+  if (!a.color.empty()) {
     EXPECT_EQ(std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)), 0) << what;
+  }
   ASSERT_EQ(a.aovs.size(), b.aovs.size());
-  if (!a.aovs.empty())
+  if (!a.aovs.empty()) {
     EXPECT_EQ(std::memcmp(a.aovs.data(), b.aovs.data(), a.aovs.size() * sizeof(AovTexel)), 0) << what;
+  }
 }
 
 TEST_F(BandsGpu, BandsAndChunksGiveTheOnePassImageBitForBit) {

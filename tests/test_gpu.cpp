@@ -171,10 +171,7 @@ TEST_F(GpuVsCpu, EveryScenesFileInEveryShadingMode) {
       SCOPED_TRACE(entry.path().filename().string() + " mode " + std::to_string(int(mode)));
       FrameSettings s;
       s.width = scene.width / 2, s.height = scene.height / 2;  // half size keeps the suite quick
-      Bounds b;
-      for (auto& m : scene.meshes)
-        for (auto& p : m.positions) b.add(glm::vec3(m.model * glm::vec4(p, 1)));
-      s.camera = resolve_camera(scene.camera, {}, b, double(s.width) / s.height);
+      s.camera = resolve_camera(scene.camera, {}, world_bounds(scene.meshes), double(s.width) / s.height);
       s.background = scene.background;
       s.shading = mode, s.force_shading = true;
       s.materials.clear();
