@@ -45,7 +45,7 @@ add_library(vkscan_core STATIC
   host/bands.cpp host/bench.cpp host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/diff.cpp host/frame.cpp
   host/aovs.cpp host/gltf.cpp host/image_io.cpp host/shader_compiler.cpp host/watch.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp host/tiles.cpp
   host/hemicube.cpp host/patches.cpp host/radiosity.cpp host/radiosity_run.cpp host/scene.cpp
-  host/scene_json.cpp host/scene_objects.cpp host/setup.cpp host/shadows.cpp host/wireframe.cpp
+  host/scene_json.cpp host/scene_objects.cpp host/setup.cpp host/shade_constants.cpp host/shadows.cpp host/wireframe.cpp
   host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/graphics_peer.cpp
   host/vk/gpu_renderer.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})

@@ -42,19 +42,24 @@ BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
   return any ? BoxClass::partial : BoxClass::inside;
 }
 
+// The SHADING_* code of a triangle's record; none: the corner colors are
+// given (SHADING_GIVEN).
+uint shading_code(std::optional<Shading> shading) {
+  return !shading                     ? SHADING_GIVEN
+         : *shading == Shading::flat    ? SHADING_FLAT
+         : *shading == Shading::gouraud ? SHADING_GOURAUD
+                                        : SHADING_PHONG;
+}
+
 // The shading record of one triangle (see TriShade in shaders/shared/shade.h)
 // but its barycentric planes, left zero: set_planes fills them in for the
 // triangles that survive culling (half of a closed mesh's never reach a pixel).
-// `shading` empty: the corner colors are given (SHADING_GIVEN). Written field
-// by field in place: a record built aside and copied in stalls on store
-// forwarding (a quarter of the triangle pass's time).
-void set_record(TriShade& r, glm::uvec3 tri, uint vertex_offset, uint material, std::optional<Shading> shading) {
+// Written field by field in place: a record built aside and copied in stalls
+// on store forwarding (a quarter of the triangle pass's time).
+void set_record(TriShade& r, glm::uvec3 tri, uint vertex_offset, uint material, uint shading) {
   r.v0 = vertex_offset + tri.x, r.v1 = vertex_offset + tri.y, r.v2 = vertex_offset + tri.z;
   r.material = material;
-  r.shading = !shading                     ? SHADING_GIVEN
-              : *shading == Shading::flat    ? SHADING_FLAT
-              : *shading == Shading::gouraud ? SHADING_GOURAUD
-                                             : SHADING_PHONG;
+  r.shading = shading;
   r.e0x = r.e0y = r.e0z = r.e1x = r.e1y = r.e1z = r.e2x = r.e2y = r.e2z = 0.0f;
   r.pad0 = r.pad1 = 0;
 }
@@ -99,36 +104,11 @@ static Bounds bounds_of(const std::vector<glm::vec3>& positions) {
 
 // Seed 17.1: with vertex normals a face is a back face only if all of them face
 // away (faces with mixed normals are drawn; `facing`: per vertex, whether its
-// normal faces the eye, found once per vertex); without, its plane decides.
-static bool is_back_face(glm::uvec3 tri, const std::vector<glm::dvec3>& world, const std::vector<uint8_t>& facing,
-                         const glm::dvec4& eye_npc) {
-  if (facing.empty()) return backface_e(world[tri.x], world[tri.y], world[tri.z], eye_npc) < 0;
+// normal faces the eye, found once per vertex); without (`facing` null), its
+// plane decides.
+static bool is_back_face(glm::uvec3 tri, const glm::dvec3* world, const uint8_t* facing, const glm::dvec4& eye_npc) {
+  if (!facing) return backface_e(world[tri.x], world[tri.y], world[tri.z], eye_npc) < 0;
   return !facing[tri.x] && !facing[tri.y] && !facing[tri.z];
-}
-
-uint map_features(const Frame& f) {
-  uint features = 0;
-  for (const Material& m : f.materials) {
-    if (m.texture != 0) features |= SHADE_FEATURE_TEXTURE;
-    if (m.texture != 0 && f.textures[m.texture - 1].max_aniso > 1) features |= SHADE_FEATURE_ANISO;
-    if (m.procedural != PROC_NONE) features |= (1u << m.procedural) << SHADE_FEATURE_PROC_SHIFT;
-    if (m.bump != 0) features |= SHADE_FEATURE_BUMP;
-  }
-  return features == 0 ? 0 : features | SHADE_FEATURE_MAPS;
-}
-
-std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint outputs, uint passes) {
-  const bool phong = std::any_of(f.shade.begin(), f.shade.end(), [](const TriShade& t) { return t.shading == SHADING_PHONG; });
-  const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | map_features(f) |
-                        (phong ? SHADE_FEATURE_PHONG : 0u) | (has_corners(f) ? SHADE_FEATURE_CORNERS : 0u);
-  const uint pcf = f.shadow_maps.empty() ? 0u : f.shadow_maps[0].pcf;  // one for all maps (shadow.h)
-  for (const ShadowMap& m : f.shadow_maps)
-    if (m.pcf != pcf) throw std::logic_error("shadow maps of one frame with different pcf radii");
-  std::vector<uint32_t> constants{features, outputs};
-  for (uint32_t c : light_group_constants(g)) constants.push_back(c);
-  constants.push_back(pcf);
-  constants.push_back(passes);
-  return constants;
 }
 
 double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc) {
@@ -138,24 +118,6 @@ double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& ey
 double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                   const glm::dvec4& eye_npc_in_wc) {
   return backface_e(glm::cross(b - a, c - a), a, eye_npc_in_wc);
-}
-
-void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs) {
-  jobs.clear();
-  std::vector<std::vector<RasterJob>> block_jobs(max_blocks());
-  const size_t blocks = parallel_blocks(f.tris.size(), [&](size_t b, size_t begin, size_t end) {
-    std::vector<RasterJob> mine;  // filled here, not in the vector beside the other block's
-    mine.reserve(end - begin);
-    for (size_t i = begin; i < end; ++i) make_jobs(f.tris[i], uint(i), f.width, f.height, mine);
-    block_jobs[b] = std::move(mine);
-  });
-  for (size_t b = 0; b < blocks; ++b) jobs.insert(jobs.end(), block_jobs[b].begin(), block_jobs[b].end());
-}
-
-const std::vector<RasterJob>& raster_jobs(const Frame& f, std::vector<RasterJob>& made) {
-  if (f.tiles.empty()) return f.jobs;
-  make_raster_jobs(f, made);
-  return made;
 }
 
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame reuse) {
@@ -255,23 +217,39 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
     const uint clip_base = uint(clip_used);
     clip_used += mesh.positions.size();
     const std::span<glm::dvec4> mesh_clip(clip.get() + clip_base, mesh.positions.size());
-    parallel_for(mesh.positions.size(), [&](size_t i) {
-      const glm::dvec3 w(model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
-      if (!world.empty()) world[i] = w;
-      mesh_clip[i] = clip_from_world * glm::dvec4(w, 1.0);
-      if (s.raster_only) return;
-      glm::dvec3 n(0.0);
-      if (has_normals) {
-        n = normal_matrix * glm::dvec3(mesh.normals[i]);
-        double len = glm::length(n);
-        n = len > 0 ? n / len : n;
-        if (!world_n.empty()) world_n[i] = n;
-        facing[i] = backface_e(n, w, eye_npc) >= 0;
+    parallel_blocks(mesh.positions.size(), [&](size_t, size_t begin, size_t end) {
+      // What the loop reads but never changes, in locals: through the
+      // captures it was reloaded per vertex (a store of a double might have
+      // changed a matrix, as far as the compiler knew): 0.30 -> 0.24 ms.
+      const glm::dmat4 to_world = model, to_clip = clip_from_world;
+      const glm::dmat3 to_world_normal = normal_matrix;
+      const glm::dvec4 eye = eye_npc;
+      const glm::vec3* const positions = mesh.positions.data();
+      const glm::vec3* const normals = has_normals ? mesh.normals.data() : nullptr;
+      const glm::vec2* const uvs = mesh.uvs.empty() ? nullptr : mesh.uvs.data();
+      glm::dvec3* const world_out = world.empty() ? nullptr : world.data();
+      glm::dvec3* const world_n_out = world_n.empty() ? nullptr : world_n.data();
+      uint8_t* const facing_out = facing.empty() ? nullptr : facing.data();
+      glm::dvec4* const clip_out = mesh_clip.data();
+      Vertex* const vertices = s.raster_only ? nullptr : f.vertices.data() + vertex_offset;
+      for (size_t i = begin; i < end; ++i) {
+        const glm::vec3 mc = positions[i];
+        const glm::dvec3 w(to_world * glm::dvec4(glm::dvec3(mc), 1.0));
+        if (world_out) world_out[i] = w;
+        clip_out[i] = to_clip * glm::dvec4(w, 1.0);
+        if (!vertices) continue;  // raster records only
+        glm::dvec3 n(0.0);
+        if (normals) {
+          n = to_world_normal * glm::dvec3(normals[i]);
+          double len = glm::length(n);
+          n = len > 0 ? n / len : n;
+          if (world_n_out) world_n_out[i] = n;
+          facing_out[i] = backface_e(n, w, eye) >= 0;
+        }
+        const glm::vec2 st = uvs ? uvs[i] : glm::vec2(0.0f);
+        vertices[i] = {float(w.x), float(w.y), float(w.z), float(n.x), float(n.y), float(n.z),
+                       st.x, st.y, mc.x, mc.y, mc.z, 0.0f};
       }
-      const glm::vec2 st = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i];
-      const glm::vec3 mc = mesh.positions[i];
-      f.vertices[vertex_offset + i] = {float(w.x), float(w.y), float(w.z), float(n.x), float(n.y), float(n.z),
-                                       st.x, st.y, mc.x, mc.y, mc.z, 0.0f};
     });
     const Shading shading = s.force_shading ? s.shading : mesh.shading.value_or(s.shading);
     const bool given = !mesh.colors.empty();  // displayed as given, unlit (radiosity)
@@ -299,40 +277,57 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
 
     // One pass over the triangles: each one's shading record, its verdict,
     // and for those inside the view volume their setup, block by block.
-    auto verdict = [&](glm::uvec3 tri) {
-      if (cull && is_back_face(tri, world, facing, eye_npc)) return kBackFace;
-      if (where[m] == BoxClass::inside) return kDirect;
-      unsigned o0 = outcode(mesh_clip[tri.x]), o1 = outcode(mesh_clip[tri.y]), o2 = outcode(mesh_clip[tri.z]);
-      return o0 & o1 & o2 & OUT_VIEW ? kOutside  // all three outside one plane of the view volume
-             : (o0 | o1 | o2) & NEEDS_CLIP ? kClip
-                                           : kDirect;
-    };
-    const std::optional<Shading> record_shading = given ? std::nullopt : std::optional<Shading>(shading);
     const size_t used = parallel_blocks(mesh.triangles.size(), [&](size_t b, size_t begin, size_t end) {
       TriBlock& out = blocks[b];
       out.tris.clear(), out.to_clip.clear();
       if (solid) out.tris.reserve(end - begin);
+      // What the loop reads but never changes, in locals: through the
+      // captures it was reloaded for every triangle, as any store might have
+      // changed it (an offset added to each index, by a store of a uint):
+      // cull+setup 0.94 -> 0.80 ms with the corners passed by reference.
+      const glm::uvec3* const triangles = mesh.triangles.data();
+      const glm::dvec4* const corner = mesh_clip.data();
+      const bool records = !s.raster_only;
+      TriShade* const shade = records ? f.shade.data() + shade_base : nullptr;
+      uint32_t* const face_ids = records ? f.tri_faces.data() + shade_base : nullptr;
+      const uint32_t* const faces_of = mesh.tri_faces.empty() ? nullptr : mesh.tri_faces.data();
+      const uint32_t* const materials_of = mesh.tri_materials.empty() ? nullptr : mesh.tri_materials.data();
+      const uint mesh_material = mesh.material, face_base = first_face, id_base = id, vertex_base = vertex_offset;
+      const uint clip_at = clip_base, record_shading = shading_code(given ? std::nullopt : std::optional(shading));
+      const int width = s.width, height = s.height;
+      const glm::dvec3* const world_at = world.data();
+      const uint8_t* const faces_eye = facing.empty() ? nullptr : facing.data();
+      const glm::dvec4 eye = eye_npc;
+      const bool inside = where[m] == BoxClass::inside;
+      auto verdict = [&](glm::uvec3 tri) {
+        if (cull && is_back_face(tri, world_at, faces_eye, eye)) return kBackFace;
+        if (inside) return kDirect;
+        unsigned o0 = outcode(corner[tri.x]), o1 = outcode(corner[tri.y]), o2 = outcode(corner[tri.z]);
+        return o0 & o1 & o2 & OUT_VIEW ? kOutside  // all three outside one plane of the view volume
+               : (o0 | o1 | o2) & NEEDS_CLIP ? kClip
+                                             : kDirect;
+      };
       uint64_t backface = 0, outside = 0;
       for (size_t k = begin; k < end; ++k) {
-        const glm::uvec3 tri = mesh.triangles[k];
+        const glm::uvec3 tri = triangles[k];
         if (k + 8 < end) {  // corners fetched ahead: the bunny's triangles jump about (pass 1.25 -> 1.07 ms)
-          const glm::uvec3 ahead = mesh.triangles[k + 8];
-          for (int c = 0; c < 3; ++c) __builtin_prefetch(&mesh_clip[ahead[c]]);
+          const glm::uvec3 ahead = triangles[k + 8];
+          for (int c = 0; c < 3; ++c) __builtin_prefetch(&corner[ahead[c]]);
         }
         const Verdict v = solid ? verdict(tri) : kOutside;
-        if (!s.raster_only) {
-          const uint material = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials[k];
-          TriShade& r = f.shade[shade_base + k];
-          set_record(r, tri, vertex_offset, material, record_shading);
+        if (records) {
+          TriShade& r = shade[k];
+          set_record(r, tri, vertex_base, materials_of ? materials_of[k] : mesh_material, record_shading);
           if (v == kDirect || v == kClip) set_planes(r, mesh_clip, tri);
-          f.tri_faces[shade_base + k] = first_face + (mesh.tri_faces.empty() ? uint(k) : mesh.tri_faces[k]);
+          face_ids[k] = face_base + (faces_of ? faces_of[k] : uint(k));
         }
         if (!solid) continue;
         backface += v == kBackFace, outside += v == kOutside;
-        if (v == kClip) out.to_clip.push_back({{clip_base + tri.x, clip_base + tri.y, clip_base + tri.z}, id + uint(k)});
+        if (v == kClip) out.to_clip.push_back({{clip_at + tri.x, clip_at + tri.y, clip_at + tri.z}, id_base + uint(k)});
         if (v != kDirect) continue;
-        const glm::dvec4 corners[3] = {mesh_clip[tri.x], mesh_clip[tri.y], mesh_clip[tri.z]};
-        if (!setup_triangle(corners, id + uint(k), s.width, s.height, out.tris.emplace_back())) out.tris.pop_back();
+        if (!setup_triangle(corner[tri.x], corner[tri.y], corner[tri.z], id_base + uint(k), width, height,
+                            out.tris.emplace_back()))
+          out.tris.pop_back();
       }
       out.backface = backface, out.outside = outside;
     });

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdint>
 
+#include "frame.h"
+#include "parallel.h"
+
 namespace vks {
 
 namespace {
@@ -31,11 +34,13 @@ int snap_y(float y, float w, int height) {
   return round_to_int(double(d) * SUBPIXEL_ONE);
 }
 
-bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, RasterTri& out) {
+bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, uint id, int width, int height,
+                    RasterTri& out) {
+  const glm::dvec4* clip[3] = {&a, &b, &c};
   int64_t x[3], y[3];
   double z[3];
   for (int i = 0; i < 3; ++i) {
-    glm::vec4 c(clip[i]);  // the precision a vertex shader output has
+    glm::vec4 c(*clip[i]);  // the precision a vertex shader output has
     x[i] = snap_x(c.x, c.w, width);
     y[i] = snap_y(c.y, c.w, height);
     z[i] = double(c.z) / double(c.w);
@@ -65,6 +70,24 @@ void make_jobs(const RasterTri& t, uint index, int width, int height, std::vecto
   int rows = std::max(1, RASTER_JOB_PIXELS / (b.c1 - b.c0 + 1));
   for (int r = b.r0; r <= b.r1; r += rows)
     jobs.push_back({index, r, std::min(r + rows - 1, b.r1), b.c0, b.c1});
+}
+
+void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs) {
+  jobs.clear();
+  std::vector<std::vector<RasterJob>> block_jobs(max_blocks());
+  const size_t blocks = parallel_blocks(f.tris.size(), [&](size_t b, size_t begin, size_t end) {
+    std::vector<RasterJob> mine;  // filled here, not in the vector beside the other block's
+    mine.reserve(end - begin);
+    for (size_t i = begin; i < end; ++i) make_jobs(f.tris[i], uint(i), f.width, f.height, mine);
+    block_jobs[b] = std::move(mine);
+  });
+  for (size_t b = 0; b < blocks; ++b) jobs.insert(jobs.end(), block_jobs[b].begin(), block_jobs[b].end());
+}
+
+const std::vector<RasterJob>& raster_jobs(const Frame& f, std::vector<RasterJob>& made) {
+  if (f.tiles.empty()) return f.jobs;
+  make_raster_jobs(f, made);
+  return made;
 }
 
 }  // namespace vks

@@ -20,7 +20,11 @@ int snap_y(float y, float w, int height);
 
 // Returns false for triangles that cover no pixel centre by construction
 // (zero area after snapping).
-bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, RasterTri& out);
+bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, uint id, int width, int height,
+                    RasterTri& out);
+inline bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, RasterTri& out) {
+  return setup_triangle(clip[0], clip[1], clip[2], id, width, height, out);
+}
 
 // The pixels whose centres lie inside t's box, clamped to the image: columns
 // [c0, c1], rows [r0, r1]; empty (c0 > c1 or r0 > r1) where it holds none.
