@@ -72,7 +72,8 @@ void check_obj(const std::string& path, std::istream& in) {
       if (tok.size() - 1 < need) fail("'" + std::string(tok[0]) + "' needs " + std::to_string(need) + " numbers");
       for (size_t i = 1; i < tok.size(); ++i) {
         double v;
-        if (!parse_real(tok[i], v)) fail("'" + std::string(tok[i]) + "' is not a number");
+        // A char, not a one-character string: GCC 12 warns there (-Wrestrict, its bug 105329).
+        if (!parse_real(tok[i], v)) fail('\'' + std::string(tok[i]) + "' is not a number");
         if (!std::isfinite(v)) fail("non-finite coordinate '" + std::string(tok[i]) + "'");
       }
       counts[tok[0] == "v" ? 0 : tok[0] == "vt" ? 1 : 2]++;

@@ -82,7 +82,8 @@ std::vector<uint32_t> compile_kernel(const std::string& path, const std::vector<
   std::string preamble;
   for (const std::string& d : defines) {
     size_t eq = d.find('=');
-    preamble += "#define " + d.substr(0, eq) + (eq == std::string::npos ? "" : " " + d.substr(eq + 1)) + "\n";
+    // A char, not a one-character string: GCC 12 warns there (-Wrestrict, its bug 105329).
+    preamble += "#define " + d.substr(0, eq) + (eq == std::string::npos ? "" : ' ' + d.substr(eq + 1)) + "\n";
   }
   glslang::TShader shader(EShLangCompute);
   const char* src = source.c_str();
