@@ -41,25 +41,38 @@ foreach(shader ${SHADERS})
   list(APPEND SPIRV_INCS ${out})
 endforeach()
 
+# The renderer as a library: scenes, frames, kernels, the Vulkan backend, the
+# CPU reference and radiosity. The command line (host/app) is built on top.
 add_library(vkscan_core STATIC
-  host/bands.cpp host/bench.cpp host/camera.cpp host/clip.cpp host/cli.cpp host/cpu_reference.cpp host/diff.cpp host/frame.cpp
-  host/aovs.cpp host/gltf.cpp host/image_io.cpp host/shader_compiler.cpp host/watch.cpp host/texture.cpp host/normals.cpp host/obj.cpp host/prototypes.cpp host/render.cpp host/tiles.cpp
-  host/hemicube.cpp host/patches.cpp host/radiosity.cpp host/radiosity_run.cpp host/scene.cpp
-  host/scene_json.cpp host/scene_objects.cpp host/setup.cpp host/shade_constants.cpp host/shadows.cpp host/wireframe.cpp
-  host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/graphics_peer.cpp
-  host/vk/gpu_renderer.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp host/vk/raster_pipeline.cpp host/vk/spirv.cpp
+  host/util/image_io.cpp
+  host/scene/scene.cpp host/scene/scene_json.cpp host/scene/scene_objects.cpp host/scene/obj.cpp
+  host/scene/gltf.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
+  host/frame/frame.cpp host/frame/camera.cpp host/frame/clip.cpp host/frame/setup.cpp host/frame/tiles.cpp
+  host/frame/bands.cpp host/frame/wireframe.cpp host/frame/shadows.cpp host/frame/shade_constants.cpp
+  host/radiosity/radiosity.cpp host/radiosity/hemicube.cpp host/radiosity/patches.cpp
+  host/reference/cpu_reference.cpp
+  host/kernels/shader_compiler.cpp
+  host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp
+  host/vk/graphics_peer.cpp host/vk/gpu_renderer.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp
+  host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})
-target_include_directories(vkscan_core PUBLIC host PRIVATE ${SPIRV_DIR})
+target_include_directories(vkscan_core PUBLIC host ${CMAKE_SOURCE_DIR} PRIVATE ${SPIRV_DIR})
 # glslang is built without RTTI: the file that subclasses its includer must be
 # too (UBSan's vptr check would otherwise ask for typeinfo glslang never made).
-set_source_files_properties(host/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS "-fno-rtti")
+set_source_files_properties(host/kernels/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS "-fno-rtti")
 target_compile_definitions(vkscan_core PRIVATE VKSCAN_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
-target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF tinyexr::tinyexr
-                      glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-                      CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+                      tinyexr::tinyexr glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+                      nlohmann_json::nlohmann_json Threads::Threads)
 
-add_executable(vkscan host/main.cpp)
-target_link_libraries(vkscan PRIVATE vkscan_core)
+# The command line: its options, the render, radiosity, bench and diff commands.
+add_library(vkscan_cli STATIC
+  host/app/cli.cpp host/app/render.cpp host/app/watch.cpp host/app/bench.cpp host/app/diff.cpp
+  host/app/radiosity_run.cpp host/app/aovs.cpp)
+target_link_libraries(vkscan_cli PUBLIC vkscan_core CLI11::CLI11)
+
+add_executable(vkscan host/app/main.cpp)
+target_link_libraries(vkscan PRIVATE vkscan_cli)
 
 include(CTest)
 if(BUILD_TESTING)

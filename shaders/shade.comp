@@ -29,7 +29,7 @@ uint row_of(uint p) {
 // Pixel p of the band holds a triangle or a line (classify.comp).
 void shade_pixel(uint p) {
   uint id = key_id(zbuf_key(zbuf_texels, p));
-  if (id < pc.id_begin || id >= pc.id_end) return;  // another chunk's (host/bands.h)
+  if (id < pc.id_begin || id >= pc.id_end) return;  // another chunk's (host/frame/bands.h)
   uint line = (kOutputs & SHADE_SHOW_LINES) != 0u ? texelFetch(lbuf_texels, int(p)).x : 0u;
   if (!needs_shading(id, line, kOutputs)) return;
   uint y = row_of(p);

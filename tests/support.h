@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "frame.h"
-#include "mesh.h"
+#include "frame/frame.h"
+#include "scene/mesh.h"
 #include "vk/gpu.h"
 
 namespace vks::test {

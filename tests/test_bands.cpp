@@ -1,5 +1,5 @@
 // Frames beyond one storage-buffer binding are rendered in bands of rows and
-// chunks of triangles (host/bands.h), an execution detail: with the binding
+// chunks of triangles (host/frame/bands.h), an execution detail: with the binding
 // limit lowered, every output must equal the one-pass render bit for bit; and a
 // 16384 x 16384 image (a 2 GiB z-buffer, 16 x lavapipe's 128 MiB binding)
 // renders with the CPU reference's z-buffer.
@@ -7,8 +7,8 @@
 
 #include <cstring>
 
-#include "bands.h"
-#include "cpu_reference.h"
+#include "frame/bands.h"
+#include "reference/cpu_reference.h"
 #include "support.h"
 
 namespace vks {

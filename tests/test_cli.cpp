@@ -10,7 +10,7 @@
 #include <iterator>
 
 #include "cli_support.h"
-#include "image_io.h"
+#include "util/image_io.h"
 #include "support.h"
 
 namespace vks {

@@ -9,7 +9,7 @@
 #include <set>
 
 #include "cli_support.h"
-#include "image_io.h"
+#include "util/image_io.h"
 #include "support.h"
 
 namespace vks {

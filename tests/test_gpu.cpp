@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <tuple>
 
-#include "cpu_reference.h"
-#include "render.h"
+#include "reference/cpu_reference.h"
+#include "app/render.h"
 #include "support.h"
 
 namespace vks {

@@ -6,7 +6,7 @@
 #include <bit>
 #include <cmath>
 
-#include "cpu_reference.h"
+#include "reference/cpu_reference.h"
 #include "support.h"
 
 namespace vks {

@@ -8,8 +8,8 @@
 #include <random>
 #include <set>
 
-#include "cpu_reference.h"
-#include "prototypes.h"
+#include "reference/cpu_reference.h"
+#include "scene/prototypes.h"
 #include "support.h"
 
 namespace vks {

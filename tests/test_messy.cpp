@@ -8,7 +8,7 @@
 #include <stb/stb_image.h>
 
 #include "cli_support.h"
-#include "cpu_reference.h"
+#include "reference/cpu_reference.h"
 #include "support.h"
 #include "vk/check.h"
 

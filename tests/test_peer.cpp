@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <random>
 
-#include "cpu_reference.h"
-#include "scene.h"
+#include "reference/cpu_reference.h"
+#include "scene/scene.h"
 #include "support.h"
 
 namespace vks {

@@ -8,9 +8,9 @@
 #include <random>
 #include <tuple>
 
-#include "../shaders/shared/hemicube.h"
-#include "cpu_reference.h"
-#include "radiosity.h"
+#include "shaders/shared/hemicube.h"
+#include "reference/cpu_reference.h"
+#include "radiosity/radiosity.h"
 #include "support.h"
 
 namespace vks {

@@ -8,10 +8,10 @@
 #include <array>
 #include <random>
 
-#include "cpu_reference.h"
-#include "setup.h"
+#include "reference/cpu_reference.h"
+#include "frame/setup.h"
 #include "support.h"
-#include "tiles.h"
+#include "frame/tiles.h"
 
 namespace vks {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "cpu_reference.h"
-#include "scene.h"
+#include "reference/cpu_reference.h"
+#include "scene/scene.h"
 #include "support.h"
 
 namespace fs = std::filesystem;

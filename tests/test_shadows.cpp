@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "cpu_reference.h"
-#include "prototypes.h"
+#include "reference/cpu_reference.h"
+#include "scene/prototypes.h"
 #include "support.h"
 
 #include <glm/gtc/matrix_transform.hpp>

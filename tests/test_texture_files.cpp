@@ -12,7 +12,7 @@
 #include <stb/stb_image_write.h>
 
 #include "cli_support.h"
-#include "image_io.h"
+#include "util/image_io.h"
 #include "support.h"
 
 namespace vks {

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <random>
 
-#include "cpu_reference.h"
+#include "reference/cpu_reference.h"
 #include "support.h"
-#include "texture.h"
+#include "scene/texture.h"
 
 namespace vks {
 namespace {

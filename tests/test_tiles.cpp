@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <optional>
 
-#include "cpu_reference.h"
-#include "render.h"
+#include "reference/cpu_reference.h"
+#include "app/render.h"
 #include "support.h"
-#include "tiles.h"
+#include "frame/tiles.h"
 
 namespace vks {
 namespace {
@@ -98,7 +98,7 @@ TEST_F(TilePath, SameAsRasterPathOnLargeTriangles) {
 // closed sphere with and without back-face culling (depth decides between
 // its halves), soups of small and of sub-pixel triangles (many cover no
 // pixel centre; deep overlap) and the lists the host builds for them three
-// ways (pixel scan, box, spans: host/tiles.cpp), a parallel camera.
+// ways (pixel scan, box, spans: host/frame/tiles.cpp), a parallel camera.
 TEST_F(TilePath, SameAsRasterPathOnSmallTriangles) {
   SCOPED_TRACE("sphere");
   expect_same_as_raster_path(build_frame({test::sphere(40, 60, 1.2f)}, test::settings(301, 203, {1, 1.5f, 3.5f})));

@@ -8,10 +8,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "clip.h"
-#include "cpu_reference.h"
-#include "parallel.h"
-#include "render.h"
+#include "frame/clip.h"
+#include "reference/cpu_reference.h"
+#include "util/parallel.h"
+#include "app/render.h"
 #include "support.h"
 
 namespace vks {

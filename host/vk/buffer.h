@@ -8,7 +8,7 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/context.h"
-#include "../shaders/shared/bridge.h"
+#include "shaders/shared/bridge.h"
 
 namespace vks {
 

@@ -7,8 +7,8 @@
 
 #include <glm/glm.hpp>
 
-#include "frame.h"
-#include "kernels.h"
+#include "frame/frame.h"
+#include "kernels/kernels.h"
 
 namespace vks {
 

@@ -5,7 +5,7 @@
 
 #include "vk/check.h"
 #include "vk/gpu_prepared.h"
-#include "tiles.h"
+#include "frame/tiles.h"
 
 namespace vks {
 namespace {

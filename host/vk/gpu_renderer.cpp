@@ -8,8 +8,8 @@
 #include "vk/gpu_prepared.h"
 #include "vk/kernel.h"
 #include "vk/spirv.h"
-#include "bands.h"
-#include "kernels.h"
+#include "frame/bands.h"
+#include "kernels/kernels.h"
 
 namespace vks {
 

@@ -1,6 +1,6 @@
 #include <stdexcept>
 
-#include "../shaders/shared/baseline.h"
+#include "shaders/shared/baseline.h"
 #include "vk/buffer.h"
 #include "vk/gpu.h"
 #include "vk/kernel.h"

@@ -11,7 +11,7 @@
 
 #include "vk/buffer.h"
 #include "vk/context.h"
-#include "kernels.h"
+#include "kernels/kernels.h"
 
 namespace vks {
 

@@ -45,7 +45,7 @@ inline uint floatBitsToUint(float f) { uint u; std::memcpy(&u, &f, 4); return u;
 #define SHARED_STRUCT(name, bytes) \
   static_assert(sizeof(name) == (bytes), #name " must match its std430 size")
 // Binding `binding` of a kernel is read as a texel buffer of `words` 32-bit
-// words per texel (host/kernels.h): 4 bits per binding of a 64-bit mask.
+// words per texel (host/kernels/kernels.h): 4 bits per binding of a 64-bit mask.
 #define TEXEL_BINDING(binding, words) (uint64_t(words) << (4 * (binding)))
 // Words per texel of `binding` in such a mask (0: a storage buffer); bindings
 // from 16 on are storage buffers.

@@ -1,6 +1,6 @@
 // PHIGS PLUS light sources and the Phong reflection model (seed 18.1), shared
 // by the kernels and the CPU reference. A new light type is one LIGHT_ number,
-// one case in incident_light(), one parser row (host/scene_json.cpp) and one test.
+// one case in incident_light(), one parser row (host/scene/scene_json.cpp) and one test.
 #ifndef VKSCAN_LIGHTING_H
 #define VKSCAN_LIGHTING_H
 #include "bridge.h"

@@ -39,7 +39,7 @@
 #define SHADE_BINDING_TEXTURES 13
 #define SHADE_BINDING_TEXELS 14
 #define SHADE_BINDING_COUNT 15
-// The bindings shade.comp reads as texel buffers (host/kernels.h, shade_words.h).
+// The bindings shade.comp reads as texel buffers (host/kernels/kernels.h, shade_words.h).
 #define SHADE_TEXEL_BINDINGS                                                                          \
   (TEXEL_BINDING(SHADE_BINDING_ZBUF, 2) | TEXEL_BINDING(SHADE_BINDING_TRIS, 4) |                       \
    TEXEL_BINDING(SHADE_BINDING_VERTICES, 4) | TEXEL_BINDING(SHADE_BINDING_MATERIALS, 4) |               \
@@ -178,7 +178,7 @@ struct ShadePush {
   // these rows when the image is larger than one storage binding).
   uint row0, rows;
   // The chunk of triangles this dispatch shades when the triangles exceed one
-  // binding (host/bands.h): the pixels whose id lies in [id_begin, id_end)
+  // binding (host/frame/bands.h): the pixels whose id lies in [id_begin, id_end)
   // (id 0, the background, with the first chunk), the shading records and
   // corners bound from record tri_base on, the vertices from vertex_base on.
   uint id_begin, id_end;

@@ -1,5 +1,5 @@
 // The tile path (seed ch. 18's scanline rasterization, tile by tile), shared
-// by tiles.comp, the host's binning (host/tiles.cpp) and the tests. One
+// by tiles.comp, the host's binning (host/frame/tiles.cpp) and the tests. One
 // kernel finds each pixel's nearest triangle and shades it: no z-buffer to
 // clear, no 64-bit atomics and no second pass over the pixels. Each tile of
 // TILE_WIDTH x TILE_ROWS pixels lists the triangles that may cover it; a

@@ -8,10 +8,10 @@
 
 #include <stb/stb_image.h>
 
-#include "frame.h"
-#include "image_io.h"
-#include "scene.h"
-#include "texture.h"
+#include "frame/frame.h"
+#include "util/image_io.h"
+#include "scene/scene.h"
+#include "scene/texture.h"
 
 namespace vks::fuzz {
 namespace {

@@ -1,0 +1,243 @@
+#include "app/cli.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+#include "vk/gpu.h"
+
+namespace vks {
+namespace {
+
+// "x,y,z" lists arrive as vectors; check their length and turn them into GLM.
+template <int N>
+void to_glm(const std::vector<float>& v, const char* flag, std::optional<glm::vec<N, float>>& out) {
+  if (v.empty()) return;
+  if (v.size() != size_t(N))
+    throw std::invalid_argument(std::string(flag) + ": expected " + std::to_string(N) +
+                                " comma-separated numbers, got " + std::to_string(v.size()));
+  glm::vec<N, float> g;
+  for (int i = 0; i < N; ++i) g[i] = v[i];
+  out = g;
+}
+
+}  // namespace
+
+// The scene, output, camera, size and device flags both commands take.
+struct ViewFlags {
+  std::vector<float> eye, target, up, window;
+  float fovy = 0, near = 0, far = 0;
+  int width = 0, height = 0;
+  std::string projection, backend = "gpu";
+  CLI::Option *eye_opt, *target_opt, *up_opt, *fovy_opt, *near_opt, *far_opt, *width_opt, *height_opt;
+
+  void add(CLI::App* app, RenderOptions& o) {
+    app->add_option("scene", o.scene, "the scene (.json), a mesh (.obj) or a glTF file (.gltf, .glb)")->required();
+    app->add_option("--camera", o.camera_name, "a camera of a glTF file, by name or index");
+    app->add_option("-o,--output", o.output, "output PNG (default out.png)");
+    width_opt = app->add_option("--width", width, "image width in pixels (default: the scene's, or 800)");
+    height_opt = app->add_option("--height", height, "image height in pixels (default: the scene's, or 600)");
+    eye_opt = app->add_option("--eye", eye, "camera position x,y,z")->delimiter(',');
+    target_opt = app->add_option("--target", target, "point looked at x,y,z")->delimiter(',');
+    up_opt = app->add_option("--up", up, "up vector x,y,z (default 0,1,0)")->delimiter(',');
+    fovy_opt = app->add_option("--fovy", fovy, "vertical field of view, degrees (default 45)");
+    near_opt = app->add_option("--near", near, "near plane distance");
+    far_opt = app->add_option("--far", far, "far plane distance");
+    app->add_option("--projection", projection, "perspective (default) or parallel")
+        ->check(CLI::IsMember({"perspective", "parallel"}));
+    app->add_option("--window", window, "parallel view window w,h in world units")->delimiter(',');
+    app->add_option("--backend", backend, "gpu (default) or cpu (the scalar reference)")
+        ->check(CLI::IsMember({"gpu", "cpu"}));
+    app->add_option("--device", o.device, "Vulkan device index (default: the best one)")
+        ->check(CLI::NonNegativeNumber);
+    app->add_option("--shaders", o.shaders, "compile the kernels found in DIR (raster.comp, shade.comp, ...) at start-up");
+    app->add_option("-D,--define", o.defines, "a define NAME=VALUE for the --shaders kernels");
+  }
+
+  void apply(RenderOptions& o) const {
+    CameraSpec& c = o.camera;
+    to_glm<3>(eye, "--eye", c.eye);
+    to_glm<3>(target, "--target", c.target);
+    to_glm<3>(up, "--up", c.up);
+    to_glm<2>(window, "--window", c.window);
+    if (eye_opt->count() && eye.empty()) throw std::invalid_argument("--eye: expected x,y,z");
+    if (target_opt->count() && target.empty()) throw std::invalid_argument("--target: expected x,y,z");
+    if (up_opt->count() && up.empty()) throw std::invalid_argument("--up: expected x,y,z");
+    if (fovy_opt->count()) c.fovy = fovy;
+    if (near_opt->count()) c.near = near;
+    if (far_opt->count()) c.far = far;
+    if (!projection.empty())
+      c.projection = projection == "parallel" ? Projection::parallel : Projection::perspective;
+    if (width_opt->count()) o.width = width;
+    if (height_opt->count()) o.height = height;
+    o.backend = backend == "cpu" ? Backend::cpu : Backend::gpu;
+    const char* v = std::getenv("VKSCAN_VALIDATION");
+    o.validation = v && std::strcmp(v, "0") != 0;
+  }
+};
+
+bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
+  CLI::App app{"vkscan: the classic rendering pipeline as Vulkan compute kernels"};
+  app.require_subcommand(1);
+  RenderOptions& o = cmd.view;
+
+  CLI::App* render = app.add_subcommand("render", "render a scene (.json) or a mesh (.obj) to a PNG");
+  ViewFlags view, rview;
+  view.add(render, o);
+  float exposure = 0;
+  std::string cull, shading, tonemap, wireframe;
+  std::vector<float> line_color;
+  int line_width = 1;
+  std::vector<std::string> aovs;
+  render->add_option("--cull", cull, "back (default) or none")->check(CLI::IsMember({"back", "none"}));
+  render->add_option("--shading", shading, "flat, gouraud or phong, for every object")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  auto* exposure_opt = render->add_option("--exposure", exposure, "exposure in EV: color x 2^EV before the tone map");
+  render->add_option("--tonemap", tonemap, "clamp (default) or reinhard: c / (1 + c)")
+      ->check(CLI::IsMember({"clamp", "reinhard"}));
+  std::string shadows, texture_filter;
+  render->add_option("--texture-filter", texture_filter, "trilinear (default) or anisotropic (up to 8 probes)")
+      ->check(CLI::IsMember({"trilinear", "anisotropic"}));
+  render->add_option("--shadows", shadows, "on (default) or off: shadow maps for the lights that cast them")
+      ->check(CLI::IsMember({"on", "off"}));
+  render->add_option("--wireframe", wireframe, "off (default), lines, hidden or overlay")
+      ->check(CLI::IsMember({"off", "lines", "hidden", "overlay"}));
+  render->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
+  auto* width_lines = render->add_option("--line-width", line_width, "line width in pixels (default 1)")
+                          ->check(CLI::Range(1, 64));
+  render->add_option("--aov", aovs, "extra output NAME=FILE (depth, ids, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
+  render->add_flag("--stats", o.stats, "print per-stage counts and times");
+  render->add_flag("--watch", o.watch, "render again whenever the scene or a --shaders file changes");
+  render->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");
+  render->add_flag("--json", o.json, "with --stats: one JSON object");
+
+  CLI::App* rad = app.add_subcommand("radiosity", "solve a scene's radiosity and render it to a PNG");
+  RadiosityOptions& r = cmd.radiosity;
+  rview.add(rad, o);
+  std::string ambient = "on";
+  auto given = [&](CLI::Option* opt, const char* name) {
+    opt->each([&cmd, name](const std::string&) { cmd.radiosity_given.push_back(name); });
+  };
+  given(rad->add_option("--hemicube", r.hemicube, "hemicube resolution N (even; default: the scene's, or 256)"), "hemicube");
+  given(rad->add_option("--hemicube-points", r.hemicube_points,
+                        "K: average K x K hemicubes (Gauss points) over each patch for area form factors "
+                        "(default: the scene's, or 1, one at the centroid)")
+            ->check(CLI::Range(1, 16)), "hemicube_points");
+  given(rad->add_option("--solver", r.solver, "shooting (default) or gauss-seidel")
+            ->check(CLI::IsMember({"shooting", "gauss-seidel"})), "solver");
+  given(rad->add_option("--max-patch-area", r.max_patch_area, "largest patch area (default: the scene's, or 0.05)"),
+        "max_patch_area");
+  given(rad->add_option("--tolerance", r.tolerance, "stop at this unshot fraction or residual (default 0.01)"),
+        "tolerance");
+  rad->add_option("--max-shots", r.max_shots, "stop shooting after this many shots (default 100 x patches)");
+  rad->add_option("--ambient", ambient, "on (default) or off: Cohen et al. 1988's ambient term in the image")
+      ->check(CLI::IsMember({"on", "off"}));
+  rad->add_option("--progress", r.progress_dir, "write an image every --progress-every shots into this folder");
+  rad->add_option("--progress-every", r.progress_every, "shots between progress images (default 10)")
+      ->check(CLI::PositiveNumber);
+  rad->add_option("--export-patches", r.export_patches, "write one CSV row per patch");
+  rad->add_option("--save", r.save, "write the solution as a scene file (.json) to render again");
+
+  CLI::App* bench = app.add_subcommand("bench", "time the compute path against Vulkan's graphics pipeline");
+  ViewFlags bview;
+  bview.add(bench, o);
+  std::string bshading, bcull;
+  bench->add_option("--shading", bshading, "flat, gouraud or phong, for every object")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  bench->add_option("--cull", bcull, "back (default) or none")->check(CLI::IsMember({"back", "none"}));
+  bench->add_option("--frames", cmd.bench_frames, "timed frames after the warm-up (default 20)")
+      ->check(CLI::Range(1, 100000));
+  bench->add_option("--baseline", cmd.bench_baseline, "graphics (default), cpu or none")
+      ->check(CLI::IsMember({"graphics", "cpu", "none"}));
+  bench->add_flag("--json", cmd.bench_json, "one JSON object");
+
+  CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices and the one vkscan picks");
+  CLI::App* diff = app.add_subcommand("diff", "compare two images (.png or .pfm) for golden-image checks");
+  diff->add_option("a", cmd.diff_a, "the first image")->required();
+  diff->add_option("b", cmd.diff_b, "the second image")->required();
+  diff->add_option("--tolerance", cmd.diff_tolerance, "largest difference per value that passes (PNG: 8-bit steps)")
+      ->check(CLI::NonNegativeNumber);
+  diff->add_option("--max-fraction", cmd.diff_max_fraction, "fraction of values allowed over it (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  diff->add_option("--heatmap", cmd.diff_heatmap, "write the differences as a PNG");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    exit_code = app.exit(e);
+    return false;
+  }
+  if (diff->parsed()) {
+    cmd.kind = Command::Kind::diff;
+    if (!cmd.diff_heatmap.empty()) check_output("--heatmap", cmd.diff_heatmap, {".png"});
+    return true;
+  }
+  if (devices->parsed()) {
+    cmd.kind = Command::Kind::devices;
+    return true;
+  }
+  if (bench->parsed()) {
+    cmd.kind = Command::Kind::bench;
+    bview.apply(o);
+    if (!bcull.empty()) o.cull = bcull == "none" ? Cull::none : Cull::back;
+    if (!bshading.empty())
+      o.shading = bshading == "flat" ? Shading::flat : bshading == "gouraud" ? Shading::gouraud : Shading::phong;
+    return true;
+  }
+  if (rad->parsed()) {
+    cmd.kind = Command::Kind::radiosity;
+    rview.apply(o);
+    r.ambient = ambient == "on";
+    return true;
+  }
+  view.apply(o);
+  if (!cull.empty()) o.cull = cull == "none" ? Cull::none : Cull::back;
+  if (!shading.empty())
+    o.shading = shading == "flat" ? Shading::flat : shading == "gouraud" ? Shading::gouraud : Shading::phong;
+  if (exposure_opt->count()) {
+    if (!std::isfinite(exposure)) throw std::invalid_argument("--exposure must be a finite number");
+    o.exposure = exposure;
+  }
+  if (!tonemap.empty()) o.tonemap = tonemap == "reinhard" ? TONEMAP_REINHARD : TONEMAP_CLAMP;
+  if (!shadows.empty()) o.shadows = shadows == "on";
+  if (!texture_filter.empty()) o.max_anisotropy = texture_filter == "anisotropic" ? 8 : 1;
+  if (!wireframe.empty())
+    o.wireframe = wireframe == "lines"    ? Wireframe::lines
+                  : wireframe == "hidden" ? Wireframe::hidden
+                  : wireframe == "overlay" ? Wireframe::overlay : Wireframe::off;
+  std::optional<glm::vec3> lc;
+  to_glm<3>(line_color, "--line-color", lc);
+  if (lc && (!(lc->x >= 0 && lc->y >= 0 && lc->z >= 0) || !std::isfinite(lc->x + lc->y + lc->z)))
+    throw std::invalid_argument("--line-color: channels must be finite and not negative");
+  o.line_color = lc;
+  if (width_lines->count()) o.line_width = line_width;
+  for (const std::string& a : aovs) {
+    size_t eq = a.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == a.size())
+      throw std::invalid_argument("--aov " + a + ": expected NAME=FILE");
+    o.aovs.emplace_back(a.substr(0, eq), a.substr(eq + 1));
+  }
+  return true;
+}
+
+int run_devices() {
+  std::vector<DeviceInfo> all = list_devices();
+  if (all.empty()) std::printf("no Vulkan device found\n");
+  for (const DeviceInfo& d : all) {
+    std::printf("%s %d: %s (%s)\n", d.chosen ? "*" : " ", d.index, d.name.c_str(), d.type.c_str());
+    std::printf("    driver %s, Vulkan %s\n", d.driver.c_str(), d.api.c_str());
+    std::printf("    subgroup size %u, 64-bit buffer atomics %s, max workgroups per dimension %u\n", d.subgroup_size,
+                d.int64_atomics ? "yes" : "no", d.max_groups_x);
+    std::printf("    max image %u, storage buffer binding %.0f MiB, device-local memory %.1f GiB\n", d.max_image,
+                double(d.max_storage_buffer) / (1 << 20), double(d.device_local_bytes) / (1 << 30));
+    if (!d.missing.empty()) std::printf("    cannot run vkscan: lacks %s\n", d.missing.c_str());
+  }
+  for (const DeviceInfo& d : all)
+    if (d.chosen) std::printf("vkscan picks device %d (--device N picks another)\n", d.index);
+  return 0;
+}
+
+}  // namespace vks

@@ -1,0 +1,51 @@
+// `vkscan render --watch`: render, then render again whenever the scene file or
+// a file under --shaders changes (polled every 200 ms), printing each frame's
+// time; a failed load or compile says why and keeps the last good picture.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include "app/render.h"
+
+namespace fs = std::filesystem;
+
+namespace vks {
+namespace {
+
+std::map<std::string, fs::file_time_type> stamps(const RenderOptions& o) {
+  std::map<std::string, fs::file_time_type> out;
+  std::error_code ec;
+  auto add = [&](const fs::path& p) {
+    auto t = fs::last_write_time(p, ec);
+    if (!ec) out[p.string()] = t;
+  };
+  add(o.scene);
+  if (!o.shaders.empty() && fs::is_directory(o.shaders, ec))
+    for (auto& e : fs::recursive_directory_iterator(o.shaders, ec))
+      if (e.is_regular_file(ec)) add(e.path());
+  return out;
+}
+
+}  // namespace
+
+int watch_render(const RenderOptions& o) {
+  for (int frame = 1;; ++frame) {
+    auto seen = stamps(o);
+    auto t0 = std::chrono::steady_clock::now();
+    try {
+      int code = run_render(o);
+      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "vkscan: frame %d: %s in %.1f ms%s\n", frame, o.output.c_str(), ms,
+                   code ? " (with validation messages)" : "");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "vkscan: error: %s\nvkscan: frame %d failed; %s keeps the last good picture\n", e.what(),
+                   frame, o.output.c_str());
+    }
+    std::fflush(stderr);
+    while (stamps(o) == seen) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+}
+
+}  // namespace vks

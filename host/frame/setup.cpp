@@ -1,0 +1,93 @@
+#include "frame/setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "frame/frame.h"
+#include "util/parallel.h"
+
+namespace vks {
+
+namespace {
+
+// std::lrint in the default rounding mode (to nearest, ties to even), without
+// its library call (the compiler inlines lrint only where it may skip errno):
+// adding and subtracting 1.5 * 2^52 rounds any |v| < 2^51 to an integer.
+int round_to_int(double v) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+  if (!(std::abs(v) < 0x1p51)) return int(std::lrint(v));
+  return int(int64_t((v + kShift) - kShift));
+}
+
+}  // namespace
+
+int snap_x(float x, float w, int width) {
+  float half = float(width) * 0.5f;
+  float d = (x / w) * half + half;
+  return round_to_int(double(d) * SUBPIXEL_ONE);
+}
+
+int snap_y(float y, float w, int height) {
+  float half = float(height) * 0.5f;
+  float d = (-y / w) * half + half;
+  return round_to_int(double(d) * SUBPIXEL_ONE);
+}
+
+bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, uint id, int width, int height,
+                    RasterTri& out) {
+  const glm::dvec4* clip[3] = {&a, &b, &c};
+  int64_t x[3], y[3];
+  double z[3];
+  for (int i = 0; i < 3; ++i) {
+    glm::vec4 c(*clip[i]);  // the precision a vertex shader output has
+    x[i] = snap_x(c.x, c.w, width);
+    y[i] = snap_y(c.y, c.w, height);
+    z[i] = double(c.z) / double(c.w);
+  }
+  int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
+  if (area2 == 0) return false;
+  if (area2 < 0) {  // canonical orientation: positive edge functions inside
+    std::swap(x[1], x[2]), std::swap(y[1], y[2]), std::swap(z[1], z[2]);
+    area2 = -area2;
+  }
+  double dx1 = double(x[1] - x[0]), dy1 = double(y[1] - y[0]);
+  double dx2 = double(x[2] - x[0]), dy2 = double(y[2] - y[0]);
+  double dz1 = z[1] - z[0], dz2 = z[2] - z[0];
+  out.x0 = int(x[0]), out.y0 = int(y[0]);
+  out.x1 = int(x[1]), out.y1 = int(y[1]);
+  out.x2 = int(x[2]), out.y2 = int(y[2]);
+  out.z0 = float(z[0]);
+  out.dzdx = float((dz1 * dy2 - dz2 * dy1) / double(area2));
+  out.dzdy = float((dx1 * dz2 - dx2 * dz1) / double(area2));
+  out.id = id;
+  return true;
+}
+
+void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs) {
+  const PixelBox b = pixel_box(t, width, height);
+  if (b.c0 > b.c1 || b.r0 > b.r1) return;
+  int rows = std::max(1, RASTER_JOB_PIXELS / (b.c1 - b.c0 + 1));
+  for (int r = b.r0; r <= b.r1; r += rows)
+    jobs.push_back({index, r, std::min(r + rows - 1, b.r1), b.c0, b.c1});
+}
+
+void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs) {
+  jobs.clear();
+  std::vector<std::vector<RasterJob>> block_jobs(max_blocks());
+  const size_t blocks = parallel_blocks(f.tris.size(), [&](size_t b, size_t begin, size_t end) {
+    std::vector<RasterJob> mine;  // filled here, not in the vector beside the other block's
+    mine.reserve(end - begin);
+    for (size_t i = begin; i < end; ++i) make_jobs(f.tris[i], uint(i), f.width, f.height, mine);
+    block_jobs[b] = std::move(mine);
+  });
+  for (size_t b = 0; b < blocks; ++b) jobs.insert(jobs.end(), block_jobs[b].begin(), block_jobs[b].end());
+}
+
+const std::vector<RasterJob>& raster_jobs(const Frame& f, std::vector<RasterJob>& made) {
+  if (f.tiles.empty()) return f.jobs;
+  make_raster_jobs(f, made);
+  return made;
+}
+
+}  // namespace vks

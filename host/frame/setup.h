@@ -1,0 +1,46 @@
+// Triangle setup: clip space -> device coordinates snapped to 8 subpixel bits
+// (as Vulkan devices and lavapipe do), canonical orientation, the depth plane,
+// and the raster jobs (bands of rows) of each triangle.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "shaders/shared/raster.h"
+
+namespace vks {
+
+// The device coordinate of a clip-space x or y, computed in float exactly as
+// Vulkan's viewport transform does (x/w * W/2 + W/2; y flipped so row 0 is the
+// top), then rounded to 1/256 pixel.
+int snap_x(float x, float w, int width);
+int snap_y(float y, float w, int height);
+
+// Returns false for triangles that cover no pixel centre by construction
+// (zero area after snapping).
+bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, uint id, int width, int height,
+                    RasterTri& out);
+inline bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, RasterTri& out) {
+  return setup_triangle(clip[0], clip[1], clip[2], id, width, height, out);
+}
+
+// The pixels whose centres lie inside t's box, clamped to the image: columns
+// [c0, c1], rows [r0, r1]; empty (c0 > c1 or r0 > r1) where it holds none.
+struct PixelBox {
+  int c0, c1, r0, r1;
+};
+// Inline: the tile lists call it once per triangle (out of line, 4% of the host frame).
+inline PixelBox pixel_box(const RasterTri& t, int width, int height) {
+  // Pixel x is a candidate if its centre 256x + 128 lies within the box.
+  auto first = [](int lo) { return int(floor_div_pos(int64_t(lo) - SUBPIXEL_HALF + SUBPIXEL_ONE - 1, SUBPIXEL_ONE)); };
+  auto last = [](int hi) { return int(floor_div_pos(int64_t(hi) - SUBPIXEL_HALF, SUBPIXEL_ONE)); };
+  return {std::max(first(std::min({t.x0, t.x1, t.x2})), 0), std::min(last(std::max({t.x0, t.x1, t.x2})), width - 1),
+          std::max(first(std::min({t.y0, t.y1, t.y2})), 0), std::min(last(std::max({t.y0, t.y1, t.y2})), height - 1)};
+}
+
+// Appends the jobs of triangle `index`; none if its box misses every pixel centre.
+void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs);
+
+}  // namespace vks

@@ -1,0 +1,74 @@
+// Radiosity (seed 20): B_i = E_i + rho_i sum_j F_ij B_j over the patches, with
+// form factors from hemicubes, solved by progressive refinement (shooting, as
+// the seed's pseudocode) or by Gauss-Seidel on the full system.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "radiosity/hemicube.h"
+#include "radiosity/patches.h"
+
+namespace vks {
+
+// Builds the hemicube scene (all patch triangles in one WC mesh).
+HemicubeScene hemicube_scene(const PatchScene& patches);
+
+double luminance(const glm::dvec3& c);
+
+struct ShootingState {
+  std::vector<glm::dvec3> B, dB;  // radiosity and unshot radiosity per patch
+  uint64_t shots = 0;
+  double emitted = 0;             // sum of lum(E_i) A_i
+  double unshot = 0;              // sum of lum(dB_i) A_i
+  // Energy bookkeeping (power per channel): what the shots delivered to each
+  // patch, and what left the scene through the open parts of the hemicubes.
+  // Emitted = sum (1 - rho_j) received_j + escaped + sum dB_j A_j, exactly.
+  std::vector<glm::dvec3> received;
+  glm::dvec3 escaped{0.0};
+};
+
+struct ShootingOptions {
+  double tolerance = 0.01;   // stop when unshot < tolerance x emitted
+  uint64_t max_shots = 0;    // 0: 100 x the number of patches
+  // Called after every shot; return false to stop.
+  std::function<bool(const ShootingState&, uint32_t shooter, const std::vector<double>& row)> on_shot;
+};
+
+// The form factors F_ij of patch i to every patch j (F_ii = 0).
+using FormFactorRow = std::function<std::vector<double>(uint32_t i)>;
+
+// Rows by hemicubes rendered by `gpu` or the CPU reference: one at the patch's
+// centroid (points = 1, the seed's), or averaged over points x points spread
+// over the patch, an estimate of the area form factor that keeps reciprocity
+// far better (what shooting relies on, F_ji = F_ij A_i / A_j).
+FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
+                            GpuRenderer* gpu, int points = 1);
+
+// Progressive refinement: B = dB = E; repeatedly shoot from the patch with the
+// largest unshot power lum(dB_i) A_i: dR = rho_j dB_i F_ij A_i / A_j into dB_j
+// and B_j, then dB_i = 0. Only one row exists at a time.
+ShootingState solve_shooting(const PatchScene& p, const FormFactorRow& rows, const ShootingOptions& options);
+
+// The largest n whose n x n form factors (doubles) Gauss-Seidel keeps in memory.
+constexpr size_t kGaussSeidelMaxPatches = 16384;
+
+// The full matrix of form factors, one hemicube per patch (row i: F_ij).
+std::vector<double> form_factor_matrix(const PatchScene& p, const FormFactorRow& rows,
+                                       const std::function<void(size_t)>& progress = {});
+
+// Gauss-Seidel on (I - rho F) B = E per channel, until max |E - (I - rho F) B|
+// falls below tolerance x max E. Returns the iterations used.
+int solve_gauss_seidel(const PatchScene& p, const std::vector<double>& F, double tolerance,
+                       std::vector<glm::dvec3>& B);
+
+// Cohen et al. 1988: ambient = R sum dB_i A_i / sum A_i, R = 1 / (1 - rho_avg)
+// with rho_avg the area-weighted reflectance; displayed B_i + rho_i ambient.
+glm::dvec3 ambient_term(const PatchScene& p, const std::vector<glm::dvec3>& dB);
+
+// Vertex radiosities: the area-weighted mean of the patches around each vertex.
+std::vector<glm::dvec3> vertex_radiosity(const PatchScene& p, const std::vector<glm::dvec3>& B);
+
+}  // namespace vks

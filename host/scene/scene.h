@@ -1,0 +1,103 @@
+// A scene as both backends see it: meshes, materials, lights, camera parts and
+// render settings, loaded from a vkscan scene file (.json, SCENE_FORMAT.md) or
+// a bare mesh (.obj) lit by a headlight. This is the only place where the
+// scene's strings become enums.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "frame/camera.h"
+#include "frame/frame.h"
+#include "scene/mesh.h"
+
+namespace vks {
+
+// Camera settings as far as they are given; the rest comes from framing the scene.
+struct CameraSpec {
+  std::optional<glm::vec3> eye, target, up;
+  std::optional<Projection> projection;
+  std::optional<float> fovy, near, far;
+  std::optional<glm::vec2> window;
+};
+
+struct MaterialDef {
+  std::string name;
+  Material m;
+  glm::vec3 emission{0.0f};                // radiosity: E
+  std::optional<glm::vec3> reflectance;    // radiosity: rho (default kd Od)
+};
+
+struct RadiositySettings {
+  float max_patch_area = 0.05f;
+  int hemicube = 256;
+  int hemicube_points = 1;  // k x k hemicubes per patch (1: one at the centroid)
+  std::string solver = "shooting";
+  float tolerance = 0.01f;
+};
+
+// A camera a file brings (glTF), by name, as camera settings in the scene's space.
+struct NamedCamera {
+  std::string name;
+  CameraSpec spec;
+};
+
+struct Scene {
+  std::string path;
+  CameraSpec camera;
+  int width = 800, height = 600;
+  glm::vec3 background{0.1f, 0.1f, 0.12f};
+  Shading shading = Shading::phong;
+  ShadowSettings shadows;
+  Cull cull = Cull::back;
+  float exposure = 0.0f;  // EV: the linear color is scaled by 2^exposure
+  Wireframe wireframe = Wireframe::off;
+  glm::vec3 line_color{1.0f};
+  int line_width = 1;
+  uint tonemap = TONEMAP_CLAMP;
+  std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
+  std::vector<Light> lights;
+  bool headlight = false;  // a bare mesh: lit from the camera once it is known
+  std::vector<NamedCamera> cameras;  // a bare glTF file's, for --camera NAME|INDEX
+  std::vector<Mesh> meshes;
+  std::shared_ptr<TextureSet> textures = std::make_shared<TextureSet>();
+  int max_anisotropy = 1;  // render.texture_filter: "trilinear" (1) or "anisotropic" (8)
+  RadiositySettings radiosity;
+};
+
+// Throws std::runtime_error with "FILE: /json/path: message" or "FILE:LINE: message".
+// Warnings (materials outside the physically sensible range) go to stderr.
+Scene load_scene(const std::string& path);
+Scene load_scene_json(const std::string& path);
+
+// The OBJ's materials (from its MTL files) mapped onto the seed's model:
+// kd = max(Kd), Od = Kd / kd; ks = max(Ks), Os = Ks / ks; ka = max(Ka); Oe = Ns;
+// Ke -> emission. Appends them to `materials` and points the mesh's triangles
+// at them (triangles without a material get `fallback`).
+// map_Kd and map_bump / bump (its -bm multiplier in hundredths of a scene
+// unit) load into `textures` where given.
+Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint32_t fallback,
+              float crease_degrees = 40.0f, TextureSet* textures = nullptr);
+
+// glTF 2.0 (.gltf, .glb): the default scene's nodes flattened into one mesh
+// (node transforms applied, mirrored nodes' winding flipped, missing normals
+// made flat as the specification asks), its materials appended to
+// `materials` (metallic-roughness mapped onto Phong, README), its base color
+// textures added to `textures`, KHR_lights_punctual lights and the cameras.
+struct GltfImport {
+  Mesh mesh;
+  std::vector<Light> lights;
+  std::vector<NamedCamera> cameras;
+};
+GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures);
+
+// The headlight of a bare mesh: ambient 0.1 and a directional light along the view.
+std::vector<Light> headlight(const Camera& camera);
+
+// Materials outside 0 <= ka, kd, ks <= 1 or with kd + ks > 1, one line each.
+std::vector<std::string> material_warnings(const std::vector<MaterialDef>& materials);
+
+}  // namespace vks
