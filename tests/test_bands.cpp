@@ -5,8 +5,10 @@
 // renders with the CPU reference's z-buffer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
+#include "frame/plan.h"
 #include "frame/bands.h"
 #include "reference/cpu_reference.h"
 #include "support.h"
@@ -25,10 +27,48 @@ Frame busy_frame(int w, int h, Wireframe wire, Shading shading = Shading::phong)
   return build_frame({test::sphere(20, 40, 1.0f), ground}, s);
 }
 
+// One plan per frame decides the path, the bands and the chunks; each
+// backend reads it.
+TEST(Bands, ThePlanTakesTheTilePathOnlyInOneBandAndOneBinding) {
+  const Frame f = busy_frame(203, 157, Wireframe::off);
+  ASSERT_FALSE(f.tiles.empty()) << "a frame without lines has tile lists";
+  const FramePlan tiles = plan_frame(f, {});
+  EXPECT_TRUE(tiles.tiled());
+  EXPECT_EQ(tiles.bands.size(), 1u);
+  EXPECT_EQ(tiles.bands[0].rows, 157);
+  EXPECT_TRUE(tiles.chunks.empty() && tiles.jobs.empty()) << "the tile path has no raster jobs";
+
+  std::vector<RasterJob> want;
+  make_raster_jobs(f, want);
+  const FramePlan raster = plan_frame(f, {.tile_path = false});
+  EXPECT_FALSE(raster.tiled());
+  EXPECT_TRUE(std::equal(raster.jobs.begin(), raster.jobs.end(), want.begin(), want.end(),
+                         [](const RasterJob& a, const RasterJob& b) { return std::memcmp(&a, &b, sizeof a) == 0; }))
+      << "the jobs made for a frame that has tile lists";
+  EXPECT_EQ(reference_plan(f).path, RenderPath::raster) << "the CPU reference rasterizes";
+
+  const FramePlan banded = plan_frame(f, {.band_pixels = 203 * 40});
+  EXPECT_FALSE(banded.tiled()) << "several bands take the raster path";
+  ASSERT_EQ(banded.bands.size(), 4u);
+  EXPECT_EQ(banded.bands[3].row0, 120);
+  EXPECT_EQ(banded.bands[3].rows, 37);
+
+  const FramePlan chunked = plan_frame(f, {.binding = 16384});
+  EXPECT_FALSE(chunked.tiled()) << "triangle buffers beyond one binding take the raster path";
+  EXPECT_GT(chunked.chunks.size(), 3u);
+  EXPECT_EQ(chunked.band_rows, 16384 / (203 * 8)) << "the z-buffer's rows that one binding holds";
+
+  const Frame lines = busy_frame(203, 157, Wireframe::overlay);
+  ASSERT_TRUE(lines.tiles.empty()) << "lines need the z-buffer first";
+  const FramePlan wire = plan_frame(lines, {});
+  EXPECT_FALSE(wire.tiled());
+  EXPECT_EQ(wire.jobs.data(), lines.jobs.data()) << "the frame's own jobs, not a copy";
+}
+
 TEST(Bands, EveryJobRowLandsInExactlyOneBandAndChunk) {
   const Frame f = busy_frame(203, 157, Wireframe::off);
-  std::vector<RasterJob> made;
-  const std::vector<RasterJob>& frame_jobs = raster_jobs(f, made);
+  const FramePlan plan = reference_plan(f);
+  const std::span<const RasterJob> frame_jobs = plan.jobs;
   ASSERT_FALSE(frame_jobs.empty()) << "a frame on the tile path: its jobs made for the raster path";
   for (int rows : {1, 7, 23, 156, 157}) {
     const std::vector<Band> bands = split_into_bands(frame_jobs, f.height, rows);

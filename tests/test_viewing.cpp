@@ -8,6 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "frame/plan.h"
 #include "frame/clip.h"
 #include "reference/cpu_reference.h"
 #include "util/parallel.h"
@@ -88,8 +89,8 @@ TEST(HostStages, TheFrameIsTheSameBuildAfterBuild) {
                              [](const RasterTri& a, const RasterTri& b) { return a.id < b.id; }))
       << "raster records in id order (a chunk of triangles is one run of them)";
   EXPECT_TRUE(first.jobs.empty()) << "a frame on the tile path makes no raster jobs";
-  std::vector<RasterJob> first_made, made;
-  const std::vector<RasterJob>& first_jobs = raster_jobs(first, first_made);
+  const FramePlan first_plan = reference_plan(first);
+  const std::vector<RasterJob> first_jobs(first_plan.jobs.begin(), first_plan.jobs.end());
   ASSERT_FALSE(first_jobs.empty());
   EXPECT_TRUE(std::is_sorted(first_jobs.begin(), first_jobs.end(),
                              [](const RasterJob& a, const RasterJob& b) { return a.tri < b.tri; }));
@@ -100,7 +101,8 @@ TEST(HostStages, TheFrameIsTheSameBuildAfterBuild) {
     EXPECT_TRUE(same_bytes(f.shade, first.shade)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tri_faces, first.tri_faces)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tris, first.tris)) << "build " << build;
-    EXPECT_TRUE(same_bytes(raster_jobs(f, made), first_jobs)) << "build " << build;
+    const FramePlan plan = reference_plan(f);
+    EXPECT_TRUE(same_bytes(std::vector<RasterJob>(plan.jobs.begin(), plan.jobs.end()), first_jobs)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tiles, first.tiles)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tile_tris, first.tile_tris)) << "build " << build;
     EXPECT_EQ(f.stats.culled_backface, first.stats.culled_backface);

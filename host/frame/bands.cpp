@@ -14,7 +14,7 @@ int band_rows(int width, int height, uint64_t bytes_per_pixel, uint64_t limit) {
   return int(std::min<uint64_t>(uint64_t(height), limit / row));
 }
 
-std::vector<Band> split_into_bands(const std::vector<RasterJob>& jobs, int height, int rows) {
+std::vector<Band> split_into_bands(std::span<const RasterJob> jobs, int height, int rows) {
   std::vector<Band> bands;
   for (int row0 = 0; row0 < height; row0 += rows) bands.push_back({row0, std::min(rows, height - row0), {}});
   for (const RasterJob& job : jobs) {
@@ -42,7 +42,7 @@ bool fits_one_binding(const Frame& f, size_t job_count, uint64_t limit) {
   return triangle_buffers_fit(f.shade.size(), f.tris.size(), f.vertices.size(), job_count, limit);
 }
 
-std::vector<Chunk> split_into_chunks(const Frame& f, const std::vector<RasterJob>& jobs, uint64_t limit) {
+std::vector<Chunk> split_into_chunks(const Frame& f, std::span<const RasterJob> jobs, uint64_t limit) {
   if (fits_one_binding(f, jobs.size(), limit)) return {};
   const uint32_t n = uint32_t(f.shade.size());
   auto down64 = [](uint32_t i) { return i / 64 * 64; };

@@ -6,6 +6,7 @@
 // the common z-buffer, and shades the pixels whose id it owns.
 #pragma once
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "frame/frame.h"
@@ -23,7 +24,7 @@ int band_rows(int width, int height, uint64_t bytes_per_pixel, uint64_t limit);
 
 // The bands of `rows` rows covering `height` (the last may be shorter), each
 // with the jobs that touch it, in their order.
-std::vector<Band> split_into_bands(const std::vector<RasterJob>& jobs, int height, int rows);
+std::vector<Band> split_into_bands(std::span<const RasterJob> jobs, int height, int rows);
 
 // A chunk of the frame's triangles: shading records [first, end) (ids first + 1
 // to end), the run of raster records they own inside the window [tri_base,
@@ -45,6 +46,6 @@ bool fits_one_binding(const Frame& frame, size_t job_count, uint64_t limit);
 // whose windows each fit (raster records and `jobs`, the frame's raster jobs
 // (raster_jobs), in id order, as build_frame makes them). Throws when 64
 // triangles cannot be made to fit.
-std::vector<Chunk> split_into_chunks(const Frame& frame, const std::vector<RasterJob>& jobs, uint64_t limit);
+std::vector<Chunk> split_into_chunks(const Frame& frame, std::span<const RasterJob> jobs, uint64_t limit);
 
 }  // namespace vks

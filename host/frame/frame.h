@@ -51,10 +51,6 @@ struct FrameSettings {
   Wireframe wireframe = Wireframe::off;
   glm::vec3 line_color{1.0f};        // linear RGB
   int line_width = 1;                // pixels across (1 is exact)
-  // Radiosity's hemicube faces: a projection of their own instead of the
-  // camera's, and only the z-buffer (no shading records).
-  std::optional<glm::dmat4> clip_from_world;
-  bool raster_only = false;
   ShadowSettings shadows;
   std::shared_ptr<const TextureSet> textures;  // what the materials' texture indices point at
   int max_anisotropy = 1;            // 1: trilinear filtering; more: anisotropic probes
@@ -148,16 +144,23 @@ struct FrameImages {
   std::vector<StageTime> times;
 };
 
-// `reuse`: a frame built before, whose largest buffers (vertices, shading and
-// raster records, jobs) keep their memory for this one, as in a render loop.
+// A camera frame: every record the backends shade. `reuse`: a frame built
+// before, whose largest buffers (vertices, shading and raster records, jobs)
+// keep their memory for this one, as in a render loop.
 Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& settings, Frame reuse = {});
+
+// A depth frame: raster records and jobs alone, for the z-buffer of a shadow
+// map or a hemicube face, seen through a projection of its own.
+struct DepthView {
+  int width = 0, height = 0;
+  glm::dmat4 clip_from_world{1.0};
+  Cull cull = Cull::back;
+};
+Frame build_depth_frame(const std::vector<Mesh>& meshes, const DepthView& view);
 
 // The raster jobs of f.tris (setup.h: make_jobs) into `jobs`, in raster-record order.
 void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs);
 
-// f.jobs; or, for a frame on the tile path (it has none: build_frame skips
-// them, 0.2 ms of the bunny's host frame), its jobs made into `made`.
-const std::vector<RasterJob>& raster_jobs(const Frame& f, std::vector<RasterJob>& made);
 
 // The maps the frame's materials use, as SHADE_FEATURE_* bits (with
 // SHADE_FEATURE_MAPS where there is any): 0 if no material takes its color or

@@ -84,10 +84,4 @@ void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs) {
   for (size_t b = 0; b < blocks; ++b) jobs.insert(jobs.end(), block_jobs[b].begin(), block_jobs[b].end());
 }
 
-const std::vector<RasterJob>& raster_jobs(const Frame& f, std::vector<RasterJob>& made) {
-  if (f.tiles.empty()) return f.jobs;
-  make_raster_jobs(f, made);
-  return made;
-}
-
 }  // namespace vks

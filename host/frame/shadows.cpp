@@ -81,18 +81,16 @@ void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, F
     l.shadow_map = uint(f.shadow_maps.size()) + 1;
     l.shadow_maps = uint(views.size());
     for (const Camera& c : views) {
-      FrameSettings fs;
-      fs.width = fs.height = size;
-      fs.camera = c;
-      fs.cull = Cull::none;  // both sides cast shadows; the bias keeps surfaces from shadowing themselves
-      fs.raster_only = true;
-      fs.clip_from_world = projection_matrix(c, 1.0) * view_matrix(c);
-      map.clip_from_world = glm::mat4(*fs.clip_from_world);
+      DepthView view;
+      view.width = view.height = size;
+      view.cull = Cull::none;  // both sides cast shadows; the bias keeps surfaces from shadowing themselves
+      view.clip_from_world = projection_matrix(c, 1.0) * view_matrix(c);
+      map.clip_from_world = glm::mat4(view.clip_from_world);
       map.near = c.near, map.far = c.far;
       map.offset = offset;
       offset += uint32_t(size) * uint32_t(size);
       f.shadow_maps.push_back(map);
-      f.shadow_frames.push_back(build_frame(meshes, fs));
+      f.shadow_frames.push_back(build_depth_frame(meshes, view));
     }
   }
 }

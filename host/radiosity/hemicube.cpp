@@ -90,11 +90,7 @@ std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3&
   std::vector<Frame> frames;
   const std::vector<glm::dmat4> faces = hemicube_faces(p, normal, scene.near, scene.far, spin);
   for (size_t k = 0; k < faces.size(); ++k) {
-    FrameSettings s;
-    s.width = n, s.height = k == 0 ? n : n / 2;
-    s.clip_from_world = faces[k];
-    s.raster_only = true;
-    frames.push_back(build_frame({scene.mesh}, s));
+    frames.push_back(build_depth_frame({scene.mesh}, {n, k == 0 ? n : n / 2, faces[k], Cull::back}));
   }
   return frames;
 }

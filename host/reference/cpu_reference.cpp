@@ -1,5 +1,7 @@
 #include "reference/cpu_reference.h"
 
+#include "frame/plan.h"
+
 #include "shaders/shared/texture_sample.h"
 
 #include <chrono>
@@ -15,8 +17,8 @@ double ms_since(Clock::time_point t) {
 // Calls fn(x, y, tri) for every pixel of every job's spans, as raster.comp does.
 template <class Fn>
 void for_each_fragment(const Frame& f, Fn&& fn) {
-  std::vector<RasterJob> made;
-  for (const RasterJob& job : raster_jobs(f, made)) {
+  const FramePlan plan = reference_plan(f);
+  for (const RasterJob& job : plan.jobs) {
     const RasterTri& t = f.tris[job.tri];
     for (int y = job.row_begin; y <= job.row_end; ++y) {
       int xl, xr;

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstddef>
 #include <deque>
+#include <span>
 #include <vector>
 #include <vulkan/vulkan.h>
 
@@ -49,6 +50,10 @@ void destroy_buffer(Context& ctx, Buffer& b);
 void upload(Context& ctx, Buffer& b, const void* data, size_t bytes);
 void download(Context& ctx, const Buffer& b, void* data, size_t bytes);
 
+template <class T>
+void upload(Context& ctx, Buffer& b, std::span<const T> v) {
+  upload(ctx, b, v.data(), v.size_bytes());
+}
 template <class T>
 void upload(Context& ctx, Buffer& b, const std::vector<T>& v) {
   upload(ctx, b, v.data(), v.size() * sizeof(T));

@@ -63,7 +63,7 @@ ShadePush shade_push(const Frame& f, const GpuRenderer::Prepared::Pass& pass, in
 std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   Context& ctx = gpu_.context();
   const Frame& f = p.f;
-  const int row0 = p.bands[band].first, rows = p.bands[band].second;  // (clang 14 cannot capture bindings)
+  const int row0 = p.plan.bands[band].row0, rows = p.plan.bands[band].rows;
   const bool first = band == 0;
   const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
                     f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "frame/plan.h"
 #include "vk/buffer.h"
 #include "vk/gpu.h"
 #include "vk/kernel.h"
@@ -22,17 +23,15 @@ struct GpuRenderer::Prepared {
   const Frame& f;
   bool aovs, write_color, wire, any_corners;
   bool keep_zbuf = true;  // the z-buffer is written and read back (always on the raster path)
-  bool tiled;  // the tile path (shaders/shared/tiles.h) instead of raster, classify and shade
   uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
   const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
   // The tile path's kernel per group of tiles (tiles.h: tile_group), those the frame has.
   std::array<const Kernel*, TILE_GROUPS> tile_kernels{};
   uint64_t pixels;
-  // Bands of rows when the per-pixel buffers would exceed one binding (one
-  // band otherwise); the per-pixel buffers hold the largest band.
-  std::vector<std::pair<int, int>> bands;  // first row, rows
-  // Chunks of triangles when their buffers would exceed one binding (one
-  // pass over all of them otherwise), each with its jobs per band.
+  // The path, bands and chunks (frame/plan.h); the per-pixel buffers hold
+  // the largest band.
+  FramePlan plan;
+  // One pass over the triangles, or one per chunk, each with its jobs per band.
   struct Pass {
     BufferRange tris, shade, vertices, corners;
     uint32_t count, id_begin, id_end, tri_base, vertex_base;

@@ -76,22 +76,15 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const uint64_t limit = std::min(band_limit_, gpu_.binding_limit());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
   const uint64_t widest = aovs ? sizeof(AovTexel) : color ? sizeof(glm::vec4) : sizeof(uint64_t);
-  // At most 2^24 pixels per band (one submit each), so that a submit's work stays
-  // bounded on a GPU with a watchdog even where the binding would allow more.
-  const int rows = band_rows(f.width, f.height, widest, std::min(limit, widest << 24));
-  for (int row0 = 0; row0 < f.height; row0 += rows) p->bands.push_back({row0, std::min(rows, f.height - row0)});
-  // The tile path takes a frame of large triangles in one band, its buffers
-  // each in one binding (it has no raster jobs); only the kernels the frame's
-  // path dispatches are made (lavapipe compiles each).
-  p->tiled = tile_path_ && !f.tiles.empty() && p->bands.size() == 1 && fits_one_binding(f, 0, limit);
-  std::vector<RasterJob> made;  // a tile-path frame's jobs, where it is rasterized after all
-  const std::vector<RasterJob>& jobs = p->tiled ? f.jobs : raster_jobs(f, made);
-  const std::vector<Chunk> chunks = p->tiled ? std::vector<Chunk>{} : split_into_chunks(f, jobs, limit);
-  const bool windowed = !chunks.empty();
-  p->keep_zbuf = zbuf || !p->tiled;
+  p->plan = plan_frame(f, {limit, widest, 1ull << 24, tile_path_});
+  const FramePlan& plan = p->plan;
+  const bool tiled = plan.tiled(), windowed = !plan.chunks.empty();
+  const int rows = plan.band_rows;
+  p->keep_zbuf = zbuf || !tiled;
   if (p->keep_zbuf) p->outputs |= SHADE_WRITE_ZBUF;
   std::vector<uint32_t> constants = shade_constants(f, lights.groups, p->outputs, shade_passes_);
-  if (p->tiled) {
+  // Only the kernels the frame's path dispatches are made (lavapipe compiles each).
+  if (tiled) {
     constants.push_back(0);
     for (uint g = 0; g < TILE_GROUPS; ++g) {
       constants.back() = g;  // kListed; group 0 only for the color and AOVs of the tiles without triangles
@@ -109,8 +102,8 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->materials = &b.add(f.materials.size() * sizeof(Material));
   p->lights = &b.add(f.lights.size() * sizeof(Light));
   // Each pass's jobs, one buffer per band (cut to the band's rows when there are several).
-  auto add_jobs = [&](Prepared::Pass& pass, const std::vector<RasterJob>& jobs) {
-    if (p->bands.size() == 1) {
+  auto add_jobs = [&](Prepared::Pass& pass, std::span<const RasterJob> jobs) {
+    if (plan.bands.size() == 1) {
       upload(ctx, b.add(jobs.size() * sizeof(RasterJob), 0, "the raster jobs"), jobs);
       pass.jobs.push_back({&b.buffers.back(), uint32_t(jobs.size())});
       return;
@@ -127,9 +120,9 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   if (!windowed) {
     auto& pass = p->passes.emplace_back(Prepared::Pass{p->tris, p->shade, p->vertices, p->corners,
                                                        uint32_t(f.shade.size()), 0, UINT32_MAX, 0, 0, {}});
-    add_jobs(pass, jobs);
+    add_jobs(pass, plan.jobs);
   }
-  for (const Chunk& c : chunks) {
+  for (const Chunk& c : plan.chunks) {
     auto& pass = p->passes.emplace_back(Prepared::Pass{
         window(p->tris, c.tri_base, c.tri_end, sizeof(RasterTri)), window(p->shade, c.first, c.end, sizeof(TriShade)),
         window(p->vertices, c.vertex_base, c.vertex_end, sizeof(Vertex)),
@@ -144,11 +137,11 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
   p->image = &b.add(px * sizeof(uint32_t));
   p->counters = &b.add(sizeof(uint32_t));
-  p->runs = &b.add(p->tiled ? 0 : (RUN_LIST_HEADER + (px + RUN_PIXELS - 1) / RUN_PIXELS) * sizeof(uint32_t),
+  p->runs = &b.add(tiled ? 0 : (RUN_LIST_HEADER + (px + RUN_PIXELS - 1) / RUN_PIXELS) * sizeof(uint32_t),
                    VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "the list of runs to shade");  // the raster path's
-  p->tile_entries = &b.add(p->tiled ? f.tiles.size() * sizeof(TileEntry) : 0);
-  p->tile_tris = &b.add(p->tiled ? f.tile_tris.size() * sizeof(uint32_t) : 0);
-  if (p->tiled) upload(ctx, *p->tile_entries, f.tiles), upload(ctx, *p->tile_tris, f.tile_tris);
+  p->tile_entries = &b.add(tiled ? f.tiles.size() * sizeof(TileEntry) : 0);
+  p->tile_tris = &b.add(tiled ? f.tile_tris.size() * sizeof(uint32_t) : 0);
+  if (tiled) upload(ctx, *p->tile_entries, f.tiles), upload(ctx, *p->tile_tris, f.tile_tris);
   p->segs = &b.add(f.segs.size() * sizeof(LineSeg));
   p->line_jobs = &b.add(f.line_jobs.size() * sizeof(LineJob));
   p->edges = &b.add(f.edges.size() * sizeof(EdgeFaces));
@@ -206,13 +199,13 @@ void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& ou
 }
 
 std::vector<StageTime> GpuRenderer::run(Prepared& p) {
-  if (p.tiled) return run_tiles(p);
-  if (p.bands.size() == 1) return run_band(p, 0);
+  if (p.plan.tiled()) return run_tiles(p);
+  if (p.plan.bands.size() == 1) return run_band(p, 0);
   // Several bands: each band's rows are read back before the next reuses the buffers.
   std::vector<StageTime> total;
-  for (size_t b = 0; b < p.bands.size(); ++b) {
+  for (size_t b = 0; b < p.plan.bands.size(); ++b) {
     std::vector<StageTime> times = run_band(p, b);
-    download_rows(p, p.bands[b].first, p.bands[b].second, p.banded);
+    download_rows(p, p.plan.bands[b].row0, p.plan.bands[b].rows, p.banded);
     if (total.empty()) total = times;
     else for (size_t i = 0; i < times.size(); ++i) total[i].ms += times[i].ms;
   }
@@ -221,7 +214,7 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
 
 FrameImages GpuRenderer::read(Prepared& p) {
   FrameImages out;
-  if (p.bands.size() == 1) {
+  if (p.plan.bands.size() == 1) {
     download_rows(p, 0, p.f.height, out);
   } else {
     out = std::move(p.banded);

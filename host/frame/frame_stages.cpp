@@ -1,0 +1,347 @@
+#include "frame/frame_stages.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+
+#include "frame/clip.h"
+#include "frame/setup.h"
+#include "frame/wireframe.h"
+#include "util/parallel.h"
+
+namespace vks {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// What becomes of one triangle: culled as a back face or outside the view
+// volume, set up as it is, or clipped first.
+enum Verdict : uint8_t { kBackFace, kOutside, kDirect, kClip };
+
+// The SHADING_* code of a triangle's record; none: the corner colors are
+// given (SHADING_GIVEN).
+uint shading_code(std::optional<Shading> shading) {
+  return !shading                       ? SHADING_GIVEN
+         : *shading == Shading::flat    ? SHADING_FLAT
+         : *shading == Shading::gouraud ? SHADING_GOURAUD
+                                        : SHADING_PHONG;
+}
+
+// The shading record of one triangle (TriShade in shaders/shared/shade.h) but
+// its barycentric planes, left zero: set_planes fills them in for the
+// triangles that survive culling (half of a closed mesh's never reach a
+// pixel). Written field by field in place: a record built aside and copied in
+// stalls on store forwarding.
+void set_record(TriShade& r, glm::uvec3 tri, uint vertex_offset, uint material, uint shading) {
+  r.v0 = vertex_offset + tri.x, r.v1 = vertex_offset + tri.y, r.v2 = vertex_offset + tri.z;
+  r.material = material;
+  r.shading = shading;
+  r.e0x = r.e0y = r.e0z = r.e1x = r.e1y = r.e1z = r.e2x = r.e2y = r.e2z = 0.0f;
+  r.pad0 = r.pad1 = 0;
+}
+
+void set_planes(TriShade& r, const glm::dvec4* clip, glm::uvec3 tri) {
+  glm::dvec3 v[3];
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec4& c = clip[tri[i]];
+    v[i] = {c.x, c.y, c.w};
+  }
+  glm::dvec3 e[3] = {glm::cross(v[1], v[2]), glm::cross(v[2], v[0]), glm::cross(v[0], v[1])};
+  // Only the ratios of the weights matter: scale them into float's comfortable
+  // range by the power of two that brings the largest into [0.5, 1): exact,
+  // and a multiply each instead of a divide. The power comes from the bits
+  // (frexp and ldexp are library calls): largest's biased exponent b, and
+  // 2^(1022 - b) built as the double of biased exponent 2045 - b.
+  double largest = 0;
+  for (auto& p : e) largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  const uint64_t b = std::clamp<uint64_t>(std::bit_cast<uint64_t>(largest) >> 52, 1, 2044);
+  const double scale = std::bit_cast<double>((2045 - b) << 52);
+  for (auto& p : e) p *= scale;
+  r.e0x = float(e[0].x), r.e0y = float(e[0].y), r.e0z = float(e[0].z);
+  r.e1x = float(e[1].x), r.e1y = float(e[1].y), r.e1z = float(e[1].z);
+  r.e2x = float(e[2].x), r.e2y = float(e[2].y), r.e2z = float(e[2].z);
+}
+
+// The box of an object's MC vertices (its corners go through the model matrix
+// in classify_box).
+Bounds bounds_of(const std::vector<glm::vec3>& positions) {
+  std::vector<Bounds> part(max_blocks());
+  const size_t used = parallel_blocks(positions.size(), [&](size_t b, size_t begin, size_t end) {
+    Bounds mine;  // kept here, not beside the other blocks' (a cache line each)
+    for (size_t i = begin; i < end; ++i) mine.add(positions[i]);
+    part[b] = mine;
+  });
+  Bounds box;
+  for (size_t b = 0; b < used; ++b) box.add(part[b]);
+  return box;
+}
+
+// Textbook 17.1: with vertex normals a face is a back face only if all of
+// them face away (faces with mixed normals are drawn; `facing`: per vertex,
+// whether its normal faces the eye); without (`facing` null), its plane decides.
+bool is_back_face(glm::uvec3 tri, const glm::dvec3* world, const uint8_t* facing, const glm::dvec4& eye_npc) {
+  if (!facing) return backface_e(world[tri.x], world[tri.y], world[tri.z], eye_npc) < 0;
+  return !facing[tri.x] && !facing[tri.y] && !facing[tri.z];
+}
+
+}  // namespace
+
+double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc) {
+  return glm::dot(glm::dvec4(n, -glm::dot(n, a)), eye_npc_in_wc);
+}
+
+double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec4& eye_npc_in_wc) {
+  return backface_e(glm::cross(b - a, c - a), a, eye_npc_in_wc);
+}
+
+BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
+  unsigned all = ~0u, any = 0;
+  for (int i = 0; i < 8; ++i) {
+    glm::dvec3 p(i & 1 ? b.hi.x : b.lo.x, i & 2 ? b.hi.y : b.lo.y, i & 4 ? b.hi.z : b.lo.z);
+    unsigned code = outcode(clip_from_world * glm::dvec4(p, 1.0)) & OUT_VIEW;
+    all &= code, any |= code;
+  }
+  if (all) return BoxClass::outside;  // every corner outside one plane
+  return any ? BoxClass::partial : BoxClass::inside;
+}
+
+FrameView make_view(const glm::dmat4& clip_from_world, int width, int height) {
+  return {clip_from_world, glm::inverse(clip_from_world) * glm::dvec4(0, 0, 1, 0), width, height};
+}
+
+FrameBuilder::FrameBuilder(const std::vector<Mesh>& meshes, const FrameView& view, bool records, Frame& frame)
+    : meshes_(meshes), view_(view), records_(records), f_(frame), blocks_(max_blocks()) {}
+
+void FrameBuilder::classify_objects() {
+  const auto t0 = Clock::now();
+  where_.resize(meshes_.size());
+  size_t triangles = 0, visible_vertices = 0;
+  for (size_t m = 0; m < meshes_.size(); ++m) {
+    const Mesh& mesh = meshes_[m];
+    where_[m] = classify_box(bounds_of(mesh.positions), view_.clip_from_world * glm::dmat4(mesh.model));
+    triangles += mesh.triangles.size();
+    if (where_[m] != BoxClass::outside) visible_vertices += mesh.positions.size();
+  }
+  // The records keep their size from frame to frame (Frame reuse), so
+  // resizing them writes nothing: every element is written once below.
+  if (records_) {
+    f_.vertices.resize(visible_vertices), f_.shade.resize(triangles), f_.tri_faces.resize(triangles);
+  } else {
+    f_.vertices.clear(), f_.shade.clear(), f_.tri_faces.clear();
+  }
+  // Not zero-filled (a vector's resize would be 3% of the host frame): each
+  // visible object's vertex pass writes its part.
+  clip_ = std::make_unique_for_overwrite<glm::dvec4[]>(visible_vertices);
+  cull_ms_ += ms_since(t0);
+}
+
+void FrameBuilder::add_mesh(size_t m, const PassOptions& options) {
+  const Mesh& mesh = meshes_[m];
+  const size_t shade_base = id_ - 1;  // the mesh's first shading record
+  const uint faces = mesh.tri_faces.empty() ? uint(mesh.triangles.size()) : mesh.face_count;
+  f_.stats.triangles_in += mesh.triangles.size();
+  if (where_[m] == BoxClass::outside) {  // skipped whole; its shading records are never read
+    f_.stats.culled_box += mesh.triangles.size();
+    if (records_) {
+      std::fill_n(f_.shade.begin() + shade_base, mesh.triangles.size(), TriShade{});
+      std::fill_n(f_.tri_faces.begin() + shade_base, mesh.triangles.size(), 0u);
+    }
+  } else {
+    const auto t0 = Clock::now();
+    MeshVertices v;
+    transform_vertices(mesh, options, v);
+    if (records_) add_mesh_shading(mesh, options, shade_base);
+    const bool cull = options.cull == Cull::back && mesh.cull;
+    if (options.wireframe != Wireframe::off)
+      add_edges(mesh, v.world, v.normals, v.clip, cull, view_.eye_npc, first_face_, f_);
+    if (!mesh.lines.empty() && records_) add_line_primitives(mesh, v.clip, f_);
+    const auto t1 = Clock::now();
+    transform_ms_ += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    join_blocks(triangle_pass(m, v, options, shade_base));
+    if (records_) vertex_offset_ += uint(mesh.positions.size());
+    cull_ms_ += ms_since(t1);
+  }
+  first_face_ += faces;
+  id_ += uint(mesh.triangles.size());
+}
+
+// MC -> WC -> clip space per vertex, with the vertex records of a camera frame.
+void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& options, MeshVertices& out) {
+  const glm::dmat4 model(mesh.model);
+  const bool has_normals = !mesh.normals.empty();
+  const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
+  // Kept past this pass only where read: the WC positions by the plane
+  // back-face test and the edges, the normals by the edges.
+  const bool vertex_facing = has_normals && records_, edges = options.wireframe != Wireframe::off;
+  out.world.resize(edges || !vertex_facing ? mesh.positions.size() : 0);
+  out.normals.resize(edges && vertex_facing ? mesh.positions.size() : 0);
+  out.facing.resize(vertex_facing ? mesh.positions.size() : 0);
+  out.clip = std::span<glm::dvec4>(clip_.get() + clip_used_, mesh.positions.size());
+  clip_used_ += mesh.positions.size();
+  parallel_blocks(mesh.positions.size(), [&](size_t, size_t begin, size_t end) {
+    // What the loop reads but never changes, in locals: through the captures
+    // it would be reloaded per vertex (a store of a double might change a
+    // matrix, as far as the compiler knows).
+    const glm::dmat4 to_world = model, to_clip = view_.clip_from_world;
+    const glm::dmat3 to_world_normal = normal_matrix;
+    const glm::dvec4 eye = view_.eye_npc;
+    const glm::vec3* const positions = mesh.positions.data();
+    const glm::vec3* const normals = has_normals ? mesh.normals.data() : nullptr;
+    const glm::vec2* const uvs = mesh.uvs.empty() ? nullptr : mesh.uvs.data();
+    glm::dvec3* const world_out = out.world.empty() ? nullptr : out.world.data();
+    glm::dvec3* const normal_out = out.normals.empty() ? nullptr : out.normals.data();
+    uint8_t* const facing_out = out.facing.empty() ? nullptr : out.facing.data();
+    glm::dvec4* const clip_out = out.clip.data();
+    Vertex* const vertices = records_ ? f_.vertices.data() + vertex_offset_ : nullptr;
+    for (size_t i = begin; i < end; ++i) {
+      const glm::vec3 mc = positions[i];
+      const glm::dvec3 w(to_world * glm::dvec4(glm::dvec3(mc), 1.0));
+      if (world_out) world_out[i] = w;
+      clip_out[i] = to_clip * glm::dvec4(w, 1.0);
+      if (!vertices) continue;  // raster records only
+      glm::dvec3 n(0.0);
+      if (normals) {
+        n = to_world_normal * glm::dvec3(normals[i]);
+        const double len = glm::length(n);
+        n = len > 0 ? n / len : n;
+        if (normal_out) normal_out[i] = n;
+        facing_out[i] = backface_e(n, w, eye) >= 0;
+      }
+      const glm::vec2 uv = uvs ? uvs[i] : glm::vec2(0.0f);
+      vertices[i] = {float(w.x), float(w.y), float(w.z), float(n.x), float(n.y), float(n.z),
+                     uv.x,       uv.y,       mc.x,       mc.y,       mc.z,       0.0f};
+    }
+  });
+}
+
+// What the mesh adds to the frame's shading: given corner colors
+// (radiosity), whether flat or Gouraud corners are lit, whether some lit
+// material has a highlight.
+void FrameBuilder::add_mesh_shading(const Mesh& mesh, const PassOptions& options, size_t shade_base) {
+  const Shading shading = options.force_shading ? options.shading : mesh.shading.value_or(options.shading);
+  const bool given = !mesh.colors.empty();  // displayed as given, unlit
+  f_.needs_corners |= !given && shading != Shading::phong;
+  if (given) {
+    f_.given_corners.resize(shade_base);
+    for (const glm::uvec3& t : mesh.triangles) {
+      Corners c;
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) c.c[3 * i + k] = mesh.colors[t[i]][k];
+      f_.given_corners.push_back(c);
+    }
+  }
+  auto highlight = [&](uint material) { return f_.materials[material].ks != 0.0f; };
+  f_.highlights |= !given && (mesh.tri_materials.empty()
+                                  ? highlight(mesh.material)
+                                  : std::any_of(mesh.tri_materials.begin(), mesh.tri_materials.end(), highlight));
+}
+
+// One pass over the mesh's triangles: each one's shading record, its verdict,
+// and for those inside the view volume their setup, block by block. Returns
+// the number of blocks used.
+size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOptions& options, size_t shade_base) {
+  const Mesh& mesh = meshes_[m];
+  const bool solid = options.wireframe != Wireframe::lines;  // lines alone need no faces
+  const bool cull = options.cull == Cull::back && mesh.cull;
+  const Shading shading = options.force_shading ? options.shading : mesh.shading.value_or(options.shading);
+  const bool given = !mesh.colors.empty();
+  const uint clip_base = uint(v.clip.data() - clip_.get());
+  return parallel_blocks(mesh.triangles.size(), [&](size_t b, size_t begin, size_t end) {
+    TriangleBlock& out = blocks_[b];
+    out.tris.clear(), out.to_clip.clear();
+    if (solid) out.tris.reserve(end - begin);
+    // What the loop reads but never changes, in locals: through the captures
+    // it would be reloaded for every triangle, as any store might change it
+    // (an offset added to each index, by a store of a uint).
+    const glm::uvec3* const triangles = mesh.triangles.data();
+    const glm::dvec4* const corner = v.clip.data();
+    TriShade* const shade = records_ ? f_.shade.data() + shade_base : nullptr;
+    uint32_t* const face_ids = records_ ? f_.tri_faces.data() + shade_base : nullptr;
+    const uint32_t* const faces_of = mesh.tri_faces.empty() ? nullptr : mesh.tri_faces.data();
+    const uint32_t* const materials_of = mesh.tri_materials.empty() ? nullptr : mesh.tri_materials.data();
+    const uint mesh_material = mesh.material, face_base = first_face_, id_base = id_, vertex_base = vertex_offset_;
+    const uint clip_at = clip_base, record_shading = shading_code(given ? std::nullopt : std::optional(shading));
+    const int width = view_.width, height = view_.height;
+    const glm::dvec3* const world_at = v.world.data();
+    const uint8_t* const faces_eye = v.facing.empty() ? nullptr : v.facing.data();
+    const glm::dvec4 eye = view_.eye_npc;
+    const bool inside = where_[m] == BoxClass::inside;
+    auto verdict = [&](glm::uvec3 tri) {
+      if (cull && is_back_face(tri, world_at, faces_eye, eye)) return kBackFace;
+      if (inside) return kDirect;
+      unsigned o0 = outcode(corner[tri.x]), o1 = outcode(corner[tri.y]), o2 = outcode(corner[tri.z]);
+      return o0 & o1 & o2 & OUT_VIEW       ? kOutside  // all three outside one plane of the view volume
+             : (o0 | o1 | o2) & NEEDS_CLIP ? kClip
+                                           : kDirect;
+    };
+    uint64_t backface = 0, outside = 0;
+    for (size_t k = begin; k < end; ++k) {
+      const glm::uvec3 tri = triangles[k];
+      if (k + 8 < end) {  // corners fetched ahead: a scanned mesh's triangles jump about
+        const glm::uvec3 ahead = triangles[k + 8];
+        for (int c = 0; c < 3; ++c) __builtin_prefetch(&corner[ahead[c]]);
+      }
+      const Verdict verdict_k = solid ? verdict(tri) : kOutside;
+      if (shade) {
+        TriShade& r = shade[k];
+        set_record(r, tri, vertex_base, materials_of ? materials_of[k] : mesh_material, record_shading);
+        if (verdict_k == kDirect || verdict_k == kClip) set_planes(r, corner, tri);
+        face_ids[k] = face_base + (faces_of ? faces_of[k] : uint(k));
+      }
+      if (!solid) continue;
+      backface += verdict_k == kBackFace, outside += verdict_k == kOutside;
+      if (verdict_k == kClip)
+        out.to_clip.push_back({{clip_at + tri.x, clip_at + tri.y, clip_at + tri.z}, id_base + uint(k)});
+      if (verdict_k != kDirect) continue;
+      if (!setup_triangle(corner[tri.x], corner[tri.y], corner[tri.z], id_base + uint(k), width, height,
+                          out.tris.emplace_back()))
+        out.tris.pop_back();
+    }
+    out.backface = backface, out.outside = outside;
+  });
+}
+
+// The blocks joined in block order, their setups copied side by side (one
+// after another they were a serial 2% of the host frame). f.tris keeps its
+// size until clip_crossing, so that growing it seldom writes.
+void FrameBuilder::join_blocks(size_t used) {
+  std::vector<size_t> tris_at(used);
+  for (size_t b = 0; b < used; ++b) {
+    tris_at[b] = tris_used_, tris_used_ += blocks_[b].tris.size();
+    to_clip_.insert(to_clip_.end(), blocks_[b].to_clip.begin(), blocks_[b].to_clip.end());
+    f_.stats.culled_backface += blocks_[b].backface, f_.stats.culled_outside += blocks_[b].outside;
+  }
+  if (f_.tris.size() < tris_used_) f_.tris.resize(tris_used_);
+  parallel_for(
+      used, [&](size_t b) { std::copy(blocks_[b].tris.begin(), blocks_[b].tris.end(), f_.tris.begin() + tris_at[b]); },
+      1);
+}
+
+// Clipped triangles' pieces, set up and merged into the others in id order:
+// a chunk of triangles is then one run of raster records and of jobs
+// (frame/bands.h).
+void FrameBuilder::clip_crossing() {
+  f_.tris.resize(tris_used_);
+  const auto t0 = Clock::now();
+  f_.stats.clipped = to_clip_.size();
+  std::vector<RasterTri> pieces;
+  for (const ClipCandidate& c : to_clip_) {
+    std::vector<glm::dvec4> poly = clip_triangle(clip_[c.v[0]], clip_[c.v[1]], clip_[c.v[2]]);
+    for (size_t k = 1; k + 1 < poly.size(); ++k) {
+      ++f_.stats.pieces;
+      const glm::dvec4 corners[3] = {poly[0], poly[k], poly[k + 1]};
+      RasterTri rt;
+      if (setup_triangle(corners, c.id, view_.width, view_.height, rt)) pieces.push_back(rt);
+    }
+  }
+  if (!pieces.empty()) {
+    std::vector<RasterTri> merged(f_.tris.size() + pieces.size());
+    std::merge(f_.tris.begin(), f_.tris.end(), pieces.begin(), pieces.end(), merged.begin(),
+               [](const RasterTri& a, const RasterTri& b) { return a.id < b.id; });
+    f_.tris.swap(merged);
+  }
+  clip_ms_ = ms_since(t0);
+}
+
+}  // namespace vks
