@@ -33,7 +33,10 @@ void record_shadow_maps(Context& ctx, VkCommandBuffer cmd, const Kernel& raster,
   const Frame& f = p.f;
   for (size_t k = 0; k < f.shadow_frames.size(); ++k) {
     const Frame& sf = f.shadow_frames[k];
-    dispatch(ctx, cmd, raster, {p.shadow_tris[k], p.shadow_jobs[k], p.shadow_texels},
+    dispatch(ctx, cmd, raster,
+             {{RASTER_BINDING_TRIS, p.shadow_tris[k]},
+              {RASTER_BINDING_JOBS, p.shadow_jobs[k]},
+              {RASTER_BINDING_ZBUF, p.shadow_texels}},
              RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), f.shadow_maps[k].offset},
              sf.jobs.size());
   }
@@ -44,7 +47,12 @@ void record_corners(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p)
   const Frame& f = p.f;
   if (!f.needs_corners) return;
   for (const GpuRenderer::Prepared::Pass& pass : p.passes)
-    dispatch(ctx, cmd, *p.corners_kernel, {pass.shade, pass.vertices, p.materials, p.lights, pass.corners},
+    dispatch(ctx, cmd, *p.corners_kernel,
+             {{CORNERS_BINDING_TRIS, pass.shade},
+              {CORNERS_BINDING_VERTICES, pass.vertices},
+              {CORNERS_BINDING_MATERIALS, p.materials},
+              {CORNERS_BINDING_LIGHTS, p.lights},
+              {CORNERS_BINDING_CORNERS, pass.corners}},
              CornersPush{pass.count, pass.vertex_base, 0, 0, f.eye.x, f.eye.y, f.eye.z, f.eye.w}, pass.count);
 }
 
@@ -91,14 +99,22 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   for (const Prepared::Pass& pass : p.passes)
     steps.push_back([&](VkCommandBuffer cmd) {
       const auto [jobs, count] = pass.jobs[band];
-      dispatch(ctx, cmd, k_->raster, {pass.tris, jobs, p.zbuf},
+      dispatch(ctx, cmd, k_->raster,
+               {{RASTER_BINDING_TRIS, pass.tris}, {RASTER_BINDING_JOBS, jobs}, {RASTER_BINDING_ZBUF, p.zbuf}},
                RasterPush{uint(f.width), uint(f.height), count, 0u - uint(row0) * uint(f.width)}, count);
       barrier(cmd);
     });
   steps.push_back([&](VkCommandBuffer cmd) {
     stamp(cmd, p.queries, 2);
     if (p.wire)
-      dispatch(ctx, cmd, k_->lines, {p.segs, p.line_jobs, p.zbuf, p.tri_faces, p.edges, p.lbuf}, lp,
+      dispatch(ctx, cmd, k_->lines,
+               {{LINES_BINDING_SEGS, p.segs},
+                {LINES_BINDING_JOBS, p.line_jobs},
+                {LINES_BINDING_ZBUF, p.zbuf},
+                {LINES_BINDING_TRI_FACES, p.tri_faces},
+                {LINES_BINDING_EDGES, p.edges},
+                {LINES_BINDING_LBUF, p.lbuf}},
+               lp,
                f.line_jobs.size());
     stamp(cmd, p.queries, 3);
     if (first) record_corners(ctx, cmd, p);
@@ -109,7 +125,13 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
     const uint32_t header[RUN_LIST_HEADER] = {0, 1, 1, 0};  // no groups yet, no runs
     vkCmdUpdateBuffer(cmd, p.runs->buffer, 0, sizeof(header), header);
     barrier(cmd);
-    dispatch(ctx, cmd, *p.classify_kernel, {p.zbuf, p.lbuf, p.color, p.aov, p.counters, p.runs},
+    dispatch(ctx, cmd, *p.classify_kernel,
+             {{CLASSIFY_BINDING_ZBUF, p.zbuf},
+              {CLASSIFY_BINDING_LBUF, p.lbuf},
+              {CLASSIFY_BINDING_COLOR, p.color},
+              {CLASSIFY_BINDING_AOVS, p.aov},
+              {CLASSIFY_BINDING_COUNTERS, p.counters},
+              {CLASSIFY_BINDING_RUNS, p.runs}},
              ClassifyPush{uint(pixels), f.background.r, f.background.g, f.background.b},
              (pixels + RUN_PIXELS * CLASSIFY_RUNS - 1) / (RUN_PIXELS * CLASSIFY_RUNS));
     barrier(cmd);
@@ -119,8 +141,21 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
     steps.push_back([&](VkCommandBuffer cmd) {
       const ShadePush sp = shade_push(f, pass, row0, rows);
       dispatch_indirect(ctx, cmd, *p.shade_kernel,
-                        {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
-                         p.runs, p.lbuf, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels},
+                        {{SHADE_BINDING_ZBUF, p.zbuf},
+                         {SHADE_BINDING_TRIS, pass.shade},
+                         {SHADE_BINDING_VERTICES, pass.vertices},
+                         {SHADE_BINDING_MATERIALS, p.materials},
+                         {SHADE_BINDING_LIGHTS, p.lights},
+                         {SHADE_BINDING_CORNERS, pass.corners},
+                         {SHADE_BINDING_COLOR, p.color},
+                         {SHADE_BINDING_AOVS, p.aov},
+                         {SHADE_BINDING_RUNS, p.runs},
+                         {SHADE_BINDING_LBUF, p.lbuf},
+                         {SHADE_BINDING_IMAGE, p.image},
+                         {SHADE_BINDING_SHADOW_MAPS, p.shadow_maps},
+                         {SHADE_BINDING_SHADOW_TEXELS, p.shadow_texels},
+                         {SHADE_BINDING_TEXTURES, p.textures},
+                         {SHADE_BINDING_TEXELS, p.texels}},
                         sp, *p.runs);
       barrier(cmd);
     });
@@ -147,9 +182,23 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
     const uint32_t count = f.tiles_in_group[g];
     if (!p.tile_kernels[g] || count == 0) return;
     dispatch(ctx, cmd, *p.tile_kernels[g],
-             {p.zbuf, pass.shade, pass.vertices, p.materials, p.lights, pass.corners, p.color, p.aov,
-              p.tile_entries, p.tile_tris, p.image, p.shadow_maps, p.shadow_texels, p.textures, p.texels, pass.tris,
-              p.counters},
+             {{TILES_BINDING_ZBUF, p.zbuf},
+              {SHADE_BINDING_TRIS, pass.shade},
+              {SHADE_BINDING_VERTICES, pass.vertices},
+              {SHADE_BINDING_MATERIALS, p.materials},
+              {SHADE_BINDING_LIGHTS, p.lights},
+              {SHADE_BINDING_CORNERS, pass.corners},
+              {SHADE_BINDING_COLOR, p.color},
+              {SHADE_BINDING_AOVS, p.aov},
+              {TILES_BINDING_ENTRIES, p.tile_entries},
+              {TILES_BINDING_TILE_TRIS, p.tile_tris},
+              {SHADE_BINDING_IMAGE, p.image},
+              {SHADE_BINDING_SHADOW_MAPS, p.shadow_maps},
+              {SHADE_BINDING_SHADOW_TEXELS, p.shadow_texels},
+              {SHADE_BINDING_TEXTURES, p.textures},
+              {SHADE_BINDING_TEXELS, p.texels},
+              {TILES_BINDING_RASTER_TRIS, pass.tris},
+              {TILES_BINDING_COUNTERS, p.counters}},
              TilesPush{sp, first_tile_of_group(f, g), count, 0, 0},
              (uint64_t(count) + shade_passes_ - 1) / shade_passes_ * TILE_WIDTH);  // kPasses tiles each
   };

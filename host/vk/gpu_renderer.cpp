@@ -270,11 +270,16 @@ std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces,
       const uint cells_in_face = uint(f.width) * uint(f.height);
       vkCmdFillBuffer(cmd, zbuf.buffer, 0, VK_WHOLE_SIZE, 0);
       barrier(cmd);
-      dispatch(ctx, cmd, k_->raster, {tris[k], jobs[k], &zbuf},
+      dispatch(ctx, cmd, k_->raster,
+               {{RASTER_BINDING_TRIS, tris[k]}, {RASTER_BINDING_JOBS, jobs[k]}, {RASTER_BINDING_ZBUF, &zbuf}},
                RasterPush{uint(f.width), uint(f.height), uint(f.jobs.size()), 0}, f.jobs.size());
       barrier(cmd);
       const uint offset = k == 0 ? 0u : uint(faces[0].width) * uint(faces[0].height);
-      dispatch(ctx, cmd, k_->hemicube, {&zbuf, &patch_of, &cells, &row},
+      dispatch(ctx, cmd, k_->hemicube,
+               {{HEMICUBE_BINDING_ZBUF, &zbuf},
+                {HEMICUBE_BINDING_TRI_PATCH, &patch_of},
+                {HEMICUBE_BINDING_WEIGHTS, &cells},
+                {HEMICUBE_BINDING_ROW, &row}},
                HemicubePush{uint(f.width), uint(f.height), offset, 0}, cells_in_face);
       barrier(cmd);
     }

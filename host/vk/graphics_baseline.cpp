@@ -76,7 +76,10 @@ void GraphicsBaseline::draw(bool copy_out) {
     record_pass(cmd, s.target, clear, [&](VkCommandBuffer c) {
       vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
       push_buffers(s.ctx, c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, BASELINE_TEXEL_BINDINGS,
-                   {s.materials, s.lights, s.tri_material});
+                   {{BASELINE_BINDING_MATERIALS, s.materials},
+                    {BASELINE_BINDING_LIGHTS, s.lights},
+                    {BASELINE_BINDING_TRI_MATERIAL, s.tri_material}},
+                   BASELINE_BINDING_COUNT, "the graphics baseline");
       vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                          sizeof(push), &push);
       VkDeviceSize offset = 0;

@@ -72,20 +72,32 @@ Specialization::Specialization(std::span<const uint32_t> constants) {
   info = {uint32_t(entries.size()), entries.data(), constants.size_bytes(), constants.data()};
 }
 
-void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipelineLayout layout,
-                  uint64_t texel_bindings, std::initializer_list<BufferRange> buffers) {
-  std::vector<VkDescriptorBufferInfo> infos;
-  std::vector<VkBufferView> views;
-  std::vector<VkWriteDescriptorSet> writes;
-  infos.reserve(buffers.size());
-  views.reserve(buffers.size());
-  for (const BufferRange& b : buffers) {
-    infos.push_back({b.buffer->buffer, b.offset, b.size});
-    const uint32_t words = texel_words(texel_bindings, uint32_t(infos.size() - 1));
-    views.push_back(words ? texel_view(ctx, *b.buffer, b.offset, b.size, words) : VK_NULL_HANDLE);
+std::vector<const BufferRange*> by_binding(Bindings buffers, uint32_t count, const std::string& what) {
+  if (buffers.size() != count)
+    throw std::logic_error(what + ": " + std::to_string(buffers.size()) + " buffers bound, the kernel declares " +
+                           std::to_string(count));
+  std::vector<const BufferRange*> at(count, nullptr);
+  for (const Bound& b : buffers) {
+    if (b.binding >= count || at[b.binding])
+      throw std::logic_error(what + ": binding " + std::to_string(b.binding) +
+                             (b.binding >= count ? " is not declared" : " is bound twice"));
+    at[b.binding] = &b.range;
   }
-  for (uint32_t i = 0; i < infos.size(); ++i) {
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  return at;
+}
+
+void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipelineLayout layout,
+                  uint64_t texel_bindings, Bindings buffers, uint32_t count, const std::string& what) {
+  const std::vector<const BufferRange*> at = by_binding(buffers, count, what);
+  std::vector<VkDescriptorBufferInfo> infos(count);
+  std::vector<VkBufferView> views(count, VK_NULL_HANDLE);
+  std::vector<VkWriteDescriptorSet> writes(count, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+  for (uint32_t i = 0; i < count; ++i) {
+    const BufferRange& b = *at[i];
+    infos[i] = {b.buffer->buffer, b.offset, b.size};
+    const uint32_t words = texel_words(texel_bindings, i);
+    if (words) views[i] = texel_view(ctx, *b.buffer, b.offset, b.size, words);
+    VkWriteDescriptorSet& w = writes[i];
     w.dstBinding = i;
     w.descriptorCount = 1;
     w.descriptorType = descriptor_type(texel_bindings, i);
@@ -93,31 +105,27 @@ void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, 
       w.pTexelBufferView = &views[i];
     else
       w.pBufferInfo = &infos[i];
-    writes.push_back(w);
   }
-  ctx.push_descriptors(cmd, point, layout, 0, uint32_t(writes.size()), writes.data());
+  ctx.push_descriptors(cmd, point, layout, 0, count, writes.data());
 }
 
 namespace {
 
 // Binds the kernel, its buffers (checked against its declared interface) and push constants.
-void bind(Context& ctx, VkCommandBuffer cmd, const Kernel& k, std::initializer_list<BufferRange> buffers,
-          const void* push, uint32_t push_size) {
-  if (buffers.size() != k.bindings)
-    throw std::logic_error(k.name + ": " + std::to_string(buffers.size()) +
-                           " buffers bound, the kernel declares " + std::to_string(k.bindings));
+void bind(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, const void* push, uint32_t push_size) {
   if (push_size != k.push_size)
     throw std::logic_error(k.name + ": push constants of " + std::to_string(push_size) +
                            " bytes, the kernel declares " + std::to_string(k.push_size));
+  by_binding(buffers, k.bindings, k.name);  // checked before anything is recorded
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.pipeline);
-  push_buffers(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.layout, k.texel_bindings, buffers);
+  push_buffers(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.layout, k.texel_bindings, buffers, k.bindings, k.name);
   if (push_size) vkCmdPushConstants(cmd, k.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_size, push);
 }
 
 }  // namespace
 
 void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                  std::initializer_list<BufferRange> buffers, const void* push,
+                  Bindings buffers, const void* push,
                   uint32_t push_size, uint64_t invocations) {
   bind(ctx, cmd, k, buffers, push, push_size);
   if (invocations == 0) return;
@@ -132,7 +140,7 @@ void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
 }
 
 void dispatch_indirect_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                           std::initializer_list<BufferRange> buffers, const void* push, uint32_t push_size,
+                           Bindings buffers, const void* push, uint32_t push_size,
                            const Buffer& args) {
   bind(ctx, cmd, k, buffers, push, push_size);
   vkCmdDispatchIndirect(cmd, args.buffer, 0);

@@ -1,6 +1,7 @@
-// A compute kernel: a pipeline from embedded SPIR-V whose storage buffers are
-// bound with push descriptors (binding i = the i-th buffer passed), and a
-// one-line dispatch that checks the push-constant size and binding count.
+// A compute kernel: a pipeline from embedded SPIR-V whose buffers are bound
+// with push descriptors by their binding numbers (the *_BINDING_* names of
+// shaders/shared/), and a one-line dispatch that checks the push-constant
+// size and that every binding the kernel declares is bound exactly once.
 #pragma once
 #include <cstdint>
 #include <initializer_list>
@@ -45,6 +46,14 @@ struct BufferRange {
   BufferRange(const Buffer* b, VkDeviceSize o, VkDeviceSize s) : buffer(b), offset(o), size(s) {}
 };
 
+// A buffer bound to a kernel's binding, by the binding's name:
+// {SHADE_BINDING_ZBUF, zbuf}.
+struct Bound {
+  uint32_t binding;
+  BufferRange range;
+};
+using Bindings = std::initializer_list<Bound>;
+
 // uint specialization constants 0, 1, ... as a pipeline takes them (get() is
 // null for none; it points into this object, which is not copied).
 struct Specialization {
@@ -55,20 +64,25 @@ struct Specialization {
   const VkSpecializationInfo* get() const { return entries.empty() ? nullptr : &info; }
 };
 
-// Pushes `buffers` as bindings 0, 1, ...: storage buffers, or texel buffer
-// views where `texel_bindings` says so (TEXEL_BINDING).
+// `buffers` in binding order: each of the bindings 0 .. count - 1 exactly
+// once, else std::logic_error naming `what` and the binding.
+std::vector<const BufferRange*> by_binding(Bindings buffers, uint32_t count, const std::string& what);
+
+// Pushes `buffers` to their bindings, which must be 0 .. count - 1, each once
+// (std::logic_error otherwise, naming `what`): storage buffers, or texel
+// buffer views where `texel_bindings` says so (TEXEL_BINDING).
 void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipelineLayout layout,
-                  uint64_t texel_bindings, std::initializer_list<BufferRange> buffers);
+                  uint64_t texel_bindings, Bindings buffers, uint32_t count, const std::string& what);
 
 // Records one dispatch of `invocations` threads (spread over a 2D grid of groups
 // when it exceeds the 65,535-group limit; kernels index with LINEAR_INVOCATION).
 void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                  std::initializer_list<BufferRange> buffers, const void* push,
+                  Bindings buffers, const void* push,
                   uint32_t push_size, uint64_t invocations);
 
 template <class Push>
 void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-              std::initializer_list<BufferRange> buffers, const Push& push,
+              Bindings buffers, const Push& push,
               uint64_t invocations) {
   dispatch_raw(ctx, cmd, k, buffers, &push, sizeof(Push), invocations);
 }
@@ -76,12 +90,12 @@ void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
 // Records a dispatch whose group counts (x, y, z) the device wrote to the
 // first 12 bytes of `args` (the shading pass over classify.comp's run list).
 void dispatch_indirect_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                           std::initializer_list<BufferRange> buffers, const void* push, uint32_t push_size,
+                           Bindings buffers, const void* push, uint32_t push_size,
                            const Buffer& args);
 
 template <class Push>
 void dispatch_indirect(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                       std::initializer_list<BufferRange> buffers, const Push& push, const Buffer& args) {
+                       Bindings buffers, const Push& push, const Buffer& args) {
   dispatch_indirect_raw(ctx, cmd, k, buffers, &push, sizeof(Push), args);
 }
 
