@@ -15,26 +15,12 @@ layout(std430, binding = RASTER_BINDING_ZBUF) buffer ZBuf { uint64_t zbuf[]; };
 layout(push_constant) uniform Push { RasterPush push; };
 RasterPush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 
-#define WORD_(buf, i) texelFetch(buf, int(i)).x
-RasterJob job_at(uint i) {
-  uint b = 5u * i;
-  return RasterJob(WORD_(job_words, b), int(WORD_(job_words, b + 1u)), int(WORD_(job_words, b + 2u)),
-                   int(WORD_(job_words, b + 3u)), int(WORD_(job_words, b + 4u)));
-}
-RasterTri tri_at(uint i) {
-  uint b = 10u * i;
-  return RasterTri(int(WORD_(tri_words, b)), int(WORD_(tri_words, b + 1u)), int(WORD_(tri_words, b + 2u)),
-                   int(WORD_(tri_words, b + 3u)), int(WORD_(tri_words, b + 4u)), int(WORD_(tri_words, b + 5u)),
-                   uintBitsToFloat(WORD_(tri_words, b + 6u)), uintBitsToFloat(WORD_(tri_words, b + 7u)),
-                   uintBitsToFloat(WORD_(tri_words, b + 8u)), WORD_(tri_words, b + 9u));
-}
-
 void main() {
   pc = push;
   uint j = LINEAR_INVOCATION;
   if (j >= pc.job_count) return;
-  RasterJob job = job_at(j);
-  RasterTri t = tri_at(job.tri);
+  RasterJob job = raster_job_at(job_words, j);
+  RasterTri t = raster_tri_of(raster_tri_words_at(tri_words, job.tri));
   for (int y = job.row_begin; y <= job.row_end; ++y) {
     int xl, xr;
     triangle_span(t, y, job.col_begin, job.col_end, xl, xr);

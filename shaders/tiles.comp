@@ -32,20 +32,6 @@ ShadePush pc;  // = push.shade, read at the top of main() (bridge.h: PUSH_ONCE)
 layout(constant_id = 9) const uint kListed = TILE_LISTED_SEVERAL;
 const bool kPreloaded = kListed != 0u && kListed <= TILE_PRELOAD_MAX;
 
-// A raster record (raster.h: RasterTri) is five texels of two words.
-struct RasterTriTexels {
-  uvec2 t[5];
-};
-RasterTriTexels raster_tri_texels_at(uint i) {
-  RasterTriTexels r;
-  for (uint q = 0u; q < 5u; ++q) r.t[q] = texelFetch(raster_tri_texels, int(5u * i + q)).xy;
-  return r;
-}
-RasterTri raster_tri_of(RasterTriTexels r) {
-  return RasterTri(int(r.t[0].x), int(r.t[0].y), int(r.t[1].x), int(r.t[1].y), int(r.t[2].x), int(r.t[2].y),
-                   uintBitsToFloat(r.t[3].x), uintBitsToFloat(r.t[3].y), uintBitsToFloat(r.t[4].x), r.t[4].y);
-}
-
 // This invocation's place in the dispatch, counted by subgroups, so that the
 // TILE_WIDTH columns of a tile are consecutive lanes of one subgroup (or of
 // TILE_WIDTH / gl_SubgroupSize consecutive subgroups, when those are smaller).
@@ -74,7 +60,7 @@ uint shade_tile_column(uint tile) {
   uint ids[TILE_PRELOAD_MAX];  // kPreloaded: the listed triangles' ids
   if (kPreloaded) {
     for (uint k = 0u; k < kListed; ++k) {  // a constant count: unrolled
-      RasterTri t = raster_tri_of(raster_tri_texels_at(texelFetch(tile_tri_texels, int(entry.z + k)).x));
+      RasterTri t = raster_tri_of(raster_tri_texels_at(raster_tri_texels, texelFetch(tile_tri_texels, int(entry.z + k)).x));
       ids[k] = t.id;
       nearest_in_column(t, x, y0, key);
     }
@@ -87,7 +73,7 @@ uint shade_tile_column(uint tile) {
     uint listed = entry.w - entry.z;
     for (uint k0 = 0u; k0 < listed; k0 += w) {
       uint mine = min(k0 + gl_SubgroupInvocationID - base, listed - 1u);
-      RasterTriTexels mine_texels = raster_tri_texels_at(texelFetch(tile_tri_texels, int(entry.z + mine)).x);
+      RasterTriTexels mine_texels = raster_tri_texels_at(raster_tri_texels, texelFetch(tile_tri_texels, int(entry.z + mine)).x);
       uint n = min(w, listed - k0);
       for (uint j = 0u; j < n; ++j) {
         RasterTriTexels r;

@@ -35,6 +35,23 @@ using glm::vec3;
 using glm::vec4;
 inline float uintBitsToFloat(uint u) { float f; std::memcpy(&f, &u, 4); return f; }
 inline uint floatBitsToUint(float f) { uint u; std::memcpy(&u, &f, 4); return u; }
+using glm::uvec4;
+inline vec4 uintBitsToFloat(uvec4 u) {
+  return vec4(uintBitsToFloat(u.x), uintBitsToFloat(u.y), uintBitsToFloat(u.z), uintBitsToFloat(u.w));
+}
+inline uint64_t packUint2x32(uvec2 v) { return uint64_t(v.y) << 32 | v.x; }
+// The C++ twin of a usamplerBuffer (an R32, RG32 or RGBA32_UINT view of
+// `words` words per texel), so that the kernels' decoders (shade_words.h)
+// run on the host too; missing components read (0, 0, 1) as Vulkan's do.
+struct usamplerBuffer {
+  const uint* words;
+  uint per_texel;
+};
+inline uvec4 texelFetch(usamplerBuffer b, int i) {
+  uvec4 t(0u, 0u, 0u, 1u);
+  for (uint k = 0; k < b.per_texel; ++k) t[int(k)] = b.words[size_t(i) * b.per_texel + k];
+  return t;
+}
 // `precise` forbids fused or reordered float arithmetic in GLSL; the C++
 // side gets the same guarantee from -ffp-contract=off (see CMakeLists.txt).
 #define precise

@@ -46,6 +46,42 @@ struct RasterJob {
 };
 SHARED_STRUCT(RasterJob, 20);
 
+// The raster records' decoders (raster.comp reads them from views of one
+// word per texel, tiles.comp from views of two): a RasterTri is five pairs of
+// words, named field by field once here.
+struct RasterTriTexels {
+  uvec2 t[5];
+};
+SHARED_FN RasterTri raster_tri_of(RasterTriTexels r) {
+  RasterTri t;
+  t.x0 = int(r.t[0].x), t.y0 = int(r.t[0].y), t.x1 = int(r.t[1].x), t.y1 = int(r.t[1].y);
+  t.x2 = int(r.t[2].x), t.y2 = int(r.t[2].y), t.z0 = uintBitsToFloat(r.t[3].x), t.dzdx = uintBitsToFloat(r.t[3].y);
+  t.dzdy = uintBitsToFloat(r.t[4].x), t.id = r.t[4].y;
+  return t;
+}
+// Record i from a view of one word per texel (raster.comp) or of two (tiles.comp).
+SHARED_FN RasterTriTexels raster_tri_words_at(usamplerBuffer words, uint i) {
+  RasterTriTexels r;
+  for (uint q = 0u; q < 5u; ++q) r.t[q] = uvec2(texelFetch(words, int(10u * i + 2u * q)).x,
+                                                texelFetch(words, int(10u * i + 2u * q + 1u)).x);
+  return r;
+}
+SHARED_FN RasterTriTexels raster_tri_texels_at(usamplerBuffer pairs, uint i) {
+  RasterTriTexels r;
+  for (uint q = 0u; q < 5u; ++q) {
+    uvec4 p = texelFetch(pairs, int(5u * i + q));
+    r.t[q] = uvec2(p.x, p.y);
+  }
+  return r;
+}
+SHARED_FN RasterJob raster_job_at(usamplerBuffer words, uint i) {
+  RasterJob j;
+  j.tri = texelFetch(words, int(5u * i)).x, j.row_begin = int(texelFetch(words, int(5u * i + 1u)).x);
+  j.row_end = int(texelFetch(words, int(5u * i + 2u)).x), j.col_begin = int(texelFetch(words, int(5u * i + 3u)).x);
+  j.col_end = int(texelFetch(words, int(5u * i + 4u)).x);
+  return j;
+}
+
 struct RasterPush {
   uint width, height;
   uint job_count;
