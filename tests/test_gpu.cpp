@@ -11,6 +11,8 @@
 
 #include "reference/cpu_reference.h"
 #include "app/render.h"
+#include "shaders/shared/hemicube.h"
+#include "vk/context.h"
 #include "support.h"
 
 namespace vks {
@@ -115,8 +117,30 @@ TEST_F(GpuVsCpu, NoHighlightComputedWhereNoLitMaterialHasOne) {
   EXPECT_TRUE(build_frame({m}, s).highlights) << "the default material has ks = 0.2";
 }
 
-TEST_F(GpuVsCpu, LargeDispatchUsesTwoDimensionalGrid) {
-  // 3000 x 1500 pixels is 70,313 groups of 64: more than one grid dimension holds.
+// A dispatch of more groups than one grid dimension holds (65,535 on
+// lavapipe) is spread over a 2D grid, and the kernel rebuilds its linear
+// invocation index (LINEAR_INVOCATION). The hemicube sum runs one invocation
+// per cell: a top face of 2100 x 2100 cells is 68,907 groups of 64. With one
+// triangle filling every face and every cell's weight 1, the row counts
+// each cell exactly once: none skipped, none run twice.
+TEST_F(GpuVsCpu, DispatchBeyondOneGridDimensionRunsEveryInvocationOnce) {
+  const int n = 2100;
+  const uint64_t top_groups = (uint64_t(n) * n + HEMICUBE_GROUP_SIZE - 1) / HEMICUBE_GROUP_SIZE;
+  ASSERT_GT(top_groups, uint64_t(gpu->context().props.limits.maxComputeWorkGroupCount[0]));
+  Mesh quad;  // z = 0.5 in clip space, beyond every side plane: it covers the face
+  quad.positions = {{-2, -2, 0.5f}, {2, -2, 0.5f}, {2, 2, 0.5f}, {-2, 2, 0.5f}};
+  quad.triangles = {{0, 1, 2}, {0, 2, 3}};
+  std::vector<Frame> faces;
+  for (int k = 0; k < 5; ++k)
+    faces.push_back(build_depth_frame({quad}, {n, k == 0 ? n : n / 2, glm::dmat4(1.0), Cull::none}));
+  const std::vector<uint64_t> weights(uint64_t(n) * n + uint64_t(n) * (n / 2), 1);
+  GpuRenderer renderer(*gpu);
+  const std::vector<uint64_t> row = renderer.hemicube(faces, {0, 0}, weights, 1);
+  EXPECT_EQ(row[0], uint64_t(n) * n + 4 * uint64_t(n) * (n / 2));
+}
+
+// Large images through both paths, against the reference.
+TEST_F(GpuVsCpu, LargeImageMatchesTheReference) {
   FrameSettings s = test::settings(3000, 1500, {0, 0, 3}, {0, 0, 0}, Cull::none);
   Frame f = build_frame({test::soup(200, 1.0f, 9, 1.5f)}, s);
   GpuRenderer raster(*gpu);
