@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cli_support.h"
+#include "scene/gltf_accessors.h"
 #include "util/image_io.h"
 #include "support.h"
 
@@ -192,6 +193,39 @@ TEST_F(Gltf, BrokenFilesGetOneMessage) {
   expect_error(MODELS "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "non-finite value");
   expect_error((dir / "none.glb").string(), "none.glb: cannot open file");
   expect_error(write("bad.gltf", "{ \"asset\": "), "bad.gltf");
+}
+
+// Indices are integers: one above 2^24, which no float holds (16,777,217
+// would read as 16,777,216), comes back exact, through the accessor and in
+// the message that refuses it.
+TEST_F(Gltf, IndicesAboveTwoToTheTwentyFourAreReadExactly) {
+  const uint32_t idx[] = {0, 16777217u, 2, 4294967295u};
+  tinygltf::Model model;
+  model.buffers.resize(1);
+  model.buffers[0].data.resize(sizeof(idx));
+  std::memcpy(model.buffers[0].data.data(), idx, sizeof(idx));
+  model.bufferViews.resize(1);
+  model.bufferViews[0].buffer = 0, model.bufferViews[0].byteLength = sizeof(idx);
+  model.accessors.resize(1);
+  model.accessors[0].bufferView = 0, model.accessors[0].count = 4;
+  model.accessors[0].componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, model.accessors[0].type = TINYGLTF_TYPE_SCALAR;
+  const std::string path = "memory.gltf";
+  EXPECT_EQ((GltfAccessors{path, model}.indices(0, "/meshes/0/primitives/0/indices")),
+            (std::vector<uint32_t>{0, 16777217u, 2, 4294967295u}));
+
+  const float tri[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  {
+    std::ofstream bin(dir / "big.bin", std::ios::binary);
+    bin.write(reinterpret_cast<const char*>(tri), sizeof(tri));
+    bin.write(reinterpret_cast<const char*>(idx), 12);
+  }
+  expect_error(write("big.gltf", R"({ "asset": { "version": "2.0" }, "scenes": [ { "nodes": [0] } ],
+    "nodes": [ { "mesh": 0 } ], "meshes": [ { "primitives": [ { "attributes": { "POSITION": 0 }, "indices": 1 } ] } ],
+    "buffers": [ { "uri": "big.bin", "byteLength": 48 } ],
+    "bufferViews": [ { "buffer": 0, "byteOffset": 0, "byteLength": 36 }, { "buffer": 0, "byteOffset": 36, "byteLength": 12 } ],
+    "accessors": [ { "bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0] },
+                   { "bufferView": 1, "componentType": 5125, "count": 3, "type": "SCALAR" } ] })"),
+               "/meshes/0/primitives/0/indices: index 16777217 out of range (3 vertices)");
 }
 
 }  // namespace
