@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "scene/names.h"
 #include "vk/gpu.h"
 
 namespace vks {
@@ -22,6 +23,18 @@ void to_glm(const std::vector<float>& v, const char* flag, std::optional<glm::ve
   glm::vec<N, float> g;
   for (int i = 0; i < N; ++i) g[i] = v[i];
   out = g;
+}
+
+// A choice flag whose names come from a table (scene/names.h); the value
+// is set only where the flag is given.
+template <class T, size_t N>
+CLI::Option* add_choice(CLI::App* app, const char* flag, std::string& into, const Named<T> (&table)[N],
+                        const std::string& help) {
+  return app->add_option(flag, into, help)->check(CLI::IsMember(names_of(table)));
+}
+template <class T, size_t N, class U>
+void apply_choice(const std::string& given, const Named<T> (&table)[N], U& out) {
+  if (!given.empty()) out = *find_name(table, given);
 }
 
 }  // namespace
@@ -46,8 +59,7 @@ struct ViewFlags {
     fovy_opt = app->add_option("--fovy", fovy, "vertical field of view, degrees (default 45)");
     near_opt = app->add_option("--near", near, "near plane distance");
     far_opt = app->add_option("--far", far, "far plane distance");
-    app->add_option("--projection", projection, "perspective (default) or parallel")
-        ->check(CLI::IsMember({"perspective", "parallel"}));
+    add_choice(app, "--projection", projection, kProjectionNames, "perspective (default) or parallel");
     app->add_option("--window", window, "parallel view window w,h in world units")->delimiter(',');
     app->add_option("--backend", backend, "gpu (default) or cpu (the scalar reference)")
         ->check(CLI::IsMember({"gpu", "cpu"}));
@@ -69,8 +81,7 @@ struct ViewFlags {
     if (fovy_opt->count()) c.fovy = fovy;
     if (near_opt->count()) c.near = near;
     if (far_opt->count()) c.far = far;
-    if (!projection.empty())
-      c.projection = projection == "parallel" ? Projection::parallel : Projection::perspective;
+    apply_choice(projection, kProjectionNames, c.projection);
     if (width_opt->count()) o.width = width;
     if (height_opt->count()) o.height = height;
     o.backend = backend == "cpu" ? Backend::cpu : Backend::gpu;
@@ -79,83 +90,107 @@ struct ViewFlags {
   }
 };
 
-bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
-  CLI::App app{"vkscan: the classic rendering pipeline as Vulkan compute kernels"};
-  app.require_subcommand(1);
-  RenderOptions& o = cmd.view;
-
-  CLI::App* render = app.add_subcommand("render", "render a scene (.json) or a mesh (.obj) to a PNG");
-  ViewFlags view, rview;
-  view.add(render, o);
+// `render`'s own flags.
+struct RenderFlags {
   float exposure = 0;
-  std::string cull, shading, tonemap, wireframe;
+  std::string cull, shading, tonemap, wireframe, shadows, texture_filter;
   std::vector<float> line_color;
   int line_width = 1;
   std::vector<std::string> aovs;
-  render->add_option("--cull", cull, "back (default) or none")->check(CLI::IsMember({"back", "none"}));
-  render->add_option("--shading", shading, "flat, gouraud or phong, for every object")
-      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-  auto* exposure_opt = render->add_option("--exposure", exposure, "exposure in EV: color x 2^EV before the tone map");
-  render->add_option("--tonemap", tonemap, "clamp (default) or reinhard: c / (1 + c)")
-      ->check(CLI::IsMember({"clamp", "reinhard"}));
-  std::string shadows, texture_filter;
-  render->add_option("--texture-filter", texture_filter, "trilinear (default) or anisotropic (up to 8 probes)")
-      ->check(CLI::IsMember({"trilinear", "anisotropic"}));
-  render->add_option("--shadows", shadows, "on (default) or off: shadow maps for the lights that cast them")
-      ->check(CLI::IsMember({"on", "off"}));
-  render->add_option("--wireframe", wireframe, "off (default), lines, hidden or overlay")
-      ->check(CLI::IsMember({"off", "lines", "hidden", "overlay"}));
-  render->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
-  auto* width_lines = render->add_option("--line-width", line_width, "line width in pixels (default 1)")
-                          ->check(CLI::Range(1, 64));
-  render->add_option("--aov", aovs, "extra output NAME=FILE (depth, ids, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
-  render->add_flag("--stats", o.stats, "print per-stage counts and times");
-  render->add_flag("--watch", o.watch, "render again whenever the scene or a --shaders file changes");
-  render->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");
-  render->add_flag("--json", o.json, "with --stats: one JSON object");
+  CLI::Option *exposure_opt, *width_opt;
 
-  CLI::App* rad = app.add_subcommand("radiosity", "solve a scene's radiosity and render it to a PNG");
-  RadiosityOptions& r = cmd.radiosity;
-  rview.add(rad, o);
+  void add(CLI::App* app, RenderOptions& o) {
+    add_choice(app, "--cull", cull, kCullNames, "back (default) or none");
+    add_choice(app, "--shading", shading, kShadingNames, name_list(kShadingNames) + ", for every object");
+    exposure_opt = app->add_option("--exposure", exposure, "exposure in EV: color x 2^EV before the tone map");
+    add_choice(app, "--tonemap", tonemap, kTonemapNames, "clamp (default) or reinhard: c / (1 + c)");
+    add_choice(app, "--texture-filter", texture_filter, kTextureFilterNames,
+               "trilinear (default) or anisotropic (up to 8 probes)");
+    add_choice(app, "--shadows", shadows, kSwitchNames, "on (default) or off: shadow maps for the lights that cast them");
+    add_choice(app, "--wireframe", wireframe, kWireframeNames, "off (default), lines, hidden or overlay");
+    app->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
+    width_opt = app->add_option("--line-width", line_width, "line width in pixels (default 1)")->check(CLI::Range(1, 64));
+    app->add_option("--aov", aovs,
+                    "extra output NAME=FILE (depth, ids, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
+    app->add_flag("--stats", o.stats, "print per-stage counts and times");
+    app->add_flag("--watch", o.watch, "render again whenever the scene or a --shaders file changes");
+    app->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");
+    app->add_flag("--json", o.json, "with --stats: one JSON object");
+  }
+
+  void apply(RenderOptions& o) const {
+    apply_choice(cull, kCullNames, o.cull);
+    apply_choice(shading, kShadingNames, o.shading);
+    if (exposure_opt->count()) {
+      if (!std::isfinite(exposure)) throw std::invalid_argument("--exposure must be a finite number");
+      o.exposure = exposure;
+    }
+    apply_choice(tonemap, kTonemapNames, o.tonemap);
+    apply_choice(shadows, kSwitchNames, o.shadows);
+    apply_choice(texture_filter, kTextureFilterNames, o.max_anisotropy);
+    apply_choice(wireframe, kWireframeNames, o.wireframe);
+    std::optional<glm::vec3> lc;
+    to_glm<3>(line_color, "--line-color", lc);
+    if (lc && (!(lc->x >= 0 && lc->y >= 0 && lc->z >= 0) || !std::isfinite(lc->x + lc->y + lc->z)))
+      throw std::invalid_argument("--line-color: channels must be finite and not negative");
+    o.line_color = lc;
+    if (width_opt->count()) o.line_width = line_width;
+    for (const std::string& a : aovs) {
+      const size_t eq = a.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == a.size())
+        throw std::invalid_argument("--aov " + a + ": expected NAME=FILE");
+      o.aovs.emplace_back(a.substr(0, eq), a.substr(eq + 1));
+    }
+  }
+};
+
+// `radiosity`'s flags; those given are listed, as they override the scene's.
+struct RadiosityFlags {
   std::string ambient = "on";
-  auto given = [&](CLI::Option* opt, const char* name) {
-    opt->each([&cmd, name](const std::string&) { cmd.radiosity_given.push_back(name); });
-  };
-  given(rad->add_option("--hemicube", r.hemicube, "hemicube resolution N (even; default: the scene's, or 256)"), "hemicube");
-  given(rad->add_option("--hemicube-points", r.hemicube_points,
-                        "K: average K x K hemicubes (Gauss points) over each patch for area form factors "
-                        "(default: the scene's, or 1, one at the centroid)")
-            ->check(CLI::Range(1, 16)), "hemicube_points");
-  given(rad->add_option("--solver", r.solver, "shooting (default) or gauss-seidel")
-            ->check(CLI::IsMember({"shooting", "gauss-seidel"})), "solver");
-  given(rad->add_option("--max-patch-area", r.max_patch_area, "largest patch area (default: the scene's, or 0.05)"),
-        "max_patch_area");
-  given(rad->add_option("--tolerance", r.tolerance, "stop at this unshot fraction or residual (default 0.01)"),
-        "tolerance");
-  rad->add_option("--max-shots", r.max_shots, "stop shooting after this many shots (default 100 x patches)");
-  rad->add_option("--ambient", ambient, "on (default) or off: Cohen et al. 1988's ambient term in the image")
-      ->check(CLI::IsMember({"on", "off"}));
-  rad->add_option("--progress", r.progress_dir, "write an image every --progress-every shots into this folder");
-  rad->add_option("--progress-every", r.progress_every, "shots between progress images (default 10)")
-      ->check(CLI::PositiveNumber);
-  rad->add_option("--export-patches", r.export_patches, "write one CSV row per patch");
-  rad->add_option("--save", r.save, "write the solution as a scene file (.json) to render again");
 
-  CLI::App* bench = app.add_subcommand("bench", "time the compute path against Vulkan's graphics pipeline");
-  ViewFlags bview;
-  bview.add(bench, o);
-  std::string bshading, bcull;
-  bench->add_option("--shading", bshading, "flat, gouraud or phong, for every object")
-      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-  bench->add_option("--cull", bcull, "back (default) or none")->check(CLI::IsMember({"back", "none"}));
-  bench->add_option("--frames", cmd.bench_frames, "timed frames after the warm-up (default 20)")
-      ->check(CLI::Range(1, 100000));
-  bench->add_option("--baseline", cmd.bench_baseline, "graphics (default), cpu or none")
-      ->check(CLI::IsMember({"graphics", "cpu", "none"}));
-  bench->add_flag("--json", cmd.bench_json, "one JSON object");
+  void add(CLI::App* app, Command& cmd) {
+    RadiosityOptions& r = cmd.radiosity;
+    auto given = [&cmd](CLI::Option* opt, const char* name) {
+      opt->each([&cmd, name](const std::string&) { cmd.radiosity_given.push_back(name); });
+    };
+    given(app->add_option("--hemicube", r.hemicube, "hemicube resolution N (even; default: the scene's, or 256)"),
+          "hemicube");
+    given(app->add_option("--hemicube-points", r.hemicube_points,
+                          "K: average K x K hemicubes (Gauss points) over each patch for area form factors "
+                          "(default: the scene's, or 1, one at the centroid)")
+              ->check(CLI::Range(1, 16)),
+          "hemicube_points");
+    given(add_choice(app, "--solver", r.solver, kSolverNames, "shooting (default) or gauss-seidel"), "solver");
+    given(app->add_option("--max-patch-area", r.max_patch_area, "largest patch area (default: the scene's, or 0.05)"),
+          "max_patch_area");
+    given(app->add_option("--tolerance", r.tolerance, "stop at this unshot fraction or residual (default 0.01)"),
+          "tolerance");
+    app->add_option("--max-shots", r.max_shots, "stop shooting after this many shots (default 100 x patches)");
+    add_choice(app, "--ambient", ambient, kSwitchNames, "on (default) or off: Cohen et al. 1988's ambient term in the image");
+    app->add_option("--progress", r.progress_dir, "write an image every --progress-every shots into this folder");
+    app->add_option("--progress-every", r.progress_every, "shots between progress images (default 10)")
+        ->check(CLI::PositiveNumber);
+    app->add_option("--export-patches", r.export_patches, "write one CSV row per patch");
+    app->add_option("--save", r.save, "write the solution as a scene file (.json) to render again");
+  }
+};
 
-  CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices and the one vkscan picks");
-  CLI::App* diff = app.add_subcommand("diff", "compare two images (.png or .pfm) for golden-image checks");
+// `bench`'s flags beyond the view.
+struct BenchFlags {
+  std::string shading, cull;
+
+  void add(CLI::App* app, Command& cmd) {
+    add_choice(app, "--shading", shading, kShadingNames, name_list(kShadingNames) + ", for every object");
+    add_choice(app, "--cull", cull, kCullNames, "back (default) or none");
+    app->add_option("--frames", cmd.bench_frames, "timed frames after the warm-up (default 20)")
+        ->check(CLI::Range(1, 100000));
+    app->add_option("--baseline", cmd.bench_baseline, "graphics (default), cpu or none")
+        ->check(CLI::IsMember({"graphics", "cpu", "none"}));
+    app->add_flag("--json", cmd.bench_json, "one JSON object");
+  }
+};
+
+void add_diff(CLI::App* diff, Command& cmd) {
   diff->add_option("a", cmd.diff_a, "the first image")->required();
   diff->add_option("b", cmd.diff_b, "the second image")->required();
   diff->add_option("--tolerance", cmd.diff_tolerance, "largest difference per value that passes (PNG: 8-bit steps)")
@@ -163,7 +198,28 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   diff->add_option("--max-fraction", cmd.diff_max_fraction, "fraction of values allowed over it (default 0)")
       ->check(CLI::Range(0.0, 1.0));
   diff->add_option("--heatmap", cmd.diff_heatmap, "write the differences as a PNG");
+}
 
+bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
+  CLI::App app{"vkscan: the classic rendering pipeline as Vulkan compute kernels"};
+  app.require_subcommand(1);
+  RenderOptions& o = cmd.view;
+  CLI::App* render = app.add_subcommand("render", "render a scene (.json) or a mesh (.obj) to a PNG");
+  CLI::App* rad = app.add_subcommand("radiosity", "solve a scene's radiosity and render it to a PNG");
+  CLI::App* bench = app.add_subcommand("bench", "time the compute path against Vulkan's graphics pipeline");
+  CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices and the one vkscan picks");
+  CLI::App* diff = app.add_subcommand("diff", "compare two images (.png or .pfm) for golden-image checks");
+  ViewFlags view, rview, bview;
+  RenderFlags render_flags;
+  RadiosityFlags rad_flags;
+  BenchFlags bench_flags;
+  view.add(render, o);
+  render_flags.add(render, o);
+  rview.add(rad, o);
+  rad_flags.add(rad, cmd);
+  bview.add(bench, o);
+  bench_flags.add(bench, cmd);
+  add_diff(diff, cmd);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -173,52 +229,20 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   if (diff->parsed()) {
     cmd.kind = Command::Kind::diff;
     if (!cmd.diff_heatmap.empty()) check_output("--heatmap", cmd.diff_heatmap, {".png"});
-    return true;
-  }
-  if (devices->parsed()) {
+  } else if (devices->parsed()) {
     cmd.kind = Command::Kind::devices;
-    return true;
-  }
-  if (bench->parsed()) {
+  } else if (bench->parsed()) {
     cmd.kind = Command::Kind::bench;
     bview.apply(o);
-    if (!bcull.empty()) o.cull = bcull == "none" ? Cull::none : Cull::back;
-    if (!bshading.empty())
-      o.shading = bshading == "flat" ? Shading::flat : bshading == "gouraud" ? Shading::gouraud : Shading::phong;
-    return true;
-  }
-  if (rad->parsed()) {
+    apply_choice(bench_flags.cull, kCullNames, o.cull);
+    apply_choice(bench_flags.shading, kShadingNames, o.shading);
+  } else if (rad->parsed()) {
     cmd.kind = Command::Kind::radiosity;
     rview.apply(o);
-    r.ambient = ambient == "on";
-    return true;
-  }
-  view.apply(o);
-  if (!cull.empty()) o.cull = cull == "none" ? Cull::none : Cull::back;
-  if (!shading.empty())
-    o.shading = shading == "flat" ? Shading::flat : shading == "gouraud" ? Shading::gouraud : Shading::phong;
-  if (exposure_opt->count()) {
-    if (!std::isfinite(exposure)) throw std::invalid_argument("--exposure must be a finite number");
-    o.exposure = exposure;
-  }
-  if (!tonemap.empty()) o.tonemap = tonemap == "reinhard" ? TONEMAP_REINHARD : TONEMAP_CLAMP;
-  if (!shadows.empty()) o.shadows = shadows == "on";
-  if (!texture_filter.empty()) o.max_anisotropy = texture_filter == "anisotropic" ? 8 : 1;
-  if (!wireframe.empty())
-    o.wireframe = wireframe == "lines"    ? Wireframe::lines
-                  : wireframe == "hidden" ? Wireframe::hidden
-                  : wireframe == "overlay" ? Wireframe::overlay : Wireframe::off;
-  std::optional<glm::vec3> lc;
-  to_glm<3>(line_color, "--line-color", lc);
-  if (lc && (!(lc->x >= 0 && lc->y >= 0 && lc->z >= 0) || !std::isfinite(lc->x + lc->y + lc->z)))
-    throw std::invalid_argument("--line-color: channels must be finite and not negative");
-  o.line_color = lc;
-  if (width_lines->count()) o.line_width = line_width;
-  for (const std::string& a : aovs) {
-    size_t eq = a.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == a.size())
-      throw std::invalid_argument("--aov " + a + ": expected NAME=FILE");
-    o.aovs.emplace_back(a.substr(0, eq), a.substr(eq + 1));
+    cmd.radiosity.ambient = *find_name(kSwitchNames, rad_flags.ambient);
+  } else {
+    view.apply(o);
+    render_flags.apply(o);
   }
   return true;
 }

@@ -11,39 +11,54 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/names.h"
 #include "scene/scene.h"
+#include "scene/scene_keys.h"
 
 namespace vks {
 
 using json = nlohmann::json;
 
 // A JSON object being read: which keys were read, so that the rest can be
-// reported as unknown, and where it is, for messages.
+// reported as unknown, and where it is, for messages. `section` names its
+// keys in scene_keys.h (null: keys are names, as the materials').
 struct Obj {
   const json& j;
   std::string path;
   const std::string& file;
+  const SceneSection* section;
   std::set<std::string> read;
 
-  Obj(const json& value, std::string where, const std::string& f) : j(value), path(std::move(where)), file(f) {
+  Obj(const json& value, std::string where, const std::string& f, const char* section_name)
+      : j(value), path(std::move(where)), file(f), section(section_name ? &scene_section(section_name) : nullptr) {
     if (!j.is_object()) fail(path, "expected an object");
   }
   [[noreturn]] void fail(const std::string& where, const std::string& why) const {
     throw std::runtime_error(file + ": " + (where.empty() ? "/" : where) + ": " + why);
   }
   bool has(const std::string& key) {
+    declared(key);
     read.insert(key);
     return j.contains(key);
   }
   const json& at(const std::string& key) {
+    declared(key);
     read.insert(key);
     if (!j.contains(key)) fail(path, "missing key '" + key + "'");
     return j.at(key);
   }
   std::string sub(const std::string& key) const { return path + "/" + key; }
+  // The reader reads only the keys its section declares (and documents).
+  void declared(const std::string& key) const {
+    if (!section) return;
+    for (std::string_view k : section->keys)
+      if (k == key) return;
+    throw std::logic_error("the scene reader reads '" + key + "' of " + std::string(section->name) +
+                           ", which scene_keys.cpp does not declare");
+  }
   void done() const {
     for (auto& [key, value] : j.items())
-      if (!read.count(key)) fail(sub(key), "unknown key");
+      if (!read.count(key)) fail(sub(key), "unknown key (docs/scene-format.md lists them)");
   }
 
   double number(const std::string& key) {
@@ -79,14 +94,13 @@ struct Obj {
     if (!at(key).is_string()) fail(sub(key), "expected a string");
     return at(key).get<std::string>();
   }
-  // One of `names`, as its index.
-  int choice(const std::string& key, std::initializer_list<const char*> names) {
-    std::string s = string(key), list;
-    int i = 0;
-    for (const char* n : names) {
-      if (s == n) return i;
-      list += std::string(i++ ? ", " : "") + n;
-    }
+  // One of the table's names, as its value.
+  template <class T, size_t N>
+  T choice(const std::string& key, const Named<T> (&table)[N]) {
+    const std::string s = string(key);
+    if (std::optional<T> v = find_name(table, s)) return *v;
+    std::string list;
+    for (const Named<T>& n : table) list += std::string(list.empty() ? "" : ", ") + n.name;
     fail(sub(key), "'" + s + "' is not one of " + list);
   }
   std::vector<double> numbers(const json& v, const std::string& where, size_t n) const {

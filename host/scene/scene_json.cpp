@@ -1,4 +1,4 @@
-// The JSON scene format (SCENE_FORMAT.md) read with nlohmann-json. Every
+// The JSON scene format (docs/scene-format.md) read with nlohmann-json. Every
 // value is checked where it is read, and every object's unread keys are
 // reported, each error naming the file and the JSON path of the value.
 #include <algorithm>
@@ -20,7 +20,7 @@ void read_camera(Obj o, CameraSpec& c) {
   if (o.has("target")) c.target = o.vec3("target");
   if (o.has("up")) c.up = o.direction("up");
   if (o.has("projection"))
-    c.projection = o.choice("projection", {"perspective", "parallel"}) ? Projection::parallel : Projection::perspective;
+    c.projection = o.choice("projection", kProjectionNames);
   if (o.has("fovy")) c.fovy = o.number("fovy", 45, 0, 180, true);
   if (c.fovy && *c.fovy >= 180.0f) o.fail(o.sub("fovy"), "must be less than 180");
   if (o.has("window")) {
@@ -34,7 +34,7 @@ void read_camera(Obj o, CameraSpec& c) {
 }
 
 void read_render(Obj o, Scene& s) {
-  if (o.has("shading")) s.shading = Shading(o.choice("shading", {"flat", "gouraud", "phong"}));
+  if (o.has("shading")) s.shading = o.choice("shading", kShadingNames);
   s.shadows.enabled = o.boolean("shadows", s.shadows.enabled);
   if (o.has("shadow_resolution")) {
     s.shadows.resolution = o.integer(o.at("shadow_resolution"), o.sub("shadow_resolution"), 16);
@@ -49,14 +49,14 @@ void read_render(Obj o, Scene& s) {
     s.shadows.pcf = o.integer(o.at("shadow_pcf"), o.sub("shadow_pcf"), 0);
     if (s.shadows.pcf > 8) o.fail(o.sub("shadow_pcf"), "at most 8");
   }
-  if (o.has("wireframe")) s.wireframe = Wireframe(o.choice("wireframe", {"off", "lines", "hidden", "overlay"}));
+  if (o.has("wireframe")) s.wireframe = o.choice("wireframe", kWireframeNames);
   s.line_color = o.color("line_color", s.line_color);
   if (o.has("line_width")) s.line_width = o.integer(o.at("line_width"), o.sub("line_width"), 1);
   if (s.line_width > 64) o.fail(o.sub("line_width"), "at most 64 pixels");
-  if (o.has("cull")) s.cull = o.choice("cull", {"back", "none"}) ? Cull::none : Cull::back;
+  if (o.has("cull")) s.cull = o.choice("cull", kCullNames);
   s.exposure = o.number("exposure", 0, -50, 50);
-  if (o.has("texture_filter")) s.max_anisotropy = o.choice("texture_filter", {"trilinear", "anisotropic"}) ? 8 : 1;
-  if (o.has("tonemap")) s.tonemap = o.choice("tonemap", {"clamp", "reinhard"}) ? TONEMAP_REINHARD : TONEMAP_CLAMP;
+  if (o.has("texture_filter")) s.max_anisotropy = o.choice("texture_filter", kTextureFilterNames);
+  if (o.has("tonemap")) s.tonemap = o.choice("tonemap", kTonemapNames);
   o.done();
 }
 
@@ -70,9 +70,9 @@ uint32_t read_map(Obj& o, const std::string& key, TextureKind kind, Scene& s, co
   if (v.is_string()) {
     file = v.get<std::string>();
   } else {
-    Obj m(v, o.sub(key), o.file);
+    Obj m(v, o.sub(key), o.file, "map");
     file = m.string("map");
-    if (m.has("address")) address = m.choice("address", {"repeat", "clamp"}) ? TEX_ADDRESS_CLAMP : TEX_ADDRESS_REPEAT;
+    if (m.has("address")) address = m.choice("address", kAddressNames);
     if (scale) *scale = m.number("scale", *scale, -1e6, 1e6);
     m.done();
   }
@@ -88,7 +88,7 @@ uint32_t read_map(Obj& o, const std::string& key, TextureKind kind, Scene& s, co
 // {"type": "wood" | "marble" | "checker", "scale", "color", "turbulence"}: Od
 // is the first color, `color` the second (rings, veins, the other squares).
 void read_procedural(Obj o, Material& m) {
-  m.procedural = PROC_CHECKER + uint(o.choice("type", {"checker", "wood", "marble"}));
+  m.procedural = o.choice("type", kProceduralNames);
   m.proc_scale = o.number("scale", 1, 0, 1e6, true);
   const glm::vec3 od(m.odr, m.odg, m.odb);
   const glm::vec3 second = m.procedural == PROC_WOOD ? od * 0.45f : m.procedural == PROC_MARBLE ? glm::vec3(0.15f, 0.15f, 0.2f)
@@ -118,7 +118,7 @@ MaterialDef read_material(Obj o, const std::string& name, Scene& scene, const st
   if (o.has("texture") && o.has("procedural")) o.fail(o.sub("procedural"), "texture and procedural both replace Od: give one");
   if (o.has("texture")) m.texture = read_map(o, "texture", TextureKind::color, scene, folder, nullptr);
   if (o.has("bump")) m.bump = read_map(o, "bump", TextureKind::height, scene, folder, &m.bump_scale);
-  if (o.has("procedural")) read_procedural(Obj(o.at("procedural"), o.sub("procedural"), o.file), m);
+  if (o.has("procedural")) read_procedural(Obj(o.at("procedural"), o.sub("procedural"), o.file, "procedural"), m);
   if (o.has("uv_scale")) {
     glm::vec2 t = o.at("uv_scale").is_number() ? glm::vec2(float(o.number("uv_scale"))) : o.vec2("uv_scale");
     if (!(t.x > 0 && t.y > 0)) o.fail(o.sub("uv_scale"), "must be positive");
@@ -129,7 +129,7 @@ MaterialDef read_material(Obj o, const std::string& name, Scene& scene, const st
 }
 
 Light read_light(Obj o) {
-  const int type = o.choice("type", {"ambient", "directional", "point", "spot"});
+  const uint type = o.choice("type", kLightNames);
   Light l{};
   l.type = uint(type);
   glm::vec3 i = o.color("intensity", glm::vec3(1.0f));
@@ -144,7 +144,7 @@ Light read_light(Obj o) {
     l.px = p.x, l.py = p.y, l.pz = p.z;
     if (o.has("attenuation")) {
       glm::vec2 a = o.vec2("attenuation");
-      if (a.x < 1.0f || a.y < 0.0f) o.fail(o.sub("attenuation"), "needs C1 >= 1 and C2 >= 0 (seed 18.1.1)");
+      if (a.x < 1.0f || a.y < 0.0f) o.fail(o.sub("attenuation"), "needs C1 >= 1 and C2 >= 0 (textbook 18.1.1)");
       l.c1 = a.x, l.c2 = a.y;
     }
   }
@@ -168,7 +168,7 @@ void read_radiosity(Obj o, RadiositySettings& r) {
     r.hemicube_points = o.integer(o.at("hemicube_points"), o.sub("hemicube_points"), 1);
     if (r.hemicube_points > 16) o.fail(o.sub("hemicube_points"), "at most 16 (16 x 16 hemicubes per patch)");
   }
-  if (o.has("solver")) r.solver = o.choice("solver", {"shooting", "gauss-seidel"}) ? "gauss-seidel" : "shooting";
+  if (o.has("solver")) r.solver = o.choice("solver", kSolverNames);
   r.tolerance = o.number("tolerance", r.tolerance, 0, 1, true);
   o.done();
 }
@@ -200,35 +200,35 @@ Scene load_scene_json(const std::string& path) {
   Scene s;
   s.path = path;
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  Obj root(doc, "", path);
-  if (root.has("camera")) read_camera(Obj(root.at("camera"), "/camera", path), s.camera);
+  Obj root(doc, "", path, "scene");
+  if (root.has("camera")) read_camera(Obj(root.at("camera"), "/camera", path, "camera"), s.camera);
   if (root.has("image")) {
-    Obj im(root.at("image"), "/image", path);
+    Obj im(root.at("image"), "/image", path, "image");
     if (im.has("width")) s.width = im.integer(im.at("width"), "/image/width", 1);
     if (im.has("height")) s.height = im.integer(im.at("height"), "/image/height", 1);
     s.background = im.color("background", s.background);
     im.done();
   }
-  if (root.has("render")) read_render(Obj(root.at("render"), "/render", path), s);
+  if (root.has("render")) read_render(Obj(root.at("render"), "/render", path, "render"), s);
   if (root.has("materials")) {
-    Obj mats(root.at("materials"), "/materials", path);
+    Obj mats(root.at("materials"), "/materials", path, nullptr);
     for (auto& [name, value] : mats.j.items()) {
       mats.read.insert(name);
       if (name == "default") mats.fail(mats.sub(name), "'default' is the built-in material's name");
-      s.materials.push_back(read_material(Obj(value, mats.sub(name), path), name, s, folder));
+      s.materials.push_back(read_material(Obj(value, mats.sub(name), path, "material"), name, s, folder));
     }
   }
   if (root.has("lights")) {
     const json& lights = root.at("lights");
     if (!lights.is_array()) root.fail("/lights", "expected a list of lights");
     for (size_t i = 0; i < lights.size(); ++i)
-      s.lights.push_back(read_light(Obj(lights[i], "/lights/" + std::to_string(i), path)));
+      s.lights.push_back(read_light(Obj(lights[i], "/lights/" + std::to_string(i), path, "light")));
   }
   const json& objects = root.at("objects");
   if (!objects.is_array() || objects.empty()) root.fail("/objects", "expected a list of objects");
   for (size_t i = 0; i < objects.size(); ++i)
-    s.meshes.push_back(read_object(Obj(objects[i], "/objects/" + std::to_string(i), path), s, folder));
-  if (root.has("radiosity")) read_radiosity(Obj(root.at("radiosity"), "/radiosity", path), s.radiosity);
+    s.meshes.push_back(read_object(Obj(objects[i], "/objects/" + std::to_string(i), path, "object"), s, folder));
+  if (root.has("radiosity")) read_radiosity(Obj(root.at("radiosity"), "/radiosity", path, "radiosity"), s.radiosity);
   root.done();
   return s;
 }

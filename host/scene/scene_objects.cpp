@@ -1,4 +1,4 @@
-// The scene format's objects (SCENE_FORMAT.md): meshes, prototypes, polygons
+// The scene format's objects (docs/scene-format.md): meshes, prototypes, polygons
 // and saved radiosity solutions, with materials, deformations and transforms.
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -14,7 +14,7 @@ glm::mat4 read_transform(Obj& parent) {
   const std::string where = parent.sub("transform");
   if (!steps.is_array()) parent.fail(where, "expected a list of steps");
   for (size_t i = 0; i < steps.size(); ++i) {
-    Obj s(steps[i], where + "/" + std::to_string(i), parent.file);
+    Obj s(steps[i], where + "/" + std::to_string(i), parent.file, "transform");
     glm::mat4 step(1.0f);
     if (s.j.size() != 1) s.fail(s.path, "a step has exactly one of scale, rotate, translate, matrix");
     if (s.has("scale")) {
@@ -22,7 +22,7 @@ glm::mat4 read_transform(Obj& parent) {
       if (k.x == 0 || k.y == 0 || k.z == 0) s.fail(s.sub("scale"), "a scale of 0 flattens the object");
       step = glm::scale(glm::mat4(1.0f), k);
     } else if (s.has("rotate")) {
-      Obj r(s.at("rotate"), s.sub("rotate"), s.file);
+      Obj r(s.at("rotate"), s.sub("rotate"), s.file, "rotate");
       glm::vec3 axis = r.direction("axis");
       step = glm::rotate(glm::mat4(1.0f), glm::radians(float(r.number("degrees"))), axis);
       r.done();
@@ -46,7 +46,7 @@ std::vector<Deformation> read_deform(Obj& parent) {
   const std::string where = parent.sub("deform");
   if (!steps.is_array()) parent.fail(where, "expected a list of deformations");
   for (size_t i = 0; i < steps.size(); ++i) {
-    Obj s(steps[i], where + "/" + std::to_string(i), parent.file);
+    Obj s(steps[i], where + "/" + std::to_string(i), parent.file, "deform");
     if (s.j.size() != 1) s.fail(s.path, "a deformation has exactly one of twist, taper, bend");
     for (auto [name, kind] : {std::pair{"twist", DeformKind::twist}, std::pair{"taper", DeformKind::taper},
                               std::pair{"bend", DeformKind::bend}})
@@ -58,7 +58,7 @@ std::vector<Deformation> read_deform(Obj& parent) {
 
 Mesh read_prototype(Obj& o) {
   Prototype p;
-  p.kind = PrototypeKind(o.choice("prototype", {"cube", "sphere", "cylinder", "cone", "torus", "plane"}));
+  p.kind = o.choice("prototype", kPrototypeNames);
   p.radius = o.number("radius", p.radius, 0, 1e30, true);
   p.height = o.number("height", p.height, 0, 1e30, true);
   if (o.has("radii")) {
@@ -111,7 +111,7 @@ Mesh read_polygons(Obj& o) {
 // A solved radiosity mesh (`vkscan radiosity --save`): flat arrays of
 // positions, vertex colors (displayed unlit, interpolated) and triangles.
 Mesh read_radiosity_mesh(Obj& parent) {
-  Obj o(parent.at("radiosity_mesh"), parent.sub("radiosity_mesh"), parent.file);
+  Obj o(parent.at("radiosity_mesh"), parent.sub("radiosity_mesh"), parent.file, "radiosity_mesh");
   auto floats = [&](const char* key) {
     const json& a = o.at(key);
     if (!a.is_array() || a.size() % 3) o.fail(o.sub(key), "expected a list of numbers, three per vertex");
@@ -181,7 +181,7 @@ Mesh read_object(Obj o, Scene& s, const std::filesystem::path& folder) {
   if (material) m.material = *material, m.tri_materials.clear();  // overrides the MTL's
   if (o.has("deform")) deform(m, read_deform(o));
   if (o.has("transform")) m.model = read_transform(o);
-  if (o.has("shading")) m.shading = Shading(o.choice("shading", {"flat", "gouraud", "phong"}));
+  if (o.has("shading")) m.shading = o.choice("shading", kShadingNames);
   m.cull = o.boolean("cull", true) && s.materials[m.material].m.two_sided == 0;
   if (o.has("name")) m.name = o.string("name");
   o.done();
