@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU check, for a machine with a real Vulkan GPU (minutes): builds with
 # the system's Vulkan driver for the tests, runs the GPU tests on it, then
-# `vkscan devices` and the README's benchmark table (bench/run.sh) on the GPU
+# `vkscan devices` and docs/performance.md's benchmark table (bench/run.sh) on the GPU
 # next to the graphics pipeline. Usage: bench/gpu.sh [FRAMES]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs `vkscan bench` on every scene under scenes/bench/ and prints the
-# Markdown tables the README's Performance section quotes, with the machine,
+# Markdown tables docs/performance.md quotes, with the machine,
 # the driver and the date: one row per scene (the graphics baseline side by
 # side where it can draw the scene), then the scaling figures. Usage:
 # bench/run.sh [BUILD_DIR] [FRAMES]

@@ -1,5 +1,5 @@
 #version 460
-// Before shading (seed 18.2): one invocation per CLASSIFY_RUNS runs of
+// Before shading (textbook 18.2): one invocation per CLASSIFY_RUNS runs of
 // RUN_PIXELS pixels of the band. It counts the covered pixels, writes the color
 // and AOVs of the pixels with nothing to shade (the background; the image is
 // filled with its color before), and appends each run to the list the shading

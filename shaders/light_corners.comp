@@ -1,6 +1,6 @@
 #version 460
 // Flat and Gouraud shading light the three vertices of each triangle in WC
-// with the Phong reflection model (seed 18.2); one invocation per triangle.
+// with the Phong reflection model (textbook 18.2); one invocation per triangle.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/shade.h"
 

@@ -1,5 +1,5 @@
 #version 460
-// Scanline rasterization (seed ch. 18) into the 64-bit z-buffer (seed 17.2):
+// Scanline rasterization (textbook ch. 18) into the 64-bit z-buffer (textbook 17.2):
 // one invocation per job (a band of rows of one triangle), spans from the
 // exact edge bounds, fragments merged by atomicMax of depth|inverted id.
 #extension GL_GOOGLE_include_directive : require

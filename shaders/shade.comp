@@ -1,8 +1,8 @@
 #version 460
-// Shading from the visibility buffer (seed 18.2): each pixel looks up the
+// Shading from the visibility buffer (textbook 18.2): each pixel looks up the
 // triangle that won its z-buffer entry, recomputes that triangle's
 // perspective-correct barycentrics, applies its texture, procedural and bump
-// maps (seed 18.4), shades it flat, Gouraud or Phong, and writes the 8-bit
+// maps (textbook 18.4), shades it flat, Gouraud or Phong, and writes the 8-bit
 // sRGB pixel (after exposure and tone map) and, if asked, the linear color
 // and the normal and albedo AOVs.
 #extension GL_GOOGLE_include_directive : require

@@ -12,7 +12,7 @@
 // loaded a subgroup's worth at a time and handed round); where none, only
 // the linear color and the AOVs are written (the host fills the z-buffer and
 // the image). The z-buffer is written only where the caller reads it back
-// (SHADE_WRITE_ZBUF): the bunny's frame 7.6 -> 6.6 ms without it.
+// (SHADE_WRITE_ZBUF): 8 bytes a pixel stored lane by lane on lavapipe.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/tiles.h"
 #extension GL_KHR_shader_subgroup_arithmetic : require
@@ -68,7 +68,6 @@ uint shade_tile_column(uint tile) {
     // The tile's w lanes of this subgroup load w listed triangles at once,
     // one each, and hand them round by subgroupShuffle: lavapipe gathers a
     // texel fetch lane by lane even where every lane asks for the same one.
-    // Bunny: this group's pass 6.9 -> 5.9 ms, 1M triangles 13.6 -> 10.5.
     const uint w = min(TILE_WIDTH, gl_SubgroupSize), base = gl_SubgroupInvocationID & ~(w - 1u);
     uint listed = entry.w - entry.z;
     for (uint k0 = 0u; k0 < listed; k0 += w) {

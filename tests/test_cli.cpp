@@ -114,7 +114,7 @@ TEST_F(Cli, BadFlagsNameTheFlag) {
 
 TEST_F(Cli, SceneAovsHoldTheLinearColorNormalAndAlbedo) {
   // A plane facing +z under one directional light, seen head-on by a parallel
-  // camera: C = ka Ia Od + kd I Od cos + ks I Os cos(R, A)^Oe (seed 18.1).
+  // camera: C = ka Ia Od + kd I Od cos + ks I Os cos(R, A)^Oe (textbook 18.1).
   std::string scene = write("plane.json", R"({
     "camera": { "eye": [0, 0, 5], "target": [0, 0, 0], "projection": "parallel", "window": [2, 2] },
     "image": { "width": 16, "height": 16 },
@@ -211,7 +211,7 @@ TEST_F(Cli, BenchPrintsTheContractedJson) {
                           "\"compute_ms\":{\"median\"", "\"baseline\":\"graphics\"", "\"baseline_ms\":{\"median\"",
                           "\"ratio\"", "\"device\"", "\"gpu_stage_ms\"", "\"host_stage_ms\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << " in " << r.output;
-  // Device memory: the 4-byte image at least, at most issue 7's 16 bytes per
+  // Device memory: the 4-byte image at least, at most the 16 bytes per
   // pixel (the tile path keeps no z-buffer for bench: 4; the raster path 12.5).
   size_t bytes = r.output.find("\"bytes_per_pixel\":");
   ASSERT_NE(bytes, std::string::npos);

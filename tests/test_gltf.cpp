@@ -168,7 +168,7 @@ TEST_F(Gltf, PunctualLightsMaterialsAndMirroredNodes) {
     "accessors": [
       { "bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, 0, -1], "max": [1, 0, 1] },
       { "bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR" } ] })");
-  // The README's mappings: ks = 0.04 (1 - roughness), kd = ka = 1 - ks, Oe = 2 / alpha^2 - 2 with
+  // docs/rendering.md's mappings: ks = 0.04 (1 - roughness), kd = ka = 1 - ks, Oe = 2 / alpha^2 - 2 with
   // alpha = roughness^2; I = color x intensity, attenuation [1, 1]; spread = the outer cone,
   // concentration halving the intensity halfway between the cones.
   const double mid = 0.5 * (0.2 + 0.5), le = std::log(0.5) / std::log(std::cos(mid));

@@ -1,5 +1,5 @@
-// The seed's light sources and Phong reflection model against closed forms
-// computed here from the formulas of seed 18.1 (not from the shared header),
+// The textbook's light sources and Phong reflection model against closed forms
+// computed here from the formulas of textbook 18.1 (not from the shared header),
 // on the CPU reference and, where a device exists, the kernels.
 #include <gtest/gtest.h>
 
@@ -187,7 +187,7 @@ TEST(Lighting, FlatIsTheMeanOfTheVertexColorsGouraudInterpolates) {
   const Material m = material(0.1f, 0.6f, 0.3f, {0.9f, 0.5f, 0.3f}, {1, 1, 1}, 10);
   const Light l = point({1.5f, 1.5f, 1.5f}, {0.5f, 0.4f, 2}, 1, 0.2f);
   glm::vec3 vc[3];
-  for (int i = 0; i < 3; ++i) {  // the seed's model at each vertex, A = +z for the parallel camera
+  for (int i = 0; i < 3; ++i) {  // the textbook's model at each vertex, A = +z for the parallel camera
     glm::vec3 to_l = glm::vec3(0.5f, 0.4f, 2) - t.positions[i];
     float r = glm::length(to_l);
     to_l /= r;

@@ -1,6 +1,6 @@
 // Wireframe and hidden-line display: the line rule on its own (every step one
 // pixel, the pixel holding the exact point, half-open ends), edges drawn once
-// without fan diagonals, the seed's visibility rule, hidden-line removal on a
+// without fan diagonals, the textbook's visibility rule, hidden-line removal on a
 // cube and a sphere, and the GPU drawing exactly the reference's pixels.
 #include <gtest/gtest.h>
 

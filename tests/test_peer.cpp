@@ -80,7 +80,7 @@ TEST_F(Peer, StanfordBunnyFullHd) {
   std::vector<MaterialDef> materials;
   Mesh bunny = load_obj(VKSCAN_BUNNY, materials, 0);
   // The peer culls by winding; vkscan culls a face only if all its vertex
-  // normals face away (seed 17.1). Compare like with like: face normals.
+  // normals face away (textbook 17.1). Compare like with like: face normals.
   bunny.normals.clear();
   Bounds b;
   for (auto& p : bunny.positions) b.add(p);

@@ -1,4 +1,4 @@
-// Radiosity against the closed forms of ORACLES.md: delta form factors that
+// Radiosity against closed forms and published values (docs/testing.md lists the sources): delta form factors that
 // sum to 1, the hemicube against Lambert's contour formula, area form factors
 // (Howell C-11, C-14), the white furnace, shooting against Gauss-Seidel on the
 // Cornell box, the progressive-refinement invariant and the energy balance.
@@ -118,7 +118,7 @@ TEST(Hemicube, AgainstLambertsFormula) {
   ASSERT_GT(counted, 25);
   EXPECT_LE(std::sqrt(sq / counted), 0.003) << "RMS relative error over " << counted << " targets";
   EXPECT_LE(worst, 0.015);
-  // ORACLES.md's table: a square centred above at distance = side, and = side / 2.
+  // Lambert's contour formula: a square centred above at distance = side, and = side / 2.
   for (auto [half, want] : {std::pair{0.5, 0.239456}, std::pair{1.0, 0.554126}}) {
     HemicubeScene h = targets({{{-half, -half, 1}, {half, -half, 1}, {half, half, 1}, {-half, half, 1}}});
     EXPECT_NEAR(row_value(hemicube_row(h, w, p, n, nullptr), 0), want, want * 0.003);
@@ -231,7 +231,7 @@ double furnace_shooting_error(const PatchScene& p, const std::vector<double>& F)
 }
 
 TEST_F(Radiosity, WhiteFurnace) {
-  // ORACLES.md: every B = E / (1 - rho) = 10 for any meshing. Gauss-Seidel
+  // The white furnace: every B = E / (1 - rho) = 10 for any meshing. Gauss-Seidel
   // gathers with the rows, which sum to exactly 1 in a closed box; shooting
   // distributes with F_ij A_i / A_j, so it rests on reciprocity, which one
   // hemicube at a patch's centroid keeps only to a few percent near the box's
@@ -259,7 +259,7 @@ TEST_F(Radiosity, WhiteFurnace) {
 }
 
 TEST_F(Radiosity, OneCentroidHemicubeBreaksReciprocityNearEdges) {
-  // The seed's single hemicube per patch, for the record and as the reason for
+  // The textbook's single hemicube per patch, for the record and as the reason for
   // --hemicube-points: shooting in the same furnace (384 patches, N = 128) is
   // off by several percent, 3 x 3 Gauss points bring it under 0.2%.
   const PatchScene p = make_patches(closed_box(0.9, 1.0), 1.0 / (8 * 8) * 1.0001);
@@ -276,7 +276,7 @@ TEST_F(Radiosity, OneCentroidHemicubeBreaksReciprocityNearEdges) {
 }
 
 TEST_F(Radiosity, ClosedCubeOnePatchPerFace) {
-  // ORACLES.md: top face E = 1, rho = 0.5 everywhere.
+  // The closed cube (one patch a face, exact factors from Howell's catalogue): top face E = 1, rho = 0.5 everywhere.
   Scene s = closed_box(0.5, 0.0);
   MaterialDef top = s.materials[1];
   top.emission = glm::vec3(1.0f);
@@ -324,7 +324,7 @@ TEST_F(Radiosity, CornellShootingAgreesWithGaussSeidelAndKeepsItsInvariants) {
     EXPECT_LE(st.unshot, last_unshot * (1 + 1e-12)) << "unshot power never grows";
     last_unshot = st.unshot;
     // B_i - dB_i is all that patch i has shot so far; the invariant of
-    // ORACLES.md with F_ji = F_ij A_i / A_j (reciprocity, as shooting uses it).
+    // The progressive-refinement invariant with F_ji = F_ij A_i / A_j (reciprocity, as shooting uses it).
     if (st.shots % 25 == 0) {
       for (size_t j = 0; j < n; ++j) {
         glm::dvec3 want = p.patches[j].emission;

@@ -1,4 +1,4 @@
-// The scene format (SCENE_FORMAT.md): what a file says arrives in the scene;
+// The scene format (docs/scene-format.md): what a file says arrives in the scene;
 // OBJ/MTL materials and normals; the vertex-normal back-face rule; and every
 // kind of bad scene file gets its JSON path in one message.
 #include <gtest/gtest.h>
@@ -136,9 +136,9 @@ TEST_F(SceneFile, ObjMaterialsAndNormals) {
   EXPECT_LT(glm::length(smooth.normals[0] - glm::normalize(glm::vec3(-1))), 1e-6) << "corner normal";
 }
 
-TEST(BackFaces, VertexNormalsDecideAsTheSeedSays) {
+TEST(BackFaces, VertexNormalsDecideAsTheTextbookSays) {
   // A triangle whose plane faces away from the eye: culled by its plane, but
-  // kept when one of its vertex normals faces the eye (seed 17.1).
+  // kept when one of its vertex normals faces the eye (textbook 17.1).
   Mesh t;
   t.positions = {{-1, -1, 0}, {0, 1, 0}, {1, -1, 0}};  // clockwise from +z: a back face
   t.triangles = {{0, 1, 2}};

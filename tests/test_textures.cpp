@@ -1,4 +1,4 @@
-// Texture mapping against closed forms (seed 18.4): mip levels are exact box
+// Texture mapping against closed forms (textbook 18.4): mip levels are exact box
 // filters, a texture at 1:1 comes back texel for texel, a minified checker
 // averages to its mean instead of aliasing, procedural textures follow their
 // formulas, a height ramp tilts the normal by the analytic angle, and the GPU

@@ -1,5 +1,5 @@
 // The host half of the viewing pipeline against closed forms: the depth
-// formula, the seed's back-face test against screen-space winding, box
+// formula, the textbook's back-face test against screen-space winding, box
 // culling, homogeneous clipping and the default camera.
 #include <gtest/gtest.h>
 
@@ -141,7 +141,7 @@ TEST(Viewing, NearIsOneFarIsZero) {
 }
 
 TEST(Viewing, BackfaceTestAgreesWithScreenWinding) {
-  // The seed's NPC z-component test must call a face front exactly when its
+  // The textbook's NPC z-component test must call a face front exactly when its
   // projection is counter-clockwise on screen (y up), for both projections.
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.5, 1.5);

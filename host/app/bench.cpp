@@ -1,4 +1,4 @@
-// `vkscan bench` (DESIGN.md): after a warm-up, K frames of the compute path
+// `vkscan bench` (docs/performance.md): after a warm-up, K frames of the compute path
 // (clear, raster, shade; buffers uploaded once, no readback inside the
 // timed frame), then the same frames through the baseline in the same process
 // on the same device; medians and extremes, the ratio, per-stage GPU times

@@ -1,4 +1,4 @@
-// The command line (DESIGN.md's contract), parsed by CLI11.
+// The command line (docs/rendering.md lists every flag), parsed by CLI11.
 #pragma once
 #include "app/radiosity_run.h"
 #include "app/render.h"

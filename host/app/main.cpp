@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
   // A frame allocates and frees the same large host buffers again and again
   // (bench, --watch): keep freed memory for the next frame instead of handing
   // it back to the kernel, whose page faults on fresh memory otherwise cost
-  // more than the host stages' arithmetic (1M triangles: 180 -> 52 ms a frame).
+  // more than the host stages' arithmetic (a million triangles' frame 3.5x slower).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   try {

@@ -1,4 +1,4 @@
-// `vkscan radiosity` (DESIGN.md's command line).
+// `vkscan radiosity` (docs/rendering.md).
 #pragma once
 #include <string>
 

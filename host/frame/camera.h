@@ -1,6 +1,6 @@
-// The camera and the viewing pipeline's matrices (seed ch. 19): WC -> VC by
+// The camera and the viewing pipeline's matrices (textbook ch. 19): WC -> VC by
 // glm::lookAt, VC -> clip space by a reversed-depth projection (near plane
-// maps to depth 1, far plane to 0, as the seed's z-buffer wants).
+// maps to depth 1, far plane to 0, as the textbook's z-buffer wants).
 #pragma once
 #include <string>
 

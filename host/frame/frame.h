@@ -1,6 +1,6 @@
-// A frame: what the host's half of the viewing pipeline (seed ch. 19) hands to
+// A frame: what the host's half of the viewing pipeline (textbook ch. 19) hands to
 // either backend. MC -> WC -> clip space, per-object box culling, back-face
-// culling by the seed's NPC test, homogeneous clipping, snapping and setup.
+// culling by the textbook's NPC test, homogeneous clipping, snapping and setup.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -24,7 +24,7 @@ namespace vks {
 
 enum class Cull { back, none };
 
-// Seed 17.3: off (solid only), lines (all edges by the back-face rule, no
+// Textbook 17.3: off (solid only), lines (all edges by the back-face rule, no
 // depth test), hidden (hidden-line removal against the solid faces, which are
 // not shown), overlay (the visible edges over the shaded picture).
 enum class Wireframe { off, lines, hidden, overlay };
@@ -56,7 +56,7 @@ struct FrameSettings {
   int max_anisotropy = 1;            // 1: trilinear filtering; more: anisotropic probes
 
   static Material default_material() {
-    // SCENE_FORMAT.md's defaults: ka 0.1, kd 0.7, ks 0.2, Od 0.8, Os 1, Oe 20.
+    // docs/scene-format.md's defaults: ka 0.1, kd 0.7, ks 0.2, Od 0.8, Os 1, Oe 20.
     Material m{0.1f, 0.7f, 0.2f, 0.8f, 0.8f, 0.8f, 1.0f, 1.0f, 1.0f, 20.0f};
     m.bump_scale = m.proc_scale = m.uv_scale_s = m.uv_scale_t = 1.0f;
     return m;
@@ -71,7 +71,7 @@ struct StageTime {
 struct FrameStats {
   uint64_t triangles_in = 0;
   uint64_t culled_box = 0;        // in objects whose box lies outside the view volume
-  uint64_t culled_backface = 0;   // the seed's NPC z-component test
+  uint64_t culled_backface = 0;   // the textbook's NPC z-component test
   uint64_t culled_outside = 0;    // triangles outside the view volume in partly visible objects
   uint64_t clipped = 0;           // triangles that crossed a clip plane
   uint64_t pieces = 0;            // triangles the clipped ones became
@@ -119,11 +119,11 @@ struct Frame {
   std::vector<uint> tri_faces;
   glm::vec3 line_color{1.0f};
   int line_width = 1;
-  // Shadow maps (seed 18.3): one raster-only frame each, their texels one
+  // Shadow maps (textbook 18.3): one raster-only frame each, their texels one
   // buffer of z-buffer keys in map order.
   std::vector<ShadowMap> shadow_maps;
   std::vector<Frame> shadow_frames;
-  // Textures (seed 18.4): their records and the texel buffer they index.
+  // Textures (textbook 18.4): their records and the texel buffer they index.
   std::vector<TextureInfo> textures;
   std::shared_ptr<const std::vector<uint32_t>> texels;
   FrameStats stats;
@@ -180,7 +180,7 @@ inline uint32_t tiles_with_triangles(const Frame& f) { return uint32_t(f.tiles.s
 // the passes of a group over the run list (shade.h).
 std::vector<uint32_t> shade_constants(const Frame& frame, const LightGroups& lights, uint outputs, uint passes);
 
-// The seed's back-face test (17.1): the plane (n, -n.a) dotted with the eye,
+// The textbook's back-face test (17.1): the plane (n, -n.a) dotted with the eye,
 // which in NPC is (0, 0, 1, 0); pulled back to WC that is the column
 // inverse(P V) * (0, 0, 1, 0). e >= 0 is a front face.
 double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc);

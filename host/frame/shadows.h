@@ -1,4 +1,4 @@
-// Pass 1 of shadow mapping (seed 18.3): the maps of every shadow-casting light
+// Pass 1 of shadow mapping (textbook 18.3): the maps of every shadow-casting light
 // as raster-only frames of the same meshes, seen from the light.
 #pragma once
 #include <vector>

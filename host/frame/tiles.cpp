@@ -39,9 +39,9 @@ struct Block {
 // a triangle often covers no pixel centre at all (the 1M-triangle scene's
 // mostly do not), and listing it would cost every pixel of a tile a test.
 // Boxes of at most kBoxListed pixels are listed in every tile they touch: a
-// few more tiles list them than they cover (bunny: 64,529 entries instead
-// of 52,212, the tile pass unchanged), and it takes the host a third of the
-// time of their spans (tile_frame 1.2 against 3.6 ms). Larger ones by their
+// few more tiles list them than they cover (the bunny's lists grow by a
+// quarter, the tile pass does not slow), and it takes the host a third of
+// the time of their spans. Larger ones by their
 // spans (exact; the tiles between a row's ends conservative).
 constexpr int kExactBox = 8, kBoxListed = 64;
 
@@ -150,7 +150,7 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
   }, 1);
   // The rows of tiles in bands, one per thread: each band's counts, the
   // bands' first entries and places in the groups (serial, a few sums), then
-  // each band's tiles placed (one pass after another, 5% of the host frame).
+  // each band's tiles placed (placing them serially was a host stage of its own).
   const uint32_t tiles_y = tiles / tiles_x;
   const uint32_t bands = uint32_t(std::min<size_t>(WorkerPool::get().workers() + 1, tiles_y));
   std::vector<Band> band(bands);

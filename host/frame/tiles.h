@@ -9,7 +9,7 @@ namespace vks {
 // list more than this many on average: each listed triangle is tested at
 // every pixel of its tile, where the raster pass visits its own pixels only.
 // On lavapipe the tile path was the faster at every density measured (stacks
-// of spheres listing 128, 275 and 429 on average; README, How a frame is made).
+// of spheres listing 128, 275 and 429 on average; docs/performance.md).
 constexpr uint32_t kTileMeanListMax = 256;
 
 // Fills f.tiles, f.tiles_in_group and f.tile_tris: the tiles some triangle

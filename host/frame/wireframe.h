@@ -1,6 +1,6 @@
-// Wireframe display (seed 17.1, 17.3): the polygon edges of each mesh, each
+// Wireframe display (textbook 17.1, 17.3): the polygon edges of each mesh, each
 // drawn once even where two faces share it, without the diagonals that
-// fanning adds; the seed's visibility rule under back-face removal; clipping
+// fanning adds; the textbook's visibility rule under back-face removal; clipping
 // and setup of the lines.
 #pragma once
 #include <span>
@@ -14,7 +14,7 @@ namespace vks {
 
 // Appends the mesh's edges to the frame as clipped, snapped line segments and
 // jobs. `world`, `normals` (may be empty) and `clip` are the mesh's vertices;
-// `first_face` is the global id of its face 0; `cull` applies the seed's rule:
+// `first_face` is the global id of its face 0; `cull` applies the textbook's rule:
 // an edge is drawn if one of its vertices is visible (with vertex normals), or
 // one of its faces is a front face (without).
 void add_edges(const Mesh& mesh, const std::vector<glm::dvec3>& world,

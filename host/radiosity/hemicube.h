@@ -1,4 +1,4 @@
-// The hemicube (seed 20.4; Cohen and Greenberg 1985): the point form factors
+// The hemicube (textbook 20.4; Cohen and Greenberg 1985): the point form factors
 // from a point with a normal to every patch of a scene, by rendering the five
 // faces of a unit hemicube with the ordinary rasterizer into an item buffer.
 #pragma once

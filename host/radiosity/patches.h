@@ -1,4 +1,4 @@
-// Radiosity meshing (seed 20.3): every surface split into patches no larger
+// Radiosity meshing (textbook 20.3): every surface split into patches no larger
 // than max_patch_area, quads into grids and other faces by midpoint
 // subdivision, with vertices shared (welded by position and plane) so that
 // vertex radiosities can be interpolated for display.

@@ -53,7 +53,7 @@ Rule gauss_legendre(int k) {
 // F_ij = (1/A_i) integral over A_i of F(x -> A_j): a k x k Gauss-Legendre
 // product rule on the quad (a, b, c), (a, c, d) through its bilinear map, or
 // on each triangle through the collapsed square (u, v (1 - u)); k = 1 is the
-// seed's one hemicube at the centroid. Gauss points, not cell centres: in the
+// textbook's one hemicube at the centroid. Gauss points, not cell centres: in the
 // white furnace (test_radiosity) k = 3 puts shooting within 0.06% of E/(1 - rho)
 // where k = 4 cell centres leave 0.3%.
 std::vector<SamplePoint> patch_points(const PatchScene& p, uint32_t patch, uint32_t first_tri, const Rule& rule) {

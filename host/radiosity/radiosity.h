@@ -1,6 +1,6 @@
-// Radiosity (seed 20): B_i = E_i + rho_i sum_j F_ij B_j over the patches, with
+// Radiosity (textbook 20): B_i = E_i + rho_i sum_j F_ij B_j over the patches, with
 // form factors from hemicubes, solved by progressive refinement (shooting, as
-// the seed's pseudocode) or by Gauss-Seidel on the full system.
+// the textbook's pseudocode) or by Gauss-Seidel on the full system.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -41,7 +41,7 @@ struct ShootingOptions {
 using FormFactorRow = std::function<std::vector<double>(uint32_t i)>;
 
 // Rows by hemicubes rendered by `gpu` or the CPU reference: one at the patch's
-// centroid (points = 1, the seed's), or averaged over points x points spread
+// centroid (points = 1, the textbook's), or averaged over points x points spread
 // over the patch, an estimate of the area form factor that keeps reciprocity
 // far better (what shooting relies on, F_ji = F_ij A_i / A_j).
 FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,

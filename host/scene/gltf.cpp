@@ -1,6 +1,6 @@
 // glTF 2.0 (.gltf, .glb) through Debian's tinygltf: the default scene's node
 // tree flattened into one mesh in the file's coordinates, its materials mapped
-// onto the seed's Phong model, points and lines as the mesh's line
+// onto the textbook's Phong model, points and lines as the mesh's line
 // primitives, KHR_lights_punctual lights and the cameras.
 // Every message names the file and the glTF JSON path of what is wrong.
 #include <cctype>
@@ -33,7 +33,7 @@ glm::mat4 local_matrix(const tinygltf::Node& n) {
   return t * r * s;
 }
 
-// glTF's metallic-roughness material on the seed's model (documented in the README).
+// glTF's metallic-roughness material on the textbook's model (documented in docs/rendering.md).
 MaterialDef phong_from_pbr(const tinygltf::Material& g, uint32_t texture) {
   MaterialDef d;
   d.name = g.name;
@@ -91,7 +91,7 @@ Light punctual_light(const GltfAccessors& r, const tinygltf::Light& l, const glm
   out.r = c.x, out.g = c.y, out.b = c.z;
   glm::vec3 p(world * glm::vec4(0, 0, 0, 1)), d = glm::normalize(glm::vec3(world * glm::vec4(0, 0, -1, 0)));
   out.px = p.x, out.py = p.y, out.pz = p.z, out.dx = d.x, out.dy = d.y, out.dz = d.z;
-  out.c1 = 1.0f, out.c2 = 1.0f;  // the seed's 1 / (C1 + C2 r) for glTF's 1 / r^2
+  out.c1 = 1.0f, out.c2 = 1.0f;  // the textbook's 1 / (C1 + C2 r) for glTF's 1 / r^2
   out.shadow_maps = 1;
   if (l.type == "directional") out.type = LIGHT_DIRECTIONAL, out.c2 = 0.0f;
   else if (l.type == "point") out.type = LIGHT_POINT;

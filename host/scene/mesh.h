@@ -36,7 +36,7 @@ struct Mesh {
 };
 
 // Appends a polygon as k - 2 triangles, recording its face: a convex one as the
-// seed's fan (v0, vi, vi+1), a concave one by ear clipping in its plane.
+// textbook's fan (v0, vi, vi+1), a concave one by ear clipping in its plane.
 void add_polygon(Mesh& mesh, const std::vector<unsigned>& polygon);
 
 // Area-weighted vertex normals, split where adjacent faces meet at more than

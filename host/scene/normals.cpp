@@ -1,4 +1,4 @@
-// Polygons into triangles (the seed's fan when convex, ear clipping when not),
+// Polygons into triangles (the textbook's fan when convex, ear clipping when not),
 // and vertex normals for meshes that bring none: each corner gets the
 // area-weighted sum of the face normals around its vertex, counting only the
 // faces within the crease angle of its own face, and vertices are shared again
@@ -74,7 +74,7 @@ void add_polygon(Mesh& m, const std::vector<unsigned>& polygon) {
       return;
     }
   }
-  for (size_t i = 1; i + 1 < polygon.size(); ++i) {  // convex: the seed's fan from vertex 0
+  for (size_t i = 1; i + 1 < polygon.size(); ++i) {  // convex: the textbook's fan from vertex 0
     m.triangles.push_back({polygon[0], polygon[i], polygon[i + 1]});
     m.tri_faces.push_back(m.face_count);
   }

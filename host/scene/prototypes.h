@@ -1,4 +1,4 @@
-// Object generation from prototypes in MC (seed ch. 19): cube, sphere,
+// Object generation from prototypes in MC (textbook ch. 19): cube, sphere,
 // cylinder, cone, torus and plane with tessellation parameters and exact
 // normals, and Barr's global deformations (twist, taper, bend) applied before
 // the object's transform, with normals mapped by the deformation's Jacobian.

@@ -1,5 +1,5 @@
 // A scene as both backends see it: meshes, materials, lights, camera parts and
-// render settings, loaded from a vkscan scene file (.json, SCENE_FORMAT.md) or
+// render settings, loaded from a vkscan scene file (.json, docs/scene-format.md) or
 // a bare mesh (.obj) lit by a headlight. This is the only place where the
 // scene's strings become enums.
 #pragma once
@@ -73,7 +73,7 @@ struct Scene {
 Scene load_scene(const std::string& path);
 Scene load_scene_json(const std::string& path);
 
-// The OBJ's materials (from its MTL files) mapped onto the seed's model:
+// The OBJ's materials (from its MTL files) mapped onto the textbook's model:
 // kd = max(Kd), Od = Kd / kd; ks = max(Ks), Os = Ks / ks; ka = max(Ka); Oe = Ns;
 // Ke -> emission. Appends them to `materials` and points the mesh's triangles
 // at them (triangles without a material get `fallback`).
@@ -85,7 +85,7 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
 // glTF 2.0 (.gltf, .glb): the default scene's nodes flattened into one mesh
 // (node transforms applied, mirrored nodes' winding flipped, missing normals
 // made flat as the specification asks), its materials appended to
-// `materials` (metallic-roughness mapped onto Phong, README), its base color
+// `materials` (metallic-roughness mapped onto Phong, docs/rendering.md), its base color
 // textures added to `textures`, KHR_lights_punctual lights and the cameras.
 struct GltfImport {
   Mesh mesh;

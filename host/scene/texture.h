@@ -1,4 +1,4 @@
-// Texture maps on the host (seed 18.4): images decoded by stb_image, base
+// Texture maps on the host (textbook 18.4): images decoded by stb_image, base
 // colors taken from sRGB to linear, box-filtered mip chains, and one texel
 // buffer for every texture of a scene.
 #pragma once

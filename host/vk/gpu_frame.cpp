@@ -28,7 +28,7 @@ void stamp(VkCommandBuffer cmd, VkQueryPool queries, uint32_t i) {
   vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, i);
 }
 
-// Pass 1 of the shadows (seed 18.3): every shadow map's z-buffer.
+// Pass 1 of the shadows (textbook 18.3): every shadow map's z-buffer.
 void record_shadow_maps(Context& ctx, VkCommandBuffer cmd, const Kernel& raster, GpuRenderer::Prepared& p) {
   const Frame& f = p.f;
   for (size_t k = 0; k < f.shadow_frames.size(); ++k) {
@@ -84,7 +84,7 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   steps.push_back([&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
     stamp(cmd, p.queries, 0);
-    vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the seed's z = 0: the back plane
+    vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the textbook's z = 0: the back plane
     vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
     vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
     if (first) {

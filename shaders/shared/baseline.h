@@ -1,5 +1,5 @@
 // The benchmark baseline: the same triangles drawn by Vulkan's graphics
-// pipeline with the same Phong shading (seed 18.1-18.2, lighting.h) in a
+// pipeline with the same Phong shading (textbook 18.1-18.2, lighting.h) in a
 // fragment shader, the hardware depth test and an sRGB attachment.
 #ifndef VKSCAN_BASELINE_H
 #define VKSCAN_BASELINE_H

@@ -81,7 +81,7 @@ inline uint texel_words(uint64_t texel_bindings, uint binding) {
 // by lane, a bounds-checked gather per word; read at the top of main(),
 // before any branch, it is one scalar load. So each kernel names its push
 // block's member `push` and copies it to the global `pc` first thing (the
-// 4K Cornell box's tile pass: 106 -> 88 ms, 22% fewer instructions).
+// tile pass compiles to 22% fewer instructions).
 // 1D work is dispatched as a 2D grid of groups (at most 65,535 per dimension).
 #define LINEAR_INVOCATION \
   (gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x)

@@ -1,4 +1,4 @@
-// Hemicube form factors (seed 20.4): each face of the hemicube is rendered by
+// Hemicube form factors (textbook 20.4): each face of the hemicube is rendered by
 // the ordinary rasterizer into the z-buffer (the item buffer: depth | triangle
 // id), then every cell adds its delta form factor to the patch it sees. The
 // delta form factors are integrated exactly per cell on the host (in double)

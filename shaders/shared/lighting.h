@@ -1,4 +1,4 @@
-// PHIGS PLUS light sources and the Phong reflection model (seed 18.1), shared
+// PHIGS PLUS light sources and the Phong reflection model (textbook 18.1), shared
 // by the kernels and the CPU reference. A new light type is one LIGHT_ number,
 // one case in incident_light(), one parser row (host/scene/scene_json.cpp) and one test.
 #ifndef VKSCAN_LIGHTING_H
@@ -33,7 +33,7 @@ struct Material {
   float osr, osg, osb;  // specular color Os
   float oe;             // specular exponent Oe
   uint two_sided;       // light the back side with the flipped normal
-  // Maps (seed 18.4, texture.h): 1 + index of a texture, 0 for none.
+  // Maps (textbook 18.4, texture.h): 1 + index of a texture, 0 for none.
   uint texture;         // replaces Od
   uint bump;            // a height map that tilts the normal
   float bump_scale;     // heights in scene units per unit of the map
@@ -161,7 +161,7 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 // FETCH(i), called at the top of main() (before any branch): the light loops
 // then read them at constant indices instead of fetching every light again
 // for every pixel (8 of the 18 texel fetches per pixel of the Cornell box's
-// tile pass; 4K tile pass 96 -> 88 ms, bunny shading pass 7.8 -> 7.5 ms).
+// tile pass were its two lights again).
 #define LIGHT_CACHE(FETCH)                                                      \
   Light light_cache[kSpotEnd + 1u];                                             \
   void load_lights() {                                                          \
@@ -172,7 +172,7 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 // C = the sum of the lights' terms, written once for both sides: LIGHTS(i) is
 // light i of the grouped array (a kernel's load, or the reference's
 // lights[i]), G its LightGroups; VIS(l, p, n) is the fraction of light l that
-// reaches p (its shadow test, seed 18.3): a shadowed point keeps only the
+// reaches p (its shadow test, textbook 18.3): a shadowed point keeps only the
 // ambient terms.
 #define LIGHTS_OF_TYPE_(KIND, ARGS, begin, end, LIGHTS, m, p, n, to_eye, VIS, spec, result)  \
   for (uint li_ = (begin); li_ < (end); ++li_) {                                             \

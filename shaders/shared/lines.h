@@ -1,4 +1,4 @@
-// Edges as lines (seed 17.3, the 3D-wire applet), shared by raster_lines.comp
+// Edges as lines (textbook 17.3, the 3D-wire applet), shared by raster_lines.comp
 // and the CPU reference. Endpoints are snapped to 8 subpixel bits like
 // triangle vertices. A line steps along its major axis through every pixel
 // centre in [start, end) (half open, so that the edges of a closed polygon

@@ -1,5 +1,5 @@
 // Triangle rasterization, shared by raster.comp and the CPU reference.
-// Seed ch. 18: a triangle is split into horizontal spans whose end points
+// Textbook ch. 18: a triangle is split into horizontal spans whose end points
 // come from its edges, then each span is filled. Here the end points are
 // computed exactly from integer edge functions (8 subpixel bits, pixel
 // centres at +0.5, top-left rule), so a span holds exactly the pixels an

@@ -1,5 +1,5 @@
-// The shading and resolve passes (seed 18.2), shared by light_corners.comp,
-// shade.comp, resolve.comp and the CPU reference. Shading reads the visibility
+// The shading passes (textbook 18.2), shared by light_corners.comp,
+// shade.comp, tiles.comp and the CPU reference. Shading reads the visibility
 // buffer: each pixel knows its original triangle, recomputes the perspective-
 // correct barycentrics of that triangle and shades flat, Gouraud or Phong.
 #ifndef VKSCAN_SHADE_H
@@ -61,17 +61,16 @@
 // runs of the list (a specialization constant of classify.comp and
 // shade.comp). lavapipe pays for every invocation it starts, about 100 ns per
 // 8 lanes, which is more than a run's shading costs: on a CPU device a group
-// makes SHADE_PASSES_CPU passes (bunny shade pass 9.8 -> 6 ms, 4K Cornell box
-// 133 -> 76 ms); a GPU wants many groups in flight, so one pass there. The
-// tile path's subgroups take as many tiles each (tiles.comp: one-triangle
-// tiles 29 -> 25 ms at 4K).
+// makes SHADE_PASSES_CPU passes (the shading pass 1.6x faster on lavapipe);
+// a GPU wants many groups in flight, so one pass there. The tile path's
+// subgroups take as many tiles each (tiles.comp).
 #define SHADE_PASSES_CPU 32u
 #define RUN_LIST_HEADER 4u  // groups x, y, z of the shading dispatch; runs listed
 #define RUN_LIST_COUNT 3u   // the header word that counts the runs listed
 #define RUN_LIST_MAX_GROUPS 65535u  // the least maxComputeWorkGroupCount[0] allowed
 
 // Runs per invocation of the classify pass (for lavapipe's cost per
-// invocation: bunny classify 2.4 -> 1.9 ms, 4K Cornell box 18 -> 11 ms).
+// invocation; 8 runs were no faster than 4).
 #define CLASSIFY_RUNS 4u
 #define CLASSIFY_BINDING_ZBUF 0
 #define CLASSIFY_BINDING_LBUF 1
@@ -96,7 +95,7 @@
 // Which maps the frame's materials use (SHADE_FEATURE_MAPS: any of them), so
 // that a pixel runs only those: each pixel ran every kind before, a textured
 // one also the anisotropic loop and four more trilinear lookups for the bump
-// map it did not have (the bunny with shadows and a texture: shading 750 -> 350 ms).
+// map it did not have (half of a textured frame's shading time).
 #define SHADE_FEATURE_TEXTURE 16u
 #define SHADE_FEATURE_BUMP 32u
 #define SHADE_FEATURE_ANISO 64u  // a texture is filtered anisotropically (max_aniso > 1)
@@ -250,7 +249,7 @@ SHARED_FN vec3 vertex_normal(Vertex v, vec3 face) {
 SHARED_FN vec3 corner_color(Corners c, int i) { return vec3(c.c[3 * i], c.c[3 * i + 1], c.c[3 * i + 2]); }
 
 // A point of the original triangle seen through a pixel: WC position and the
-// interpolated unit normal (Phong shading interpolates both, seed 18.2).
+// interpolated unit normal (Phong shading interpolates both, textbook 18.2).
 struct SurfacePoint {
   vec3 p;
   vec3 n;

@@ -37,7 +37,7 @@ LIGHT_CACHE(FETCH_LIGHT)
 
 #define FETCH_SHADOW(i) packUint2x32(texelFetch(shadow_texels, int(i)).xy)
 
-// The fraction of light l that reaches p (pass 2 of seed 18.3).
+// The fraction of light l that reaches p (pass 2 of textbook 18.3).
 float light_visibility(Light l, vec3 p, vec3 n) {
   ShadowMap m = shadow_map_at(shadow_map_texels, shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p));
   vec3 to_light;

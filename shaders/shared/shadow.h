@@ -1,4 +1,4 @@
-// Shadow maps (seed 18.3): pass 1 renders the scene from each shadow-casting
+// Shadow maps (textbook 18.3): pass 1 renders the scene from each shadow-casting
 // light into a depth buffer with the ordinary rasterizer; pass 2, in the
 // shading kernel, takes each visible point into the light's space and
 // compares. Directional lights get an orthographic map fitted to the scene's

@@ -1,4 +1,4 @@
-// Texture mapping (seed 18.4): texture maps with mipmaps, procedural textures
+// Texture mapping (textbook 18.4): texture maps with mipmaps, procedural textures
 // and bump mapping, shared by shade.comp and the CPU reference. This header is
 // the part that reads no buffer; texture_sample.h fetches texels.
 #ifndef VKSCAN_TEXTURE_H

@@ -1,4 +1,4 @@
-// Texture lookups (seed 18.4): the pixel's color is the weighted average of the
+// Texture lookups (textbook 18.4): the pixel's color is the weighted average of the
 // texels its footprint covers, approximated by trilinear filtering between mip
 // levels (or several trilinear probes along an anisotropic footprint). Shared
 // by shade.comp, which defines TEXTURE_HEAD(i), TEXTURE_LEVEL_OFFSET(i, level)

@@ -1,4 +1,4 @@
-// The tile path (seed ch. 18's scanline rasterization, tile by tile), shared
+// The tile path (textbook ch. 18's scanline rasterization, tile by tile), shared
 // by tiles.comp, the host's binning (host/frame/tiles.cpp) and the tests. One
 // kernel finds each pixel's nearest triangle and shades it: no z-buffer to
 // clear, no 64-bit atomics and no second pass over the pixels. Each tile of
