@@ -8,7 +8,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # The CPU reference must round like the kernels, which use `precise`:
 # no fused multiply-adds.
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
+add_compile_options(-Wall -Wextra -Wshadow -Wno-missing-field-initializers -ffp-contract=off)
+# Warnings are errors in CI's builds (CI=true), and wherever asked for.
+if("$ENV{CI}" STREQUAL "true")
+  set(VKSCAN_WERROR_DEFAULT ON)
+else()
+  set(VKSCAN_WERROR_DEFAULT OFF)
+endif()
+option(VKSCAN_WERROR "treat compiler warnings as errors" ${VKSCAN_WERROR_DEFAULT})
+if(VKSCAN_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Vulkan REQUIRED)

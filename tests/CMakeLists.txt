@@ -20,8 +20,29 @@ target_compile_definitions(vkscan_tests PRIVATE VKSCAN_EXE="$<TARGET_FILE:vkscan
 target_include_directories(vkscan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(vkscan_tests vkscan)
 
+# Labels, so that CI's legs pick tests by what they exercise (ctest -L / -LE):
+#   slow     a 16384 x 16384 image and ten million triangles (about a minute each)
+#   peer     against lavapipe's own graphics pipeline
+#   kernels  the compute kernels against the CPU reference (CI runs them again
+#            at lavapipe's 128-bit vectors)
+#   unit     everything else
+# Each test is discovered once: the filters do not overlap.
 include(GoogleTest)
-gtest_discover_tests(vkscan_tests PROPERTIES ENVIRONMENT "${TEST_ENV}" DISCOVERY_TIMEOUT 60)
+set(SLOW_TESTS "BandsGpu.A16384SquareImageRendersInBands:BandsGpu.TenMillionTrianglesRenderInChunks")
+set(KERNEL_TESTS "*Gpu*:*Textures*:*Shadows*:*Lines*")
+foreach(group slow peer kernels unit)
+  if(group STREQUAL "slow")
+    set(filter "${SLOW_TESTS}")
+  elseif(group STREQUAL "peer")
+    set(filter "Peer.*")
+  elseif(group STREQUAL "kernels")
+    set(filter "${KERNEL_TESTS}-${SLOW_TESTS}:Peer.*")
+  else()
+    set(filter "*-${SLOW_TESTS}:Peer.*:${KERNEL_TESTS}")
+  endif()
+  gtest_discover_tests(vkscan_tests TEST_FILTER "${filter}"
+                       PROPERTIES ENVIRONMENT "${TEST_ENV}" LABELS ${group} DISCOVERY_TIMEOUT 60)
+endforeach()
 
 # libFuzzer targets (configure with clang and -DVKSCAN_FUZZ=ON; .ci/run does).
 option(VKSCAN_FUZZ "build the libFuzzer targets (clang only)" OFF)

@@ -197,10 +197,10 @@ TEST(HiddenLine, CubeFromACornerShowsNineEdges) {
 }
 
 TEST(HiddenLine, TheBackHalfOfASphereIsGone) {
-  Prototype p;
-  p.kind = PrototypeKind::sphere;
-  p.segments = {24, 12};
-  Mesh ball = make_prototype(p);
+  Prototype proto;
+  proto.kind = PrototypeKind::sphere;
+  proto.segments = {24, 12};
+  Mesh ball = make_prototype(proto);
   const glm::vec3 eye(0.4f, 1.1f, 3.0f);
   // The front and back halves (by face plane) as separate meshes.
   Mesh front = ball, back = ball;

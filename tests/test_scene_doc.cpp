@@ -66,8 +66,12 @@ TEST(SceneFormatDoc, EveryKeyTheReaderAcceptsIsDocumented) {
 TEST(SceneFormatDoc, EveryChoiceNameIsDocumented) {
   const std::string doc = scene_format_doc();
   auto expect_names = [&](const auto& table, const char* what) {
-    for (const auto& n : table)
-      EXPECT_NE(doc.find("`" + std::string(n.name) + "`"), std::string::npos) << what << " '" << n.name << "'";
+    for (const auto& n : table) {
+      std::string quoted(1, '`');  // (not "`" + ...: GCC 12's -Wrestrict false positive)
+      quoted += n.name;
+      quoted += '`';
+      EXPECT_NE(doc.find(quoted), std::string::npos) << what << " '" << n.name << "'";
+    }
   };
   expect_names(kShadingNames, "shading");
   expect_names(kCullNames, "cull");

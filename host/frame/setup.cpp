@@ -40,10 +40,10 @@ bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& 
   int64_t x[3], y[3];
   double z[3];
   for (int i = 0; i < 3; ++i) {
-    glm::vec4 c(*clip[i]);  // the precision a vertex shader output has
-    x[i] = snap_x(c.x, c.w, width);
-    y[i] = snap_y(c.y, c.w, height);
-    z[i] = double(c.z) / double(c.w);
+    const glm::vec4 corner(*clip[i]);  // the precision a vertex shader output has
+    x[i] = snap_x(corner.x, corner.w, width);
+    y[i] = snap_y(corner.y, corner.w, height);
+    z[i] = double(corner.z) / double(corner.w);
   }
   int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
   if (area2 == 0) return false;

@@ -194,14 +194,14 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
     for (uint g = 0; g < TILE_GROUPS; ++g) at[g] += b.in_group[g];
   }
   parallel_for(bands, [&](size_t k) {
-    std::array<uint32_t, TILE_GROUPS> at = band[k].at;
-    uint32_t first = band[k].first_entry;
+    std::array<uint32_t, TILE_GROUPS> place = band[k].at;
+    uint32_t entry = band[k].first_entry;
     for (uint32_t ty = band[k].rows_begin, t = ty * tiles_x; ty < band[k].rows_end; ++ty) {
       for (uint32_t tx = 0; tx < tiles_x; ++tx, ++t) {
-        f.tiles[at[tile_group(listed[t])]++] = TileEntry{tx * TILE_WIDTH, ty * TILE_ROWS, first, first + listed[t]};
+        f.tiles[place[tile_group(listed[t])]++] = TileEntry{tx * TILE_WIDTH, ty * TILE_ROWS, entry, entry + listed[t]};
         for (Block& b : block) {
           const uint32_t n = b.count[t];
-          b.count[t] = first, first += n;
+          b.count[t] = entry, entry += n;
         }
       }
     }

@@ -106,14 +106,14 @@ std::vector<uint32_t> compile_kernel(const std::string& path, const std::vector<
   // of the kind the host binds (storage or texel buffer), the same
   // push-constant block, the same group size.
   const std::string file = fs::path(path).filename().string();
-  auto check_binding = [&](const std::string& name, int binding, bool texel) {
+  auto check_binding = [&](const std::string& buffer, int binding, bool texel) {
     if (binding < 0 || uint32_t(binding) >= spec.bindings)
-      throw std::runtime_error(path + ": buffer '" + name + "' at binding " + std::to_string(binding) +
+      throw std::runtime_error(path + ": buffer '" + buffer + "' at binding " + std::to_string(binding) +
                                " does not match the host, which binds " + std::to_string(spec.bindings) +
                                " buffers (0 to " + std::to_string(spec.bindings - 1) + ") to " + file);
     const bool host_texel = texel_words(spec.texel_bindings, uint32_t(binding)) != 0;
     if (texel != host_texel)
-      throw std::runtime_error(path + ": '" + name + "' at binding " + std::to_string(binding) + " is a " +
+      throw std::runtime_error(path + ": '" + buffer + "' at binding " + std::to_string(binding) + " is a " +
                                (texel ? "texel" : "storage") + " buffer, the host binds a " +
                                (host_texel ? "texel buffer (usamplerBuffer)" : "storage buffer") + " there");
   };
