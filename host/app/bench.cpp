@@ -53,41 +53,43 @@ nlohmann::ordered_json to_json(const Stats& s) { return {{"median", s.median}, {
 
 }  // namespace
 
-int run_bench(const Command& c) {
-  const RenderOptions& o = c.view;
-  const Scene scene = load_scene(o.scene);
-  const FrameSettings settings = frame_settings(o, scene);
-  use_runtime_shaders(o);
-  Gpu gpu(GpuOptions{o.device, o.validation});
-  check_size(settings, device_limit(&gpu));
-  const int frames = c.bench_frames;
+namespace {
 
-  // Host stages: after the same warm-up, the frame built K times too (they
-  // run once per frame in a real loop).
+// What one bench run measured.
+struct BenchResult {
+  std::map<std::string, std::vector<double>> host, stages;  // per host stage and GPU stage
+  std::vector<double> host_total, compute, baseline;
+  double match = -1;  // fraction of pixels within 1/255 of the baseline's image
+  double bytes_per_pixel = 0;
+};
+
+// Host stages: after the same warm-up as the device frames, the frame built
+// K times (they run once per frame in a real loop), its buffers reused.
+Frame time_host_stages(const Scene& scene, const FrameSettings& settings, int frames, BenchResult& r) {
   Frame frame;
-  std::map<std::string, std::vector<double>> host;
-  std::vector<double> host_total;
   for (int i = 0; i < 2 + std::max(1, frames); ++i) {
     auto t = Clock::now();
-    frame = build_frame(scene.meshes, settings, std::move(frame));  // its buffers reused, as in a render loop
+    frame = build_frame(scene.meshes, settings, std::move(frame));
     if (i < 2) continue;
-    host_total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
-    for (auto& st : frame.stats.host) host[st.name].push_back(st.ms);
+    r.host_total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+    for (auto& st : frame.stats.host) r.host[st.name].push_back(st.ms);
   }
+  return frame;
+}
 
-  GpuRenderer renderer(gpu);
-  // The image only, as a real frame: no linear color, and no z-buffer where
-  // the tile path needs none (the baseline keeps no depth either).
-  auto prepared = renderer.prepare(frame, false, false, false);
-  std::map<std::string, std::vector<double>> stages;
-  for (int i = 0; i < 2; ++i) renderer.run(*prepared);  // warm-up
-  std::vector<double> compute = time_frames("compute", frames, [&] {
-    for (auto& st : renderer.run(*prepared)) stages[st.name].push_back(st.ms);
-  });
-  const FrameImages ours = renderer.read(*prepared);
+// The fraction of pixels whose channels all lie within 1/255 of each other.
+double image_match(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  size_t same = 0;
+  for (size_t p = 0; p < a.size(); ++p) {
+    int worst = 0;
+    for (int k = 0; k < 24; k += 8) worst = std::max(worst, std::abs(int((a[p] >> k) & 255) - int((b[p] >> k) & 255)));
+    same += worst <= 1;
+  }
+  return double(same) / double(a.size());
+}
 
-  std::vector<double> baseline;
-  double match = -1;  // fraction of pixels within 1/255 of the baseline's image
+void time_baseline(const Command& c, Gpu& gpu, const Frame& frame, const FrameImages& ours, BenchResult& r) {
+  const int frames = c.bench_frames;
   if (c.bench_baseline == "graphics") {
     const bool maps = map_features(frame) != 0;
     if (maps || !frame.shadow_maps.empty())
@@ -96,59 +98,82 @@ int run_bench(const Command& c) {
                    maps && !frame.shadow_maps.empty() ? "textures or shadows" : maps ? "textures" : "shadows");
     GraphicsBaseline g(gpu, frame);
     for (int i = 0; i < 2; ++i) g.run();
-    baseline = time_frames("graphics", frames, [&] { g.run(); });
-    std::vector<uint32_t> theirs = g.image();
-    size_t same = 0;
-    for (size_t p = 0; p < theirs.size(); ++p) {
-      int worst = 0;
-      for (int k = 0; k < 24; k += 8)
-        worst = std::max(worst, std::abs(int((theirs[p] >> k) & 255) - int((ours.rgba8[p] >> k) & 255)));
-      same += worst <= 1;
-    }
-    match = double(same) / double(theirs.size());
+    r.baseline = time_frames("graphics", frames, [&] { g.run(); });
+    r.match = image_match(g.image(), ours.rgba8);
   } else if (c.bench_baseline == "cpu") {
-    baseline = time_frames("cpu", std::min(frames, 3), [&] { render_cpu(frame); });
+    r.baseline = time_frames("cpu", std::min(frames, 3), [&] { render_cpu(frame); });
   }
+}
 
-  const Stats cs = stats_of(compute), bs = stats_of(baseline), hs = stats_of(host_total);
-  const double ratio = baseline.empty() ? 0 : bs.median / cs.median;
-  if (c.bench_json) {
-    nlohmann::ordered_json j;
-    j["scene"] = o.scene;
-    j["width"] = settings.width;
-    j["height"] = settings.height;
-    j["triangles"] = frame.stats.triangles_in;
-    j["frames"] = frames;
-    j["compute_ms"] = to_json(cs);
-    j["baseline"] = c.bench_baseline;
-    if (!baseline.empty()) j["baseline_ms"] = to_json(bs);
-    if (!baseline.empty()) j["ratio"] = ratio;
-    j["device"] = gpu.device_name();
-    j["driver"] = gpu.driver();
-    for (auto& [name, v] : stages) j["gpu_stage_ms"][name] = stats_of(v).median;
-    for (auto& [name, v] : host) j["host_stage_ms"][name] = stats_of(v).median;
-    j["host_ms"] = to_json(hs);
-    j["host_share"] = hs.median / (hs.median + cs.median);
-    j["bytes_per_pixel"] = renderer.bytes_per_pixel(*prepared);
-    if (match >= 0) j["image_match"] = match;
-    std::printf("%s\n", j.dump().c_str());
-    return 0;
-  }
-  std::printf("scene        %s (%d x %d, %llu triangles)\n", o.scene.c_str(), settings.width, settings.height,
+void print_json(const Command& c, const FrameSettings& settings, const Frame& frame, Gpu& gpu, const BenchResult& r) {
+  const Stats cs = stats_of(r.compute), bs = stats_of(r.baseline), hs = stats_of(r.host_total);
+  nlohmann::ordered_json j;
+  j["scene"] = c.view.scene;
+  j["width"] = settings.width;
+  j["height"] = settings.height;
+  j["triangles"] = frame.stats.triangles_in;
+  j["frames"] = c.bench_frames;
+  j["compute_ms"] = to_json(cs);
+  j["baseline"] = c.bench_baseline;
+  if (!r.baseline.empty()) j["baseline_ms"] = to_json(bs);
+  if (!r.baseline.empty()) j["ratio"] = bs.median / cs.median;
+  j["device"] = gpu.device_name();
+  j["driver"] = gpu.driver();
+  for (auto& [name, v] : r.stages) j["gpu_stage_ms"][name] = stats_of(v).median;
+  for (auto& [name, v] : r.host) j["host_stage_ms"][name] = stats_of(v).median;
+  j["host_ms"] = to_json(hs);
+  j["host_share"] = hs.median / (hs.median + cs.median);
+  j["bytes_per_pixel"] = r.bytes_per_pixel;
+  if (r.match >= 0) j["image_match"] = r.match;
+  std::printf("%s\n", j.dump().c_str());
+}
+
+void print_text(const Command& c, const FrameSettings& settings, const Frame& frame, Gpu& gpu, const BenchResult& r) {
+  const Stats cs = stats_of(r.compute), bs = stats_of(r.baseline), hs = stats_of(r.host_total);
+  std::printf("scene        %s (%d x %d, %llu triangles)\n", c.view.scene.c_str(), settings.width, settings.height,
               (unsigned long long)frame.stats.triangles_in);
   std::printf("device       %s (%s)\n", gpu.device_name().c_str(), gpu.driver().c_str());
-  std::printf("compute      median %.3f ms (min %.3f, max %.3f) over %d frames\n", cs.median, cs.min, cs.max, frames);
-  for (auto& [name, v] : stages) std::printf("  gpu %-8s %.3f ms\n", name.c_str(), stats_of(v).median);
+  std::printf("compute      median %.3f ms (min %.3f, max %.3f) over %d frames\n", cs.median, cs.min, cs.max,
+              c.bench_frames);
+  for (auto& [name, v] : r.stages) std::printf("  gpu %-8s %.3f ms\n", name.c_str(), stats_of(v).median);
   std::printf("host         median %.3f ms (%.0f%% of host + compute)\n", hs.median,
               100 * hs.median / (hs.median + cs.median));
-  for (auto& [name, v] : host) std::printf("  host %-7s %.3f ms\n", name.c_str(), stats_of(v).median);
-  if (!baseline.empty()) {
+  for (auto& [name, v] : r.host) std::printf("  host %-7s %.3f ms\n", name.c_str(), stats_of(v).median);
+  if (!r.baseline.empty()) {
     std::printf("baseline     %s: median %.3f ms (min %.3f, max %.3f)\n", c.bench_baseline.c_str(), bs.median,
                 bs.min, bs.max);
-    std::printf("ratio        %.2f (baseline / compute)\n", ratio);
+    std::printf("ratio        %.2f (baseline / compute)\n", bs.median / cs.median);
   }
-  if (match >= 0) std::printf("image match  %.4f%% of pixels within 1/255 of the baseline\n", 100 * match);
-  std::printf("memory       %.1f bytes per pixel\n", renderer.bytes_per_pixel(*prepared));
+  if (r.match >= 0) std::printf("image match  %.4f%% of pixels within 1/255 of the baseline\n", 100 * r.match);
+  std::printf("memory       %.1f bytes per pixel\n", r.bytes_per_pixel);
+}
+
+}  // namespace
+
+int run_bench(const Command& c) {
+  const RenderOptions& o = c.view;
+  const Scene scene = load_scene(o.scene);
+  const FrameSettings settings = frame_settings(o, scene);
+  use_runtime_shaders(o);
+  Gpu gpu(GpuOptions{o.device, o.validation});
+  check_size(settings, device_limit(&gpu));
+  BenchResult r;
+  const Frame frame = time_host_stages(scene, settings, c.bench_frames, r);
+  GpuRenderer renderer(gpu);
+  // The image only, as a real frame: no linear color, and no z-buffer where
+  // the tile path needs none (the baseline keeps no depth either).
+  auto prepared = renderer.prepare(frame, false, false, false);
+  for (int i = 0; i < 2; ++i) renderer.run(*prepared);  // warm-up
+  r.compute = time_frames("compute", c.bench_frames, [&] {
+    for (auto& st : renderer.run(*prepared)) r.stages[st.name].push_back(st.ms);
+  });
+  const FrameImages ours = renderer.read(*prepared);
+  r.bytes_per_pixel = renderer.bytes_per_pixel(*prepared);
+  time_baseline(c, gpu, frame, ours, r);
+  if (c.bench_json)
+    print_json(c, settings, frame, gpu, r);
+  else
+    print_text(c, settings, frame, gpu, r);
   return 0;
 }
 

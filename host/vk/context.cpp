@@ -102,7 +102,10 @@ int type_rank(VkPhysicalDeviceType t) {
   }
 }
 
-void create_context(Context& ctx, const ContextOptions& options) {
+namespace {
+
+// The instance, with the validation layer and synchronization validation where asked for.
+void create_instance(Context& ctx, const ContextOptions& options) {
   std::vector<const char*> layers, extensions;
   if (options.validation) {
     if (!has_layer(kValidationLayer))
@@ -130,44 +133,40 @@ void create_context(Context& ctx, const ContextOptions& options) {
     throw std::runtime_error("no Vulkan driver found (is mesa-vulkan-drivers installed?)");
   VK_CHECK(r);
 
-  if (options.validation) {
-    VkDebugUtilsMessengerCreateInfoEXT mci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-    mci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                          VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-    mci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                      VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-    mci.pfnUserCallback = on_message;
-    mci.pUserData = &ctx;
-    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(ctx.instance, "vkCreateDebugUtilsMessengerEXT"));
-    VK_CHECK(create(ctx.instance, &mci, nullptr, &ctx.messenger));
-  }
+}
 
-  ctx.physical = choose_device(ctx.instance, options.device);
-  vkGetPhysicalDeviceProperties(ctx.physical, &ctx.props);
-  vkGetPhysicalDeviceMemoryProperties(ctx.physical, &ctx.memory);
-  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
-  VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
-  vkGetPhysicalDeviceProperties2(ctx.physical, &p2);
-  ctx.max_allocation = m3.maxMemoryAllocationSize;
+// Counts and prints the validation layer's messages (on_message).
+void create_messenger(Context& ctx) {
+  VkDebugUtilsMessengerCreateInfoEXT mci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  mci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                        VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  mci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                    VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                    VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  mci.pfnUserCallback = on_message;
+  mci.pUserData = &ctx;
+  auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(ctx.instance, "vkCreateDebugUtilsMessengerEXT"));
+  VK_CHECK(create(ctx.instance, &mci, nullptr, &ctx.messenger));
+}
 
+// A queue family with compute, graphics and timestamps.
+uint32_t choose_queue_family(const Context& ctx) {
   uint32_t nq = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(ctx.physical, &nq, nullptr);
   std::vector<VkQueueFamilyProperties> families(nq);
   vkGetPhysicalDeviceQueueFamilyProperties(ctx.physical, &nq, families.data());
-  ctx.queue_family = UINT32_MAX;
   for (uint32_t i = 0; i < nq; ++i)
     if ((families[i].queueFlags & (VK_QUEUE_COMPUTE_BIT | VK_QUEUE_GRAPHICS_BIT)) ==
             (VK_QUEUE_COMPUTE_BIT | VK_QUEUE_GRAPHICS_BIT) &&
         families[i].timestampValidBits > 0) {
-      ctx.queue_family = i;
-      break;
+      return i;
     }
-  if (ctx.queue_family == UINT32_MAX)
-    throw std::runtime_error(std::string(ctx.props.deviceName) +
-                             ": no queue with compute, graphics and timestamps");
+  throw std::runtime_error(std::string(ctx.props.deviceName) + ": no queue with compute, graphics and timestamps");
+}
 
+// The device with 64-bit atomics and push descriptors (and what the peer needs, where it has it).
+void create_device(Context& ctx) {
   VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have13};
   vkGetPhysicalDeviceFeatures2(ctx.physical, &have);
@@ -199,6 +198,23 @@ void create_context(Context& ctx, const ContextOptions& options) {
   ctx.push_descriptors = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
       vkGetDeviceProcAddr(ctx.device, "vkCmdPushDescriptorSetKHR"));
 
+}
+
+}  // namespace
+
+void create_context(Context& ctx, const ContextOptions& options) {
+  create_instance(ctx, options);
+  if (options.validation) create_messenger(ctx);
+  ctx.physical = choose_device(ctx.instance, options.device);
+  vkGetPhysicalDeviceProperties(ctx.physical, &ctx.props);
+  vkGetPhysicalDeviceMemoryProperties(ctx.physical, &ctx.memory);
+  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+  VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
+  vkGetPhysicalDeviceProperties2(ctx.physical, &p2);
+  ctx.max_allocation = m3.maxMemoryAllocationSize;
+
+  ctx.queue_family = choose_queue_family(ctx);
+  create_device(ctx);
   VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pci.queueFamilyIndex = ctx.queue_family;

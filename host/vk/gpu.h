@@ -92,6 +92,7 @@ class GpuRenderer {
  private:
   struct Kernels;
   const struct Kernel& specialized(KernelId id, const std::vector<uint32_t>& constants);
+  void select_kernels(Prepared& p, const LightGroups& groups);
   std::vector<StageTime> run_band(Prepared& p, size_t band);
   std::vector<StageTime> run_tiles(Prepared& p);
   void download_rows(Prepared& p, int row0, int rows, FrameImages& out);

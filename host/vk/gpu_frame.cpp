@@ -63,6 +63,101 @@ ShadePush shade_push(const Frame& f, const GpuRenderer::Prepared::Pass& pass, in
           pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base};
 }
 
+// A band's rows of the frame: where its per-pixel buffers start.
+struct BandRows {
+  int row0, rows;
+  bool first;  // the first band also clears the counts and renders the shadow maps and corners
+};
+
+void record_clear(Context& ctx, VkCommandBuffer cmd, const Kernel& raster, GpuRenderer::Prepared& p, BandRows b) {
+  const Frame& f = p.f;
+  vkCmdResetQueryPool(cmd, p.queries, 0, GpuRenderer::Prepared::kStamps);
+  stamp(cmd, p.queries, 0);
+  vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the textbook's z = 0: the back plane
+  vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+  vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
+  if (b.first) {
+    vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
+  }
+  barrier(cmd);
+  stamp(cmd, p.queries, 1);
+  if (b.first) record_shadow_maps(ctx, cmd, raster, p);
+  barrier(cmd);
+}
+
+void record_raster(Context& ctx, VkCommandBuffer cmd, const Kernel& raster, GpuRenderer::Prepared& p,
+                   const GpuRenderer::Prepared::Pass& pass, size_t band, BandRows b) {
+  const Frame& f = p.f;
+  const auto [jobs, count] = pass.jobs[band];
+  dispatch(ctx, cmd, raster,
+           {{RASTER_BINDING_TRIS, pass.tris}, {RASTER_BINDING_JOBS, jobs}, {RASTER_BINDING_ZBUF, p.zbuf}},
+           RasterPush{uint(f.width), uint(f.height), count, 0u - uint(b.row0) * uint(f.width)}, count);
+  barrier(cmd);
+}
+
+void record_lines_and_corners(Context& ctx, VkCommandBuffer cmd, const Kernel& lines, GpuRenderer::Prepared& p,
+                              BandRows b) {
+  const Frame& f = p.f;
+  stamp(cmd, p.queries, 2);
+  if (p.wire)
+    dispatch(ctx, cmd, lines,
+             {{LINES_BINDING_SEGS, p.segs},
+              {LINES_BINDING_JOBS, p.line_jobs},
+              {LINES_BINDING_ZBUF, p.zbuf},
+              {LINES_BINDING_TRI_FACES, p.tri_faces},
+              {LINES_BINDING_EDGES, p.edges},
+              {LINES_BINDING_LBUF, p.lbuf}},
+             LinePush{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
+                      f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(b.row0), uint(b.rows), 0},
+             f.line_jobs.size());
+  stamp(cmd, p.queries, 3);
+  if (b.first) record_corners(ctx, cmd, p);
+  barrier(cmd);
+  stamp(cmd, p.queries, 4);
+}
+
+void record_classify(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, BandRows b) {
+  const Frame& f = p.f;
+  const uint64_t pixels = uint64_t(f.width) * uint64_t(b.rows);
+  const uint32_t header[RUN_LIST_HEADER] = {0, 1, 1, 0};  // no groups yet, no runs
+  vkCmdUpdateBuffer(cmd, p.runs->buffer, 0, sizeof(header), header);
+  barrier(cmd);
+  dispatch(ctx, cmd, *p.classify_kernel,
+           {{CLASSIFY_BINDING_ZBUF, p.zbuf},
+            {CLASSIFY_BINDING_LBUF, p.lbuf},
+            {CLASSIFY_BINDING_COLOR, p.color},
+            {CLASSIFY_BINDING_AOVS, p.aov},
+            {CLASSIFY_BINDING_COUNTERS, p.counters},
+            {CLASSIFY_BINDING_RUNS, p.runs}},
+           ClassifyPush{uint(pixels), f.background.r, f.background.g, f.background.b},
+           (pixels + RUN_PIXELS * CLASSIFY_RUNS - 1) / (RUN_PIXELS * CLASSIFY_RUNS));
+  barrier(cmd);
+  stamp(cmd, p.queries, 5);
+}
+
+void record_shade(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, const GpuRenderer::Prepared::Pass& pass,
+                  BandRows b) {
+  dispatch_indirect(ctx, cmd, *p.shade_kernel,
+                    {{SHADE_BINDING_ZBUF, p.zbuf},
+                     {SHADE_BINDING_TRIS, pass.shade},
+                     {SHADE_BINDING_VERTICES, pass.vertices},
+                     {SHADE_BINDING_MATERIALS, p.materials},
+                     {SHADE_BINDING_LIGHTS, p.lights},
+                     {SHADE_BINDING_CORNERS, pass.corners},
+                     {SHADE_BINDING_COLOR, p.color},
+                     {SHADE_BINDING_AOVS, p.aov},
+                     {SHADE_BINDING_RUNS, p.runs},
+                     {SHADE_BINDING_LBUF, p.lbuf},
+                     {SHADE_BINDING_IMAGE, p.image},
+                     {SHADE_BINDING_SHADOW_MAPS, p.shadow_maps},
+                     {SHADE_BINDING_SHADOW_TEXELS, p.shadow_texels},
+                     {SHADE_BINDING_TEXTURES, p.textures},
+                     {SHADE_BINDING_TEXELS, p.texels}},
+                    shade_push(p.f, pass, b.row0, b.rows), *p.runs);
+  barrier(cmd);
+}
+
 }  // namespace
 
 // One band of rows: clear, raster, lines, shade, each over every chunk of
@@ -70,95 +165,19 @@ ShadePush shade_push(const Frame& f, const GpuRenderer::Prepared::Pass& pass, in
 // shadow maps and lights the corners, which the later bands reuse.
 std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   Context& ctx = gpu_.context();
-  const Frame& f = p.f;
-  const int row0 = p.plan.bands[band].row0, rows = p.plan.bands[band].rows;
-  const bool first = band == 0;
-  const LinePush lp{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
-                    f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(row0), uint(rows), 0};
-  const uint64_t pixels = uint64_t(f.width) * uint64_t(rows);
+  const BandRows b{p.plan.bands[band].row0, p.plan.bands[band].rows, band == 0};
   // The band's steps, each ending in a barrier. With several chunks each
   // chunk's raster and shading is a submit of its own, so that no submit's
   // work grows with the triangle count (a GPU watchdog's concern).
   using Step = std::function<void(VkCommandBuffer)>;
   std::vector<Step> steps;
-  steps.push_back([&](VkCommandBuffer cmd) {
-    vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
-    stamp(cmd, p.queries, 0);
-    vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);  // the textbook's z = 0: the back plane
-    vkCmdFillBuffer(cmd, p.lbuf->buffer, 0, VK_WHOLE_SIZE, 0);
-    vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
-    if (first) {
-      vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
-      vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
-    }
-    barrier(cmd);
-    stamp(cmd, p.queries, 1);
-    if (first) record_shadow_maps(ctx, cmd, k_->raster, p);
-    barrier(cmd);
-  });
+  steps.push_back([&](VkCommandBuffer cmd) { record_clear(ctx, cmd, k_->raster, p, b); });
   for (const Prepared::Pass& pass : p.passes)
-    steps.push_back([&](VkCommandBuffer cmd) {
-      const auto [jobs, count] = pass.jobs[band];
-      dispatch(ctx, cmd, k_->raster,
-               {{RASTER_BINDING_TRIS, pass.tris}, {RASTER_BINDING_JOBS, jobs}, {RASTER_BINDING_ZBUF, p.zbuf}},
-               RasterPush{uint(f.width), uint(f.height), count, 0u - uint(row0) * uint(f.width)}, count);
-      barrier(cmd);
-    });
-  steps.push_back([&](VkCommandBuffer cmd) {
-    stamp(cmd, p.queries, 2);
-    if (p.wire)
-      dispatch(ctx, cmd, k_->lines,
-               {{LINES_BINDING_SEGS, p.segs},
-                {LINES_BINDING_JOBS, p.line_jobs},
-                {LINES_BINDING_ZBUF, p.zbuf},
-                {LINES_BINDING_TRI_FACES, p.tri_faces},
-                {LINES_BINDING_EDGES, p.edges},
-                {LINES_BINDING_LBUF, p.lbuf}},
-               lp,
-               f.line_jobs.size());
-    stamp(cmd, p.queries, 3);
-    if (first) record_corners(ctx, cmd, p);
-    barrier(cmd);
-    stamp(cmd, p.queries, 4);
-  });
-  steps.push_back([&](VkCommandBuffer cmd) {
-    const uint32_t header[RUN_LIST_HEADER] = {0, 1, 1, 0};  // no groups yet, no runs
-    vkCmdUpdateBuffer(cmd, p.runs->buffer, 0, sizeof(header), header);
-    barrier(cmd);
-    dispatch(ctx, cmd, *p.classify_kernel,
-             {{CLASSIFY_BINDING_ZBUF, p.zbuf},
-              {CLASSIFY_BINDING_LBUF, p.lbuf},
-              {CLASSIFY_BINDING_COLOR, p.color},
-              {CLASSIFY_BINDING_AOVS, p.aov},
-              {CLASSIFY_BINDING_COUNTERS, p.counters},
-              {CLASSIFY_BINDING_RUNS, p.runs}},
-             ClassifyPush{uint(pixels), f.background.r, f.background.g, f.background.b},
-             (pixels + RUN_PIXELS * CLASSIFY_RUNS - 1) / (RUN_PIXELS * CLASSIFY_RUNS));
-    barrier(cmd);
-    stamp(cmd, p.queries, 5);
-  });
+    steps.push_back([&](VkCommandBuffer cmd) { record_raster(ctx, cmd, k_->raster, p, pass, band, b); });
+  steps.push_back([&](VkCommandBuffer cmd) { record_lines_and_corners(ctx, cmd, k_->lines, p, b); });
+  steps.push_back([&](VkCommandBuffer cmd) { record_classify(ctx, cmd, p, b); });
   for (const Prepared::Pass& pass : p.passes)
-    steps.push_back([&](VkCommandBuffer cmd) {
-      const ShadePush sp = shade_push(f, pass, row0, rows);
-      dispatch_indirect(ctx, cmd, *p.shade_kernel,
-                        {{SHADE_BINDING_ZBUF, p.zbuf},
-                         {SHADE_BINDING_TRIS, pass.shade},
-                         {SHADE_BINDING_VERTICES, pass.vertices},
-                         {SHADE_BINDING_MATERIALS, p.materials},
-                         {SHADE_BINDING_LIGHTS, p.lights},
-                         {SHADE_BINDING_CORNERS, pass.corners},
-                         {SHADE_BINDING_COLOR, p.color},
-                         {SHADE_BINDING_AOVS, p.aov},
-                         {SHADE_BINDING_RUNS, p.runs},
-                         {SHADE_BINDING_LBUF, p.lbuf},
-                         {SHADE_BINDING_IMAGE, p.image},
-                         {SHADE_BINDING_SHADOW_MAPS, p.shadow_maps},
-                         {SHADE_BINDING_SHADOW_TEXELS, p.shadow_texels},
-                         {SHADE_BINDING_TEXTURES, p.textures},
-                         {SHADE_BINDING_TEXELS, p.texels}},
-                        sp, *p.runs);
-      barrier(cmd);
-    });
+    steps.push_back([&](VkCommandBuffer cmd) { record_shade(ctx, cmd, p, pass, b); });
   steps.push_back([&](VkCommandBuffer cmd) { stamp(cmd, p.queries, 6); });
   if (p.passes.size() == 1) {
     submit_and_wait(ctx, [&](VkCommandBuffer cmd) {

@@ -61,6 +61,137 @@ GpuRenderer::~GpuRenderer() {
   for (auto& [key, k] : k_->specialized) destroy_kernel(ctx, k);
 }
 
+namespace {
+
+using Prepared = GpuRenderer::Prepared;
+
+// A window of `buf` for a chunk: elements [first, end) of `elem` bytes.
+BufferRange window(const Buffer* buf, uint64_t first, uint64_t end, uint64_t elem) {
+  if (end <= first || end * elem > buf->size) return buf;  // nothing of it read, or unused
+  return {buf, first * elem, (end - first) * elem};
+}
+
+// A pass's jobs, one buffer per band (cut to the band's rows when there are several).
+void add_jobs(Context& ctx, Prepared& p, Prepared::Pass& pass, std::span<const RasterJob> jobs) {
+  BufferSet& b = p.buffers;
+  if (p.plan.bands.size() == 1) {
+    upload(ctx, b.add(jobs.size() * sizeof(RasterJob), 0, "the raster jobs"), jobs);
+    pass.jobs.push_back({&b.buffers.back(), uint32_t(jobs.size())});
+    return;
+  }
+  for (const Band& band : split_into_bands(jobs, p.f.height, p.plan.band_rows)) {
+    upload(ctx, b.add(band.jobs.size() * sizeof(RasterJob), 0, "the raster jobs of a band"), band.jobs);
+    pass.jobs.push_back({&b.buffers.back(), uint32_t(band.jobs.size())});
+  }
+}
+
+// The per-triangle buffers (windowed where the plan has chunks), the
+// materials and lights, and the passes over the triangles with their jobs.
+void add_triangle_buffers(Context& ctx, Prepared& p) {
+  const Frame& f = p.f;
+  BufferSet& b = p.buffers;
+  const bool windowed = !p.plan.chunks.empty();
+  p.tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles", windowed);
+  p.shade = &b.add(f.shade.size() * sizeof(TriShade), 0, "the shading records of the triangles", windowed);
+  p.vertices = &b.add(f.vertices.size() * sizeof(Vertex), 0, "the vertices", windowed);
+  p.corners = &b.add(p.any_corners ? f.shade.size() * sizeof(Corners) : 0, 0, "the lit corners", windowed);
+  p.materials = &b.add(f.materials.size() * sizeof(Material));
+  p.lights = &b.add(f.lights.size() * sizeof(Light));
+  if (!windowed) {
+    auto& pass = p.passes.emplace_back(
+        Prepared::Pass{p.tris, p.shade, p.vertices, p.corners, uint32_t(f.shade.size()), 0, UINT32_MAX, 0, 0, {}});
+    add_jobs(ctx, p, pass, p.plan.jobs);
+  }
+  for (const Chunk& c : p.plan.chunks) {
+    auto& pass = p.passes.emplace_back(Prepared::Pass{
+        window(p.tris, c.tri_base, c.tri_end, sizeof(RasterTri)), window(p.shade, c.first, c.end, sizeof(TriShade)),
+        window(p.vertices, c.vertex_base, c.vertex_end, sizeof(Vertex)),
+        window(p.corners, c.first, c.end, sizeof(Corners)), c.end - c.first, c.first == 0 ? 0 : c.first + 1,
+        c.end + 1, c.first, c.vertex_base, {}});
+    add_jobs(ctx, p, pass, c.jobs);
+  }
+}
+
+// The per-pixel buffers of one band, the tile lists and the lines.
+void add_pixel_buffers(Context& ctx, Prepared& p, bool color) {
+  const Frame& f = p.f;
+  BufferSet& b = p.buffers;
+  const bool tiled = p.plan.tiled();
+  const uint64_t px = uint64_t(f.width) * uint64_t(p.plan.band_rows);
+  // Padded to an even pixel count: classify.comp reads it as texels of two entries.
+  // (An odd band still fits its binding: the limits are powers of two.)
+  p.zbuf = &b.add(p.keep_zbuf ? (px + px % 2) * sizeof(uint64_t) : 0, 0, "the z-buffer (8 bytes per pixel)");
+  p.color = &b.add(color ? px * sizeof(glm::vec4) : 0, 0, "the linear color (16 bytes per pixel)");
+  p.aov = &b.add(p.aovs ? px * sizeof(AovTexel) : 0);
+  p.image = &b.add(px * sizeof(uint32_t));
+  p.counters = &b.add(sizeof(uint32_t));
+  p.runs = &b.add(tiled ? 0 : (RUN_LIST_HEADER + (px + RUN_PIXELS - 1) / RUN_PIXELS) * sizeof(uint32_t),
+                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "the list of runs to shade");  // the raster path's
+  p.tile_entries = &b.add(tiled ? f.tiles.size() * sizeof(TileEntry) : 0);
+  p.tile_tris = &b.add(tiled ? f.tile_tris.size() * sizeof(uint32_t) : 0);
+  if (tiled) upload(ctx, *p.tile_entries, f.tiles), upload(ctx, *p.tile_tris, f.tile_tris);
+  p.segs = &b.add(f.segs.size() * sizeof(LineSeg));
+  p.line_jobs = &b.add(f.line_jobs.size() * sizeof(LineJob));
+  p.edges = &b.add(f.edges.size() * sizeof(EdgeFaces));
+  p.tri_faces = &b.add(p.wire ? f.tri_faces.size() * sizeof(uint) : 0);
+  p.lbuf = &b.add(p.wire ? px * sizeof(uint32_t) : 0);
+}
+
+// The shadow maps' frames and texels, and the textures.
+void add_map_buffers(Context& ctx, Prepared& p) {
+  const Frame& f = p.f;
+  BufferSet& b = p.buffers;
+  uint64_t texels = 0;
+  for (const Frame& sf : f.shadow_frames) {
+    texels += uint64_t(sf.width) * sf.height;
+    p.shadow_tris.push_back(&b.add(sf.tris.size() * sizeof(RasterTri)));
+    p.shadow_jobs.push_back(&b.add(sf.jobs.size() * sizeof(RasterJob)));
+    upload(ctx, *p.shadow_tris.back(), sf.tris);
+    upload(ctx, *p.shadow_jobs.back(), sf.jobs);
+  }
+  p.shadow_maps = &b.add(f.shadow_maps.size() * sizeof(ShadowMap));
+  p.shadow_texels = &b.add(texels * sizeof(uint64_t), 0, "the shadow maps");
+  upload(ctx, *p.shadow_maps, f.shadow_maps);
+  p.textures = &b.add(f.textures.size() * sizeof(TextureInfo));
+  p.texels = &b.add(f.texels ? f.texels->size() * sizeof(uint32_t) : 0, 0, "the texture texels");
+  upload(ctx, *p.textures, f.textures);
+  if (f.texels) upload(ctx, *p.texels, *f.texels);
+}
+
+void upload_records(Context& ctx, Prepared& p, const GroupedLights& lights) {
+  const Frame& f = p.f;
+  upload(ctx, *p.segs, f.segs);
+  upload(ctx, *p.line_jobs, f.line_jobs);
+  upload(ctx, *p.edges, f.edges);
+  if (p.wire) upload(ctx, *p.tri_faces, f.tri_faces);
+  upload(ctx, *p.tris, f.tris);
+  upload(ctx, *p.shade, f.shade);
+  upload(ctx, *p.vertices, f.vertices);
+  upload(ctx, *p.materials, f.materials);
+  upload(ctx, *p.lights, lights.lights);
+  upload(ctx, *p.corners, f.given_corners);  // light_corners.comp fills in the lit ones
+}
+
+}  // namespace
+
+// The kernels the frame's path dispatches, and only those (lavapipe compiles each).
+void GpuRenderer::select_kernels(Prepared& p, const LightGroups& groups) {
+  const Frame& f = p.f;
+  p.corners_kernel = &specialized(kLightCorners, light_group_constants(groups));  // as shade.comp's
+  std::vector<uint32_t> constants = shade_constants(f, groups, p.outputs, shade_passes_);
+  if (p.plan.tiled()) {
+    constants.push_back(0);
+    for (uint g = 0; g < TILE_GROUPS; ++g) {
+      constants.back() = g;  // kListed; group 0 only for the color and AOVs of the tiles without triangles
+      if (f.tiles_in_group[g] != 0 && (g != 0 || p.aovs || p.write_color))
+        p.tile_kernels[g] = &specialized(kTiles, constants);
+    }
+  } else {
+    p.classify_kernel = &specialized(kClassify, {p.outputs, shade_passes_});
+    p.shade_kernel = &specialized(kShade, constants);
+  }
+}
+
 std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color, bool zbuf) {
   Context& ctx = gpu_.context();
   auto p = std::make_shared<Prepared>(ctx, f, aovs, color);
@@ -71,107 +202,17 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
   p->outputs = (aovs ? SHADE_WRITE_AOVS : 0u) | (color ? SHADE_WRITE_COLOR : 0u) |
                (show_solid ? SHADE_SHOW_SOLID : 0u) | (p->wire ? SHADE_SHOW_LINES : 0u);
-  p->corners_kernel = &specialized(kLightCorners, light_group_constants(lights.groups));  // as shade.comp's
-  BufferSet& b = p->buffers;
   const uint64_t limit = std::min(band_limit_, gpu_.binding_limit());
   // The largest per-pixel buffer sets the band: AOVs 24, color 16, z-buffer 8 bytes.
   const uint64_t widest = aovs ? sizeof(AovTexel) : color ? sizeof(glm::vec4) : sizeof(uint64_t);
   p->plan = plan_frame(f, {limit, widest, 1ull << 24, tile_path_});
-  const FramePlan& plan = p->plan;
-  const bool tiled = plan.tiled(), windowed = !plan.chunks.empty();
-  const int rows = plan.band_rows;
-  p->keep_zbuf = zbuf || !tiled;
+  p->keep_zbuf = zbuf || !p->plan.tiled();
   if (p->keep_zbuf) p->outputs |= SHADE_WRITE_ZBUF;
-  std::vector<uint32_t> constants = shade_constants(f, lights.groups, p->outputs, shade_passes_);
-  // Only the kernels the frame's path dispatches are made (lavapipe compiles each).
-  if (tiled) {
-    constants.push_back(0);
-    for (uint g = 0; g < TILE_GROUPS; ++g) {
-      constants.back() = g;  // kListed; group 0 only for the color and AOVs of the tiles without triangles
-      if (f.tiles_in_group[g] != 0 && (g != 0 || aovs || color)) p->tile_kernels[g] = &specialized(kTiles, constants);
-    }
-  } else {
-    p->classify_kernel = &specialized(kClassify, {p->outputs, shade_passes_});
-    p->shade_kernel = &specialized(kShade, constants);
-  }
-  const uint64_t px = uint64_t(f.width) * uint64_t(rows);
-  p->tris = &b.add(f.tris.size() * sizeof(RasterTri), 0, "the raster setup of the triangles", windowed);
-  p->shade = &b.add(f.shade.size() * sizeof(TriShade), 0, "the shading records of the triangles", windowed);
-  p->vertices = &b.add(f.vertices.size() * sizeof(Vertex), 0, "the vertices", windowed);
-  p->corners = &b.add(p->any_corners ? f.shade.size() * sizeof(Corners) : 0, 0, "the lit corners", windowed);
-  p->materials = &b.add(f.materials.size() * sizeof(Material));
-  p->lights = &b.add(f.lights.size() * sizeof(Light));
-  // Each pass's jobs, one buffer per band (cut to the band's rows when there are several).
-  auto add_jobs = [&](Prepared::Pass& pass, std::span<const RasterJob> jobs) {
-    if (plan.bands.size() == 1) {
-      upload(ctx, b.add(jobs.size() * sizeof(RasterJob), 0, "the raster jobs"), jobs);
-      pass.jobs.push_back({&b.buffers.back(), uint32_t(jobs.size())});
-      return;
-    }
-    for (const Band& band : split_into_bands(jobs, f.height, rows)) {
-      upload(ctx, b.add(band.jobs.size() * sizeof(RasterJob), 0, "the raster jobs of a band"), band.jobs);
-      pass.jobs.push_back({&b.buffers.back(), uint32_t(band.jobs.size())});
-    }
-  };
-  auto window = [](const Buffer* buf, uint64_t first, uint64_t end, uint64_t elem) -> BufferRange {
-    if (end <= first || end * elem > buf->size) return buf;  // nothing of it read, or unused
-    return {buf, first * elem, (end - first) * elem};
-  };
-  if (!windowed) {
-    auto& pass = p->passes.emplace_back(Prepared::Pass{p->tris, p->shade, p->vertices, p->corners,
-                                                       uint32_t(f.shade.size()), 0, UINT32_MAX, 0, 0, {}});
-    add_jobs(pass, plan.jobs);
-  }
-  for (const Chunk& c : plan.chunks) {
-    auto& pass = p->passes.emplace_back(Prepared::Pass{
-        window(p->tris, c.tri_base, c.tri_end, sizeof(RasterTri)), window(p->shade, c.first, c.end, sizeof(TriShade)),
-        window(p->vertices, c.vertex_base, c.vertex_end, sizeof(Vertex)),
-        window(p->corners, c.first, c.end, sizeof(Corners)), c.end - c.first, c.first == 0 ? 0 : c.first + 1,
-        c.end + 1, c.first, c.vertex_base, {}});
-    add_jobs(pass, c.jobs);
-  }
-  // Padded to an even pixel count: classify.comp reads it as texels of two entries.
-  // (An odd band still fits its binding: the limits are powers of two.)
-  p->zbuf = &b.add(p->keep_zbuf ? (px + px % 2) * sizeof(uint64_t) : 0, 0, "the z-buffer (8 bytes per pixel)");
-  p->color = &b.add(color ? px * sizeof(glm::vec4) : 0, 0, "the linear color (16 bytes per pixel)");
-  p->aov = &b.add(aovs ? px * sizeof(AovTexel) : 0);
-  p->image = &b.add(px * sizeof(uint32_t));
-  p->counters = &b.add(sizeof(uint32_t));
-  p->runs = &b.add(tiled ? 0 : (RUN_LIST_HEADER + (px + RUN_PIXELS - 1) / RUN_PIXELS) * sizeof(uint32_t),
-                   VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "the list of runs to shade");  // the raster path's
-  p->tile_entries = &b.add(tiled ? f.tiles.size() * sizeof(TileEntry) : 0);
-  p->tile_tris = &b.add(tiled ? f.tile_tris.size() * sizeof(uint32_t) : 0);
-  if (tiled) upload(ctx, *p->tile_entries, f.tiles), upload(ctx, *p->tile_tris, f.tile_tris);
-  p->segs = &b.add(f.segs.size() * sizeof(LineSeg));
-  p->line_jobs = &b.add(f.line_jobs.size() * sizeof(LineJob));
-  p->edges = &b.add(f.edges.size() * sizeof(EdgeFaces));
-  p->tri_faces = &b.add(p->wire ? f.tri_faces.size() * sizeof(uint) : 0);
-  p->lbuf = &b.add(p->wire ? px * sizeof(uint32_t) : 0);
-  uint64_t texels = 0;
-  for (const Frame& sf : f.shadow_frames) {
-    texels += uint64_t(sf.width) * sf.height;
-    p->shadow_tris.push_back(&b.add(sf.tris.size() * sizeof(RasterTri)));
-    p->shadow_jobs.push_back(&b.add(sf.jobs.size() * sizeof(RasterJob)));
-    upload(ctx, *p->shadow_tris.back(), sf.tris);
-    upload(ctx, *p->shadow_jobs.back(), sf.jobs);
-  }
-  p->shadow_maps = &b.add(f.shadow_maps.size() * sizeof(ShadowMap));
-  p->shadow_texels = &b.add(texels * sizeof(uint64_t), 0, "the shadow maps");
-  upload(ctx, *p->shadow_maps, f.shadow_maps);
-  p->textures = &b.add(f.textures.size() * sizeof(TextureInfo));
-  p->texels = &b.add(f.texels ? f.texels->size() * sizeof(uint32_t) : 0, 0, "the texture texels");
-  upload(ctx, *p->textures, f.textures);
-  if (f.texels) upload(ctx, *p->texels, *f.texels);
-  upload(ctx, *p->segs, f.segs);
-  upload(ctx, *p->line_jobs, f.line_jobs);
-  upload(ctx, *p->edges, f.edges);
-  if (p->wire) upload(ctx, *p->tri_faces, f.tri_faces);
-  upload(ctx, *p->tris, f.tris);
-  upload(ctx, *p->shade, f.shade);
-  upload(ctx, *p->vertices, f.vertices);
-  upload(ctx, *p->materials, f.materials);
-  upload(ctx, *p->lights, lights.lights);
-  upload(ctx, *p->corners, f.given_corners);  // light_corners.comp fills in the lit ones
+  select_kernels(*p, lights.groups);
+  add_triangle_buffers(ctx, *p);
+  add_pixel_buffers(ctx, *p, color);
+  add_map_buffers(ctx, *p);
+  upload_records(ctx, *p, lights);
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
   qpi.queryCount = Prepared::kStamps;
