@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -27,7 +26,6 @@ std::string scene_format_doc() {
 std::set<std::string> table_keys(const std::string& doc, size_t marker) {
   std::set<std::string> keys;
   std::istringstream lines(doc.substr(doc.find('\n', marker) + 1));
-  static const std::regex row(R"(^\| `([A-Za-z_0-9]+)` \|)");
   std::string line;
   bool in_table = false;
   while (std::getline(lines, line)) {
@@ -36,19 +34,27 @@ std::set<std::string> table_keys(const std::string& doc, size_t marker) {
       continue;
     }
     in_table = true;
-    std::smatch m;
-    if (std::regex_search(line, m, row)) keys.insert(m[1]);
+    const size_t end = line.find("` |", 3);
+    if (line.rfind("| `", 0) == 0 && end != std::string::npos) keys.insert(line.substr(3, end - 3));
   }
   return keys;
+}
+
+// The NAMEs of every "<!-- keys: NAME -->" marker.
+std::set<std::string> marked_sections(const std::string& doc) {
+  std::set<std::string> names;
+  const std::string open = "<!-- keys: ";
+  for (size_t at = doc.find(open); at != std::string::npos; at = doc.find(open, at + 1)) {
+    const size_t begin = at + open.size(), end = doc.find(" -->", begin);
+    if (end != std::string::npos) names.insert(doc.substr(begin, end - begin));
+  }
+  return names;
 }
 
 TEST(SceneFormatDoc, EveryKeyTheReaderAcceptsIsDocumented) {
   const std::string doc = scene_format_doc();
   ASSERT_FALSE(doc.empty()) << "docs/scene-format.md is missing";
-  std::set<std::string> documented_sections;
-  static const std::regex marker(R"(<!-- keys: ([a-z_]+) -->)");
-  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), marker); it != std::sregex_iterator(); ++it)
-    documented_sections.insert((*it)[1]);
+  std::set<std::string> documented_sections = marked_sections(doc);
   for (const SceneSection& s : scene_sections()) {
     const std::string name(s.name);
     const size_t at = doc.find("<!-- keys: " + name + " -->");
@@ -57,10 +63,11 @@ TEST(SceneFormatDoc, EveryKeyTheReaderAcceptsIsDocumented) {
     const std::set<std::string> listed = table_keys(doc, at);
     std::set<std::string> accepted(s.keys.begin(), s.keys.end());
     for (const std::string& k : accepted) EXPECT_TRUE(listed.count(k)) << name << ": '" << k << "' is not documented";
-    for (const std::string& k : listed) EXPECT_TRUE(accepted.count(k)) << name << ": '" << k << "' is no key the reader accepts";
+    for (const std::string& k : listed)
+      EXPECT_TRUE(accepted.count(k)) << name << ": '" << k << "' is no key the reader accepts";
   }
-  EXPECT_TRUE(documented_sections.empty()) << "a table of a section the reader does not have: "
-                                           << *documented_sections.begin();
+  EXPECT_TRUE(documented_sections.empty())
+      << "a table of a section the reader does not have: " << *documented_sections.begin();
 }
 
 TEST(SceneFormatDoc, EveryChoiceNameIsDocumented) {

@@ -130,6 +130,37 @@ struct Band {
   uint32_t first_entry;
 };
 
+// A band's tiles' list lengths (summed over the blocks into listed[t]), its
+// entries and its tiles of each group.
+void count_band(const std::vector<Block>& block, uint32_t tiles_x, uint32_t* listed, Band& my) {
+  uint64_t entries = 0;
+  uint32_t in_group[TILE_GROUPS] = {};  // in registers: an increment in memory per tile chained store to load
+  for (uint32_t t = my.rows_begin * tiles_x; t < my.rows_end * tiles_x; ++t) {
+    uint32_t n = 0;
+    for (const Block& b : block) n += b.count[t];
+    listed[t] = n, entries += n;
+    for (uint g = 0; g < TILE_GROUPS; ++g) in_group[g] += tile_group(n) == g;
+  }
+  my.entries = entries;
+  std::copy(in_group, in_group + TILE_GROUPS, my.in_group.begin());
+}
+
+// A band's tiles placed in their groups (row by row) with their lists' ends;
+// each block's count becomes the slot of its next triangle in the tile's list.
+void place_band(Frame& f, std::vector<Block>& block, uint32_t tiles_x, const uint32_t* listed, const Band& my) {
+  std::array<uint32_t, TILE_GROUPS> place = my.at;
+  uint32_t entry = my.first_entry;
+  for (uint32_t ty = my.rows_begin, t = ty * tiles_x; ty < my.rows_end; ++ty) {
+    for (uint32_t tx = 0; tx < tiles_x; ++tx, ++t) {
+      f.tiles[place[tile_group(listed[t])]++] = TileEntry{tx * TILE_WIDTH, ty * TILE_ROWS, entry, entry + listed[t]};
+      for (Block& b : block) {
+        const uint32_t n = b.count[t];
+        b.count[t] = entry, entry += n;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool tile_frame(Frame& f, uint32_t max_mean_list) {
@@ -137,17 +168,19 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
   const uint32_t tiles_x = (uint32_t(f.width) + TILE_WIDTH - 1) / TILE_WIDTH;
   const uint32_t tiles = tiles_x * ((uint32_t(f.height) + TILE_ROWS - 1) / TILE_ROWS);
   // One block of triangles per thread (not parallel_blocks' four: each block
-  // keeps a count per tile, and the placement below sums them; with eight the
-  // bunny's lists took 1.5 ms instead of 1.0, with four 1.05x); a block's spans are
-  // listed after the blocks before it, so each tile lists its triangles in
-  // raster-record order.
+  // keeps a count per tile, and the placement below sums them, so more blocks
+  // cost more than they balance); a block's spans are listed after the blocks
+  // before it, so each tile lists its triangles in raster-record order.
   const size_t blocks = std::clamp<size_t>(f.tris.size() / 2048, 1, WorkerPool::get().workers() + 1);
   const size_t per_block = (f.tris.size() + blocks - 1) / blocks;
   std::vector<Block> block(blocks);
-  parallel_for(blocks, [&](size_t k) {
-    span_block(f, std::min(k * per_block, f.tris.size()), std::min((k + 1) * per_block, f.tris.size()), tiles_x,
-               tiles, block[k]);
-  }, 1);
+  parallel_for(
+      blocks,
+      [&](size_t k) {
+        span_block(f, std::min(k * per_block, f.tris.size()), std::min((k + 1) * per_block, f.tris.size()), tiles_x,
+                   tiles, block[k]);
+      },
+      1);
   // The rows of tiles in bands, one per thread: each band's counts, the
   // bands' first entries and places in the groups (serial, a few sums), then
   // each band's tiles placed (placing them serially was a host stage of its own).
@@ -155,20 +188,13 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
   const uint32_t bands = uint32_t(std::min<size_t>(WorkerPool::get().workers() + 1, tiles_y));
   std::vector<Band> band(bands);
   const auto listed = std::make_unique_for_overwrite<uint32_t[]>(tiles);
-  parallel_for(bands, [&](size_t k) {
-    Band& my = band[k];
-    my.rows_begin = uint32_t(k * tiles_y / bands), my.rows_end = uint32_t((k + 1) * tiles_y / bands);
-    uint64_t entries = 0;
-    uint32_t in_group[TILE_GROUPS] = {};  // in registers: an increment in memory per tile chained store to load
-    for (uint32_t t = my.rows_begin * tiles_x; t < my.rows_end * tiles_x; ++t) {
-      uint32_t n = 0;
-      for (const Block& b : block) n += b.count[t];
-      listed[t] = n, entries += n;
-      for (uint g = 0; g < TILE_GROUPS; ++g) in_group[g] += tile_group(n) == g;
-    }
-    my.entries = entries;
-    std::copy(in_group, in_group + TILE_GROUPS, my.in_group.begin());
-  }, 1);
+  parallel_for(
+      bands,
+      [&](size_t k) {
+        band[k].rows_begin = uint32_t(k * tiles_y / bands), band[k].rows_end = uint32_t((k + 1) * tiles_y / bands);
+        count_band(block, tiles_x, listed.get(), band[k]);
+      },
+      1);
   uint64_t entries = 0;
   for (const Band& b : band) {
     entries += b.entries;
@@ -193,23 +219,15 @@ bool tile_frame(Frame& f, uint32_t max_mean_list) {
     b.at = at;
     for (uint g = 0; g < TILE_GROUPS; ++g) at[g] += b.in_group[g];
   }
-  parallel_for(bands, [&](size_t k) {
-    std::array<uint32_t, TILE_GROUPS> place = band[k].at;
-    uint32_t entry = band[k].first_entry;
-    for (uint32_t ty = band[k].rows_begin, t = ty * tiles_x; ty < band[k].rows_end; ++ty) {
-      for (uint32_t tx = 0; tx < tiles_x; ++tx, ++t) {
-        f.tiles[place[tile_group(listed[t])]++] = TileEntry{tx * TILE_WIDTH, ty * TILE_ROWS, entry, entry + listed[t]};
-        for (Block& b : block) {
-          const uint32_t n = b.count[t];
-          b.count[t] = entry, entry += n;
-        }
-      }
-    }
-  }, 1);
-  parallel_for(blocks, [&](size_t k) {
-    for (const TileSpan& s : block[k].spans)
-      for (uint32_t t = s.first; t <= s.last; ++t) f.tile_tris[block[k].count[t]++] = s.tri;
-  }, 1);
+  parallel_for(
+      bands, [&](size_t k) { place_band(f, block, tiles_x, listed.get(), band[k]); }, 1);
+  parallel_for(
+      blocks,
+      [&](size_t k) {
+        for (const TileSpan& s : block[k].spans)
+          for (uint32_t t = s.first; t <= s.last; ++t) f.tile_tris[block[k].count[t]++] = s.tri;
+      },
+      1);
   return true;
 }
 

@@ -10,9 +10,7 @@ namespace vks {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // Calls fn(x, y, tri) for every pixel of every job's spans, as raster.comp does.
 template <class Fn>
@@ -82,6 +80,16 @@ static std::vector<Corners> light_corners(const Frame& f, const GroupedLights& l
   return corners;
 }
 
+// Pass 1 of the shadows: every map rasterized into one buffer.
+static std::vector<uint64_t> rasterize_shadow_maps(const Frame& f) {
+  std::vector<uint64_t> texels;
+  for (const Frame& sf : f.shadow_frames) {
+    std::vector<uint64_t> z = rasterize(sf);
+    texels.insert(texels.end(), z.begin(), z.end());
+  }
+  return texels;
+}
+
 FrameImages render_cpu(const Frame& f, bool aovs) {
   FrameImages out;
   out.width = f.width, out.height = f.height;
@@ -103,13 +111,8 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   if (has_corners(f)) corners = light_corners(f, lights);
   double t_corners = ms_since(t2);
 
-  // Pass 1 of the shadows: every map rasterized into one buffer.
   auto ts = Clock::now();
-  std::vector<uint64_t> shadow_texels;
-  for (const Frame& sf : f.shadow_frames) {
-    std::vector<uint64_t> z = rasterize(sf);
-    shadow_texels.insert(shadow_texels.end(), z.begin(), z.end());
-  }
+  std::vector<uint64_t> shadow_texels = rasterize_shadow_maps(f);
   double t_shadows = ms_since(ts);
   auto fetch = [&](uint i) { return shadow_texels[i]; };
   auto visibility = [&](const Light& l, glm::vec3 p, glm::vec3 normal) {
@@ -155,12 +158,16 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
       }
       if (aovs) out.aovs[p] = AovTexel{nf.x, nf.y, nf.z, m.odr, m.odg, m.odb};
     }
-    if (!lbuf.empty() && lbuf[p]) c = lbuf[p] == LINE_EDGE ? f.line_color : albedo(f.materials[lbuf[p] - LINE_MATERIAL]);
+    if (!lbuf.empty() && lbuf[p])
+      c = lbuf[p] == LINE_EDGE ? f.line_color : albedo(f.materials[lbuf[p] - LINE_MATERIAL]);
     out.color[p] = glm::vec4(c, 1.0f);
     out.rgba8[p] = pack_srgb8(tone_map(c, f.exposure, f.tonemap));
   }
   out.shadow_texels = std::move(shadow_texels);
-  out.times = {{"raster", t_raster}, {"shadows", t_shadows}, {"lines", t_lines}, {"corners", t_corners},
+  out.times = {{"raster", t_raster},
+               {"shadows", t_shadows},
+               {"lines", t_lines},
+               {"corners", t_corners},
                {"shade", ms_since(t3)}};
   return out;
 }
