@@ -61,5 +61,4 @@ class Cli : public ::testing::Test {
   std::string out;
 };
 
-
 }  // namespace vks

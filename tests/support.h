@@ -102,8 +102,7 @@ inline Mesh sphere(int rings, int segments, float r, glm::vec3 c = {0, 0, 0}) {
   for (int j = 1; j < rings; ++j)
     for (int i = 0; i < segments; ++i) {
       float th = 3.14159265f * j / rings, ph = 6.2831853f * i / segments;
-      m.positions.push_back(c + r * glm::vec3(std::sin(th) * std::cos(ph), std::cos(th),
-                                              -std::sin(th) * std::sin(ph)));
+      m.positions.push_back(c + r * glm::vec3(std::sin(th) * std::cos(ph), std::cos(th), -std::sin(th) * std::sin(ph)));
     }
   unsigned south = unsigned(m.positions.size());
   m.positions.push_back(c + glm::vec3(0, -r, 0));
@@ -130,8 +129,7 @@ inline Mesh soup(int count, float s, unsigned seed, float size = 0.5f) {
   return single(p);
 }
 
-inline FrameSettings settings(int w, int h, glm::vec3 eye, glm::vec3 target = {0, 0, 0},
-                              Cull cull = Cull::back) {
+inline FrameSettings settings(int w, int h, glm::vec3 eye, glm::vec3 target = {0, 0, 0}, Cull cull = Cull::back) {
   FrameSettings s;
   s.width = w, s.height = h;
   s.camera.eye = eye, s.camera.target = target;

@@ -113,7 +113,8 @@ TEST(Bands, EveryJobRowLandsInExactlyOneBandAndChunk) {
   }
   EXPECT_EQ(next, f.shade.size());
   EXPECT_EQ(jobs, frame_jobs.size()) << "every job in exactly one chunk";
-  EXPECT_THROW(split_into_chunks(f, frame_jobs, 64 * sizeof(TriShade) - 1), std::runtime_error) << "not 64 triangles fit";
+  EXPECT_THROW(split_into_chunks(f, frame_jobs, 64 * sizeof(TriShade) - 1), std::runtime_error)
+      << "not 64 triangles fit";
   EXPECT_EQ(band_rows(100, 50, 8, 1 << 20), 50) << "fits: one band";
   EXPECT_EQ(band_rows(100, 50, 8, 8 * 100 * 7 + 5), 7);
   EXPECT_THROW(band_rows(100, 50, 24, 2000), std::runtime_error) << "not one row fits";
@@ -137,8 +138,9 @@ void expect_same(const FrameImages& a, const FrameImages& b, const char* what) {
 }
 
 TEST_F(BandsGpu, BandsAndChunksGiveTheOnePassImageBitForBit) {
-  for (auto [wire, shading] : {std::pair{Wireframe::off, Shading::phong}, std::pair{Wireframe::overlay, Shading::gouraud},
-                               std::pair{Wireframe::hidden, Shading::flat}}) {
+  for (auto [wire, shading] :
+       {std::pair{Wireframe::off, Shading::phong}, std::pair{Wireframe::overlay, Shading::gouraud},
+        std::pair{Wireframe::hidden, Shading::flat}}) {
     const Frame f = busy_frame(203, 157, wire, shading);
     GpuRenderer r(*gpu);
     const FrameImages whole = r.render(f, true);
@@ -168,7 +170,8 @@ TEST_F(BandsGpu, A16384SquareImageRendersInBands) {
   for (uint64_t k : cpu) covered += k != 0;
   EXPECT_EQ(g.covered, covered);
   EXPECT_GT(covered, uint64_t(16384) * 16384 / 10);
-  EXPECT_NE(g.rgba8[size_t(8192) * 16384 + 8192], g.rgba8[0]) << "the sphere's centre is shaded, the corner is background";
+  EXPECT_NE(g.rgba8[size_t(8192) * 16384 + 8192], g.rgba8[0])
+      << "the sphere's centre is shaded, the corner is background";
 }
 
 TEST_F(BandsGpu, TenMillionTrianglesRenderInChunks) {

@@ -28,7 +28,7 @@ TEST_F(Cli, RendersWithAovsOnBothBackends) {
     std::string ids = (dir / (std::string(backend) + "_ids.pfm")).string();
     std::string depth = (dir / (std::string(backend) + "_depth.pfm")).string();
     Outcome r = run("render " + obj + " -o " + out + " --width 64 --height 32 --backend " + backend +
-                " --aov ids=" + ids + " --aov depth=" + depth + " --stats");
+                    " --aov ids=" + ids + " --aov depth=" + depth + " --stats");
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_TRUE(fs::exists(out));
     EXPECT_NE(r.output.find("triangles in      2"), std::string::npos) << r.output;
@@ -57,8 +57,10 @@ TEST_F(Cli, PfmRowsAreStoredBottomToTop) {
   // bottom) must be background.
   std::string obj = write("top.obj", "v -1 0.2 0\nv 1 0.2 0\nv 0 1 0\nf 1 2 3\n");
   std::string ids = (dir / "ids.pfm").string();
-  Outcome r = run("render " + obj + " -o " + out + " --backend cpu --width 20 --height 20 --eye 0,0,3 "
-              "--target 0,0,0 --aov ids=" + ids);
+  Outcome r = run("render " + obj + " -o " + out +
+                  " --backend cpu --width 20 --height 20 --eye 0,0,3 "
+                  "--target 0,0,0 --aov ids=" +
+                  ids);
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(ids, std::ios::binary);
   std::string magic;
@@ -125,8 +127,8 @@ TEST_F(Cli, SceneAovsHoldTheLinearColorNormalAndAlbedo) {
     "objects": [ { "polygons": [ [[-5, -5, 0], [5, -5, 0], [5, 5, 0], [-5, 5, 0]] ], "material": "m" } ]
   })");
   const float cos_ln = 0.8f, cos_ra = 2 * cos_ln * 1.0f - 0.8f;  // R = 2 (N.L) N - L; A = N = +z
-  const glm::vec3 od(0.5f, 0.25f, 1), want = 0.5f * 0.2f * od + 0.4f * 2 * od * cos_ln +
-                                             glm::vec3(0.5f * 2 * std::pow(cos_ra, 3.0f));
+  const glm::vec3 od(0.5f, 0.25f, 1),
+      want = 0.5f * 0.2f * od + 0.4f * 2 * od * cos_ln + glm::vec3(0.5f * 2 * std::pow(cos_ra, 3.0f));
   for (const char* backend : {"cpu", "gpu"}) {
     if (std::string(backend) == "gpu" && !test::shared_gpu().gpu && !test::in_ci()) continue;
     std::string c = (dir / "c.pfm").string(), n = (dir / "n.pfm").string(), a = (dir / "a.pfm").string();
@@ -150,7 +152,8 @@ TEST_F(Cli, BadSceneFilesFailWithTheirPath) {
   expect_error(write("syntax.json", "{ \"objects\": [ }"), "syntax.json:1:");
   expect_error(write("key.json", R"({ "objects": [ { "prototype": "cube", "colour": 1 } ] })"),
                "key.json: /objects/0/colour: unknown key");
-  expect_error(write("type.json", R"({ "objects": [ { "prototype": 3 } ] })"), "/objects/0/prototype: expected a string");
+  expect_error(write("type.json", R"({ "objects": [ { "prototype": 3 } ] })"),
+               "/objects/0/prototype: expected a string");
   expect_error(write("spread.json", R"({ "lights": [ { "type": "spot", "position": [0, 1, 0],
       "direction": [0, -1, 0], "spread": 120 } ], "objects": [ { "prototype": "cube" } ] })"),
                "/lights/0/spread");
@@ -159,9 +162,10 @@ TEST_F(Cli, BadSceneFilesFailWithTheirPath) {
 TEST_F(Cli, RadiositySolvesSavesAndRendersAgain) {
   std::string csv = (dir / "p.csv").string(), saved = (dir / "s.json").string(), again = (dir / "again.png").string();
   for (const char* solver : {"shooting", "gauss-seidel"}) {
-    Outcome r = run("radiosity " VKSCAN_SCENES "/cornell.json -o " + out + " --backend cpu --hemicube 32 "
-                    "--max-patch-area 20000 --width 64 --height 64 --hemicube-points 2 --solver " + solver +
-                    " --export-patches " + csv + " --save " + saved);
+    Outcome r = run("radiosity " VKSCAN_SCENES "/cornell.json -o " + out +
+                    " --backend cpu --hemicube 32 "
+                    "--max-patch-area 20000 --width 64 --height 64 --hemicube-points 2 --solver " +
+                    solver + " --export-patches " + csv + " --save " + saved);
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("hemicube N = 32, 2 x 2 per patch"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::exists(out));
@@ -187,12 +191,12 @@ TEST_F(Cli, BadRadiosityInput) {
   std::string lit = write("lit.json", R"({ "materials": { "lamp": { "emission": 1 } },
     "objects": [ { "prototype": "cube", "material": "lamp" },
                  { "polygons": [ [[0, 0, 0], [1, 0, 0], [2, 0, 0]] ] } ] })");
-  for (auto [flags, fragment] : {std::pair{"--hemicube 51", "--hemicube 51: must be even"},
-                                 std::pair{"--hemicube 100000", "in [8, 4096]"},
-                                 std::pair{"--max-patch-area 1e-12", "makes more than"},
-                                 std::pair{"--max-patch-area -1", "--max-patch-area must be a positive number"},
-                                 std::pair{"--tolerance 2", "--tolerance must lie in (0, 1)"},
-                                 std::pair{"--hemicube-points 0", "--hemicube-points: Value 0 not in range"}}) {
+  for (auto [flags, fragment] :
+       {std::pair{"--hemicube 51", "--hemicube 51: must be even"}, std::pair{"--hemicube 100000", "in [8, 4096]"},
+        std::pair{"--max-patch-area 1e-12", "makes more than"},
+        std::pair{"--max-patch-area -1", "--max-patch-area must be a positive number"},
+        std::pair{"--tolerance 2", "--tolerance must lie in (0, 1)"},
+        std::pair{"--hemicube-points 0", "--hemicube-points: Value 0 not in range"}}) {
     Outcome b = run("radiosity " + lit + " -o " + out + " --backend cpu " + flags);
     EXPECT_NE(b.code, 0) << flags;
     EXPECT_NE(b.output.find(fragment), std::string::npos) << flags << ": " << b.output;
@@ -233,13 +237,17 @@ TEST_F(Cli, BitIdenticalAcrossThreadCountsAndVectorWidths) {
   // The z-buffer's atomics resolve ties by id and the shading is per pixel, so
   // the order lavapipe's threads run in cannot change a bit of the outputs.
   std::string first_png, first_ids, first_csv;
-  for (const char* env : {"LP_NUM_THREADS=1", "LP_NUM_THREADS=2", "LP_NATIVE_VECTOR_WIDTH=128",
-                          "LP_NATIVE_VECTOR_WIDTH=256"}) {
+  for (const char* env :
+       {"LP_NUM_THREADS=1", "LP_NUM_THREADS=2", "LP_NATIVE_VECTOR_WIDTH=128", "LP_NATIVE_VECTOR_WIDTH=256"}) {
     std::string png = (dir / "d.png").string(), ids = (dir / "d.pfm").string(), csv = (dir / "p.csv").string();
-    Outcome r = run("render " VKSCAN_SCENES "/showcase.json -o " + png + " --width 240 --height 135 --aov ids=" + ids, env);
+    Outcome r =
+        run("render " VKSCAN_SCENES "/showcase.json -o " + png + " --width 240 --height 135 --aov ids=" + ids, env);
     ASSERT_EQ(r.code, 0) << env << "\n" << r.output;
-    Outcome q = run("radiosity " VKSCAN_SCENES "/cornell.json -o " + out + " --hemicube 16 --max-patch-area 40000 "
-                    "--width 32 --height 32 --export-patches " + csv, env);
+    Outcome q = run("radiosity " VKSCAN_SCENES "/cornell.json -o " + out +
+                        " --hemicube 16 --max-patch-area 40000 "
+                        "--width 32 --height 32 --export-patches " +
+                        csv,
+                    env);
     ASSERT_EQ(q.code, 0) << env << "\n" << q.output;
     if (first_png.empty()) {
       first_png = file_bytes(png), first_ids = file_bytes(ids), first_csv = file_bytes(csv);
@@ -305,8 +313,10 @@ TEST_F(Cli, ExrHoldsTheHdrColorAndAovs) {
   // -o x.exr is the linear color times 2^EV (no tone map): twice --aov color at +1 EV.
   std::string exr = (dir / "c.exr").string(), pfm = (dir / "c.pfm").string(), dz = (dir / "d.exr").string(),
               dp = (dir / "d.pfm").string();
-  Outcome r = run("render " VKSCAN_SCENES "/showcase.json -o " + exr + " --exposure 1 --width 96 --height 54 "
-                  "--backend cpu --aov color=" + pfm + " --aov depth=" + dz + " --aov depth=" + dp);
+  Outcome r = run("render " VKSCAN_SCENES "/showcase.json -o " + exr +
+                  " --exposure 1 --width 96 --height 54 "
+                  "--backend cpu --aov color=" +
+                  pfm + " --aov depth=" + dz + " --aov depth=" + dp);
   ASSERT_EQ(r.code, 0) << r.output;
   PfmImage e = read_exr(exr), c = read_pfm(pfm), z = read_exr(dz), zp = read_pfm(dp);
   ASSERT_EQ(e.pixels.size(), c.pixels.size());

@@ -44,12 +44,14 @@ class Gltf : public Cli {
 // Its points and lines are the square's outline.
 TEST_F(Gltf, PrimitiveModesMatchTheSquareWrittenByHand) {
   write("square.mtl", "newmtl white\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\n");
-  std::string obj = write("square.obj", "mtllib square.mtl\nusemtl white\nv -0.5 -0.5 0\nv 0.5 -0.5 0\n"
-                                        "v 0.5 0.5 0\nv -0.5 0.5 0\nf 1 2 3 4\n");
+  std::string obj = write("square.obj",
+                          "mtllib square.mtl\nusemtl white\nv -0.5 -0.5 0\nv 0.5 -0.5 0\n"
+                          "v 0.5 0.5 0\nv -0.5 0.5 0\nf 1 2 3 4\n");
   const std::string hand = render(obj, "hand.png");
   for (const char* mode : {"04", "05", "06", "11", "12", "13", "14", "15"}) {
     SCOPED_TRACE(mode);
-    const std::string f = MODELS "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_" + std::string(mode) + ".gltf";
+    const std::string f =
+        MODELS "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_" + std::string(mode) + ".gltf";
     expect_same(render(f, std::string("mode") + mode + ".png"), hand);
   }
   // Points (1,024 along the outline), lines, loops and strips: the outline of
@@ -57,12 +59,14 @@ TEST_F(Gltf, PrimitiveModesMatchTheSquareWrittenByHand) {
   // lines (white, like the default material's Od). Line ends are half open and
   // a point takes the pixel that holds it, so a few pixels may differ.
   // The line files' quadrilateral has one corner at (0.5, 0.3).
-  std::string quad = write("quad.obj", "mtllib square.mtl\nusemtl white\nv -0.5 -0.5 0\nv 0.5 -0.5 0\n"
-                                       "v 0.5 0.3 0\nv -0.5 0.5 0\nf 1 2 3 4\n");
+  std::string quad = write("quad.obj",
+                           "mtllib square.mtl\nusemtl white\nv -0.5 -0.5 0\nv 0.5 -0.5 0\n"
+                           "v 0.5 0.3 0\nv -0.5 0.5 0\nf 1 2 3 4\n");
   const std::string quad_edges = render(quad + " --wireframe lines", "quad_edges.png");
   for (const char* mode : {"00", "01", "02", "03", "07", "08", "09", "10"}) {
     SCOPED_TRACE(mode);
-    const std::string f = MODELS "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_" + std::string(mode) + ".gltf";
+    const std::string f =
+        MODELS "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_" + std::string(mode) + ".gltf";
     // A point takes the pixel that holds it, a line the pixel holding it at
     // the column's centre: where the outline crosses rows they differ (about 6%).
     const bool points = std::string(mode) == "00" || std::string(mode) == "07";
@@ -103,16 +107,17 @@ TEST_F(Gltf, CamerasFromTheFile) {
   const double degrees = 2 * std::atan2(0.383, 0.92375) * 180 / M_PI;
   for (int cam : {0, 1}) {
     SCOPED_TRACE(cam);
-    const std::string projection = cam ? R"("projection": "parallel", "window": [2, 2])"
-                                        : R"("fovy": )" + std::to_string(0.7 * 180 / M_PI);
+    const std::string projection =
+        cam ? R"("projection": "parallel", "window": [2, 2])" : R"("fovy": )" + std::to_string(0.7 * 180 / M_PI);
     std::string scene = write("cam.json", R"({ "camera": { "eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 2], )" +
                                               projection + R"(, "near": 0.01, "far": 100 },
       "materials": { "white": { "ka": 1, "kd": 1, "ks": 0, "Od": 1 } },
       "lights": [ { "type": "ambient", "intensity": 0.1 }, { "type": "directional", "direction": [0, 0, -1] } ],
       "objects": [ { "polygons": [ [[0,0,0], [1,0,0], [1,1,0], [0,1,0]] ], "material": "white",
-                     "transform": [ { "rotate": { "axis": [1, 0, 0], "degrees": )" + std::to_string(-degrees) + R"( } } ] } ] })");
-    expect_same(render(MODELS "cameras/Cameras.gltf --camera " + std::to_string(cam), "g.png"),
-                render(scene, "h.png"), 0.002);
+                     "transform": [ { "rotate": { "axis": [1, 0, 0], "degrees": )" +
+                                              std::to_string(-degrees) + R"( } } ] } ] })");
+    expect_same(render(MODELS "cameras/Cameras.gltf --camera " + std::to_string(cam), "g.png"), render(scene, "h.png"),
+                0.002);
   }
   Outcome r = run("render " MODELS "cameras/Cameras.gltf -o " + out + " --camera 7");
   EXPECT_EQ(r.code, 2);
@@ -173,14 +178,16 @@ TEST_F(Gltf, PunctualLightsMaterialsAndMirroredNodes) {
   // concentration halving the intensity halfway between the cones.
   const double mid = 0.5 * (0.2 + 0.5), le = std::log(0.5) / std::log(std::cos(mid));
   std::string scene = write("lights.json", R"({
-    "camera": { "eye": [0, 6, 0], "target": [0, 5, 0], "up": [0, 0, -1], "fovy": )" + std::to_string(0.9 * 180 / M_PI) + R"(,
+    "camera": { "eye": [0, 6, 0], "target": [0, 5, 0], "up": [0, 0, -1], "fovy": )" +
+                                               std::to_string(0.9 * 180 / M_PI) + R"(,
                 "near": 1, "far": 20 },
     "render": { "cull": "back" },
     "materials": { "m": { "ka": 0.98, "kd": 0.98, "ks": 0.02, "Oe": 30, "Od": [0.8, 0.6, 0.4] } },
     "lights": [ { "type": "ambient", "intensity": 0.1 },
       { "type": "point", "intensity": [2, 1.6, 1.2], "position": [0.5, 1.5, 0.5], "attenuation": [1, 1] },
       { "type": "spot", "intensity": 3, "position": [-1, 2, 0], "direction": [0, -1, 0], "attenuation": [1, 1],
-        "spread": )" + std::to_string(0.5 * 180 / M_PI) + R"(, "concentration": )" + std::to_string(le) + R"( },
+        "spread": )" + std::to_string(0.5 * 180 / M_PI) +
+                                               R"(, "concentration": )" + std::to_string(le) + R"( },
       { "type": "directional", "intensity": [0.2, 0.3, 0.4], "direction": [0, -0.7071068, -0.7071068] } ],
     "objects": [ { "polygons": [ [[-2, 0, -2], [-2, 0, 2], [2, 0, 2], [2, 0, -2]] ], "material": "m" } ] })");
   expect_same(render((dir / "lights.gltf").string() + " --camera 0", "gltf.png"), render(scene, "hand.png"), 0.003);
@@ -208,7 +215,8 @@ TEST_F(Gltf, IndicesAboveTwoToTheTwentyFourAreReadExactly) {
   model.bufferViews[0].buffer = 0, model.bufferViews[0].byteLength = sizeof(idx);
   model.accessors.resize(1);
   model.accessors[0].bufferView = 0, model.accessors[0].count = 4;
-  model.accessors[0].componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, model.accessors[0].type = TINYGLTF_TYPE_SCALAR;
+  model.accessors[0].componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+  model.accessors[0].type = TINYGLTF_TYPE_SCALAR;
   const std::string path = "memory.gltf";
   EXPECT_EQ((GltfAccessors{path, model}.indices(0, "/meshes/0/primitives/0/indices")),
             (std::vector<uint32_t>{0, 16777217u, 2, 4294967295u}));

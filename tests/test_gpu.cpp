@@ -40,13 +40,15 @@ std::vector<Case> cases() {
   par.camera.window = {4.5f, 4.5f};
   add("soup parallel", {test::soup(3000, 1.5f, 2)}, par);
   add("closed sphere", {test::sphere(40, 60, 1.2f)}, test::settings(300, 200, {1, 1.5f, 3.5f}));
-  add("sphere no culling", {test::sphere(24, 31, 1.2f)}, test::settings(300, 200, {1, 1.5f, 3.5f}, {0, 0, 0}, Cull::none));
+  add("sphere no culling", {test::sphere(24, 31, 1.2f)},
+      test::settings(300, 200, {1, 1.5f, 3.5f}, {0, 0, 0}, Cull::none));
   add("grid", {test::grid(40, 1.0f)}, test::settings(257, 199, {0.2f, 0.3f, 2.2f}, {0, 0, 0}, Cull::none));
   add("fan", {test::polygon_fan(101, 1.0f)}, test::settings(200, 200, {0, 0, 2.5f}));
   add("slivers", {test::soup(2000, 1.5f, 3, 0.004f), test::soup(500, 1.5f, 4, 2.0f)},
       test::settings(300, 300, {0, 0, 4}, {0, 0, 0}, Cull::none));
   add("sub-pixel", {test::soup(20000, 1.5f, 5, 0.003f)}, test::settings(300, 300, {0, 0, 4}, {0, 0, 0}, Cull::none));
-  add("larger than the screen", {test::soup(40, 1.0f, 6, 30.0f)}, test::settings(160, 120, {0, 0, 3}, {0, 0, 0}, Cull::none));
+  add("larger than the screen", {test::soup(40, 1.0f, 6, 30.0f)},
+      test::settings(160, 120, {0, 0, 3}, {0, 0, 0}, Cull::none));
   // Through the near plane and the eye, out of the sides, beyond the far plane.
   add("crossing every clip plane", {test::soup(400, 6.0f, 7, 8.0f), test::grid(8, 40.0f)},
       test::settings(240, 180, {0, 0, 2}, {0, 0, 0}, Cull::none));
@@ -170,14 +172,15 @@ TEST_F(GpuVsCpu, RunListLongerThanOneDispatchIsWalkedWhole) {
         << "one dispatch would hold the list";
     GpuRenderer renderer(*gpu);
     renderer.set_shade_passes(passes);
-    renderer.set_tile_path(false);  // the run list is the raster path's
+    renderer.set_tile_path(false);                      // the run list is the raster path's
     auto prepared = renderer.prepare(f, false, false);  // the image only: one band of rows holds it
     renderer.run(*prepared);
     FrameImages g = renderer.read(*prepared), r = render_cpu(f);
     EXPECT_EQ(g.covered, pixels) << "the grid covers every pixel";
     int worst = 0;
     for (size_t p = 0; p < pixels; ++p)
-      for (int k = 0; k < 24; k += 8) worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+      for (int k = 0; k < 24; k += 8)
+        worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
     EXPECT_LE(worst, 1);
     EXPECT_NE(g.rgba8.back(), pack_srgb8(tone_map(f.background, f.exposure, f.tonemap))) << "the last run was shaded";
   }

@@ -62,8 +62,7 @@ Light point(glm::vec3 i, glm::vec3 p, float c1, float c2) {
 }
 Light spot(glm::vec3 i, glm::vec3 p, glm::vec3 d, float spread_deg, float le) {
   d = glm::normalize(d);
-  return {LIGHT_SPOT, i.x, i.y, i.z, p.x, p.y, p.z, d.x, d.y, d.z, 1, 0,
-          std::cos(glm::radians(spread_deg)), le};
+  return {LIGHT_SPOT, i.x, i.y, i.z, p.x, p.y, p.z, d.x, d.y, d.z, 1, 0, std::cos(glm::radians(spread_deg)), le};
 }
 Light ambient(glm::vec3 i) { return {LIGHT_AMBIENT, i.x, i.y, i.z}; }
 
@@ -78,8 +77,7 @@ TEST(Lighting, DirectionalPlaneTermByTerm) {
   const float cos_ln = glm::dot(n, to_light);
   const glm::vec3 r = 2 * cos_ln * n - to_light;
   const float cos_ra = glm::dot(r, to_eye), oe = 7.0f;
-  const glm::vec3 c_a = 0.3f * ia * od, c_d = 0.6f * il * od * cos_ln,
-                  c_s = 0.25f * il * os * std::pow(cos_ra, oe);
+  const glm::vec3 c_a = 0.3f * ia * od, c_d = 0.6f * il * od * cos_ln, c_s = 0.25f * il * os * std::pow(cos_ra, oe);
   ASSERT_GT(cos_ra, 0.3f);
   const std::vector<Light> both{ambient(ia), directional(il, d)};
   expect_color(render_color({square()}, parallel_view(both, material(0.3f, 0, 0, od, os, oe)))[0], c_a, "ambient");
@@ -88,8 +86,8 @@ TEST(Lighting, DirectionalPlaneTermByTerm) {
   auto all = render_color({square()}, parallel_view(both, material(0.3f, 0.6f, 0.25f, od, os, oe)));
   for (size_t p = 0; p < all.size(); p += 97) expect_color(all[p], c_a + c_d + c_s, "sum: every pixel the same");
   // A light from behind the surface leaves only the ambient term.
-  auto behind = render_color({square()}, parallel_view({ambient(ia), directional(il, {0, 0, 1})},
-                                                       material(0.3f, 0.6f, 0.25f, od, os, oe)));
+  auto behind = render_color(
+      {square()}, parallel_view({ambient(ia), directional(il, {0, 0, 1})}, material(0.3f, 0.6f, 0.25f, od, os, oe)));
   expect_color(behind[0], c_a, "light behind");
 }
 
@@ -114,7 +112,8 @@ TEST(Lighting, SpotConeEdgeAndConcentration) {
   const float h = 1.0f, spread = 40.0f, le = 5.0f;
   const glm::vec3 ia(0.05f), i0(1.0f);
   const Material m = material(1, 1, 0, glm::vec3(1), glm::vec3(1), 1);
-  auto color = render_color({square()}, parallel_view({ambient(ia), spot(i0, {0, 0, h}, {0, 0, -1}, spread, le)}, m, size));
+  auto color =
+      render_color({square()}, parallel_view({ambient(ia), spot(i0, {0, 0, h}, {0, 0, -1}, spread, le)}, m, size));
   const float edge = h * std::tan(glm::radians(spread));  // radius of the lit disk on the plane
   int inside = 0, outside = 0;
   for (int y = 0; y < size; ++y)
@@ -158,8 +157,8 @@ TEST(Lighting, ManyLightsOfEveryTypeInAnyOrderSum) {
   std::vector<Light> all;
   for (int i = 0; i < 40; ++i) {
     const float a = 0.157f * float(i);
-    all.push_back(point(glm::vec3(0.02f + 0.001f * float(i)), {2 * std::cos(a), 2 * std::sin(a), 0.5f + 0.05f * float(i)}, 1,
-                        0.2f));
+    all.push_back(point(glm::vec3(0.02f + 0.001f * float(i)),
+                        {2 * std::cos(a), 2 * std::sin(a), 0.5f + 0.05f * float(i)}, 1, 0.2f));
     if (i % 8 == 3) all.push_back(ambient(glm::vec3(0.01f * float(i % 5 + 1))));
     if (i % 7 == 2) all.push_back(directional(glm::vec3(0.05f), {0.1f * float(i % 3), -0.2f, -1}));
     if (i % 9 == 5) all.push_back(spot(glm::vec3(0.3f), {0.2f * float(i % 4), 0, 2}, {0, 0, -1}, 30, 2));
@@ -250,7 +249,8 @@ TEST(Lighting, GouraudIsPerspectiveCorrect) {
     };
     // Triangle (0, 1, 2) or (0, 2, 3): barycentrics in the floor plane (x, z).
     const glm::vec3* P = floor.positions.data();
-    glm::uvec3 tri = hit.x + 0.8 + 0.2 * hit.z > 0 ? glm::uvec3(0, 1, 2) : glm::uvec3(0, 2, 3);  // side of the diagonal 0-2
+    glm::uvec3 tri =
+        hit.x + 0.8 + 0.2 * hit.z > 0 ? glm::uvec3(0, 1, 2) : glm::uvec3(0, 2, 3);  // side of the diagonal 0-2
     glm::dvec2 A(P[tri.x].x, P[tri.x].z), B(P[tri.y].x, P[tri.y].z), C(P[tri.z].x, P[tri.z].z), Q(hit.x, hit.z);
     double det = (B.x - A.x) * (C.y - A.y) - (B.y - A.y) * (C.x - A.x);
     double w1 = ((Q.x - A.x) * (C.y - A.y) - (Q.y - A.y) * (C.x - A.x)) / det;

@@ -84,7 +84,8 @@ TEST(LineRule, ClosedPolygonsHaveNoGaps) {
   const int w = 64;
   for (int k : {3, 5, 8, 13}) {
     std::vector<glm::dvec2> v;
-    for (int i = 0; i < k; ++i) v.push_back({32 + 25 * std::cos(0.3 + 6.2831853 * i / k), 32 + 25 * std::sin(0.3 + 6.2831853 * i / k)});
+    for (int i = 0; i < k; ++i)
+      v.push_back({32 + 25 * std::cos(0.3 + 6.2831853 * i / k), 32 + 25 * std::sin(0.3 + 6.2831853 * i / k)});
     std::vector<int> img(w * w, 0);
     for (int i = 0; i < k; ++i)
       for (auto [x, y] : pixels_of(seg(v[i].x, v[i].y, v[(i + 1) % k].x, v[(i + 1) % k].y))) img[y * w + x]++;
@@ -181,7 +182,8 @@ TEST(HiddenLine, CubeFromACornerShowsNineEdges) {
       for (int b = a + 1; b < 8; ++b) {
         int diff = a ^ b;
         if (diff != 1 && diff != 2 && diff != 4) continue;  // the 12 edges of the cube
-        glm::dvec3 va(a & 1 ? 1 : -1, a & 2 ? 1 : -1, a & 4 ? 1 : -1), vb(b & 1 ? 1 : -1, b & 2 ? 1 : -1, b & 4 ? 1 : -1);
+        glm::dvec3 va(a & 1 ? 1 : -1, a & 2 ? 1 : -1, a & 4 ? 1 : -1),
+            vb(b & 1 ? 1 : -1, b & 2 ? 1 : -1, b & 4 ? 1 : -1);
         bool back = a == 0 || b == 0;  // the three edges at the far corner (-1, -1, -1)
         double f = drawn_fraction(im.lines, 240, screen(va), screen(vb), back ? 0 : 1);
         if (back) {
@@ -219,7 +221,8 @@ TEST(HiddenLine, TheBackHalfOfASphereIsGone) {
     int x = int(p % 200), y = int(p / 200);
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
-        if (x + dx >= 0 && y + dy >= 0 && x + dx < 200 && y + dy < 200 && f.lines[size_t(y + dy) * 200 + x + dx]) return true;
+        if (x + dx >= 0 && y + dy >= 0 && x + dx < 200 && y + dy < 200 && f.lines[size_t(y + dy) * 200 + x + dx])
+          return true;
     return false;
   };
   size_t front_pixels = 0, front_drawn = 0, back_only = 0, back_drawn = 0;

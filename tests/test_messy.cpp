@@ -99,11 +99,14 @@ TEST_F(Messy, CtrlCStopsARadiositySolveCleanly) {
   const fs::path progress = dir / "progress";
   fs::create_directories(progress);
   // Interrupted once the first progress image exists, so that the solve is surely shooting.
-  const std::string cmd = "(" VKSCAN_EXE " radiosity " VKSCAN_SCENES "/cornell.json -o " + out +
-                          " --backend cpu --hemicube 64 --max-patch-area 2000 --tolerance 0.000001 --max-shots 100000000"
-                          " --progress " + progress.string() + " --progress-every 5 --width 48 --height 48 & pid=$!;"
-                          " for i in $(seq 600); do [ -e " + (progress / "shot_000005.png").string() +
-                          " ] && break; sleep 0.1; done; kill -INT $pid; wait $pid)";
+  const std::string cmd =
+      "(" VKSCAN_EXE " radiosity " VKSCAN_SCENES "/cornell.json -o " + out +
+      " --backend cpu --hemicube 64 --max-patch-area 2000 --tolerance 0.000001 --max-shots 100000000"
+      " --progress " +
+      progress.string() +
+      " --progress-every 5 --width 48 --height 48 & pid=$!;"
+      " for i in $(seq 600); do [ -e " +
+      (progress / "shot_000005.png").string() + " ] && break; sleep 0.1; done; kill -INT $pid; wait $pid)";
   Outcome r = run_shell(cmd);
   EXPECT_EQ(r.code, 130) << r.output;
   EXPECT_NE(r.output.find("interrupted after"), std::string::npos) << r.output;
@@ -179,8 +182,10 @@ TEST(EarClipping, ConcavePolygonsCoverExactlyTheirInside) {
 // goes through VK_CHECK, whose exception main() prints as one line with exit 1.
 // (lavapipe cannot be made to lose its device; this checks the message.)
 TEST(VulkanErrors, NameTheCallTheResultAndWhatToDo) {
-  for (auto [r, words] : {std::pair{VK_ERROR_DEVICE_LOST, "vkQueueSubmit failed: VK_ERROR_DEVICE_LOST (the GPU stopped responding)"},
-                          std::pair{VK_ERROR_OUT_OF_DEVICE_MEMORY, "vkQueueSubmit failed: VK_ERROR_OUT_OF_DEVICE_MEMORY (try a smaller image or scene)"}}) {
+  for (auto [r, words] :
+       {std::pair{VK_ERROR_DEVICE_LOST, "vkQueueSubmit failed: VK_ERROR_DEVICE_LOST (the GPU stopped responding)"},
+        std::pair{VK_ERROR_OUT_OF_DEVICE_MEMORY,
+                  "vkQueueSubmit failed: VK_ERROR_OUT_OF_DEVICE_MEMORY (try a smaller image or scene)"}}) {
     try {
       throw_vk(r, "vkQueueSubmit", "context.cpp", 42);
       ADD_FAILURE() << "no exception";

@@ -33,8 +33,7 @@ Mesh layered_soup(int count, unsigned seed) {
 
 double agreement(Gpu& gpu, const std::vector<Mesh>& meshes, const FrameSettings& s, size_t* covered) {
   FrameImages ours = GpuRenderer(gpu).render(build_frame(meshes, s));
-  PeerImages peer = render_peer(gpu, test::peer_vertices(meshes, s), s.width, s.height,
-                                s.cull == Cull::back);
+  PeerImages peer = render_peer(gpu, test::peer_vertices(meshes, s), s.width, s.height, s.cull == Cull::back);
   size_t same = 0;
   *covered = 0;
   for (size_t p = 0; p < peer.ids.size(); ++p) {
@@ -93,8 +92,7 @@ TEST_F(Peer, StanfordBunnyFullHd) {
     double a = agreement(*gpu, {bunny}, s, &covered);
     EXPECT_GE(a, 0.9999) << "cull " << (cull == Cull::back ? "back" : "none");
     EXPECT_GT(covered, 200000u);
-    std::printf("bunny 1920x1080 cull %s: %.6f%% of pixels agree\n",
-                cull == Cull::back ? "back" : "none", a * 100.0);
+    std::printf("bunny 1920x1080 cull %s: %.6f%% of pixels agree\n", cull == Cull::back ? "back" : "none", a * 100.0);
   }
 }
 

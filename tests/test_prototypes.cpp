@@ -15,8 +15,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 TEST(Prototypes, NormalsAreExactAndOutward) {
-  for (PrototypeKind kind : {PrototypeKind::cube, PrototypeKind::sphere, PrototypeKind::cylinder,
-                             PrototypeKind::cone, PrototypeKind::torus, PrototypeKind::plane}) {
+  for (PrototypeKind kind : {PrototypeKind::cube, PrototypeKind::sphere, PrototypeKind::cylinder, PrototypeKind::cone,
+                             PrototypeKind::torus, PrototypeKind::plane}) {
     Prototype p;
     p.kind = kind;
     Mesh m = make_prototype(p);
@@ -44,8 +44,8 @@ TEST(Prototypes, NormalsAreExactAndOutward) {
 TEST(Prototypes, ClosedSurfacesHaveNoHoles) {
   // With culling off every silhouette pixel is covered exactly twice, with
   // back-face culling (by face planes) exactly once.
-  for (PrototypeKind kind : {PrototypeKind::cube, PrototypeKind::sphere, PrototypeKind::cylinder,
-                             PrototypeKind::cone, PrototypeKind::torus}) {
+  for (PrototypeKind kind : {PrototypeKind::cube, PrototypeKind::sphere, PrototypeKind::cylinder, PrototypeKind::cone,
+                             PrototypeKind::torus}) {
     Prototype p;
     p.kind = kind;
     p.segments = kind == PrototypeKind::cube ? glm::ivec2(3, 3) : glm::ivec2(0, 0);
@@ -105,8 +105,8 @@ TEST(Prototypes, DeformedNormalsMatchTheDeformedSurface) {
 }
 
 TEST(Prototypes, DeformationJacobianMatchesDifferences) {
-  for (Deformation d : {Deformation{DeformKind::twist, 70}, Deformation{DeformKind::taper, 0.6f},
-                        Deformation{DeformKind::bend, -40}}) {
+  for (Deformation d :
+       {Deformation{DeformKind::twist, 70}, Deformation{DeformKind::taper, 0.6f}, Deformation{DeformKind::bend, -40}}) {
     glm::dvec3 p(0.3, -0.7, 0.45);
     glm::dmat3 j = deform_jacobian(d, p);
     for (int c = 0; c < 3; ++c) {

@@ -153,9 +153,11 @@ double area_form_factor(const std::vector<glm::dvec3>& a, const glm::dvec3& norm
 TEST(Hemicube, AreaFormFactorsByAveraging) {
   std::vector<glm::dvec3> floor{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   EXPECT_NEAR(area_form_factor(floor, {0, 0, 1}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}, 12), 0.199825,
-              0.199825 * 0.005) << "opposed unit squares at distance 1 (Howell C-11)";
+              0.199825 * 0.005)
+      << "opposed unit squares at distance 1 (Howell C-11)";
   EXPECT_NEAR(area_form_factor(floor, {0, 0, 1}, {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, 16), 0.200044,
-              0.200044 * 0.005) << "perpendicular squares sharing an edge (Howell C-14)";
+              0.200044 * 0.005)
+      << "perpendicular squares sharing an edge (Howell C-14)";
 }
 
 // A closed box of six faces facing inwards, every face one material.
@@ -169,8 +171,8 @@ Scene closed_box(double rho, double e) {
   const glm::vec3 c[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   box.positions.assign(c, c + 8);
   // Counter-clockwise seen from inside the box.
-  for (std::vector<unsigned> f : {std::vector<unsigned>{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {3, 2, 6, 7},
-                                  {0, 3, 7, 4}, {1, 5, 6, 2}})
+  for (std::vector<unsigned> f :
+       {std::vector<unsigned>{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1}, {3, 2, 6, 7}, {0, 3, 7, 4}, {1, 5, 6, 2}})
     add_polygon(box, f);
   box.material = 1;
   s.meshes.push_back(box);
@@ -187,7 +189,9 @@ class Radiosity : public ::testing::Test {
 
 // Rows of a stored matrix, for solving again without new hemicubes.
 FormFactorRow stored_rows(const std::vector<double>& F, size_t n) {
-  return [&F, n](uint32_t i) { return std::vector<double>(F.begin() + ptrdiff_t(i * n), F.begin() + ptrdiff_t((i + 1) * n)); };
+  return [&F, n](uint32_t i) {
+    return std::vector<double>(F.begin() + ptrdiff_t(i * n), F.begin() + ptrdiff_t((i + 1) * n));
+  };
 }
 
 // Two unit squares as a patch scene, one patch each: the floor (facing +z)
@@ -209,7 +213,8 @@ TEST_F(Radiosity, GaussPointRowsGiveAreaFormFactors) {
   const HemicubeWeights w = hemicube_weights(256);
   for (auto [other, want, what] :
        {std::tuple{std::vector<glm::vec3>{{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}}, 0.199825, "opposed (C-11)"},
-        std::tuple{std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}}, 0.200044, "perpendicular (C-14)"}}) {
+        std::tuple{std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}}, 0.200044,
+                   "perpendicular (C-14)"}}) {
     const PatchScene p = two_squares(other);
     ASSERT_EQ(p.patches.size(), 2u);
     const HemicubeScene h = hemicube_scene(p);
@@ -329,8 +334,8 @@ TEST_F(Radiosity, CornellShootingAgreesWithGaussSeidelAndKeepsItsInvariants) {
       for (size_t j = 0; j < n; ++j) {
         glm::dvec3 want = p.patches[j].emission;
         for (size_t k = 0; k < n; ++k)
-          want += p.patches[j].reflectance * F[k * n + j] *
-                  (p.patches[k].area / p.patches[j].area) * (st.B[k] - st.dB[k]);
+          want +=
+              p.patches[j].reflectance * F[k * n + j] * (p.patches[k].area / p.patches[j].area) * (st.B[k] - st.dB[k]);
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(st.B[j][c], want[c], 1e-9 * (1 + std::abs(want[c])));
       }
       ++checked;
@@ -353,8 +358,10 @@ TEST_F(Radiosity, CornellShootingAgreesWithGaussSeidelAndKeepsItsInvariants) {
     if (p.patches[j].emission == glm::dvec3(0.0))
       differs = std::max(differs, std::abs(luminance(gathered[j]) - luminance(gs[j])) / top);
   }
-  std::printf("cornell, %zu patches: gathering instead of shooting form factors moves B by up to %.2f%% of the "
-              "brightest patch\n", n, differs * 100);
+  std::printf(
+      "cornell, %zu patches: gathering instead of shooting form factors moves B by up to %.2f%% of the "
+      "brightest patch\n",
+      n, differs * 100);
 }
 
 class RadiosityGpu : public test::GpuTest {};

@@ -62,8 +62,8 @@ TEST(Span, EqualsPerPixelEdgeTest) {
       for (int y = 0; y < 40; ++y)
         for (int x = 0; x < 40; ++x) {
           ASSERT_EQ(hits[y * 40 + x], inside_brute(t, x, y) ? 1 : 0)
-              << "pixel " << x << "," << y << " triangle (" << t.x0 << "," << t.y0 << ") (" << t.x1
-              << "," << t.y1 << ") (" << t.x2 << "," << t.y2 << ")";
+              << "pixel " << x << "," << y << " triangle (" << t.x0 << "," << t.y0 << ") (" << t.x1 << "," << t.y1
+              << ") (" << t.x2 << "," << t.y2 << ")";
           checked += hits[y * 40 + x];
         }
     }
@@ -130,10 +130,11 @@ TEST(Span, ClampedFloorDivisionIsExact) {
     const int64_t d = 256 * int64_t(1 + rng() % (int64_t(1) << (i % 33)));
     const int lo = int(rng() % 40000) - 20000, hi = lo + int(rng() % 20000);
     const int64_t end = i % 3 == 0 ? lo : hi, q = i % 3 == 2 ? int64_t(lo) - 3 + int64_t(rng() % uint64_t(hi - lo + 7))
-                                                           : end - 1 + int64_t(rng() % 3);  // at, or around, [lo, hi]
+                                                             : end - 1 + int64_t(rng() % 3);  // at, or around, [lo, hi]
     const int64_t r = std::array<int64_t, 5>{-1, 0, 1, d - 1, int64_t(rng() % uint64_t(d))}[i % 5];
     const int64_t n = i % 7 == 6 ? int64_t(rng() >> 2) - (int64_t(1) << 61) : q * d + r;  // or anywhere
-    ASSERT_EQ(clamped_floor_div(n, d, lo, hi), exact(n, d, lo, hi)) << n << " / " << d << " in [" << lo << ", " << hi << "]";
+    ASSERT_EQ(clamped_floor_div(n, d, lo, hi), exact(n, d, lo, hi))
+        << n << " / " << d << " in [" << lo << ", " << hi << "]";
     near_ends += q == lo || q == hi;
   }
   EXPECT_GT(near_ends, 80000);

@@ -96,11 +96,12 @@ TEST_F(SceneFile, ReadsEveryPartOfTheFormat) {
 }
 
 TEST_F(SceneFile, ObjMaterialsAndNormals) {
-  write("m.mtl", "newmtl warm\nKa 0.2 0.2 0.2\nKd 0.8 0.4 0.2\nKs 0.5 0.5 0.25\nNs 30\nKe 0 0 1\n"
-                 "newmtl dull\nKd 0.3 0.3 0.3\n");
+  write("m.mtl",
+        "newmtl warm\nKa 0.2 0.2 0.2\nKd 0.8 0.4 0.2\nKs 0.5 0.5 0.25\nNs 30\nKe 0 0 1\n"
+        "newmtl dull\nKd 0.3 0.3 0.3\n");
   std::string obj = write("m.obj",
-      "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\nvn 0 0.6 0.8\n"
-      "usemtl warm\nf 1//1 2//1 3//2\nusemtl dull\nf 2//1 4//2 3//2\nf 1//1 3//2 2//1\n");
+                          "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\nvn 0 0.6 0.8\n"
+                          "usemtl warm\nf 1//1 2//1 3//2\nusemtl dull\nf 2//1 4//2 3//2\nf 1//1 3//2 2//1\n");
   std::vector<MaterialDef> mats{{"default", FrameSettings::default_material()}};
   Mesh m = load_obj(obj, mats, 0);
   ASSERT_EQ(mats.size(), 3u);
@@ -122,13 +123,13 @@ TEST_F(SceneFile, ObjMaterialsAndNormals) {
   // A cube without normals: split at its 90 degree edges (24 vertices, flat
   // face normals), or smooth (8 vertices) with a crease angle above 90.
   std::string cube = write("cube.obj",
-      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
-      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 2 3 7 6\nf 1 5 8 4\n");
+                           "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 2 3 7 6\nf 1 5 8 4\n");
   Mesh split = load_obj(cube, mats, 0, 40);
   EXPECT_EQ(split.positions.size(), 24u);
   for (auto& t : split.triangles) {
-    glm::vec3 face = glm::normalize(glm::cross(split.positions[t.y] - split.positions[t.x],
-                                               split.positions[t.z] - split.positions[t.x]));
+    glm::vec3 face = glm::normalize(
+        glm::cross(split.positions[t.y] - split.positions[t.x], split.positions[t.z] - split.positions[t.x]));
     for (unsigned v : {t.x, t.y, t.z}) EXPECT_LT(glm::length(split.normals[v] - face), 1e-6);
   }
   Mesh smooth = load_obj(cube, mats, 0, 100);
@@ -181,10 +182,12 @@ TEST_F(SceneFile, BadFilesNameTheJsonPath) {
   expect(R"({ "objects": [ { "prototype": "teapot" } ] })", "/objects/0/prototype: 'teapot' is not one of");
   expect(R"({ "lights": [ { "type": "directional", "direction": [0, 0, 0] } ], )" + obj + "}",
          "/lights/0/direction: a direction must not have zero length");
-  expect(R"({ "lights": [ { "type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "spread": 95 } ], )" +
-             obj + "}", "/lights/0/spread: ");
-  expect(R"({ "lights": [ { "type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "spread": 0 } ], )" +
-             obj + "}", "is outside (0, 90]");
+  expect(R"({ "lights": [ { "type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "spread": 95 } ], )" + obj +
+             "}",
+         "/lights/0/spread: ");
+  expect(R"({ "lights": [ { "type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "spread": 0 } ], )" + obj +
+             "}",
+         "is outside (0, 90]");
   expect(R"({ "lights": [ { "type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0] } ], )" + obj + "}",
          "/lights/0: a spot light needs 'spread'");
   expect(R"({ "lights": [ { "type": "point", "position": [0, 1, 0], "attenuation": [0.5, 0] } ], )" + obj + "}",
@@ -197,12 +200,14 @@ TEST_F(SceneFile, BadFilesNameTheJsonPath) {
   expect(R"({ "materials": { "m": { "texture": "bricks.png" } }, )" + obj + "}", "/materials/m/texture");
   expect(R"({ "objects": [ { "prototype": "sphere", "transform": [ { "scale": 2, "translate": [1, 0, 0] } ] } ] })",
          "/objects/0/transform/0: a step has exactly one");
-  expect(R"({ "objects": [ { "prototype": "sphere", "transform": [ { "rotate": { "axis": [0, 0, 0], "degrees": 3 } } ] } ] })",
-         "/objects/0/transform/0/rotate/axis");
+  expect(
+      R"({ "objects": [ { "prototype": "sphere", "transform": [ { "rotate": { "axis": [0, 0, 0], "degrees": 3 } } ] } ] })",
+      "/objects/0/transform/0/rotate/axis");
   expect(R"({ "objects": [ { "prototype": "sphere", "mesh": "a.obj" } ] })", "/objects/0: an object has exactly one");
   expect(R"({ "objects": [] })", "/objects: expected a list");
   expect(R"({ "render": { "shading": "toon" }, )" + obj + "}", "/render/shading: 'toon' is not one of");
-  expect(R"({ "radiosity": { "hemicube": 51 }, )" + obj + "}", "/radiosity/hemicube: the hemicube resolution must be even");
+  expect(R"({ "radiosity": { "hemicube": 51 }, )" + obj + "}",
+         "/radiosity/hemicube: the hemicube resolution must be even");
   expect(R"({ "radiosity": { "hemicube_points": 17 }, )" + obj + "}", "/radiosity/hemicube_points: at most 16");
   expect(R"([1, 2])", "/: expected an object");
 }

@@ -125,8 +125,9 @@ TEST_F(Shaders, ErrorsNameTheFileAndLine) {
     fs::copy_file(e.path(), kernels / "shared" / e.path().filename());
   edit(kStore, kStore);
   std::ofstream(kernels / "shared" / "lighting.h", std::ios::app) << "\nthis is not GLSL\n";
-  const int lines = int(std::count(std::istreambuf_iterator<char>(std::ifstream(kernels / "shared" / "lighting.h").rdbuf()),
-                                   std::istreambuf_iterator<char>(), '\n'));
+  const int lines =
+      int(std::count(std::istreambuf_iterator<char>(std::ifstream(kernels / "shared" / "lighting.h").rdbuf()),
+                     std::istreambuf_iterator<char>(), '\n'));
   r = render("", out);
   EXPECT_EQ(r.code, 1);
   const std::string header = (kernels / "shared" / "lighting.h").string() + ":" + std::to_string(lines) + ":";
@@ -137,21 +138,25 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
   const std::string push = "layout(push_constant) uniform Push { ShadePush push; };";
   edit(push, "layout(push_constant) uniform Push { ShadePush push; vec4 extra; };");
   std::string text = slurp(kernels / "shade.comp");
-  text.replace(text.find(kStore), std::strlen(kStore), "image[p] = pack_srgb8(tone_map(c * extra.xyz, pc.exposure, pc.tonemap));");
+  text.replace(text.find(kStore), std::strlen(kStore),
+               "image[p] = pack_srgb8(tone_map(c * extra.xyz, pc.exposure, pc.tonemap));");
   std::ofstream(kernels / "shade.comp") << text;
   Outcome r = render("", out);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("push constants of 96 bytes do not match the host's 80 bytes for shade.comp"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 
   edit(kStore, std::string(kStore) + "\n  extra_out[0] = 1u;");
   text = slurp(kernels / "shade.comp");
-  text.replace(text.find(push), push.size(), push + "\nlayout(std430, binding = 20) buffer Extra { uint extra_out[]; };");
+  text.replace(text.find(push), push.size(),
+               push + "\nlayout(std430, binding = 20) buffer Extra { uint extra_out[]; };");
   std::ofstream(kernels / "shade.comp") << text;
   r = render("", out);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("buffer 'Extra' at binding 20 does not match the host, which binds 15 buffers"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 
   // Each binding of the kind the host binds: a texel buffer where it binds a
   // storage buffer, and the other way round.
@@ -163,8 +168,7 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
   } kinds[] = {{"layout(binding = SHADE_BINDING_IMAGE) uniform usamplerBuffer image_texels;",
                 "image[p] = texelFetch(image_texels, int(p)).x;",
                 "'image_texels' at binding 10 is a texel buffer, the host binds a storage buffer there"},
-               {"layout(std430, binding = SHADE_BINDING_TRIS) readonly buffer T2 { uint t2[]; };",
-                "image[p] = t2[p];",
+               {"layout(std430, binding = SHADE_BINDING_TRIS) readonly buffer T2 { uint t2[]; };", "image[p] = t2[p];",
                 "'T2' at binding 1 is a storage buffer, the host binds a texel buffer (usamplerBuffer) there"}};
   for (const auto& k : kinds) {
     edit(lights, lights + "\n" + k.declaration);
@@ -179,8 +183,8 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
   edit("layout(local_size_x = SHADE_GROUP_SIZE) in;", "layout(local_size_x = 32) in;");
   r = render("", out);
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("local_size 32 x 1 x 1 does not match the host's groups of 64 x 1 x 1"),
-            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("local_size 32 x 1 x 1 does not match the host's groups of 64 x 1 x 1"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(out));
   Outcome none = run("render " VKSCAN_SCENES "/showcase.json -o " + out + " --shaders " + dir.string());
   EXPECT_NE(none.output.find("holds none of the kernels"), std::string::npos) << none.output;

@@ -102,8 +102,8 @@ TEST(Shadows, DirectionalBoxShadowLiesWhereTheProjectionPutsIt) {
 
 TEST(Shadows, SpotShadow) {
   glm::vec3 d = glm::normalize(glm::vec3(-0.1f, -1.0f, 0.05f));
-  Outcome o = check(Light{LIGHT_SPOT, 1, 1, 1, 0.6f, 4.0f, -0.3f, d.x, d.y, d.z, 1, 0,
-                          std::cos(glm::radians(45.0f)), 2}, kMargin);
+  Outcome o = check(
+      Light{LIGHT_SPOT, 1, 1, 1, 0.6f, 4.0f, -0.3f, d.x, d.y, d.z, 1, 0, std::cos(glm::radians(45.0f)), 2}, kMargin);
   EXPECT_GT(o.checked, 20000);
   EXPECT_GT(o.shadowed, 2000);
   EXPECT_EQ(o.wrong, 0);

@@ -42,8 +42,8 @@ template <class T>
   std::memcpy(b, &want, sizeof(T));
   for (size_t w = 0; w < sizeof(T) / 4; ++w)
     if (a[w] != b[w])
-      return ::testing::AssertionFailure() << "word " << w << " (byte " << 4 * w << ") reads " << a[w] << ", not "
-                                           << b[w];
+      return ::testing::AssertionFailure()
+             << "word " << w << " (byte " << 4 * w << ") reads " << a[w] << ", not " << b[w];
   return ::testing::AssertionSuccess();
 }
 
@@ -60,7 +60,8 @@ TEST(TexelWords, EachShadingStructComesBackFieldByField) {
   expect_decoded<Vertex>(vertex_at, 4, {offsetof(Vertex, pad)});
   expect_decoded<Material>(material_at, 4, {offsetof(Material, pad0), offsetof(Material, pad1)});
   expect_decoded<Light>(light_at, 4);
-  expect_decoded<Corners>(corners_at, 4, {offsetof(Corners, pad), offsetof(Corners, pad) + 4, offsetof(Corners, pad) + 8});
+  expect_decoded<Corners>(corners_at, 4,
+                          {offsetof(Corners, pad), offsetof(Corners, pad) + 4, offsetof(Corners, pad) + 8});
   expect_decoded<ShadowMap>(shadow_map_at, 4,
                             {offsetof(ShadowMap, pad0), offsetof(ShadowMap, pad1), offsetof(ShadowMap, pad2)});
 }
@@ -72,8 +73,8 @@ TEST(TexelWords, RasterRecordsComeBackFromBothViews) {
 }
 
 TEST(TexelWords, TextureHeadsAndLevelOffsets) {
-  const std::vector<uint32_t> words = distinct_words<TextureInfo>(3, {offsetof(TextureInfo, pad0),
-                                                                      offsetof(TextureInfo, pad1)});
+  const std::vector<uint32_t> words =
+      distinct_words<TextureInfo>(3, {offsetof(TextureInfo, pad0), offsetof(TextureInfo, pad1)});
   const usamplerBuffer view{words.data(), 4};
   for (uint i = 0; i < 3; ++i) {
     const TextureInfo t = record<TextureInfo>(words, i);

@@ -22,15 +22,20 @@ namespace {
 // unit, the image's top row at the plane's t = 0) under ambient light 1.
 std::string plane_scene(int n, const std::string& material, const std::string& extra_render = "") {
   const std::string s = std::to_string(n), h = std::to_string(n / 2.0);
-  return R"({ "camera": { "projection": "parallel", "eye": [)" + h + "," + h + R"(, 10], "target": [)" + h + "," +
-         h + R"(, 0], "window": [)" + s + "," + s + R"(], "near": 1, "far": 20 },
-    "image": { "width": )" + s + R"(, "height": )" + s + R"( },
-    "render": { "shadows": false )" + extra_render + R"( },
-    "materials": { "m": )" + material + R"( },
+  return R"({ "camera": { "projection": "parallel", "eye": [)" + h + "," + h + R"(, 10], "target": [)" + h + "," + h +
+         R"(, 0], "window": [)" + s + "," + s + R"(], "near": 1, "far": 20 },
+    "image": { "width": )" +
+         s + R"(, "height": )" + s + R"( },
+    "render": { "shadows": false )" +
+         extra_render + R"( },
+    "materials": { "m": )" +
+         material + R"( },
     "lights": [ { "type": "ambient", "intensity": 1 } ],
-    "objects": [ { "prototype": "plane", "size": [)" + s + "," + s + R"(], "material": "m",
+    "objects": [ { "prototype": "plane", "size": [)" +
+         s + "," + s + R"(], "material": "m",
                    "transform": [ { "rotate": { "axis": [1, 0, 0], "degrees": 90 } },
-                                  { "translate": [)" + h + "," + h + R"(, 0] } ] } ] })";
+                                  { "translate": [)" +
+         h + "," + h + R"(, 0] } ] } ] })";
 }
 
 struct Png {
@@ -50,7 +55,8 @@ Png read_png(const std::string& path) {
 
 std::vector<uint32_t> pattern(int w, int h) {
   std::vector<uint32_t> px(size_t(w) * h);
-  for (int i = 0; i < w * h; ++i) px[i] = uint32_t(17 * i % 256) | uint32_t(91 * i % 256) << 8 | uint32_t(200 - i % 200) << 16 | 255u << 24;
+  for (int i = 0; i < w * h; ++i)
+    px[i] = uint32_t(17 * i % 256) | uint32_t(91 * i % 256) << 8 | uint32_t(200 - i % 200) << 16 | 255u << 24;
   return px;
 }
 
@@ -96,12 +102,14 @@ void write_png16(const std::string& path, int w, int h, const std::vector<uint16
   std::string z = "\x78\x01";
   for (size_t at = 0; at < raw.size(); at += 65535) {
     uint16_t n = uint16_t(std::min<size_t>(65535, raw.size() - at));
-    z += char(at + n == raw.size()), z += char(n & 255), z += char(n >> 8), z += char(~n & 255), z += char((~n >> 8) & 255);
+    z += char(at + n == raw.size()), z += char(n & 255), z += char(n >> 8), z += char(~n & 255),
+        z += char((~n >> 8) & 255);
     z += raw.substr(at, n);
   }
   z += be32((b << 16) | a);
   std::string ihdr = be32(uint32_t(w)) + be32(uint32_t(h)) + std::string{16, 0, 0, 0, 0};
-  std::ofstream(path, std::ios::binary) << "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+  std::ofstream(path, std::ios::binary) << "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + chunk("IDAT", z) +
+                                               chunk("IEND", "");
 }
 
 TEST_F(Cli, SixteenBitHeightMapsKeepTheirPrecision) {
@@ -111,7 +119,8 @@ TEST_F(Cli, SixteenBitHeightMapsKeepTheirPrecision) {
   std::vector<uint16_t> ramp(64 * 4);
   for (int i = 0; i < 64 * 4; ++i) ramp[i] = uint16_t(i % 64);
   write_png16((dir / "h.png").string(), 64, 4, ramp);
-  std::string scene = write("s.json", plane_scene(64, R"({ "bump": { "map": "h.png", "scale": 4000, "address": "clamp" } })"));
+  std::string scene =
+      write("s.json", plane_scene(64, R"({ "bump": { "map": "h.png", "scale": 4000, "address": "clamp" } })"));
   const std::string normals = (dir / "n.pfm").string();
   Outcome r = run("render " + scene + " -o " + out + " --backend cpu --aov normal=" + normals);
   ASSERT_EQ(r.code, 0) << r.output;
@@ -137,8 +146,9 @@ TEST_F(Cli, ObjMapKdFlipsV) {
   std::vector<uint32_t> tex = pattern(2, 2);
   write_png((dir / "tex.png").string(), 2, 2, tex);
   write("m.mtl", "newmtl t\nKa 1 1 1\nKd 0 0 0\nKs 0 0 0\nmap_Kd tex.png\n");
-  write("q.obj", "mtllib m.mtl\nv 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl t\n"
-                 "f 1/1 2/2 3/3 4/4\n");
+  write("q.obj",
+        "mtllib m.mtl\nv 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl t\n"
+        "f 1/1 2/2 3/3 4/4\n");
   std::string scene = write("s.json", R"({ "camera": { "projection": "parallel", "eye": [1, 1, 5], "target": [1, 1, 0],
       "window": [2, 2], "near": 1, "far": 10 }, "image": { "width": 2, "height": 2 },
       "lights": [ { "type": "ambient", "intensity": 1 } ], "objects": [ { "mesh": "q.obj" } ] })");
@@ -155,8 +165,9 @@ TEST_F(Cli, ObjMapBumpTiltsTheNormal) {
   for (int i = 0; i < 256 * 4; ++i) ramp[i] = uint32_t(i % 256) * 0x010101u | 0xff000000u;
   write_png((dir / "ramp.png").string(), 256, 4, ramp);
   write("m.mtl", "newmtl b\nKd 0.8 0.8 0.8\nmap_bump -bm 100 ramp.png\n");
-  std::string obj = write("q.obj", "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
-                                   "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl b\nf 1/1 2/2 3/3 4/4\n");
+  std::string obj = write("q.obj",
+                          "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                          "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl b\nf 1/1 2/2 3/3 4/4\n");
   const std::string n = (dir / "n.pfm").string();
   Outcome r = run("render " + obj + " -o " + out + " --backend cpu --width 64 --height 64 --aov normal=" + n +
                   " --projection parallel --eye 0,0,5 --target 0,0,0 --window 2,2");
@@ -208,7 +219,7 @@ TEST_F(Cli, ShadowAovShowsTheLightsMaps) {
     Outcome r = run("render " + scene + " -o " + out + " --backend " + backend + " --aov shadow=" + map);
     ASSERT_EQ(r.code, 0) << r.output;
     Png im = read_png(map);
-    EXPECT_EQ(im.height, 32);  // point lights' faces get half the resolution
+    EXPECT_EQ(im.height, 32);     // point lights' faces get half the resolution
     EXPECT_EQ(im.width, 6 * 32);  // the six faces side by side
     r = run("render " + scene + " -o " + out + " --backend " + backend + " --aov shadow:2=" + map);
     ASSERT_EQ(r.code, 0) << r.output;

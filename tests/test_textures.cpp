@@ -100,7 +100,8 @@ TEST(Mipmaps, LevelsAreExactBoxFilters) {
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x) {
       glm::vec4 mean = (img[2 * y * 8 + 2 * x] + img[2 * y * 8 + 2 * x + 1] + img[(2 * y + 1) * 8 + 2 * x] +
-                        img[(2 * y + 1) * 8 + 2 * x + 1]) / 4.0f;
+                        img[(2 * y + 1) * 8 + 2 * x + 1]) /
+                       4.0f;
       EXPECT_NEAR(levels[1][y * 4 + x].r, mean.r, 1e-6f);
     }
   glm::vec4 all(0);

@@ -74,14 +74,22 @@ TEST_F(TilePath, SameAsRasterPathOnLargeTriangles) {
   // partial tiles (sizes not multiples of 8), triangles through the near
   // plane and far outside the screen (clipped pieces, deep overlap).
   SCOPED_TRACE("grid");
-  expect_same_as_raster_path(build_frame({test::grid(3, 1.0f)}, test::settings(203, 117, {0.2f, 0.3f, 2.2f}, {0, 0, 0}, Cull::none)));
+  expect_same_as_raster_path(
+      build_frame({test::grid(3, 1.0f)}, test::settings(203, 117, {0.2f, 0.3f, 2.2f}, {0, 0, 0}, Cull::none)));
   SCOPED_TRACE("fan");
   expect_same_as_raster_path(build_frame({test::polygon_fan(12, 1.0f)}, test::settings(200, 201, {0, 0, 2.5f})));
   SCOPED_TRACE("crossing, and through the near plane");
   // Two triangles that pierce each other (depth decides along a line) and a
   // floor from behind the eye to far beyond the target (clipped into pieces).
-  const Frame crossing = build_frame({test::single({{-3, -3, -1}, {3, -3, -1}, {0, 3, 1}, {-3, 3, -1}, {0, -3, 0},
-                                                    {3, 3, 0.5f}, {-4, -1, -8}, {4, -1, -8}, {0, -1, 6}},
+  const Frame crossing = build_frame({test::single({{-3, -3, -1},
+                                                    {3, -3, -1},
+                                                    {0, 3, 1},
+                                                    {-3, 3, -1},
+                                                    {0, -3, 0},
+                                                    {3, 3, 0.5f},
+                                                    {-4, -1, -8},
+                                                    {4, -1, -8},
+                                                    {0, -1, 6}},
                                                    false)},
                                      test::settings(161, 120, {0, 0, 3}, {0, 0, 0}, Cull::none));
   EXPECT_GE(crossing.stats.clipped, 1u) << "a triangle crossed the near plane";

@@ -39,10 +39,11 @@ TEST(HostStages, ParallelForVisitsEveryIndexOnceCallAfterCall) {
       ASSERT_EQ(std::count(visits.begin(), visits.end(), 1), std::ptrdiff_t(n)) << n << " indices, round " << round;
     }
   std::vector<int> visits(100000, 0);
-  EXPECT_THROW(vks::parallel_for(visits.size(), [&](size_t i) {
-                 if (i == 0) throw std::runtime_error("block 0");
-                 ++visits[i];
-               }),
+  EXPECT_THROW(vks::parallel_for(visits.size(),
+                                 [&](size_t i) {
+                                   if (i == 0) throw std::runtime_error("block 0");
+                                   ++visits[i];
+                                 }),
                std::runtime_error);
   const size_t threads = std::min<size_t>(vks::WorkerPool::get().workers() + 1, (visits.size() + 4095) / 4096);
   const size_t blocks = threads * vks::kBlocksPerThread;
@@ -85,9 +86,9 @@ TEST(HostStages, TheFrameIsTheSameBuildAfterBuild) {
   ASSERT_GT(first.stats.pieces, 0u) << "the soup must cross the near plane";
   ASSERT_GT(first.tris.size(), 2 * 4096u) << "every pass in blocks";
   ASSERT_FALSE(first.tiles.empty());
-  EXPECT_TRUE(std::is_sorted(first.tris.begin(), first.tris.end(),
-                             [](const RasterTri& a, const RasterTri& b) { return a.id < b.id; }))
-      << "raster records in id order (a chunk of triangles is one run of them)";
+  EXPECT_TRUE(std::is_sorted(first.tris.begin(), first.tris.end(), [](const RasterTri& a, const RasterTri& b) {
+    return a.id < b.id;
+  })) << "raster records in id order (a chunk of triangles is one run of them)";
   EXPECT_TRUE(first.jobs.empty()) << "a frame on the tile path makes no raster jobs";
   const FramePlan first_plan = reference_plan(first);
   const std::vector<RasterJob> first_jobs(first_plan.jobs.begin(), first_plan.jobs.end());
@@ -102,7 +103,8 @@ TEST(HostStages, TheFrameIsTheSameBuildAfterBuild) {
     EXPECT_TRUE(same_bytes(f.tri_faces, first.tri_faces)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tris, first.tris)) << "build " << build;
     const FramePlan plan = reference_plan(f);
-    EXPECT_TRUE(same_bytes(std::vector<RasterJob>(plan.jobs.begin(), plan.jobs.end()), first_jobs)) << "build " << build;
+    EXPECT_TRUE(same_bytes(std::vector<RasterJob>(plan.jobs.begin(), plan.jobs.end()), first_jobs))
+        << "build " << build;
     EXPECT_TRUE(same_bytes(f.tiles, first.tiles)) << "build " << build;
     EXPECT_TRUE(same_bytes(f.tile_tris, first.tile_tris)) << "build " << build;
     EXPECT_EQ(f.stats.culled_backface, first.stats.culled_backface);
@@ -170,7 +172,7 @@ TEST(Viewing, BackfaceTestAgreesWithScreenWinding) {
 
 TEST(Viewing, BoxCullingSkipsOrTrustsWholeObjects) {
   FrameSettings s = test::settings(64, 48, {0, 0, 5});
-  Mesh behind = test::sphere(8, 8, 1.0f, {0, 0, 9});   // behind the eye
+  Mesh behind = test::sphere(8, 8, 1.0f, {0, 0, 9});  // behind the eye
   Mesh inside = test::sphere(8, 8, 0.5f, {0, 0, 0});
   Frame f = build_frame({behind, inside}, s);
   EXPECT_EQ(f.stats.culled_box, behind.triangles.size());

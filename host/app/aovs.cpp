@@ -23,7 +23,8 @@ void write_shadow(const std::string& name, const std::string& path, const Frame&
   for (int k = 0; k < count; ++k) {
     const ShadowMap& m = f.shadow_maps[l.shadow_map - 1 + k];
     for (int y = 0; y < size; ++y)
-      for (int x = 0; x < size; ++x) v[size_t(y) * w + k * size + x] = key_depth(im.shadow_texels[m.offset + y * size + x]);
+      for (int x = 0; x < size; ++x)
+        v[size_t(y) * w + k * size + x] = key_depth(im.shadow_texels[m.offset + y * size + x]);
   }
   if (file_extension(path) == ".pfm") return write_pfm(path, w, size, 1, v);
   if (file_extension(path) == ".exr") return write_exr(path, w, size, 1, v);
@@ -76,15 +77,15 @@ void write_aov(const std::string& name, const std::string& path, const Frame& f,
   int channels = 1;
   if (name == "depth" || name == "ids") {
     v.resize(n);
-    for (size_t p = 0; p < n; ++p)
-      v[p] = name == "depth" ? key_depth(im.zbuf[p]) : float(key_id(im.zbuf[p]));
+    for (size_t p = 0; p < n; ++p) v[p] = name == "depth" ? key_depth(im.zbuf[p]) : float(key_id(im.zbuf[p]));
   } else {  // color: linear RGB before the tone map; normal: WC xyz; albedo: Od
     channels = 3;
     v.resize(n * 3);
     for (size_t p = 0; p < n; ++p) {
       const AovTexel& a = name == "color" ? AovTexel{} : im.aovs[p];
-      glm::vec3 c = name == "color" ? glm::vec3(im.color[p]) : name == "normal" ? glm::vec3(a.nx, a.ny, a.nz)
-                                                                                : glm::vec3(a.ar, a.ag, a.ab);
+      glm::vec3 c = name == "color"    ? glm::vec3(im.color[p])
+                    : name == "normal" ? glm::vec3(a.nx, a.ny, a.nz)
+                                       : glm::vec3(a.ar, a.ag, a.ab);
       for (int k = 0; k < 3; ++k) v[p * 3 + k] = c[k];
     }
   }
@@ -98,8 +99,8 @@ void write_aov(const std::string& name, const std::string& path, const Frame& f,
   for (float x : v) top = std::max(top, x);
   std::vector<uint32_t> rgba(n);
   for (size_t p = 0; p < n; ++p) {
-    glm::vec3 c = channels == 3 ? glm::vec3(v[p * 3], v[p * 3 + 1], v[p * 3 + 2])
-                                : glm::vec3(top > 0 ? v[p] / top : 0.0f);
+    glm::vec3 c =
+        channels == 3 ? glm::vec3(v[p * 3], v[p * 3 + 1], v[p * 3 + 2]) : glm::vec3(top > 0 ? v[p] / top : 0.0f);
     rgba[p] = name == "normal" ? pack_unorm8(c) : pack_srgb8(c);
   }
   write_png(path, im.width, im.height, rgba);

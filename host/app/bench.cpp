@@ -93,9 +93,12 @@ void time_baseline(const Command& c, Gpu& gpu, const Frame& frame, const FrameIm
   if (c.bench_baseline == "graphics") {
     const bool maps = map_features(frame) != 0;
     if (maps || !frame.shadow_maps.empty())
-      std::fprintf(stderr, "vkscan: warning: the graphics baseline draws no %s: its image differs from the "
+      std::fprintf(stderr,
+                   "vkscan: warning: the graphics baseline draws no %s: its image differs from the "
                    "compute path's (set render.shadows false in the scene, or use --baseline none)\n",
-                   maps && !frame.shadow_maps.empty() ? "textures or shadows" : maps ? "textures" : "shadows");
+                   maps && !frame.shadow_maps.empty() ? "textures or shadows"
+                   : maps                             ? "textures"
+                                                      : "shadows");
     GraphicsBaseline g(gpu, frame);
     for (int i = 0; i < 2; ++i) g.run();
     r.baseline = time_frames("graphics", frames, [&] { g.run(); });
@@ -140,8 +143,8 @@ void print_text(const Command& c, const FrameSettings& settings, const Frame& fr
               100 * hs.median / (hs.median + cs.median));
   for (auto& [name, v] : r.host) std::printf("  host %-7s %.3f ms\n", name.c_str(), stats_of(v).median);
   if (!r.baseline.empty()) {
-    std::printf("baseline     %s: median %.3f ms (min %.3f, max %.3f)\n", c.bench_baseline.c_str(), bs.median,
-                bs.min, bs.max);
+    std::printf("baseline     %s: median %.3f ms (min %.3f, max %.3f)\n", c.bench_baseline.c_str(), bs.median, bs.min,
+                bs.max);
     std::printf("ratio        %.2f (baseline / compute)\n", bs.median / cs.median);
   }
   if (r.match >= 0) std::printf("image match  %.4f%% of pixels within 1/255 of the baseline\n", 100 * r.match);

@@ -63,9 +63,9 @@ struct ViewFlags {
     app->add_option("--window", window, "parallel view window w,h in world units")->delimiter(',');
     app->add_option("--backend", backend, "gpu (default) or cpu (the scalar reference)")
         ->check(CLI::IsMember({"gpu", "cpu"}));
-    app->add_option("--device", o.device, "Vulkan device index (default: the best one)")
-        ->check(CLI::NonNegativeNumber);
-    app->add_option("--shaders", o.shaders, "compile the kernels found in DIR (raster.comp, shade.comp, ...) at start-up");
+    app->add_option("--device", o.device, "Vulkan device index (default: the best one)")->check(CLI::NonNegativeNumber);
+    app->add_option("--shaders", o.shaders,
+                    "compile the kernels found in DIR (raster.comp, shade.comp, ...) at start-up");
     app->add_option("-D,--define", o.defines, "a define NAME=VALUE for the --shaders kernels");
   }
 
@@ -106,10 +106,12 @@ struct RenderFlags {
     add_choice(app, "--tonemap", tonemap, kTonemapNames, "clamp (default) or reinhard: c / (1 + c)");
     add_choice(app, "--texture-filter", texture_filter, kTextureFilterNames,
                "trilinear (default) or anisotropic (up to 8 probes)");
-    add_choice(app, "--shadows", shadows, kSwitchNames, "on (default) or off: shadow maps for the lights that cast them");
+    add_choice(app, "--shadows", shadows, kSwitchNames,
+               "on (default) or off: shadow maps for the lights that cast them");
     add_choice(app, "--wireframe", wireframe, kWireframeNames, "off (default), lines, hidden or overlay");
     app->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
-    width_opt = app->add_option("--line-width", line_width, "line width in pixels (default 1)")->check(CLI::Range(1, 64));
+    width_opt =
+        app->add_option("--line-width", line_width, "line width in pixels (default 1)")->check(CLI::Range(1, 64));
     app->add_option("--aov", aovs,
                     "extra output NAME=FILE (depth, ids, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
     app->add_flag("--stats", o.stats, "print per-stage counts and times");
@@ -166,7 +168,8 @@ struct RadiosityFlags {
     given(app->add_option("--tolerance", r.tolerance, "stop at this unshot fraction or residual (default 0.01)"),
           "tolerance");
     app->add_option("--max-shots", r.max_shots, "stop shooting after this many shots (default 100 x patches)");
-    add_choice(app, "--ambient", ambient, kSwitchNames, "on (default) or off: Cohen et al. 1988's ambient term in the image");
+    add_choice(app, "--ambient", ambient, kSwitchNames,
+               "on (default) or off: Cohen et al. 1988's ambient term in the image");
     app->add_option("--progress", r.progress_dir, "write an image every --progress-every shots into this folder");
     app->add_option("--progress-every", r.progress_every, "shots between progress images (default 10)")
         ->check(CLI::PositiveNumber);

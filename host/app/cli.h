@@ -7,15 +7,15 @@ namespace vks {
 
 struct Command {
   enum class Kind { render, radiosity, bench, devices, diff } kind = Kind::render;
-  RenderOptions view;          // the scene, outputs, camera, size, backend
-  RadiosityOptions radiosity;  // with `radiosity`: what was given on the command line
+  RenderOptions view;                        // the scene, outputs, camera, size, backend
+  RadiosityOptions radiosity;                // with `radiosity`: what was given on the command line
   std::vector<std::string> radiosity_given;  // which radiosity flags were given
   int bench_frames = 20;
-  std::string bench_baseline = "graphics";   // graphics, cpu or none
+  std::string bench_baseline = "graphics";  // graphics, cpu or none
   bool bench_json = false;
   std::string diff_a, diff_b, diff_heatmap;
-  double diff_tolerance = 0;      // per value: 8-bit steps for PNG, linear units for PFM
-  double diff_max_fraction = 0;   // of values allowed over the tolerance
+  double diff_tolerance = 0;     // per value: 8-bit steps for PNG, linear units for PFM
+  double diff_max_fraction = 0;  // of values allowed over the tolerance
 };
 
 // Parses argv; on --help or a parse error prints CLI11's message and returns

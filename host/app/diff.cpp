@@ -69,8 +69,8 @@ int run_diff(const Command& c) {
   const double n = double(heat.size()) * 3;
   const double mse = sq / n, peak = png ? 255.0 : 1.0;
   const double psnr = mse > 0 ? 10 * std::log10(peak * peak / mse) : INFINITY;
-  std::printf("max %.6g, mean %.6g, over tolerance %zu of %.0f values (%.4f%%), PSNR %.2f dB\n", max, sum / n, over,
-              n, 100.0 * double(over) / n, psnr);
+  std::printf("max %.6g, mean %.6g, over tolerance %zu of %.0f values (%.4f%%), PSNR %.2f dB\n", max, sum / n, over, n,
+              100.0 * double(over) / n, psnr);
   if (!c.diff_heatmap.empty()) write_png(c.diff_heatmap, a.width, a.height, heat);
   return double(over) / n > c.diff_max_fraction ? 1 : 0;
 }

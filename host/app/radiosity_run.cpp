@@ -56,10 +56,10 @@ void write_patches_csv(const std::string& path, const PatchScene& p, const std::
     out.precision(9);
     for (size_t i = 0; i < p.patches.size(); ++i) {
       const Patch& q = p.patches[i];
-      out << i << ',' << q.object << ',' << q.area << ',' << q.centroid.x << ',' << q.centroid.y << ','
-          << q.centroid.z << ',' << q.normal.x << ',' << q.normal.y << ',' << q.normal.z << ',' << q.emission.r
-          << ',' << q.emission.g << ',' << q.emission.b << ',' << q.reflectance.r << ',' << q.reflectance.g << ','
-          << q.reflectance.b << ',' << B[i].r << ',' << B[i].g << ',' << B[i].b << '\n';
+      out << i << ',' << q.object << ',' << q.area << ',' << q.centroid.x << ',' << q.centroid.y << ',' << q.centroid.z
+          << ',' << q.normal.x << ',' << q.normal.y << ',' << q.normal.z << ',' << q.emission.r << ',' << q.emission.g
+          << ',' << q.emission.b << ',' << q.reflectance.r << ',' << q.reflectance.g << ',' << q.reflectance.b << ','
+          << B[i].r << ',' << B[i].g << ',' << B[i].b << '\n';
     }
     if (!out.flush()) throw std::runtime_error(path + ": cannot write file");
   }
@@ -71,9 +71,14 @@ void write_patches_csv(const std::string& path, const PatchScene& p, const std::
 void save_solution(const std::string& path, const Mesh& m, const RadiosityOptions& o) {
   nlohmann::json j;
   const Camera& c = o.frame.camera;
-  j["camera"] = {{"eye", {c.eye.x, c.eye.y, c.eye.z}}, {"target", {c.target.x, c.target.y, c.target.z}},
-                 {"up", {c.up.x, c.up.y, c.up.z}}, {"fovy", c.fovy}, {"near", c.near}, {"far", c.far}};
-  j["image"] = {{"width", o.frame.width}, {"height", o.frame.height},
+  j["camera"] = {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
+                 {"target", {c.target.x, c.target.y, c.target.z}},
+                 {"up", {c.up.x, c.up.y, c.up.z}},
+                 {"fovy", c.fovy},
+                 {"near", c.near},
+                 {"far", c.far}};
+  j["image"] = {{"width", o.frame.width},
+                {"height", o.frame.height},
                 {"background", {o.frame.background.r, o.frame.background.g, o.frame.background.b}}};
   std::vector<float> pos, col;
   std::vector<unsigned> tri;
@@ -98,8 +103,7 @@ static void on_interrupt(int) { interrupted = 1; }
 int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   auto t0 = Clock::now();
   PatchScene patches = make_patches(scene, o.max_patch_area);
-  if (patches.skipped)
-    std::fprintf(stderr, "vkscan: warning: %zu zero-area patches skipped\n", patches.skipped);
+  if (patches.skipped) std::fprintf(stderr, "vkscan: warning: %zu zero-area patches skipped\n", patches.skipped);
   if (patches.patches.empty()) throw std::invalid_argument(o.scene + ": no patches to solve");
   const HemicubeScene hs = hemicube_scene(patches);
   const HemicubeWeights w = hemicube_weights(o.hemicube);
@@ -117,9 +121,10 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   uint64_t shots = 0;
   double unshot_fraction = 0;
   if (o.solver == "gauss-seidel") {
-    std::vector<double> F = form_factor_matrix(patches, hemicube_rows(patches, hs, w, gpu.get(), o.hemicube_points), [&](size_t done) {
-      if (tty) std::fprintf(stderr, "\rform factors %zu / %zu", done, patches.patches.size());
-    });
+    std::vector<double> F =
+        form_factor_matrix(patches, hemicube_rows(patches, hs, w, gpu.get(), o.hemicube_points), [&](size_t done) {
+          if (tty) std::fprintf(stderr, "\rform factors %zu / %zu", done, patches.patches.size());
+        });
     if (tty) std::fprintf(stderr, "\n");
     int sweeps = solve_gauss_seidel(patches, F, o.tolerance, B);
     std::fprintf(stderr, "vkscan: gauss-seidel: %zu patches, %d sweeps\n", patches.patches.size(), sweeps);

@@ -10,20 +10,20 @@ namespace vks {
 struct RadiosityOptions {
   std::string scene, output = "out.png";
   int hemicube = 256;
-  int hemicube_points = 1;       // k x k hemicubes averaged per patch row
+  int hemicube_points = 1;  // k x k hemicubes averaged per patch row
   std::string solver = "shooting";
   double max_patch_area = 0.05;
   double tolerance = 0.01;
-  uint64_t max_shots = 0;        // 0: 100 x patches
-  bool ambient = true;           // Cohen et al. 1988's ambient term in the displayed image
-  std::string progress_dir;      // an image every `progress_every` shots
+  uint64_t max_shots = 0;    // 0: 100 x patches
+  bool ambient = true;       // Cohen et al. 1988's ambient term in the displayed image
+  std::string progress_dir;  // an image every `progress_every` shots
   int progress_every = 10;
-  std::string export_patches;    // CSV, one row per patch
-  std::string save;              // the solution as a scene file
+  std::string export_patches;  // CSV, one row per patch
+  std::string save;            // the solution as a scene file
   bool gpu = true;
   int device = -1;
   bool validation = false;
-  FrameSettings frame;           // camera, size, background of the displayed image
+  FrameSettings frame;  // camera, size, background of the displayed image
 };
 
 int run_radiosity(const RadiosityOptions& options, const Scene& scene);

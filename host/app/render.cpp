@@ -22,8 +22,8 @@ namespace {
 
 constexpr int kCpuMaxDimension = 16384;  // the CPU reference's limit per side
 
-void print_stats(const RenderOptions& o, const std::string& device, const FrameSettings& fs,
-                 const FrameStats& st, const FrameImages& im, double load_ms) {
+void print_stats(const RenderOptions& o, const std::string& device, const FrameSettings& fs, const FrameStats& st,
+                 const FrameImages& im, double load_ms) {
   if (o.json) {
     nlohmann::ordered_json j;
     j["scene"] = o.scene;
@@ -59,8 +59,7 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
   std::printf("culled outside    %llu\n", (unsigned long long)st.culled_outside);
   std::printf("clipped           %llu (into %llu pieces)\n", (unsigned long long)st.clipped,
               (unsigned long long)st.pieces);
-  std::printf("rasterized        %llu (%llu jobs)\n", (unsigned long long)st.rasterized,
-              (unsigned long long)st.jobs);
+  std::printf("rasterized        %llu (%llu jobs)\n", (unsigned long long)st.rasterized, (unsigned long long)st.jobs);
   if (st.tiles != 0)
     std::printf("tile path         %llu of %llu tiles shaded (%llu triangles listed, %llu tiles list at most %u)\n",
                 (unsigned long long)st.tiles_shaded, (unsigned long long)st.tiles, (unsigned long long)st.tile_entries,
@@ -72,16 +71,14 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
   std::printf("time load         %.3f ms\n", load_ms);
   for (auto& t : st.host) std::printf("time %-12s %.3f ms (host)\n", t.name.c_str(), t.ms);
   for (auto& t : im.times)
-    std::printf("time %-12s %.3f ms (%s)\n", t.name.c_str(), t.ms,
-                o.backend == Backend::gpu ? "gpu" : "cpu");
+    std::printf("time %-12s %.3f ms (%s)\n", t.name.c_str(), t.ms, o.backend == Backend::gpu ? "gpu" : "cpu");
 }
 
 }  // namespace
 
 // Fails before any work if a file could not be written, so that no output
 // exists at all rather than some of them.
-void check_output(const std::string& what, const std::string& path,
-                  std::initializer_list<const char*> allowed) {
+void check_output(const std::string& what, const std::string& path, std::initializer_list<const char*> allowed) {
   bool ok = false;
   for (const char* ext : allowed) ok |= file_extension(path) == ext;
   if (!ok) {
@@ -94,10 +91,11 @@ void check_output(const std::string& what, const std::string& path,
     throw std::invalid_argument(what + " " + path + ": folder " + dir.string() + " does not exist");
 }
 
-Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds,
-                      double aspect) {
+Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds, double aspect) {
   CameraSpec o = scene;  // the command line's parts override the scene's
-  auto take = [](auto& to, const auto& from) { if (from) to = from; };
+  auto take = [](auto& to, const auto& from) {
+    if (from) to = from;
+  };
   take(o.eye, flags.eye), take(o.target, flags.target), take(o.up, flags.up);
   take(o.projection, flags.projection), take(o.fovy, flags.fovy), take(o.window, flags.window);
   take(o.near, flags.near), take(o.far, flags.far);
@@ -141,9 +139,9 @@ static void check_textures(const Scene& scene, const Frame& f, const Gpu* gpu) {
   const int limit = device_limit(gpu);
   for (size_t i = 0; i < t.infos.size(); ++i)
     if (int(t.infos[i].width) > limit || int(t.infos[i].height) > limit)
-      throw std::runtime_error(t.names[i] + ": the texture is " +
-                               std::to_string(t.infos[i].width) + " x " + std::to_string(t.infos[i].height) +
-                               " texels; the device allows at most " + std::to_string(limit) + " per side");
+      throw std::runtime_error(t.names[i] + ": the texture is " + std::to_string(t.infos[i].width) + " x " +
+                               std::to_string(t.infos[i].height) + " texels; the device allows at most " +
+                               std::to_string(limit) + " per side");
   const uint64_t bytes = f.texels ? f.texels->size() * sizeof(uint32_t) : 0;
   if (gpu && bytes > gpu->max_storage_buffer_range())
     throw std::runtime_error(scene.path + ": the textures need " + std::to_string(bytes >> 20) +
@@ -162,16 +160,17 @@ static CameraSpec named_camera(const Scene& scene, const std::string& name) {
     return scene.cameras[std::stoul(name)].spec;
   std::string list;
   for (size_t i = 0; i < scene.cameras.size(); ++i)
-    list += (i ? ", " : "") + std::to_string(i) + (scene.cameras[i].name.empty() ? "" : " '" + scene.cameras[i].name + "'");
-  throw std::invalid_argument("--camera " + name + ": " +
-                              (list.empty() ? "the scene brings no cameras" : "not one of the scene's cameras (" + list + ")"));
+    list +=
+        (i ? ", " : "") + std::to_string(i) + (scene.cameras[i].name.empty() ? "" : " '" + scene.cameras[i].name + "'");
+  throw std::invalid_argument(
+      "--camera " + name + ": " +
+      (list.empty() ? "the scene brings no cameras" : "not one of the scene's cameras (" + list + ")"));
 }
 
 FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
   if ((o.width && *o.width <= 0) || (o.height && *o.height <= 0))
-    throw std::invalid_argument("--width/--height must be positive (got " +
-                                std::to_string(o.width.value_or(1)) + " x " +
-                                std::to_string(o.height.value_or(1)) + ")");
+    throw std::invalid_argument("--width/--height must be positive (got " + std::to_string(o.width.value_or(1)) +
+                                " x " + std::to_string(o.height.value_or(1)) + ")");
   const Bounds bounds = world_bounds(scene.meshes);
   FrameSettings settings;
   settings.width = o.width.value_or(scene.width);
@@ -187,8 +186,8 @@ FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
   if (o.shadows) settings.shadows.enabled = *o.shadows;
   settings.line_color = o.line_color.value_or(scene.line_color);
   settings.line_width = o.line_width.value_or(scene.line_width);
-  settings.camera = resolve_camera(o.camera_name.empty() ? scene.camera : named_camera(scene, o.camera_name),
-                                   o.camera, bounds, double(settings.width) / double(settings.height));
+  settings.camera = resolve_camera(o.camera_name.empty() ? scene.camera : named_camera(scene, o.camera_name), o.camera,
+                                   bounds, double(settings.width) / double(settings.height));
   settings.materials.clear();
   for (auto& d : scene.materials) settings.materials.push_back(d.m);
   settings.lights = scene.headlight ? headlight(settings.camera) : scene.lights;
@@ -203,8 +202,8 @@ void dump_spirv(const std::string& folder) {
   const bool dis = std::system("command -v spirv-dis > /dev/null 2>&1") == 0;
   for (auto& [name, words] : spirv::all()) {
     const std::string path = (std::filesystem::path(folder) / name).string();
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(words.data()),
-                                                std::streamsize(words.size_bytes()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(words.data()), std::streamsize(words.size_bytes()));
     if (dis && std::system(("spirv-dis '" + path + "' -o '" + path + "asm'").c_str()) != 0)
       std::fprintf(stderr, "vkscan: warning: spirv-dis failed on %s\n", path.c_str());
   }
@@ -254,11 +253,9 @@ int run_render(const RenderOptions& o) {
 
   write_image(o.output, images, frame.exposure);
   for (auto& [name, path] : o.aovs) write_aov(name, path, frame, images);
-  if (o.stats)
-    print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, load_ms);
+  if (o.stats) print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, load_ms);
   if (gpu && gpu->validation_messages() > 0) {
-    std::fprintf(stderr, "vkscan: error: %llu validation message(s)\n",
-                 (unsigned long long)gpu->validation_messages());
+    std::fprintf(stderr, "vkscan: error: %llu validation message(s)\n", (unsigned long long)gpu->validation_messages());
     return 3;
   }
   return 0;

@@ -32,12 +32,12 @@ struct RenderOptions {
   Backend backend = Backend::gpu;
   int device = -1;
   bool stats = false, json = false;
-  bool watch = false;       // --watch
-  bool validation = false;  // VKSCAN_VALIDATION=1: fail on any validation message
+  bool watch = false;                                     // --watch
+  bool validation = false;                                // VKSCAN_VALIDATION=1: fail on any validation message
   std::vector<std::pair<std::string, std::string>> aovs;  // name, file
-  std::string dump_spirv;   // a folder for the kernels' SPIR-V (and disassembly)
-  std::string shaders;      // --shaders: a folder of kernels compiled at start-up
-  std::vector<std::string> defines;  // -D NAME=VALUE for them
+  std::string dump_spirv;                                 // a folder for the kernels' SPIR-V (and disassembly)
+  std::string shaders;                                    // --shaders: a folder of kernels compiled at start-up
+  std::vector<std::string> defines;                       // -D NAME=VALUE for them
 };
 
 // --shaders and -D: compiles the folder's kernels for this process (see
@@ -46,8 +46,7 @@ void use_runtime_shaders(const RenderOptions& o);
 
 // The camera: a default that frames `bounds`, overridden part by part by the
 // scene's camera and then by the command line's. Throws std::invalid_argument.
-Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds,
-                      double aspect);
+Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds, double aspect);
 
 // The frame settings the options and the scene describe (flags win).
 FrameSettings frame_settings(const RenderOptions& o, const Scene& scene);
@@ -59,8 +58,7 @@ void check_size(const FrameSettings& s, int limit);
 
 // Fails before any work if `path` could not be written as one of the allowed
 // file types (a missing folder, a wrong extension).
-void check_output(const std::string& what, const std::string& path,
-                  std::initializer_list<const char*> allowed);
+void check_output(const std::string& what, const std::string& path, std::initializer_list<const char*> allowed);
 
 // Renders and writes every requested file; returns the process exit code.
 // Throws std::invalid_argument for bad options, std::runtime_error otherwise.

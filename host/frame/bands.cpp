@@ -48,12 +48,14 @@ std::vector<Chunk> split_into_chunks(const Frame& f, std::span<const RasterJob> 
   auto down64 = [](uint32_t i) { return i / 64 * 64; };
   // The raster records of ids below `id`, and the jobs of raster records below `t`.
   auto tris_before = [&](uint32_t id) {
-    return uint32_t(std::lower_bound(f.tris.begin(), f.tris.end(), id,
-                                     [](const RasterTri& t, uint32_t v) { return t.id < v; }) - f.tris.begin());
+    return uint32_t(
+        std::lower_bound(f.tris.begin(), f.tris.end(), id, [](const RasterTri& t, uint32_t v) { return t.id < v; }) -
+        f.tris.begin());
   };
   auto jobs_before = [&](uint32_t t) {
-    return uint32_t(std::lower_bound(jobs.begin(), jobs.end(), t,
-                                     [](const RasterJob& j, uint32_t v) { return j.tri < v; }) - jobs.begin());
+    return uint32_t(
+        std::lower_bound(jobs.begin(), jobs.end(), t, [](const RasterJob& j, uint32_t v) { return j.tri < v; }) -
+        jobs.begin());
   };
   const uint32_t most = std::max<uint32_t>(64, down64(uint32_t(std::min<uint64_t>(limit / sizeof(TriShade), n))));
   std::vector<Chunk> chunks;
@@ -65,11 +67,11 @@ std::vector<Chunk> split_into_chunks(const Frame& f, std::span<const RasterJob> 
       c.tri_base = down64(t0), c.tri_end = tris_before(c.end + 1);
       uint32_t vmin = UINT32_MAX, vmax = 0;
       for (uint32_t t = c.first; t < c.end; ++t)
-        for (uint32_t v : {f.shade[t].v0, f.shade[t].v1, f.shade[t].v2}) vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+        for (uint32_t v : {f.shade[t].v0, f.shade[t].v1, f.shade[t].v2})
+          vmin = std::min(vmin, v), vmax = std::max(vmax, v);
       c.vertex_base = down64(vmin), c.vertex_end = vmax + 1;
       const uint32_t j0 = jobs_before(t0), j1 = jobs_before(c.tri_end);
-      if (triangle_buffers_fit(c.end - c.first, c.tri_end - c.tri_base, c.vertex_end - c.vertex_base, j1 - j0,
-                               limit)) {
+      if (triangle_buffers_fit(c.end - c.first, c.tri_end - c.tri_base, c.vertex_end - c.vertex_base, j1 - j0, limit)) {
         c.jobs.assign(jobs.begin() + j0, jobs.begin() + j1);
         for (RasterJob& j : c.jobs) j.tri -= c.tri_base;
         chunks.push_back(std::move(c));

@@ -14,8 +14,7 @@ void validate(const Camera& c) {
   if (!finite(c.eye) || !finite(c.target) || !finite(c.up))
     throw std::invalid_argument("--eye/--target/--up: coordinates must be finite numbers");
   glm::vec3 view = c.target - c.eye;
-  if (glm::length(view) == 0.0f)
-    throw std::invalid_argument("--eye and --target must differ");
+  if (glm::length(view) == 0.0f) throw std::invalid_argument("--eye and --target must differ");
   if (glm::length(glm::cross(view, c.up)) <= 1e-6f * glm::length(view) * glm::length(c.up))
     throw std::invalid_argument("--up must not be parallel to the viewing direction");
   if (!std::isfinite(c.near) || !std::isfinite(c.far))
@@ -24,8 +23,7 @@ void validate(const Camera& c) {
     if (!(c.fovy > 0.0f && c.fovy < 180.0f))
       throw std::invalid_argument("--fovy " + std::to_string(c.fovy) + ": must lie in (0, 180)");
     if (!(c.near > 0.0f)) throw std::invalid_argument("--near must be > 0 for a perspective camera");
-  } else if (!(c.window.x > 0.0f && c.window.y > 0.0f && std::isfinite(c.window.x) &&
-               std::isfinite(c.window.y))) {
+  } else if (!(c.window.x > 0.0f && c.window.y > 0.0f && std::isfinite(c.window.x) && std::isfinite(c.window.y))) {
     throw std::invalid_argument("--window: width and height must be > 0");
   }
   if (!(c.near < c.far)) throw std::invalid_argument("--near must be less than --far");

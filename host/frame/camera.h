@@ -15,8 +15,8 @@ enum class Projection { perspective, parallel };
 struct Camera {
   glm::vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
   Projection projection = Projection::perspective;
-  float fovy = 45.0f;              // vertical field of view, degrees (perspective)
-  glm::vec2 window{4.0f, 3.0f};    // view window in WC (parallel)
+  float fovy = 45.0f;            // vertical field of view, degrees (perspective)
+  glm::vec2 window{4.0f, 3.0f};  // view window in WC (parallel)
   float near = 0.1f, far = 100.0f;
 };
 

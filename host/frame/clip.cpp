@@ -10,12 +10,12 @@ namespace {
 double plane_distance(int plane, const glm::dvec4& v) {
   const double g = GUARD_BAND;
   switch (plane) {
-    case 0: return v.w - v.z;      // near
-    case 1: return v.z;            // far
-    case 2: return g * v.w + v.x;  // guard band left
-    case 3: return g * v.w - v.x;  // right
-    case 4: return g * v.w + v.y;  // bottom
-    default: return g * v.w - v.y; // top
+    case 0: return v.w - v.z;       // near
+    case 1: return v.z;             // far
+    case 2: return g * v.w + v.x;   // guard band left
+    case 3: return g * v.w - v.x;   // right
+    case 4: return g * v.w + v.y;   // bottom
+    default: return g * v.w - v.y;  // top
   }
 }
 

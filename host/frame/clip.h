@@ -19,7 +19,12 @@ constexpr double GUARD_BAND = 3.0;
 
 // Outcode bits: the view volume's six planes, then the four guard-band planes.
 enum : unsigned {
-  OUT_LEFT = 1, OUT_RIGHT = 2, OUT_BOTTOM = 4, OUT_TOP = 8, OUT_NEAR = 16, OUT_FAR = 32,
+  OUT_LEFT = 1,
+  OUT_RIGHT = 2,
+  OUT_BOTTOM = 4,
+  OUT_TOP = 8,
+  OUT_NEAR = 16,
+  OUT_FAR = 32,
   OUT_GUARD = 64 | 128 | 256 | 512,
   OUT_VIEW = 63,
   NEEDS_CLIP = OUT_NEAR | OUT_FAR | OUT_GUARD,

@@ -30,8 +30,8 @@ void run_geometry(const std::vector<Mesh>& meshes, const FrameView& view, bool r
   builder.classify_objects();
   for (size_t m = 0; m < meshes.size(); ++m) builder.add_mesh(m, options);
   builder.clip_crossing();
-  f.stats.host = {{"transform", builder.transform_ms()}, {"cull+setup", builder.cull_ms()},
-                  {"clip", builder.clip_ms()}};
+  f.stats.host = {
+      {"transform", builder.transform_ms()}, {"cull+setup", builder.cull_ms()}, {"clip", builder.clip_ms()}};
 }
 
 // The tile path's lists where the frame draws no lines (frame/tiles.h), else

@@ -31,10 +31,10 @@ enum class Wireframe { off, lines, hidden, overlay };
 
 struct ShadowSettings {
   bool enabled = true;
-  int resolution = 2048;        // texels per side (each of a point light's six faces too)
-  float bias_constant = 1.5f;   // texels
-  float bias_slope = 1.5f;      // texels times tan(angle of incidence)
-  int pcf = 1;                  // (2 pcf + 1)^2 samples
+  int resolution = 2048;       // texels per side (each of a point light's six faces too)
+  float bias_constant = 1.5f;  // texels
+  float bias_slope = 1.5f;     // texels times tan(angle of incidence)
+  int pcf = 1;                 // (2 pcf + 1)^2 samples
 };
 
 struct FrameSettings {
@@ -46,14 +46,14 @@ struct FrameSettings {
   bool force_shading = false;        // --shading: every object in `shading`
   std::vector<Material> materials{default_material()};
   std::vector<Light> lights;
-  float exposure = 1.0f;             // linear scale before the tone map
+  float exposure = 1.0f;  // linear scale before the tone map
   uint tonemap = TONEMAP_CLAMP;
   Wireframe wireframe = Wireframe::off;
-  glm::vec3 line_color{1.0f};        // linear RGB
-  int line_width = 1;                // pixels across (1 is exact)
+  glm::vec3 line_color{1.0f};  // linear RGB
+  int line_width = 1;          // pixels across (1 is exact)
   ShadowSettings shadows;
   std::shared_ptr<const TextureSet> textures;  // what the materials' texture indices point at
-  int max_anisotropy = 1;            // 1: trilinear filtering; more: anisotropic probes
+  int max_anisotropy = 1;                      // 1: trilinear filtering; more: anisotropic probes
 
   static Material default_material() {
     // docs/scene-format.md's defaults: ka 0.1, kd 0.7, ks 0.2, Od 0.8, Os 1, Oe 20.
@@ -70,29 +70,29 @@ struct StageTime {
 
 struct FrameStats {
   uint64_t triangles_in = 0;
-  uint64_t culled_box = 0;        // in objects whose box lies outside the view volume
-  uint64_t culled_backface = 0;   // the textbook's NPC z-component test
-  uint64_t culled_outside = 0;    // triangles outside the view volume in partly visible objects
-  uint64_t clipped = 0;           // triangles that crossed a clip plane
-  uint64_t pieces = 0;            // triangles the clipped ones became
-  uint64_t rasterized = 0;        // triangles and pieces sent to the rasterizer
-  uint64_t jobs = 0;              // raster jobs (bands of rows; 0 on the tile path)
-  uint64_t tiles = 0;             // the tile path's tiles (0: the raster path)
-  uint64_t tiles_shaded = 0;      // of them, those a triangle may cover
-  uint64_t tile_entries = 0;      // triangles listed, summed over the tiles
-  uint64_t tiles_preloaded = 0;   // tiles listing 1 to TILE_PRELOAD_MAX triangles
-  uint64_t edges = 0;             // edges drawn (wireframe)
-  uint64_t line_segments = 0;     // after clipping
-  std::vector<StageTime> host;    // host stage times
+  uint64_t culled_box = 0;       // in objects whose box lies outside the view volume
+  uint64_t culled_backface = 0;  // the textbook's NPC z-component test
+  uint64_t culled_outside = 0;   // triangles outside the view volume in partly visible objects
+  uint64_t clipped = 0;          // triangles that crossed a clip plane
+  uint64_t pieces = 0;           // triangles the clipped ones became
+  uint64_t rasterized = 0;       // triangles and pieces sent to the rasterizer
+  uint64_t jobs = 0;             // raster jobs (bands of rows; 0 on the tile path)
+  uint64_t tiles = 0;            // the tile path's tiles (0: the raster path)
+  uint64_t tiles_shaded = 0;     // of them, those a triangle may cover
+  uint64_t tile_entries = 0;     // triangles listed, summed over the tiles
+  uint64_t tiles_preloaded = 0;  // tiles listing 1 to TILE_PRELOAD_MAX triangles
+  uint64_t edges = 0;            // edges drawn (wireframe)
+  uint64_t line_segments = 0;    // after clipping
+  std::vector<StageTime> host;   // host stage times
 };
 
 struct Frame {
   int width = 0, height = 0;
   glm::vec3 background{0.0f};
-  glm::vec4 eye{0.0f};             // homogeneous WC eye (w = 0: parallel camera)
+  glm::vec4 eye{0.0f};  // homogeneous WC eye (w = 0: parallel camera)
   glm::mat4 clip_from_world{1.0f};
-  std::vector<RasterTri> tris;     // after setup, possibly several per original triangle
-  std::vector<RasterJob> jobs;     // bands of rows of `tris`; none on the tile path (raster_jobs)
+  std::vector<RasterTri> tris;  // after setup, possibly several per original triangle
+  std::vector<RasterJob> jobs;  // bands of rows of `tris`; none on the tile path (raster_jobs)
   // The tile path (shaders/shared/tiles.h), where no line is drawn and the
   // tiles' lists are short enough (host/frame/tiles.h; else empty): every tile of
   // the image, grouped by the number of triangles listed, those in tile_tris
@@ -100,12 +100,12 @@ struct Frame {
   std::vector<TileEntry> tiles;
   std::array<uint32_t, TILE_GROUPS> tiles_in_group{};
   std::vector<uint32_t> tile_tris;
-  std::vector<Vertex> vertices;    // WC, of every object not culled by its box
-  std::vector<TriShade> shade;     // per original triangle, indexed by id - 1
+  std::vector<Vertex> vertices;  // WC, of every object not culled by its box
+  std::vector<TriShade> shade;   // per original triangle, indexed by id - 1
   std::vector<Material> materials;
   std::vector<Light> lights;
-  bool needs_corners = false;      // some triangle is shaded flat or Gouraud
-  bool highlights = false;         // some lit triangle's material has ks != 0 (lighting.h: lit_term)
+  bool needs_corners = false;  // some triangle is shaded flat or Gouraud
+  bool highlights = false;     // some lit triangle's material has ks != 0 (lighting.h: lit_term)
   // Corner colors given by the host (SHADING_GIVEN: radiosity), else empty.
   std::vector<Corners> given_corners;
   float exposure = 1.0f;
@@ -161,7 +161,6 @@ Frame build_depth_frame(const std::vector<Mesh>& meshes, const DepthView& view);
 // The raster jobs of f.tris (setup.h: make_jobs) into `jobs`, in raster-record order.
 void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs);
 
-
 // The maps the frame's materials use, as SHADE_FEATURE_* bits (with
 // SHADE_FEATURE_MAPS where there is any): 0 if no material takes its color or
 // normal from a map.
@@ -184,7 +183,6 @@ std::vector<uint32_t> shade_constants(const Frame& frame, const LightGroups& lig
 // which in NPC is (0, 0, 1, 0); pulled back to WC that is the column
 // inverse(P V) * (0, 0, 1, 0). e >= 0 is a front face.
 double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc);
-double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                  const glm::dvec4& eye_npc_in_wc);
+double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec4& eye_npc_in_wc);
 
 }  // namespace vks

@@ -65,9 +65,9 @@ struct PassOptions {
 class FrameBuilder {
  public:
   FrameBuilder(const std::vector<Mesh>& meshes, const FrameView& view, bool records, Frame& frame);
-  void classify_objects();                 // the boxes, and the records' room
+  void classify_objects();                              // the boxes, and the records' room
   void add_mesh(size_t m, const PassOptions& options);  // vertex and triangle passes
-  void clip_crossing();                    // the pieces of triangles that cross a clip plane
+  void clip_crossing();                                 // the pieces of triangles that cross a clip plane
   double transform_ms() const { return transform_ms_; }
   double cull_ms() const { return cull_ms_; }
   double clip_ms() const { return clip_ms_; }

@@ -68,8 +68,7 @@ void make_jobs(const RasterTri& t, uint index, int width, int height, std::vecto
   const PixelBox b = pixel_box(t, width, height);
   if (b.c0 > b.c1 || b.r0 > b.r1) return;
   int rows = std::max(1, RASTER_JOB_PIXELS / (b.c1 - b.c0 + 1));
-  for (int r = b.r0; r <= b.r1; r += rows)
-    jobs.push_back({index, r, std::min(r + rows - 1, b.r1), b.c0, b.c1});
+  for (int r = b.r0; r <= b.r1; r += rows) jobs.push_back({index, r, std::min(r + rows - 1, b.r1), b.c0, b.c1});
 }
 
 void make_raster_jobs(const Frame& f, std::vector<RasterJob>& jobs) {

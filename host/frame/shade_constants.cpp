@@ -19,7 +19,8 @@ uint map_features(const Frame& f) {
 }
 
 std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint outputs, uint passes) {
-  const bool phong = std::any_of(f.shade.begin(), f.shade.end(), [](const TriShade& t) { return t.shading == SHADING_PHONG; });
+  const bool phong =
+      std::any_of(f.shade.begin(), f.shade.end(), [](const TriShade& t) { return t.shading == SHADING_PHONG; });
   const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | map_features(f) |
                         (phong ? SHADE_FEATURE_PHONG : 0u) | (has_corners(f) ? SHADE_FEATURE_CORNERS : 0u);
   const uint pcf = f.shadow_maps.empty() ? 0u : f.shadow_maps[0].pcf;  // one for all maps (shadow.h)

@@ -27,7 +27,9 @@ void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, F
   const float radius = std::max(glm::length(b.hi - b.lo) * 0.5f, 1e-6f);
   // All maps share one storage buffer of 8-byte texels: a point light's faces
   // get half the resolution, and all are halved until the buffer fits.
-  auto side = [&](const Light& l, int shift) { return std::max(16, (s.resolution >> shift) >> (l.type == LIGHT_POINT)); };
+  auto side = [&](const Light& l, int shift) {
+    return std::max(16, (s.resolution >> shift) >> (l.type == LIGHT_POINT));
+  };
   int shift = 0;
   for (;; ++shift) {
     uint64_t bytes = 0;
@@ -67,8 +69,8 @@ void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, F
         // Six faces, each a little wider than 90 degrees so that the filter's
         // texels around a point stay inside the face that sees it.
         fovy = 2.0f * glm::degrees(std::atan(1.0f + 2.0f * float(2 * s.pcf + 2) / float(size)));
-        axes = {{{1, 0, 0}, {0, 1, 0}}, {{-1, 0, 0}, {0, 1, 0}}, {{0, 1, 0}, {0, 0, -1}},
-                {{0, -1, 0}, {0, 0, 1}}, {{0, 0, 1}, {0, 1, 0}}, {{0, 0, -1}, {0, 1, 0}}};
+        axes = {{{1, 0, 0}, {0, 1, 0}},  {{-1, 0, 0}, {0, 1, 0}}, {{0, 1, 0}, {0, 0, -1}},
+                {{0, -1, 0}, {0, 0, 1}}, {{0, 0, 1}, {0, 1, 0}},  {{0, 0, -1}, {0, 1, 0}}};
       }
       for (auto [d, up] : axes) {
         Camera c;

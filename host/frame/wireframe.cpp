@@ -73,14 +73,15 @@ void add_line_primitives(const Mesh& m, std::span<const glm::dvec4> clip, Frame&
   for (size_t k = 0; k < m.lines.size(); ++k) {
     const glm::uvec2 l = m.lines[k];
     const uint value = LINE_MATERIAL + (m.line_materials.empty() ? m.material : m.line_materials[k]);
-    if (l.x == l.y) add_point(clip[l.x], edge, value, f);
-    else add_segment(clip[l.x], clip[l.y], edge, value, f);
+    if (l.x == l.y)
+      add_point(clip[l.x], edge, value, f);
+    else
+      add_segment(clip[l.x], clip[l.y], edge, value, f);
   }
 }
 
-void add_edges(const Mesh& m, const std::vector<glm::dvec3>& world,
-               const std::vector<glm::dvec3>& normals, std::span<const glm::dvec4> clip,
-               bool cull, const glm::dvec4& eye_npc, uint first_face, Frame& f) {
+void add_edges(const Mesh& m, const std::vector<glm::dvec3>& world, const std::vector<glm::dvec3>& normals,
+               std::span<const glm::dvec4> clip, bool cull, const glm::dvec4& eye_npc, uint first_face, Frame& f) {
   auto face_of = [&](size_t t) { return m.tri_faces.empty() ? uint(t) : m.tri_faces[t]; };
   // An edge of a triangle is a polygon edge unless another triangle of the
   // same face has it too (the diagonals of a fan).
@@ -102,12 +103,14 @@ void add_edges(const Mesh& m, const std::vector<glm::dvec3>& world,
       if (fresh) order.push_back(key);
       Edge& e = it->second;
       const uint face = first_face + face_of(t);
-      if (e.face0 == 0) e.face0 = face;
-      else if (e.face0 != face && e.face1 == 0) e.face1 = face;
-      if (!cull) e.visible = true;
+      if (e.face0 == 0)
+        e.face0 = face;
+      else if (e.face0 != face && e.face1 == 0)
+        e.face1 = face;
+      if (!cull)
+        e.visible = true;
       else if (!normals.empty())
-        e.visible |= backface_e(normals[a], world[a], eye_npc) >= 0 ||
-                     backface_e(normals[b], world[b], eye_npc) >= 0;
+        e.visible |= backface_e(normals[a], world[a], eye_npc) >= 0 || backface_e(normals[b], world[b], eye_npc) >= 0;
       else
         e.visible |= front;
     }

@@ -17,9 +17,8 @@ namespace vks {
 // `first_face` is the global id of its face 0; `cull` applies the textbook's rule:
 // an edge is drawn if one of its vertices is visible (with vertex normals), or
 // one of its faces is a front face (without).
-void add_edges(const Mesh& mesh, const std::vector<glm::dvec3>& world,
-               const std::vector<glm::dvec3>& normals, std::span<const glm::dvec4> clip,
-               bool cull, const glm::dvec4& eye_npc, uint first_face, Frame& frame);
+void add_edges(const Mesh& mesh, const std::vector<glm::dvec3>& world, const std::vector<glm::dvec3>& normals,
+               std::span<const glm::dvec4> clip, bool cull, const glm::dvec4& eye_npc, uint first_face, Frame& frame);
 
 // Appends the mesh's line primitives (and points: lines from a vertex to
 // itself) as segments drawn in their material's Od, hidden by faces in front.

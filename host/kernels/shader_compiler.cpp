@@ -55,8 +55,8 @@ std::string errors_of(const std::string& log) {
   while (std::getline(in, line)) {
     if (line.rfind("ERROR: ", 0) != 0) continue;
     line = line.substr(7);
-    if (line.find(" compilation errors.") != std::string::npos || line.find("compilation terminated") != std::string::npos ||
-        line.rfind("Linking", 0) == 0)
+    if (line.find(" compilation errors.") != std::string::npos ||
+        line.find("compilation terminated") != std::string::npos || line.rfind("Linking", 0) == 0)
       continue;
     while (!line.empty() && line.back() == ' ') line.pop_back();
     out += (out.empty() ? "" : "\n") + line;
@@ -126,10 +126,12 @@ std::vector<uint32_t> compile_kernel(const std::string& path, const std::vector<
   for (int i = 0; i < program.getNumUniformBlocks(); ++i) {
     const auto& u = program.getUniformBlock(i);
     if (!u.getType()->getQualifier().isPushConstant())
-      throw std::runtime_error(path + ": uniform block '" + u.name + "' does not match the host, which binds only storage buffers");
+      throw std::runtime_error(path + ": uniform block '" + u.name +
+                               "' does not match the host, which binds only storage buffers");
     if (uint32_t(u.size) != spec.push_size)
-      throw std::runtime_error(path + ": push constants of " + std::to_string(u.size) + " bytes do not match the host's " +
-                               std::to_string(spec.push_size) + " bytes for " + file);
+      throw std::runtime_error(path + ": push constants of " + std::to_string(u.size) +
+                               " bytes do not match the host's " + std::to_string(spec.push_size) + " bytes for " +
+                               file);
   }
   if (program.getLocalSize(0) != spec.group_size || program.getLocalSize(1) != 1 || program.getLocalSize(2) != 1)
     throw std::runtime_error(path + ": local_size " + std::to_string(program.getLocalSize(0)) + " x " +

@@ -66,11 +66,11 @@ HemicubeWeights hemicube_weights(int n) {
   return w;
 }
 
-std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& normal, double near,
-                                       double far, double spin) {
+std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& normal, double near, double far,
+                                       double spin) {
   const glm::dvec3 n = glm::normalize(normal);
-  const glm::dvec3 u0 = glm::normalize(std::abs(n.x) < 0.6 ? glm::cross(n, glm::dvec3(1, 0, 0))
-                                                           : glm::cross(n, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 u0 =
+      glm::normalize(std::abs(n.x) < 0.6 ? glm::cross(n, glm::dvec3(1, 0, 0)) : glm::cross(n, glm::dvec3(0, 1, 0)));
   const glm::dvec3 u = std::cos(spin) * u0 + std::sin(spin) * glm::cross(n, u0);
   const glm::dvec3 v = glm::cross(n, u);
   auto look = [&](glm::dvec3 forward, glm::dvec3 up) {
@@ -85,8 +85,8 @@ std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& no
   return {top * look(n, v), side * look(u, n), side * look(-u, n), side * look(v, n), side * look(-v, n)};
 }
 
-std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3& p,
-                                   const glm::dvec3& normal, int n, double spin) {
+std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3& p, const glm::dvec3& normal, int n,
+                                   double spin) {
   std::vector<Frame> frames;
   const std::vector<glm::dmat4> faces = hemicube_faces(p, normal, scene.near, scene.far, spin);
   for (size_t k = 0; k < faces.size(); ++k) {
@@ -95,9 +95,8 @@ std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3&
   return frames;
 }
 
-std::vector<uint64_t> hemicube_row(const HemicubeScene& scene, const HemicubeWeights& w,
-                                   const glm::dvec3& p, const glm::dvec3& normal, GpuRenderer* gpu,
-                                   double spin) {
+std::vector<uint64_t> hemicube_row(const HemicubeScene& scene, const HemicubeWeights& w, const glm::dvec3& p,
+                                   const glm::dvec3& normal, GpuRenderer* gpu, double spin) {
   std::vector<Frame> frames = hemicube_frames(scene, p, normal, w.n, spin);
   if (gpu) return gpu->hemicube(frames, scene.tri_patch, w.fixed, scene.patches);
   std::vector<uint64_t> row(scene.patches, 0);

@@ -30,8 +30,8 @@ HemicubeWeights hemicube_weights(int n);
 // `spin` turns the tangent frame about the normal (radians): hemicubes at
 // several points of a patch, each turned differently, alias differently
 // instead of all alike on geometry aligned with the cell grid.
-std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& normal, double near,
-                                       double far, double spin = 0);
+std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& normal, double near, double far,
+                                       double spin = 0);
 
 // A scene prepared for hemicubes: one mesh of all patch triangles (WC) and the
 // patch of each triangle.
@@ -43,13 +43,12 @@ struct HemicubeScene {
 };
 
 // The five item-buffer frames of the hemicube at p (the rasterizer's own frames).
-std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3& p,
-                                   const glm::dvec3& normal, int n, double spin = 0);
+std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3& p, const glm::dvec3& normal, int n,
+                                   double spin = 0);
 
 // The form factor row in 2^-50 units: entry j is F(p -> patch j). With a GPU the
 // faces are rendered and summed by the kernels, otherwise by the CPU reference.
-std::vector<uint64_t> hemicube_row(const HemicubeScene& scene, const HemicubeWeights& w,
-                                   const glm::dvec3& p, const glm::dvec3& normal, GpuRenderer* gpu,
-                                   double spin = 0);
+std::vector<uint64_t> hemicube_row(const HemicubeScene& scene, const HemicubeWeights& w, const glm::dvec3& p,
+                                   const glm::dvec3& normal, GpuRenderer* gpu, double spin = 0);
 
 }  // namespace vks

@@ -100,8 +100,8 @@ PatchScene make_patches(const Scene& scene, double max_area, size_t max_patches)
                   (t == 0 || m.tri_faces[t - 1] != m.tri_faces[t]) && m.triangles[t + 1].x == tri.x &&
                   m.triangles[t + 1].y == tri.z;
       if (quad) {
-        faces.push_back({{world(tri.x), world(tri.y), world(tri.z), world(m.triangles[t + 1].z)}, uint32_t(o),
-                         material(t)});
+        faces.push_back(
+            {{world(tri.x), world(tri.y), world(tri.z), world(m.triangles[t + 1].z)}, uint32_t(o), material(t)});
         ++t;
       } else {
         faces.push_back({{world(tri.x), world(tri.y), world(tri.z)}, uint32_t(o), material(t)});
@@ -122,8 +122,8 @@ PatchScene make_patches(const Scene& scene, double max_area, size_t max_patches)
     Patch proto;
     proto.object = f.object;
     proto.emission = glm::dvec3(md.emission);
-    proto.reflectance = md.reflectance ? glm::dvec3(*md.reflectance)
-                                       : glm::dvec3(md.m.kd) * glm::dvec3(md.m.odr, md.m.odg, md.m.odb);
+    proto.reflectance =
+        md.reflectance ? glm::dvec3(*md.reflectance) : glm::dvec3(md.m.kd) * glm::dvec3(md.m.odr, md.m.odg, md.m.odb);
     Split s = plan(f.corners, max_area);
     const auto& c = f.corners;
     if (s.quad) {
@@ -133,9 +133,12 @@ PatchScene make_patches(const Scene& scene, double max_area, size_t max_patches)
       };
       for (int j = 0; j < s.nv; ++j)
         for (int i = 0; i < s.nu; ++i)
-          builder.patch({{at(i, j), at(i + 1, j), at(i + 1, j + 1)}, {at(i, j), at(i + 1, j + 1), at(i, j + 1)}}, proto);
+          builder.patch({{at(i, j), at(i + 1, j), at(i + 1, j + 1)}, {at(i, j), at(i + 1, j + 1), at(i, j + 1)}},
+                        proto);
     } else {
-      auto at = [&](int i, int j) { return c[0] + (c[1] - c[0]) * (double(i) / s.m) + (c[2] - c[0]) * (double(j) / s.m); };
+      auto at = [&](int i, int j) {
+        return c[0] + (c[1] - c[0]) * (double(i) / s.m) + (c[2] - c[0]) * (double(j) / s.m);
+      };
       for (int j = 0; j < s.m; ++j)
         for (int i = 0; i + j < s.m; ++i) {
           builder.patch({{at(i, j), at(i + 1, j), at(i, j + 1)}}, proto);

@@ -25,8 +25,8 @@ struct PatchScene {
   std::vector<glm::dvec3> vertices;   // WC
   std::vector<glm::uvec3> triangles;  // one or two per patch, counter-clockwise from the front
   std::vector<uint32_t> tri_patch;
-  size_t skipped = 0;                 // zero-area patches left out
-  double extent = 1;                  // the scene's bounding-box diagonal
+  size_t skipped = 0;  // zero-area patches left out
+  double extent = 1;   // the scene's bounding-box diagonal
 };
 
 // Throws std::invalid_argument when max_area would make more than `max_patches`.

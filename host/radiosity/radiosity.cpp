@@ -89,8 +89,8 @@ std::vector<SamplePoint> patch_points(const PatchScene& p, uint32_t patch, uint3
 
 // F(patch i -> patch j) for all j, averaged over hemicubes at k x k points of
 // patch i; F_ii = 0 (a planar patch cannot see itself).
-FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
-                            GpuRenderer* gpu, int k) {
+FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w, GpuRenderer* gpu,
+                            int k) {
   if (k < 1 || k > 16) throw std::invalid_argument("--hemicube-points must lie in [1, 16]");
   std::vector<uint32_t> first_tri(p.patches.size(), 0);
   for (size_t t = p.tri_patch.size(); t-- > 0;) first_tri[p.tri_patch[t]] = uint32_t(t);

@@ -21,8 +21,8 @@ double luminance(const glm::dvec3& c);
 struct ShootingState {
   std::vector<glm::dvec3> B, dB;  // radiosity and unshot radiosity per patch
   uint64_t shots = 0;
-  double emitted = 0;             // sum of lum(E_i) A_i
-  double unshot = 0;              // sum of lum(dB_i) A_i
+  double emitted = 0;  // sum of lum(E_i) A_i
+  double unshot = 0;   // sum of lum(dB_i) A_i
   // Energy bookkeeping (power per channel): what the shots delivered to each
   // patch, and what left the scene through the open parts of the hemicubes.
   // Emitted = sum (1 - rho_j) received_j + escaped + sum dB_j A_j, exactly.
@@ -31,8 +31,8 @@ struct ShootingState {
 };
 
 struct ShootingOptions {
-  double tolerance = 0.01;   // stop when unshot < tolerance x emitted
-  uint64_t max_shots = 0;    // 0: 100 x the number of patches
+  double tolerance = 0.01;  // stop when unshot < tolerance x emitted
+  uint64_t max_shots = 0;   // 0: 100 x the number of patches
   // Called after every shot; return false to stop.
   std::function<bool(const ShootingState&, uint32_t shooter, const std::vector<double>& row)> on_shot;
 };
@@ -44,8 +44,8 @@ using FormFactorRow = std::function<std::vector<double>(uint32_t i)>;
 // centroid (points = 1, the textbook's), or averaged over points x points spread
 // over the patch, an estimate of the area form factor that keeps reciprocity
 // far better (what shooting relies on, F_ji = F_ij A_i / A_j).
-FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
-                            GpuRenderer* gpu, int points = 1);
+FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w, GpuRenderer* gpu,
+                            int points = 1);
 
 // Progressive refinement: B = dB = E; repeatedly shoot from the patch with the
 // largest unshot power lum(dB_i) A_i: dR = rho_j dB_i F_ij A_i / A_j into dB_j
@@ -61,8 +61,7 @@ std::vector<double> form_factor_matrix(const PatchScene& p, const FormFactorRow&
 
 // Gauss-Seidel on (I - rho F) B = E per channel, until max |E - (I - rho F) B|
 // falls below tolerance x max E. Returns the iterations used.
-int solve_gauss_seidel(const PatchScene& p, const std::vector<double>& F, double tolerance,
-                       std::vector<glm::dvec3>& B);
+int solve_gauss_seidel(const PatchScene& p, const std::vector<double>& F, double tolerance, std::vector<glm::dvec3>& B);
 
 // Cohen et al. 1988: ambient = R sum dB_i A_i / sum A_i, R = 1 / (1 - rho_avg)
 // with rho_avg the area-weighted reflectance; displayed B_i + rho_i ambient.

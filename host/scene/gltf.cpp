@@ -28,7 +28,8 @@ glm::mat4 local_matrix(const tinygltf::Node& n) {
   glm::mat4 t(1.0f), r(1.0f), s(1.0f);
   if (n.translation.size() == 3) t = glm::translate(t, glm::vec3(n.translation[0], n.translation[1], n.translation[2]));
   if (n.rotation.size() == 4)
-    r = glm::mat4_cast(glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
+    r = glm::mat4_cast(
+        glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
   if (n.scale.size() == 3) s = glm::scale(s, glm::vec3(n.scale[0], n.scale[1], n.scale[2]));
   return t * r * s;
 }
@@ -93,14 +94,17 @@ Light punctual_light(const GltfAccessors& r, const tinygltf::Light& l, const glm
   out.px = p.x, out.py = p.y, out.pz = p.z, out.dx = d.x, out.dy = d.y, out.dz = d.z;
   out.c1 = 1.0f, out.c2 = 1.0f;  // the textbook's 1 / (C1 + C2 r) for glTF's 1 / r^2
   out.shadow_maps = 1;
-  if (l.type == "directional") out.type = LIGHT_DIRECTIONAL, out.c2 = 0.0f;
-  else if (l.type == "point") out.type = LIGHT_POINT;
+  if (l.type == "directional")
+    out.type = LIGHT_DIRECTIONAL, out.c2 = 0.0f;
+  else if (l.type == "point")
+    out.type = LIGHT_POINT;
   else if (l.type == "spot") {
     out.type = LIGHT_SPOT;
     const double outer = std::min(l.spot.outerConeAngle, M_PI / 2), mid = 0.5 * (l.spot.innerConeAngle + outer);
     out.cos_spread = float(std::cos(outer));
     out.concentration = float(std::log(0.5) / std::log(std::cos(std::max(mid, 1e-3))));  // half intensity at mid
-  } else r.fail(at, "unknown light type '" + l.type + "'");
+  } else
+    r.fail(at, "unknown light type '" + l.type + "'");
   return out;
 }
 
@@ -156,7 +160,8 @@ GltfImport GltfLoader::load() {
 // The default scene's nodes; without a scene, every node that is nobody's child.
 std::vector<int> GltfLoader::roots() const {
   if (!model_.scenes.empty()) {
-    const int s = model_.defaultScene >= 0 && size_t(model_.defaultScene) < model_.scenes.size() ? model_.defaultScene : 0;
+    const int s =
+        model_.defaultScene >= 0 && size_t(model_.defaultScene) < model_.scenes.size() ? model_.defaultScene : 0;
     return model_.scenes[size_t(s)].nodes;
   }
   std::vector<bool> child(model_.nodes.size(), false);
@@ -226,10 +231,12 @@ void GltfLoader::add_primitive(int mesh_index, size_t primitive, const glm::mat4
     return it == p.attributes.end() ? std::vector<float>() : r_.floats(it->second, n, at + "/attributes/" + name);
   };
   if (!p.attributes.count("POSITION")) r_.fail(at, "no POSITION attribute");
-  const std::vector<float> pos = attribute("POSITION", 3), nor = attribute("NORMAL", 3), uv = attribute("TEXCOORD_0", 2);
+  const std::vector<float> pos = attribute("POSITION", 3), nor = attribute("NORMAL", 3),
+                           uv = attribute("TEXCOORD_0", 2);
   const size_t count = pos.size() / 3;
   std::vector<glm::vec3> placed(count);  // in the file's space, through the node's matrices
-  for (size_t i = 0; i < count; ++i) placed[i] = glm::vec3(world * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1));
+  for (size_t i = 0; i < count; ++i)
+    placed[i] = glm::vec3(world * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1));
   if ((!nor.empty() && nor.size() != pos.size()) || (!uv.empty() && uv.size() / 2 != count))
     r_.fail(at, "attributes of different lengths");
   std::vector<uint32_t> idx;

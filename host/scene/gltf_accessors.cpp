@@ -74,7 +74,7 @@ std::vector<uint32_t> GltfAccessors::indices(int index, const std::string& where
 // Where `count` elements of `n` components start in their buffer, and their stride;
 // fails unless all of them lie inside the view and the buffer.
 size_t GltfAccessors::check(int view, size_t offset, int type, int n, size_t count, const std::string& at,
-                          size_t* stride) const {
+                            size_t* stride) const {
   if (view < 0 || size_t(view) >= m.bufferViews.size()) fail(at, "no buffer view " + std::to_string(view));
   const tinygltf::BufferView& v = m.bufferViews[size_t(view)];
   if (v.buffer < 0 || size_t(v.buffer) >= m.buffers.size()) fail(at, "no buffer " + std::to_string(v.buffer));
@@ -93,7 +93,7 @@ size_t GltfAccessors::check(int view, size_t offset, int type, int n, size_t cou
 }
 
 void GltfAccessors::read(int view, size_t offset, int type, bool normalized, int n, size_t count, const std::string& at,
-                       float* out) const {
+                         float* out) const {
   size_t stride = 0;
   const size_t first = check(view, offset, type, n, count, at, &stride);
   const std::vector<unsigned char>& data = m.buffers[size_t(m.bufferViews[size_t(view)].buffer)].data;
@@ -106,9 +106,24 @@ void GltfAccessors::read(int view, size_t offset, int type, bool normalized, int
         case TINYGLTF_COMPONENT_TYPE_FLOAT: std::memcpy(&f, p, 4); break;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: f = normalized ? *p / 255.0f : *p; break;
         case TINYGLTF_COMPONENT_TYPE_BYTE: f = normalized ? std::max(int8_t(*p) / 127.0f, -1.0f) : int8_t(*p); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); f = normalized ? u / 65535.0f : u; break; }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t s; std::memcpy(&s, p, 2); f = normalized ? std::max(s / 32767.0f, -1.0f) : s; break; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p, 4); f = float(u); break; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+          uint16_t u;
+          std::memcpy(&u, p, 2);
+          f = normalized ? u / 65535.0f : u;
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+          int16_t s;
+          std::memcpy(&s, p, 2);
+          f = normalized ? std::max(s / 32767.0f, -1.0f) : s;
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+          uint32_t u;
+          std::memcpy(&u, p, 4);
+          f = float(u);
+          break;
+        }
         default: fail(at, "component type " + std::to_string(type) + " cannot be read as numbers");
       }
       out[i * size_t(n) + k] = f;
@@ -124,7 +139,12 @@ void GltfAccessors::read_unsigned(int view, size_t offset, int type, size_t coun
     const unsigned char* p = &data[first + i * stride];
     switch (type) {
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[i] = *p; break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); out[i] = u; break; }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t u;
+        std::memcpy(&u, p, 2);
+        out[i] = u;
+        break;
+      }
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: std::memcpy(&out[i], p, 4); break;
       default: fail(at, "component type " + std::to_string(type) + " is no unsigned integer type");
     }

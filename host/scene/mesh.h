@@ -24,8 +24,8 @@ struct Mesh {
   // edges and not the diagonals of fanning; empty: every triangle is a face.
   std::vector<uint32_t> tri_faces;
   uint32_t face_count = 0;
-  uint32_t material = 0;                 // index into the scene's materials
-  std::vector<uint32_t> tri_materials;   // per triangle (OBJ usemtl), or empty: `material`
+  uint32_t material = 0;                // index into the scene's materials
+  std::vector<uint32_t> tri_materials;  // per triangle (OBJ usemtl), or empty: `material`
   // Line primitives (glTF): vertex pairs, a point being a vertex paired with
   // itself, drawn one pixel wide in their material's Od.
   std::vector<glm::uvec2> lines;

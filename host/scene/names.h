@@ -23,10 +23,12 @@ struct Named {
 inline constexpr Named<Shading> kShadingNames[] = {
     {"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}};
 inline constexpr Named<Cull> kCullNames[] = {{"back", Cull::back}, {"none", Cull::none}};
-inline constexpr Named<Wireframe> kWireframeNames[] = {
-    {"off", Wireframe::off}, {"lines", Wireframe::lines}, {"hidden", Wireframe::hidden}, {"overlay", Wireframe::overlay}};
-inline constexpr Named<Projection> kProjectionNames[] = {
-    {"perspective", Projection::perspective}, {"parallel", Projection::parallel}};
+inline constexpr Named<Wireframe> kWireframeNames[] = {{"off", Wireframe::off},
+                                                       {"lines", Wireframe::lines},
+                                                       {"hidden", Wireframe::hidden},
+                                                       {"overlay", Wireframe::overlay}};
+inline constexpr Named<Projection> kProjectionNames[] = {{"perspective", Projection::perspective},
+                                                         {"parallel", Projection::parallel}};
 inline constexpr Named<uint> kTonemapNames[] = {{"clamp", TONEMAP_CLAMP}, {"reinhard", TONEMAP_REINHARD}};
 // Texture filtering as the most trilinear probes per lookup.
 inline constexpr Named<int> kTextureFilterNames[] = {{"trilinear", 1}, {"anisotropic", 8}};
@@ -36,8 +38,8 @@ inline constexpr Named<uint> kProceduralNames[] = {
 inline constexpr Named<uint> kLightNames[] = {
     {"ambient", LIGHT_AMBIENT}, {"directional", LIGHT_DIRECTIONAL}, {"point", LIGHT_POINT}, {"spot", LIGHT_SPOT}};
 inline constexpr Named<PrototypeKind> kPrototypeNames[] = {
-    {"cube", PrototypeKind::cube},   {"sphere", PrototypeKind::sphere}, {"cylinder", PrototypeKind::cylinder},
-    {"cone", PrototypeKind::cone},   {"torus", PrototypeKind::torus},   {"plane", PrototypeKind::plane}};
+    {"cube", PrototypeKind::cube}, {"sphere", PrototypeKind::sphere}, {"cylinder", PrototypeKind::cylinder},
+    {"cone", PrototypeKind::cone}, {"torus", PrototypeKind::torus},   {"plane", PrototypeKind::plane}};
 inline constexpr Named<const char*> kSolverNames[] = {{"shooting", "shooting"}, {"gauss-seidel", "gauss-seidel"}};
 inline constexpr Named<bool> kSwitchNames[] = {{"on", true}, {"off", false}};
 

@@ -22,7 +22,9 @@ std::vector<glm::dvec2> planar(const Mesh& m, const std::vector<unsigned>& poly)
     glm::dvec3 a(m.positions[poly[i]]), b(m.positions[poly[(i + 1) % poly.size()]]);
     n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
   }
-  const int axis = std::abs(n.x) >= std::abs(n.y) && std::abs(n.x) >= std::abs(n.z) ? 0 : std::abs(n.y) >= std::abs(n.z) ? 1 : 2;
+  const int axis = std::abs(n.x) >= std::abs(n.y) && std::abs(n.x) >= std::abs(n.z) ? 0
+                   : std::abs(n.y) >= std::abs(n.z)                                 ? 1
+                                                                                    : 2;
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
   const double flip = n[axis] < 0 ? -1.0 : 1.0;
   std::vector<glm::dvec2> out;

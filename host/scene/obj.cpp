@@ -62,9 +62,7 @@ void check_obj(const std::string& path, std::istream& in) {
   size_t counts[3] = {0, 0, 0};  // v, vt, vn
   std::string line;
   for (size_t number = 1; std::getline(in, line); ++number) {
-    auto fail = [&](const std::string& why) {
-      throw ObjError(path + ":" + std::to_string(number) + ": " + why);
-    };
+    auto fail = [&](const std::string& why) { throw ObjError(path + ":" + std::to_string(number) + ": " + why); };
     auto tok = split(line);
     if (tok.empty() || tok[0][0] == '#') continue;
     if (tok[0] == "v" || tok[0] == "vt" || tok[0] == "vn") {
@@ -93,12 +91,11 @@ void check_obj(const std::string& path, std::istream& in) {
           ref = slash == std::string_view::npos ? std::string_view() : ref.substr(slash + 1);
           if (part.empty() && k > 0) continue;  // "v//vn"
           long index;
-          if (!parse_index(part, index) || index == 0)
-            fail("bad vertex reference '" + std::string(tok[i]) + "'");
+          if (!parse_index(part, index) || index == 0) fail("bad vertex reference '" + std::string(tok[i]) + "'");
           long r = resolve(index, counts[k]);
           if (r < 0 || size_t(r) >= counts[k])
-            fail("index " + std::to_string(index) + " in '" + std::string(tok[i]) +
-                 "' is out of range (" + std::to_string(counts[k]) + " defined so far)");
+            fail("index " + std::to_string(index) + " in '" + std::string(tok[i]) + "' is out of range (" +
+                 std::to_string(counts[k]) + " defined so far)");
         }
       }
     }
@@ -119,10 +116,15 @@ std::string utf8_of(const std::string& bytes) {
       uint32_t lo = big ? (at(i + 2) << 8 | at(i + 3)) : (at(i + 3) << 8 | at(i + 2));
       c = 0x10000 + ((c - 0xD800) << 10) + (lo - 0xDC00), i += 2;
     }
-    if (c < 0x80) out += char(c);
-    else if (c < 0x800) out += char(0xC0 | c >> 6), out += char(0x80 | (c & 63));
-    else if (c < 0x10000) out += char(0xE0 | c >> 12), out += char(0x80 | (c >> 6 & 63)), out += char(0x80 | (c & 63));
-    else out += char(0xF0 | c >> 18), out += char(0x80 | (c >> 12 & 63)), out += char(0x80 | (c >> 6 & 63)), out += char(0x80 | (c & 63));
+    if (c < 0x80)
+      out += char(c);
+    else if (c < 0x800)
+      out += char(0xC0 | c >> 6), out += char(0x80 | (c & 63));
+    else if (c < 0x10000)
+      out += char(0xE0 | c >> 12), out += char(0x80 | (c >> 6 & 63)), out += char(0x80 | (c & 63));
+    else
+      out += char(0xF0 | c >> 18), out += char(0x80 | (c >> 12 & 63)), out += char(0x80 | (c >> 6 & 63)),
+          out += char(0x80 | (c & 63));
   }
   return out;
 }
@@ -135,8 +137,8 @@ float max3(const float* v) { return std::max({v[0], v[1], v[2], 0.0f}); }
 
 // A texture an MTL statement names; a file that is missing or cannot be decoded
 // is a warning, not an error: models are often passed around without their maps.
-uint32_t mtl_texture(const std::string& folder, std::string name, const char* statement,
-                     TextureKind kind, TextureSet* textures) {
+uint32_t mtl_texture(const std::string& folder, std::string name, const char* statement, TextureKind kind,
+                     TextureSet* textures) {
   if (name.empty() || !textures) return 0;
   std::replace(name.begin(), name.end(), '\\', '/');  // files written on Windows say .\\tex.jpg
   try {
@@ -168,8 +170,8 @@ MaterialDef from_mtl(const tinyobj::material_t& t, const std::string& folder, Te
 
 }  // namespace
 
-Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint32_t fallback,
-              float crease_degrees, TextureSet* textures) {
+Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint32_t fallback, float crease_degrees,
+              TextureSet* textures) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error(path + ": cannot open file");
   std::stringstream raw;
@@ -216,8 +218,9 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
       mesh.positions.push_back({v[0], v[1], v[2]});
       if (file_normals) {
         glm::vec3 nn(0.0f);
-        if (normal >= 0) nn = glm::vec3(attrib.normals[3 * size_t(normal)], attrib.normals[3 * size_t(normal) + 1],
-                                        attrib.normals[3 * size_t(normal) + 2]);
+        if (normal >= 0)
+          nn = glm::vec3(attrib.normals[3 * size_t(normal)], attrib.normals[3 * size_t(normal) + 1],
+                         attrib.normals[3 * size_t(normal) + 2]);
         float len = glm::length(nn);
         mesh.normals.push_back(len > 0 ? nn / len : nn);
       }

@@ -16,12 +16,12 @@ enum class PrototypeKind { cube, sphere, cylinder, cone, torus, plane };
 
 struct Prototype {
   PrototypeKind kind = PrototypeKind::sphere;
-  float radius = 1.0f;              // sphere, cylinder, cone
-  float height = 2.0f;              // cylinder, cone: along y, centred at the origin
-  glm::vec2 radii{1.0f, 0.3f};      // torus: ring radius R and tube radius r (around the y axis)
-  glm::vec2 size{2.0f, 2.0f};       // cube: edge length (x); plane: extent in x and z
-  glm::ivec2 segments{0, 0};        // 0: the kind's default (see default_segments)
-  bool caps = true;                 // cylinder, cone
+  float radius = 1.0f;          // sphere, cylinder, cone
+  float height = 2.0f;          // cylinder, cone: along y, centred at the origin
+  glm::vec2 radii{1.0f, 0.3f};  // torus: ring radius R and tube radius r (around the y axis)
+  glm::vec2 size{2.0f, 2.0f};   // cube: edge length (x); plane: extent in x and z
+  glm::ivec2 segments{0, 0};    // 0: the kind's default (see default_segments)
+  bool caps = true;             // cylinder, cone
 };
 
 // Default tessellation: cube {1, -}, sphere {32, 16}, cylinder and cone {32, 1},

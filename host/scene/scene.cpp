@@ -21,7 +21,8 @@ Scene load_scene(const std::string& path) {
     return s;
   }
   if (ext != ".obj")
-    throw std::invalid_argument(path + ": unsupported scene type (vkscan reads .json scenes, .obj meshes and "
+    throw std::invalid_argument(path +
+                                ": unsupported scene type (vkscan reads .json scenes, .obj meshes and "
                                 "glTF .gltf/.glb files)");
   s.meshes.push_back(load_obj(path, s.materials, 0, 40.0f, s.textures.get()));
   s.headlight = true;
@@ -41,8 +42,8 @@ std::vector<std::string> material_warnings(const std::vector<MaterialDef>& mater
     const Material& m = d.m;
     auto in01 = [](float x) { return x >= 0.0f && x <= 1.0f; };
     if (!in01(m.ka) || !in01(m.kd) || !in01(m.ks))
-      out.push_back("material '" + d.name + "': ka, kd, ks outside [0, 1] (ka " + std::to_string(m.ka) +
-                    ", kd " + std::to_string(m.kd) + ", ks " + std::to_string(m.ks) + ")");
+      out.push_back("material '" + d.name + "': ka, kd, ks outside [0, 1] (ka " + std::to_string(m.ka) + ", kd " +
+                    std::to_string(m.kd) + ", ks " + std::to_string(m.ks) + ")");
     else if (m.kd + m.ks > 1.0f)
       out.push_back("material '" + d.name + "': kd + ks = " + std::to_string(m.kd + m.ks) +
                     " > 1 reflects more light than arrives");

@@ -27,8 +27,8 @@ struct CameraSpec {
 struct MaterialDef {
   std::string name;
   Material m;
-  glm::vec3 emission{0.0f};                // radiosity: E
-  std::optional<glm::vec3> reflectance;    // radiosity: rho (default kd Od)
+  glm::vec3 emission{0.0f};              // radiosity: E
+  std::optional<glm::vec3> reflectance;  // radiosity: rho (default kd Od)
 };
 
 struct RadiositySettings {
@@ -60,7 +60,7 @@ struct Scene {
   uint tonemap = TONEMAP_CLAMP;
   std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
   std::vector<Light> lights;
-  bool headlight = false;  // a bare mesh: lit from the camera once it is known
+  bool headlight = false;            // a bare mesh: lit from the camera once it is known
   std::vector<NamedCamera> cameras;  // a bare glTF file's, for --camera NAME|INDEX
   std::vector<Mesh> meshes;
   std::shared_ptr<TextureSet> textures = std::make_shared<TextureSet>();

@@ -9,7 +9,6 @@
 #include <sstream>
 #include <stdexcept>
 
-
 #include "scene/json_reader.h"
 
 namespace vks {
@@ -19,8 +18,7 @@ void read_camera(Obj o, CameraSpec& c) {
   if (o.has("eye")) c.eye = o.vec3("eye");
   if (o.has("target")) c.target = o.vec3("target");
   if (o.has("up")) c.up = o.direction("up");
-  if (o.has("projection"))
-    c.projection = o.choice("projection", kProjectionNames);
+  if (o.has("projection")) c.projection = o.choice("projection", kProjectionNames);
   if (o.has("fovy")) c.fovy = o.number("fovy", 45, 0, 180, true);
   if (c.fovy && *c.fovy >= 180.0f) o.fail(o.sub("fovy"), "must be less than 180");
   if (o.has("window")) {
@@ -91,11 +89,13 @@ void read_procedural(Obj o, Material& m) {
   m.procedural = o.choice("type", kProceduralNames);
   m.proc_scale = o.number("scale", 1, 0, 1e6, true);
   const glm::vec3 od(m.odr, m.odg, m.odb);
-  const glm::vec3 second = m.procedural == PROC_WOOD ? od * 0.45f : m.procedural == PROC_MARBLE ? glm::vec3(0.15f, 0.15f, 0.2f)
-                                                                                           : glm::vec3(0.1f);
+  const glm::vec3 second = m.procedural == PROC_WOOD     ? od * 0.45f
+                           : m.procedural == PROC_MARBLE ? glm::vec3(0.15f, 0.15f, 0.2f)
+                                                         : glm::vec3(0.1f);
   glm::vec3 c = o.color("color", second);
   m.od2r = c.x, m.od2g = c.y, m.od2b = c.z;
-  m.turbulence = m.procedural == PROC_CHECKER ? 0.0f : o.number("turbulence", m.procedural == PROC_WOOD ? 0.15 : 1.0, 0, 100);
+  m.turbulence =
+      m.procedural == PROC_CHECKER ? 0.0f : o.number("turbulence", m.procedural == PROC_WOOD ? 0.15 : 1.0, 0, 100);
   o.done();
 }
 
@@ -115,7 +115,8 @@ MaterialDef read_material(Obj o, const std::string& name, Scene& scene, const st
   m.two_sided = o.boolean("two_sided", false) ? 1u : 0u;
   d.emission = o.color("emission", d.emission);
   if (o.has("reflectance")) d.reflectance = o.color("reflectance", {});
-  if (o.has("texture") && o.has("procedural")) o.fail(o.sub("procedural"), "texture and procedural both replace Od: give one");
+  if (o.has("texture") && o.has("procedural"))
+    o.fail(o.sub("procedural"), "texture and procedural both replace Od: give one");
   if (o.has("texture")) m.texture = read_map(o, "texture", TextureKind::color, scene, folder, nullptr);
   if (o.has("bump")) m.bump = read_map(o, "bump", TextureKind::height, scene, folder, &m.bump_scale);
   if (o.has("procedural")) read_procedural(Obj(o.at("procedural"), o.sub("procedural"), o.file, "procedural"), m);

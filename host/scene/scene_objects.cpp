@@ -81,7 +81,8 @@ Mesh read_prototype(Obj& o) {
     } else {
       p.segments.x = o.integer(s, o.sub("segments"), min_around);
     }
-    if (p.kind == PrototypeKind::sphere && p.segments.y < 2) o.fail(o.sub("segments"), "a sphere needs 2 stacks or more");
+    if (p.kind == PrototypeKind::sphere && p.segments.y < 2)
+      o.fail(o.sub("segments"), "a sphere needs 2 stacks or more");
     // A cube has six grids of segments^2 cells; everything else one grid.
     const double cells = p.kind == PrototypeKind::cube ? 6.0 * p.segments.x * p.segments.x
                                                        : double(p.segments.x) * std::max(p.segments.y, 1);

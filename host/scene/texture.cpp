@@ -55,9 +55,7 @@ std::vector<glm::vec4> shrink(const std::vector<glm::vec4>& src, int w, int h, i
 
 }  // namespace
 
-float srgb_to_linear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
+float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 std::vector<std::vector<glm::vec4>> mip_chain(int width, int height, std::vector<glm::vec4> level0) {
   std::vector<std::vector<glm::vec4>> levels;
@@ -71,8 +69,8 @@ std::vector<std::vector<glm::vec4>> mip_chain(int width, int height, std::vector
   return levels;
 }
 
-uint32_t add_texture(TextureSet& set, int width, int height, const std::vector<glm::vec4>& linear,
-                     TextureKind kind, uint address, const std::string& name) {
+uint32_t add_texture(TextureSet& set, int width, int height, const std::vector<glm::vec4>& linear, TextureKind kind,
+                     uint address, const std::string& name) {
   if (width > kMaxTextureSide || height > kMaxTextureSide)
     throw std::runtime_error(name + ": the texture is " + std::to_string(width) + " x " + std::to_string(height) +
                              " texels; at most " + std::to_string(kMaxTextureSide) + " per side are allowed");
@@ -135,7 +133,8 @@ uint32_t add_texture(TextureSet& set, const std::string& path, TextureKind kind,
   std::vector<glm::vec4> linear(size_t(w) * h);
   for (size_t i = 0; i < linear.size(); ++i)
     for (int k = 0; k < 4; ++k) {
-      float v = (wide ? float(static_cast<uint16_t*>(data)[4 * i + k]) : float(static_cast<uint8_t*>(data)[4 * i + k])) / top;
+      float v =
+          (wide ? float(static_cast<uint16_t*>(data)[4 * i + k]) : float(static_cast<uint8_t*>(data)[4 * i + k])) / top;
       linear[i][k] = kind == TextureKind::color && k < 3 ? srgb_to_linear(v) : v;
     }
   stbi_image_free(data);

@@ -16,8 +16,8 @@ enum class TextureKind { color, height };  // sRGB base color, or linear height 
 
 struct TextureSet {
   std::vector<TextureInfo> infos;
-  std::vector<uint32_t> texels;     // every level of every texture, TEX_FORMAT_* packed
-  std::vector<std::string> names;   // what each was loaded from (a file), so that each loads once
+  std::vector<uint32_t> texels;    // every level of every texture, TEX_FORMAT_* packed
+  std::vector<std::string> names;  // what each was loaded from (a file), so that each loads once
 };
 
 // The largest side vkscan's texture records hold (and most devices' maxImageDimension2D).
@@ -28,8 +28,8 @@ constexpr int kMaxTextureSide = 1 << (TEX_MAX_LEVELS - 1);
 uint32_t add_texture(TextureSet& set, const std::string& path, TextureKind kind, uint address);
 
 // Adds an image already in memory (linear RGBA, row 0 at the top).
-uint32_t add_texture(TextureSet& set, int width, int height, const std::vector<glm::vec4>& linear,
-                     TextureKind kind, uint address, const std::string& name);
+uint32_t add_texture(TextureSet& set, int width, int height, const std::vector<glm::vec4>& linear, TextureKind kind,
+                     uint address, const std::string& name);
 
 // 1 + the index of a texture already added under that name, kind and address mode, or 0.
 uint32_t find_texture(const TextureSet& set, const std::string& name, TextureKind kind, uint address);

@@ -52,8 +52,7 @@ void write_png(const std::string& path, int width, int height, const std::vector
   });
 }
 
-void write_pfm(const std::string& path, int width, int height, int channels,
-               const std::vector<float>& pixels) {
+void write_pfm(const std::string& path, int width, int height, int channels, const std::vector<float>& pixels) {
   write_atomically(path, [&](const std::string& temp) {
     std::ofstream out(temp, std::ios::binary);
     out << (channels == 3 ? "PF" : "Pf") << "\n" << width << " " << height << "\n-1.0\n";

@@ -15,8 +15,7 @@ void write_png(const std::string& path, int width, int height, const std::vector
 
 // Linear floats (`channels` 1 or 3 per pixel, row 0 at the top) -> PFM, whose
 // rows are stored bottom to top, little endian (negative scale).
-void write_pfm(const std::string& path, int width, int height, int channels,
-               const std::vector<float>& pixels);
+void write_pfm(const std::string& path, int width, int height, int channels, const std::vector<float>& pixels);
 
 // Linear floats (`channels` 1 or 3, row 0 at the top) -> OpenEXR (32-bit float
 // channels, ZIP compressed) through tinyexr.

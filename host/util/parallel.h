@@ -142,9 +142,12 @@ size_t parallel_blocks(size_t n, Fn&& fn, size_t min_per_thread = 4096) {
 // per i (a transform of the bunny's vertices took 1.2x as long).
 template <class Fn>
 void parallel_for(size_t n, Fn&& fn, size_t min_per_thread = 4096) {
-  parallel_blocks(n, [&](size_t, size_t begin, size_t end) __attribute__((flatten)) {
-    for (size_t i = begin; i < end; ++i) fn(i);
-  }, min_per_thread);
+  parallel_blocks(
+      n,
+      [&](size_t, size_t begin, size_t end) __attribute__((flatten)) {
+        for (size_t i = begin; i < end; ++i) fn(i);
+      },
+      min_per_thread);
 }
 
 }  // namespace vks

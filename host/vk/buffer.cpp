@@ -11,8 +11,7 @@ namespace {
 
 uint32_t find_memory(const Context& ctx, uint32_t type_bits, VkMemoryPropertyFlags want) {
   for (uint32_t i = 0; i < ctx.memory.memoryTypeCount; ++i)
-    if ((type_bits & (1u << i)) && (ctx.memory.memoryTypes[i].propertyFlags & want) == want)
-      return i;
+    if ((type_bits & (1u << i)) && (ctx.memory.memoryTypes[i].propertyFlags & want) == want) return i;
   return UINT32_MAX;
 }
 
@@ -35,15 +34,13 @@ Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host
   VK_CHECK(vkCreateBuffer(ctx.device, &bci, nullptr, &b.buffer));
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(ctx.device, b.buffer, &req);
-  constexpr VkMemoryPropertyFlags visible =
-      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  constexpr VkMemoryPropertyFlags visible = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   uint32_t type = UINT32_MAX;
   if (host) {
     type = find_memory(ctx, req.memoryTypeBits, visible);
   } else {
     type = find_memory(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | visible);
-    if (type == UINT32_MAX)
-      type = find_memory(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (type == UINT32_MAX) type = find_memory(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   }
   if (type == UINT32_MAX) throw std::runtime_error("no suitable Vulkan memory type");
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -62,12 +59,10 @@ Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host
 
 }  // namespace
 
-Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what,
-                     bool windowed) {
+Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what, bool windowed) {
   return make(ctx, size,
               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                  VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra_usage,
+                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra_usage,
               false, what, windowed);
 }
 
@@ -75,10 +70,10 @@ VkBufferView texel_view(Context& ctx, const Buffer& b, VkDeviceSize offset, VkDe
   if (size == VK_WHOLE_SIZE) size = b.size - offset;
   size -= size % (4 * words);
   if (size / (4 * words) > ctx.props.limits.maxTexelBufferElements)
-    throw std::runtime_error("a buffer read as " + std::to_string(size / (4 * words)) + " texels of " +
-                             std::to_string(words) + " words exceeds the device's " +
-                             std::to_string(ctx.props.limits.maxTexelBufferElements) +
-                             " texels per texel buffer (maxTexelBufferElements): the scene's textures or shadow maps are too large for it");
+    throw std::runtime_error(
+        "a buffer read as " + std::to_string(size / (4 * words)) + " texels of " + std::to_string(words) +
+        " words exceeds the device's " + std::to_string(ctx.props.limits.maxTexelBufferElements) +
+        " texels per texel buffer (maxTexelBufferElements): the scene's textures or shadow maps are too large for it");
   for (const TexelView& v : b.views)
     if (v.offset == offset && v.size == size && v.words == words) return v.view;
   VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};

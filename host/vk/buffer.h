@@ -25,7 +25,7 @@ struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VkDeviceSize size = 0;
-  void* mapped = nullptr;  // non-null when the memory is host visible
+  void* mapped = nullptr;                // non-null when the memory is host visible
   mutable std::vector<TexelView> views;  // a cache: made on first use, freed with the buffer
 };
 

@@ -5,8 +5,7 @@ namespace vks {
 const char* result_name(VkResult r) {
   switch (r) {
 #define VKS_NAME(x) \
-  case x:           \
-    return #x;
+  case x: return #x;
     VKS_NAME(VK_SUCCESS)
     VKS_NAME(VK_NOT_READY)
     VKS_NAME(VK_TIMEOUT)
@@ -27,17 +26,14 @@ const char* result_name(VkResult r) {
     VKS_NAME(VK_ERROR_INVALID_SHADER_NV)
     VKS_NAME(VK_ERROR_UNKNOWN)
 #undef VKS_NAME
-    default:
-      return "VkResult(unknown)";
+    default: return "VkResult(unknown)";
   }
 }
 
 void throw_vk(VkResult r, const char* call, const char* file, int line) {
-  std::string msg = std::string(file) + ":" + std::to_string(line) + ": " + call + " failed: " +
-                    result_name(r);
+  std::string msg = std::string(file) + ":" + std::to_string(line) + ": " + call + " failed: " + result_name(r);
   if (r == VK_ERROR_DEVICE_LOST) msg += " (the GPU stopped responding)";
-  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
-    msg += " (try a smaller image or scene)";
+  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) msg += " (try a smaller image or scene)";
   throw VulkanError(r, msg);
 }
 

@@ -17,9 +17,8 @@ const char* result_name(VkResult r);
 
 }  // namespace vks
 
-#define VK_CHECK(call)                                                   \
-  do {                                                                   \
-    VkResult vk_check_result_ = (call);                                  \
-    if (vk_check_result_ != VK_SUCCESS)                                  \
-      ::vks::throw_vk(vk_check_result_, #call, __FILE__, __LINE__);      \
+#define VK_CHECK(call)                                                                                \
+  do {                                                                                                \
+    VkResult vk_check_result_ = (call);                                                               \
+    if (vk_check_result_ != VK_SUCCESS) ::vks::throw_vk(vk_check_result_, #call, __FILE__, __LINE__); \
   } while (0)

@@ -13,8 +13,7 @@ constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
 VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                           VkDebugUtilsMessageTypeFlagsEXT,
-                                          const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                          void* user) {
+                                          const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
     static_cast<Context*>(user)->validation_messages++;
     std::fprintf(stderr, "vkscan: validation: %s\n", data->pMessage);
@@ -40,11 +39,10 @@ VkPhysicalDevice choose_device(VkInstance instance, int index) {
   if (n == 0) throw std::runtime_error("no Vulkan device found (is mesa-vulkan-drivers installed?)");
   if (index >= 0) {
     if (index >= int(n))
-      throw std::runtime_error("--device " + std::to_string(index) + ": only " +
-                               std::to_string(n) + " Vulkan device(s) present");
+      throw std::runtime_error("--device " + std::to_string(index) + ": only " + std::to_string(n) +
+                               " Vulkan device(s) present");
     std::string missing = missing_features(all[index]);
-    if (!missing.empty())
-      throw std::runtime_error("--device " + std::to_string(index) + " lacks " + missing);
+    if (!missing.empty()) throw std::runtime_error("--device " + std::to_string(index) + " lacks " + missing);
     return all[index];
   }
   VkPhysicalDevice best = VK_NULL_HANDLE;
@@ -109,8 +107,7 @@ void create_instance(Context& ctx, const ContextOptions& options) {
   std::vector<const char*> layers, extensions;
   if (options.validation) {
     if (!has_layer(kValidationLayer))
-      throw std::runtime_error(std::string(kValidationLayer) +
-                               " not found (install vulkan-validationlayers)");
+      throw std::runtime_error(std::string(kValidationLayer) + " not found (install vulkan-validationlayers)");
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
@@ -132,16 +129,13 @@ void create_instance(Context& ctx, const ContextOptions& options) {
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
     throw std::runtime_error("no Vulkan driver found (is mesa-vulkan-drivers installed?)");
   VK_CHECK(r);
-
 }
 
 // Counts and prints the validation layer's messages (on_message).
 void create_messenger(Context& ctx) {
   VkDebugUtilsMessengerCreateInfoEXT mci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  mci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                        VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  mci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                    VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+  mci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  mci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   mci.pfnUserCallback = on_message;
   mci.pUserData = &ctx;
@@ -170,8 +164,8 @@ void create_device(Context& ctx) {
   VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have13};
   vkGetPhysicalDeviceFeatures2(ctx.physical, &have);
-  ctx.has_peer_features = ctx.props.apiVersion >= VK_API_VERSION_1_3 &&
-                          have.features.geometryShader && have13.dynamicRendering;
+  ctx.has_peer_features =
+      ctx.props.apiVersion >= VK_API_VERSION_1_3 && have.features.geometryShader && have13.dynamicRendering;
 
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   f13.dynamicRendering = ctx.has_peer_features;
@@ -195,9 +189,8 @@ void create_device(Context& ctx) {
   dci.ppEnabledExtensionNames = device_ext;
   VK_CHECK(vkCreateDevice(ctx.physical, &dci, nullptr, &ctx.device));
   vkGetDeviceQueue(ctx.device, ctx.queue_family, 0, &ctx.queue);
-  ctx.push_descriptors = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
-      vkGetDeviceProcAddr(ctx.device, "vkCmdPushDescriptorSetKHR"));
-
+  ctx.push_descriptors =
+      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(ctx.device, "vkCmdPushDescriptorSetKHR"));
 }
 
 }  // namespace
@@ -266,8 +259,8 @@ void submit_and_wait(Context& ctx, const std::function<void(VkCommandBuffer)>& r
 void barrier(VkCommandBuffer cmd) {
   VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
   mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
-  mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
-                     VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT | VK_ACCESS_INDIRECT_COMMAND_READ_BIT;
+  mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT |
+                     VK_ACCESS_HOST_READ_BIT | VK_ACCESS_INDIRECT_COMMAND_READ_BIT;
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
                            VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,

@@ -110,8 +110,8 @@ class GraphicsBaseline {
  public:
   GraphicsBaseline(Gpu& gpu, const Frame& frame);
   ~GraphicsBaseline();
-  void run();                      // one frame: clear, draw
-  std::vector<uint32_t> image();   // one more frame, read back as RGBA8 (sRGB)
+  void run();                     // one frame: clear, draw
+  std::vector<uint32_t> image();  // one more frame, read back as RGBA8 (sRGB)
 
  private:
   void draw(bool copy_out);
@@ -126,7 +126,6 @@ struct PeerImages {
   std::vector<uint32_t> ids;
   std::vector<float> depth;
 };
-PeerImages render_peer(Gpu& gpu, const std::vector<glm::vec4>& clip, int width, int height,
-                       bool cull_back);
+PeerImages render_peer(Gpu& gpu, const std::vector<glm::vec4>& clip, int width, int height, bool cull_back);
 
 }  // namespace vks

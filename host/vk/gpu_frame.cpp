@@ -57,10 +57,10 @@ void record_corners(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p)
 }
 
 ShadePush shade_push(const Frame& f, const GpuRenderer::Prepared::Pass& pass, int row0, int rows) {
-  return {uint(f.width), uint(f.height), f.eye.x, f.eye.y, f.eye.z, f.eye.w,
-          f.background.r, f.background.g, f.background.b, f.exposure,
-          f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap, uint(row0), uint(rows),
-          pass.id_begin, pass.id_end, pass.tri_base, pass.vertex_base};
+  return {uint(f.width),  uint(f.height), f.eye.x,        f.eye.y,        f.eye.z,
+          f.eye.w,        f.background.r, f.background.g, f.background.b, f.exposure,
+          f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap,      uint(row0),
+          uint(rows),     pass.id_begin,  pass.id_end,    pass.tri_base,  pass.vertex_base};
 }
 
 // A band's rows of the frame: where its per-pixel buffers start.
@@ -228,7 +228,8 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
     vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
     if (f.tiles_in_group[0] != 0) {  // a fill is several times faster than a kernel's stores
       if (p.keep_zbuf) vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
-      vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
+      vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE,
+                      pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
     }
     barrier(cmd);
     stamp(cmd, p.queries, 1);

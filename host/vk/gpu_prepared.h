@@ -23,7 +23,7 @@ struct GpuRenderer::Prepared {
   const Frame& f;
   bool aovs, write_color, wire, any_corners;
   bool keep_zbuf = true;  // the z-buffer is written and read back (always on the raster path)
-  uint outputs;  // SHADE_WRITE_* and SHADE_SHOW_* bits
+  uint outputs;           // SHADE_WRITE_* and SHADE_SHOW_* bits
   const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
   // The tile path's kernel per group of tiles (tiles.h: tile_group), those the frame has.
   std::array<const Kernel*, TILE_GROUPS> tile_kernels{};
@@ -40,12 +40,14 @@ struct GpuRenderer::Prepared {
   std::vector<Pass> passes;
   FrameImages banded;  // with several bands, the images gathered band by band
   BufferSet buffers;
-  Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image,
-      *counters, *runs, *tile_entries, *tile_tris, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures, *texels;
+  Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image, *counters, *runs,
+      *tile_entries, *tile_tris, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures,
+      *texels;
   std::vector<Buffer*> shadow_tris, shadow_jobs;
   static constexpr uint32_t kStamps = kMaxStages + 1;
   VkQueryPool queries = VK_NULL_HANDLE;
-  Prepared(Context& c, const Frame& frame, bool a, bool col) : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
+  Prepared(Context& c, const Frame& frame, bool a, bool col)
+      : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
   ~Prepared() {
     if (queries) vkDestroyQueryPool(ctx.device, queries, nullptr);
   }

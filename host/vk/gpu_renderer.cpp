@@ -103,11 +103,16 @@ void add_triangle_buffers(Context& ctx, Prepared& p) {
     add_jobs(ctx, p, pass, p.plan.jobs);
   }
   for (const Chunk& c : p.plan.chunks) {
-    auto& pass = p.passes.emplace_back(Prepared::Pass{
-        window(p.tris, c.tri_base, c.tri_end, sizeof(RasterTri)), window(p.shade, c.first, c.end, sizeof(TriShade)),
-        window(p.vertices, c.vertex_base, c.vertex_end, sizeof(Vertex)),
-        window(p.corners, c.first, c.end, sizeof(Corners)), c.end - c.first, c.first == 0 ? 0 : c.first + 1,
-        c.end + 1, c.first, c.vertex_base, {}});
+    auto& pass = p.passes.emplace_back(Prepared::Pass{window(p.tris, c.tri_base, c.tri_end, sizeof(RasterTri)),
+                                                      window(p.shade, c.first, c.end, sizeof(TriShade)),
+                                                      window(p.vertices, c.vertex_base, c.vertex_end, sizeof(Vertex)),
+                                                      window(p.corners, c.first, c.end, sizeof(Corners)),
+                                                      c.end - c.first,
+                                                      c.first == 0 ? 0 : c.first + 1,
+                                                      c.end + 1,
+                                                      c.first,
+                                                      c.vertex_base,
+                                                      {}});
     add_jobs(ctx, p, pass, c.jobs);
   }
 }
@@ -247,8 +252,10 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
   for (size_t b = 0; b < p.plan.bands.size(); ++b) {
     std::vector<StageTime> times = run_band(p, b);
     download_rows(p, p.plan.bands[b].row0, p.plan.bands[b].rows, p.banded);
-    if (total.empty()) total = times;
-    else for (size_t i = 0; i < times.size(); ++i) total[i].ms += times[i].ms;
+    if (total.empty())
+      total = times;
+    else
+      for (size_t i = 0; i < times.size(); ++i) total[i].ms += times[i].ms;
   }
   return total;
 }
@@ -270,7 +277,7 @@ FrameImages GpuRenderer::read(Prepared& p) {
 double GpuRenderer::bytes_per_pixel(const Prepared& p) const {
   double bytes = 0;
   for (const Buffer* b : {p.zbuf, p.color, p.image, p.aov, p.lbuf, p.runs})
-    if (b->size > 16) bytes += double(b->size);  // the others are unused (16-byte stand-ins)
+    if (b->size > 16) bytes += double(b->size);               // the others are unused (16-byte stand-ins)
   return bytes / (double(p.image->size) / sizeof(uint32_t));  // per pixel of a band
 }
 
@@ -286,9 +293,8 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs, bool shadow_maps) {
   return out;
 }
 
-std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces,
-                                             const std::vector<uint32_t>& tri_patch,
-                                             const std::vector<uint64_t>& weights, uint32_t patches) {
+std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces, const std::vector<uint32_t>& tri_patch,
+                                            const std::vector<uint64_t>& weights, uint32_t patches) {
   Context& ctx = gpu_.context();
   BufferSet buffers(ctx);
   Buffer& patch_of = buffers.add(tri_patch.size() * sizeof(uint32_t));

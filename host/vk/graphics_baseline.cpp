@@ -23,7 +23,8 @@ struct GraphicsBaseline::State {
 GraphicsBaseline::GraphicsBaseline(Gpu& gpu, const Frame& f) {
   Context& ctx = gpu.context();
   if (!ctx.has_peer_features)
-    throw std::runtime_error(gpu.device_name() + ": the graphics baseline needs Vulkan 1.3 dynamic rendering "
+    throw std::runtime_error(gpu.device_name() +
+                             ": the graphics baseline needs Vulkan 1.3 dynamic rendering "
                              "and the geometryShader feature (gl_PrimitiveID)");
   s_ = std::make_unique<State>(ctx, f);
   std::vector<uint32_t> indices, tri_material;
@@ -73,20 +74,23 @@ void GraphicsBaseline::draw(bool copy_out) {
     VkClearColorValue clear{};
     clear.float32[0] = f.background.r, clear.float32[1] = f.background.g, clear.float32[2] = f.background.b;
     clear.float32[3] = 1;
-    record_pass(cmd, s.target, clear, [&](VkCommandBuffer c) {
-      vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
-      push_buffers(s.ctx, c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, BASELINE_TEXEL_BINDINGS,
-                   {{BASELINE_BINDING_MATERIALS, s.materials},
-                    {BASELINE_BINDING_LIGHTS, s.lights},
-                    {BASELINE_BINDING_TRI_MATERIAL, s.tri_material}},
-                   BASELINE_BINDING_COUNT, "the graphics baseline");
-      vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                         sizeof(push), &push);
-      VkDeviceSize offset = 0;
-      vkCmdBindVertexBuffers(c, 0, 1, &s.vertices->buffer, &offset);
-      vkCmdBindIndexBuffer(c, s.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(c, s.index_count, 1, 0, 0, 0);
-    }, copy_out ? s.image : nullptr, nullptr);
+    record_pass(
+        cmd, s.target, clear,
+        [&](VkCommandBuffer c) {
+          vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
+          push_buffers(s.ctx, c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, BASELINE_TEXEL_BINDINGS,
+                       {{BASELINE_BINDING_MATERIALS, s.materials},
+                        {BASELINE_BINDING_LIGHTS, s.lights},
+                        {BASELINE_BINDING_TRI_MATERIAL, s.tri_material}},
+                       BASELINE_BINDING_COUNT, "the graphics baseline");
+          vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                             sizeof(push), &push);
+          VkDeviceSize offset = 0;
+          vkCmdBindVertexBuffers(c, 0, 1, &s.vertices->buffer, &offset);
+          vkCmdBindIndexBuffer(c, s.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
+          vkCmdDrawIndexed(c, s.index_count, 1, 0, 0, 0);
+        },
+        copy_out ? s.image : nullptr, nullptr);
   });
 }
 

@@ -10,11 +10,11 @@
 
 namespace vks {
 
-PeerImages render_peer(Gpu& gpu, const std::vector<glm::vec4>& clip, int width, int height,
-                       bool cull_back) {
+PeerImages render_peer(Gpu& gpu, const std::vector<glm::vec4>& clip, int width, int height, bool cull_back) {
   Context& ctx = gpu.context();
   if (!ctx.has_peer_features)
-    throw std::runtime_error(gpu.device_name() + ": the peer needs Vulkan 1.3 dynamic rendering "
+    throw std::runtime_error(gpu.device_name() +
+                             ": the peer needs Vulkan 1.3 dynamic rendering "
                              "and the geometryShader feature (gl_PrimitiveID)");
   const size_t pixels = size_t(width) * size_t(height);
   BufferSet buffers(ctx);
@@ -30,12 +30,15 @@ PeerImages render_peer(Gpu& gpu, const std::vector<glm::vec4>& clip, int width, 
   d.cull_back = cull_back;
   GraphicsPipeline pipe = create_graphics_pipeline(ctx, target, d);
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
-    record_pass(cmd, target, VkClearColorValue{}, [&](VkCommandBuffer c) {
-      vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe.pipeline);
-      VkDeviceSize offset = 0;
-      vkCmdBindVertexBuffers(c, 0, 1, &vertices.buffer, &offset);
-      vkCmdDraw(c, uint32_t(clip.size()), 1, 0, 0);
-    }, &ids_out, &depth_out);
+    record_pass(
+        cmd, target, VkClearColorValue{},
+        [&](VkCommandBuffer c) {
+          vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe.pipeline);
+          VkDeviceSize offset = 0;
+          vkCmdBindVertexBuffers(c, 0, 1, &vertices.buffer, &offset);
+          vkCmdDraw(c, uint32_t(clip.size()), 1, 0, 0);
+        },
+        &ids_out, &depth_out);
   });
   PeerImages out;
   out.ids.resize(pixels);

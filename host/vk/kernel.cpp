@@ -8,8 +8,8 @@
 
 namespace vks {
 
-Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-                     uint32_t bindings, uint64_t texel_bindings, uint32_t push_size, uint32_t group_size,
+Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv, uint32_t bindings,
+                     uint64_t texel_bindings, uint32_t push_size, uint32_t group_size,
                      std::span<const uint32_t> constants) {
   Kernel k;
   k.name = std::move(name);
@@ -57,7 +57,8 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
 Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants) {
   std::string name = spec.file;
   name = name.substr(0, name.find('.'));
-  return create_kernel(ctx, name, spirv::compute(spec.file), spec.bindings, spec.texel_bindings, spec.push_size, spec.group_size, constants);
+  return create_kernel(ctx, name, spirv::compute(spec.file), spec.bindings, spec.texel_bindings, spec.push_size,
+                       spec.group_size, constants);
 }
 
 void destroy_kernel(Context& ctx, Kernel& k) {
@@ -124,8 +125,7 @@ void bind(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, 
 
 }  // namespace
 
-void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                  Bindings buffers, const void* push,
+void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, const void* push,
                   uint32_t push_size, uint64_t invocations) {
   bind(ctx, cmd, k, buffers, push, push_size);
   if (invocations == 0) return;
@@ -139,9 +139,8 @@ void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
   vkCmdDispatch(cmd, uint32_t(gx), uint32_t(gy), 1);
 }
 
-void dispatch_indirect_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                           Bindings buffers, const void* push, uint32_t push_size,
-                           const Buffer& args) {
+void dispatch_indirect_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, const void* push,
+                           uint32_t push_size, const Buffer& args) {
   bind(ctx, cmd, k, buffers, push, push_size);
   vkCmdDispatchIndirect(cmd, args.buffer, 0);
 }

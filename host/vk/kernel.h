@@ -30,8 +30,8 @@ struct Kernel {
 // `constants` are the kernel's uint specialization constants, constant_id 0, 1, ...:
 // the driver folds them, so code they switch off costs nothing (lavapipe runs
 // both sides of a branch otherwise).
-Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-                     uint32_t bindings, uint64_t texel_bindings, uint32_t push_size, uint32_t group_size,
+Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv, uint32_t bindings,
+                     uint64_t texel_bindings, uint32_t push_size, uint32_t group_size,
                      std::span<const uint32_t> constants = {});
 // The kernel `spec` names, from spirv::compute(spec.file).
 Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants = {});
@@ -76,26 +76,23 @@ void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, 
 
 // Records one dispatch of `invocations` threads (spread over a 2D grid of groups
 // when it exceeds the 65,535-group limit; kernels index with LINEAR_INVOCATION).
-void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                  Bindings buffers, const void* push,
+void dispatch_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, const void* push,
                   uint32_t push_size, uint64_t invocations);
 
 template <class Push>
-void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-              Bindings buffers, const Push& push,
+void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, const Push& push,
               uint64_t invocations) {
   dispatch_raw(ctx, cmd, k, buffers, &push, sizeof(Push), invocations);
 }
 
 // Records a dispatch whose group counts (x, y, z) the device wrote to the
 // first 12 bytes of `args` (the shading pass over classify.comp's run list).
-void dispatch_indirect_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                           Bindings buffers, const void* push, uint32_t push_size,
-                           const Buffer& args);
+void dispatch_indirect_raw(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, const void* push,
+                           uint32_t push_size, const Buffer& args);
 
 template <class Push>
-void dispatch_indirect(Context& ctx, VkCommandBuffer cmd, const Kernel& k,
-                       Bindings buffers, const Push& push, const Buffer& args) {
+void dispatch_indirect(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, const Push& push,
+                       const Buffer& args) {
   dispatch_indirect_raw(ctx, cmd, k, buffers, &push, sizeof(Push), args);
 }
 

@@ -6,8 +6,8 @@
 namespace vks {
 namespace {
 
-Image create_image(Context& ctx, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                   int width, int height) {
+Image create_image(Context& ctx, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect, int width,
+                   int height) {
   Image im;
   VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ici.imageType = VK_IMAGE_TYPE_2D;
@@ -52,9 +52,9 @@ VkShaderModule module(Context& ctx, std::span<const uint32_t> code) {
   return m;
 }
 
-void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                VkImageLayout to, VkAccessFlags src_access, VkAccessFlags dst_access,
-                VkPipelineStageFlags src, VkPipelineStageFlags dst) {
+void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                VkAccessFlags src_access, VkAccessFlags dst_access, VkPipelineStageFlags src,
+                VkPipelineStageFlags dst) {
   VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
   b.srcAccessMask = src_access;
   b.dstAccessMask = dst_access;
@@ -74,7 +74,8 @@ constexpr VkPipelineStageFlags kDepthStages =
 RenderTarget create_target(Context& ctx, int width, int height, VkFormat color_format) {
   RenderTarget t;
   t.width = width, t.height = height, t.color_format = color_format;
-  t.color = create_image(ctx, color_format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT, width, height);
+  t.color =
+      create_image(ctx, color_format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT, width, height);
   t.depth = create_image(ctx, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                          VK_IMAGE_ASPECT_DEPTH_BIT, width, height);
   return t;
@@ -136,8 +137,8 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   ds.depthTestEnable = ds.depthWriteEnable = VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth, as the textbook's z-buffer
   VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                         VK_COLOR_COMPONENT_A_BIT;
+  blend.colorWriteMask =
+      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = 1;
   cb.pAttachments = &blend;
@@ -171,8 +172,7 @@ void destroy_graphics_pipeline(Context& ctx, GraphicsPipeline& p) {
 }
 
 void record_pass(VkCommandBuffer cmd, const RenderTarget& t, VkClearColorValue clear,
-                 const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out,
-                 const Buffer* depth_out) {
+                 const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out, const Buffer* depth_out) {
   transition(cmd, t.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, 0, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
              VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT);

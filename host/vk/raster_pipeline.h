@@ -31,10 +31,10 @@ struct GraphicsPipelineDesc {
   std::span<const uint32_t> vert, frag;
   uint32_t vertex_stride = 0;
   std::vector<VkVertexInputAttributeDescription> attributes;
-  bool cull_back = true;           // counter-clockwise front faces, as vkscan's
-  uint32_t storage_buffers = 0;    // bindings 0.. for the fragment stage (push descriptors)
-  uint64_t texel_bindings = 0;     // those of them that are texel buffers (TEXEL_BINDING, kernels.h)
-  uint32_t push_size = 0;          // push constants for both stages
+  bool cull_back = true;                 // counter-clockwise front faces, as vkscan's
+  uint32_t storage_buffers = 0;          // bindings 0.. for the fragment stage (push descriptors)
+  uint64_t texel_bindings = 0;           // those of them that are texel buffers (TEXEL_BINDING, kernels.h)
+  uint32_t push_size = 0;                // push constants for both stages
   std::vector<uint32_t> frag_constants;  // the fragment stage's uint specialization constants 0, 1, ...
 };
 
@@ -51,7 +51,6 @@ void destroy_graphics_pipeline(Context& ctx, GraphicsPipeline& p);
 // rendering, and copies the color (and the depth, if `depth_out`; else the
 // depth is not stored: DONT_CARE) into buffers.
 void record_pass(VkCommandBuffer cmd, const RenderTarget& t, VkClearColorValue clear,
-                 const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out,
-                 const Buffer* depth_out);
+                 const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out, const Buffer* depth_out);
 
 }  // namespace vks

@@ -66,11 +66,16 @@ std::span<const uint32_t> baseline_frag() { return baseline_frag_words; }
 std::span<const uint32_t> peer_vert() { return peer_vert_words; }
 std::span<const uint32_t> peer_frag() { return peer_frag_words; }
 std::vector<std::pair<std::string, std::span<const uint32_t>>> all() {
-  return {{"raster.comp.spv", raster()},         {"raster_lines.comp.spv", raster_lines()},
-          {"light_corners.comp.spv", light_corners()}, {"hemicube_sum.comp.spv", hemicube_sum()},
-          {"classify.comp.spv", classify()},     {"shade.comp.spv", shade()},           {"tiles.comp.spv", tiles()},
+  return {{"raster.comp.spv", raster()},
+          {"raster_lines.comp.spv", raster_lines()},
+          {"light_corners.comp.spv", light_corners()},
+          {"hemicube_sum.comp.spv", hemicube_sum()},
+          {"classify.comp.spv", classify()},
+          {"shade.comp.spv", shade()},
+          {"tiles.comp.spv", tiles()},
           {"peer.vert.spv", peer_vert()},
-          {"peer.frag.spv", peer_frag()},        {"baseline.vert.spv", baseline_vert()},
+          {"peer.frag.spv", peer_frag()},
+          {"baseline.vert.spv", baseline_vert()},
           {"baseline.frag.spv", baseline_frag()}};
 }
 }  // namespace vks::spirv

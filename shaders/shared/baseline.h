@@ -11,8 +11,8 @@
 #define BASELINE_BINDING_TRI_MATERIAL 2
 #define BASELINE_BINDING_COUNT 3
 // All three read as texel buffers, as shade.comp reads them (an equal peer).
-#define BASELINE_TEXEL_BINDINGS                                                                    \
-  (TEXEL_BINDING(BASELINE_BINDING_MATERIALS, 4) | TEXEL_BINDING(BASELINE_BINDING_LIGHTS, 4) |       \
+#define BASELINE_TEXEL_BINDINGS                                                               \
+  (TEXEL_BINDING(BASELINE_BINDING_MATERIALS, 4) | TEXEL_BINDING(BASELINE_BINDING_LIGHTS, 4) | \
    TEXEL_BINDING(BASELINE_BINDING_TRI_MATERIAL, 1))
 
 struct BaselinePush {

@@ -10,31 +10,39 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 using uint = std::uint32_t;
-using std::int64_t;
-using std::uint64_t;
 using glm::abs;
-using std::ceil;
-using std::exp2;
-using std::log2;
-using std::sin;
 using glm::clamp;
 using glm::cross;
-using glm::pow;
 using glm::dot;
 using glm::floor;
-using glm::sqrt;
 using glm::ivec2;
 using glm::length;
 using glm::mat4;
 using glm::max;
 using glm::min;
 using glm::normalize;
+using glm::pow;
+using glm::sqrt;
 using glm::uvec2;
 using glm::vec2;
 using glm::vec3;
 using glm::vec4;
-inline float uintBitsToFloat(uint u) { float f; std::memcpy(&f, &u, 4); return f; }
-inline uint floatBitsToUint(float f) { uint u; std::memcpy(&u, &f, 4); return u; }
+using std::ceil;
+using std::exp2;
+using std::int64_t;
+using std::log2;
+using std::sin;
+using std::uint64_t;
+inline float uintBitsToFloat(uint u) {
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+inline uint floatBitsToUint(float f) {
+  uint u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
 using glm::uvec4;
 inline vec4 uintBitsToFloat(uvec4 u) {
   return vec4(uintBitsToFloat(u.x), uintBitsToFloat(u.y), uintBitsToFloat(u.z), uintBitsToFloat(u.w));
@@ -59,8 +67,7 @@ inline uvec4 texelFetch(usamplerBuffer b, int i) {
 #define CONST constexpr
 #define INOUT(T) T&
 #define OUT(T) T&
-#define SHARED_STRUCT(name, bytes) \
-  static_assert(sizeof(name) == (bytes), #name " must match its std430 size")
+#define SHARED_STRUCT(name, bytes) static_assert(sizeof(name) == (bytes), #name " must match its std430 size")
 // Binding `binding` of a kernel is read as a texel buffer of `words` 32-bit
 // words per texel (host/kernels/kernels.h): 4 bits per binding of a 64-bit mask.
 #define TEXEL_BINDING(binding, words) (uint64_t(words) << (4 * (binding)))
@@ -83,8 +90,7 @@ inline uint texel_words(uint64_t texel_bindings, uint binding) {
 // block's member `push` and copies it to the global `pc` first thing (the
 // tile pass compiles to 22% fewer instructions).
 // 1D work is dispatched as a 2D grid of groups (at most 65,535 per dimension).
-#define LINEAR_INVOCATION \
-  (gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x)
+#define LINEAR_INVOCATION (gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x)
 #endif
 
 #endif

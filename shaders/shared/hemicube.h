@@ -21,8 +21,8 @@ constexpr double HEMICUBE_UNIT_SCALE = 1125899906842624.0;  // 2^50 fixed-point 
 #endif
 
 struct HemicubePush {
-  uint width, height;    // N x N (top) or N x N/2 (a side)
-  uint weight_offset;    // the face's first cell in the weight table
+  uint width, height;  // N x N (top) or N x N/2 (a side)
+  uint weight_offset;  // the face's first cell in the weight table
   uint pad;
 };
 SHARED_STRUCT(HemicubePush, 16);

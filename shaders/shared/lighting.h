@@ -16,14 +16,14 @@
 
 struct Light {
   uint type;
-  float r, g, b;      // intensity: Ia, I or I0 per RGB channel
-  float px, py, pz;   // position Lp (point, spot), WC
-  float dx, dy, dz;   // unit direction the light travels (directional) or points (spot)
-  float c1, c2;       // attenuation I(r) = I0 / (C1 + C2 r)
-  float cos_spread;   // cos(alpha_s): zero intensity outside the cone
+  float r, g, b;        // intensity: Ia, I or I0 per RGB channel
+  float px, py, pz;     // position Lp (point, spot), WC
+  float dx, dy, dz;     // unit direction the light travels (directional) or points (spot)
+  float c1, c2;         // attenuation I(r) = I0 / (C1 + C2 r)
+  float cos_spread;     // cos(alpha_s): zero intensity outside the cone
   float concentration;  // Le: I ~ cos(r, l_d)^Le inside the cone
-  uint shadow_map;     // 1 + index of its first shadow map, 0: casts no shadows
-  uint shadow_maps;    // 1 (directional, spot) or 6 (point: the faces of a cube)
+  uint shadow_map;      // 1 + index of its first shadow map, 0: casts no shadows
+  uint shadow_maps;     // 1 (directional, spot) or 6 (point: the faces of a cube)
 };
 SHARED_STRUCT(Light, 64);
 
@@ -34,15 +34,15 @@ struct Material {
   float oe;             // specular exponent Oe
   uint two_sided;       // light the back side with the flipped normal
   // Maps (textbook 18.4, texture.h): 1 + index of a texture, 0 for none.
-  uint texture;         // replaces Od
-  uint bump;            // a height map that tilts the normal
-  float bump_scale;     // heights in scene units per unit of the map
-  uint procedural;      // PROC_*: replaces Od by a blend of Od and od2
-  float proc_scale;     // texture space per model unit (checker: squares per unit of s, t)
-  float od2r, od2g, od2b;  // the procedural texture's second color
-  float turbulence;     // how strongly noise perturbs wood rings and marble veins
+  uint texture;                  // replaces Od
+  uint bump;                     // a height map that tilts the normal
+  float bump_scale;              // heights in scene units per unit of the map
+  uint procedural;               // PROC_*: replaces Od by a blend of Od and od2
+  float proc_scale;              // texture space per model unit (checker: squares per unit of s, t)
+  float od2r, od2g, od2b;        // the procedural texture's second color
+  float turbulence;              // how strongly noise perturbs wood rings and marble veins
   float uv_scale_s, uv_scale_t;  // texture coordinates are scaled (tiled) by these
-  uint pad0, pad1;  // to 6 texels of 16 bytes (shade_words.h)
+  uint pad0, pad1;               // to 6 texels of 16 bytes (shade_words.h)
 };
 SHARED_STRUCT(Material, 96);
 
@@ -80,9 +80,7 @@ SHARED_FN vec3 incident_light(Light l, vec3 p, OUT(vec3) to_light) {
 // (the others) with R the mirrored light direction and A the unit direction to
 // the eye. Both cosines are clamped at 0, and a light behind the surface gives
 // no highlight.
-SHARED_FN vec3 ambient_term(Light l, Material m) {
-  return m.ka * vec3(l.r, l.g, l.b) * vec3(m.odr, m.odg, m.odb);
-}
+SHARED_FN vec3 ambient_term(Light l, Material m) { return m.ka * vec3(l.r, l.g, l.b) * vec3(m.odr, m.odg, m.odb); }
 // `specular` false: no material of the frame has ks != 0, so C_s is 0 and is
 // not computed (a kernel's constant; the highlight's pow was a fifth of the
 // 4K Cornell box's tile pass).
@@ -133,9 +131,7 @@ inline std::vector<uint32_t> light_group_constants(const LightGroups& g) {
 
 // The unit direction from p to the eye: eye.w = 0 is a parallel camera's
 // direction towards the viewer.
-SHARED_FN vec3 direction_to_eye(vec4 eye, vec3 p) {
-  return normalize(vec3(eye.x, eye.y, eye.z) - p * eye.w);
-}
+SHARED_FN vec3 direction_to_eye(vec4 eye, vec3 p) { return normalize(vec3(eye.x, eye.y, eye.z) - p * eye.w); }
 
 // The normal the reflection model sees: two-sided materials light the side the
 // eye is on.
@@ -150,11 +146,11 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 // lavapipe runs a loop with runtime bounds at least once, every branch too:
 // constant bounds made the 4K Cornell box's shading 16% faster.
 #ifndef __cplusplus
-#define LIGHT_GROUP_CONSTANTS(FIRST)                                            \
-  layout(constant_id = FIRST) const uint kAmbientEnd = 0u;                      \
-  layout(constant_id = FIRST + 1) const uint kDirectionalEnd = 0u;              \
-  layout(constant_id = FIRST + 2) const uint kPointEnd = 0u;                    \
-  layout(constant_id = FIRST + 3) const uint kSpotEnd = 0u;                     \
+#define LIGHT_GROUP_CONSTANTS(FIRST)                               \
+  layout(constant_id = FIRST) const uint kAmbientEnd = 0u;         \
+  layout(constant_id = FIRST + 1) const uint kDirectionalEnd = 0u; \
+  layout(constant_id = FIRST + 2) const uint kPointEnd = 0u;       \
+  layout(constant_id = FIRST + 3) const uint kSpotEnd = 0u;        \
   layout(constant_id = FIRST + 4) const uint kSpecular = 1u;
 #define kLightGroups LightGroups(kAmbientEnd, kDirectionalEnd, kPointEnd, kSpotEnd, kSpecular)
 // The frame's lights in a local array that load_lights() fills from
@@ -162,10 +158,10 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 // then read them at constant indices instead of fetching every light again
 // for every pixel (8 of the 18 texel fetches per pixel of the Cornell box's
 // tile pass were its two lights again).
-#define LIGHT_CACHE(FETCH)                                                      \
-  Light light_cache[kSpotEnd + 1u];                                             \
-  void load_lights() {                                                          \
-    for (uint i = 0u; i < kSpotEnd; ++i) light_cache[i] = FETCH(i);             \
+#define LIGHT_CACHE(FETCH)                                          \
+  Light light_cache[kSpotEnd + 1u];                                 \
+  void load_lights() {                                              \
+    for (uint i = 0u; i < kSpotEnd; ++i) light_cache[i] = FETCH(i); \
   }
 #endif
 
@@ -174,26 +170,25 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 // lights[i]), G its LightGroups; VIS(l, p, n) is the fraction of light l that
 // reaches p (its shadow test, textbook 18.3): a shadowed point keeps only the
 // ambient terms.
-#define LIGHTS_OF_TYPE_(KIND, ARGS, begin, end, LIGHTS, m, p, n, to_eye, VIS, spec, result)  \
-  for (uint li_ = (begin); li_ < (end); ++li_) {                                             \
-    Light l_ = LIGHTS(li_);                                                                  \
-    vec3 to_light_;                                                                          \
-    vec3 ie_ = KIND ARGS;                                                                    \
-    vec3 term_ = lit_term(ie_, to_light_, m, n, to_eye, spec);                               \
-    if (l_.shadow_map != 0u) term_ *= VIS(l_, p, n);                                         \
-    result += term_;                                                                         \
+#define LIGHTS_OF_TYPE_(KIND, ARGS, begin, end, LIGHTS, m, p, n, to_eye, VIS, spec, result) \
+  for (uint li_ = (begin); li_ < (end); ++li_) {                                            \
+    Light l_ = LIGHTS(li_);                                                                 \
+    vec3 to_light_;                                                                         \
+    vec3 ie_ = KIND ARGS;                                                                   \
+    vec3 term_ = lit_term(ie_, to_light_, m, n, to_eye, spec);                              \
+    if (l_.shadow_map != 0u) term_ *= VIS(l_, p, n);                                        \
+    result += term_;                                                                        \
   }
-#define SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, VIS)                                               \
-  {                                                                                                           \
-    result = vec3(0.0f);                                                                                      \
-    for (uint li_ = 0u; li_ < (G).ambient_end; ++li_)                                                         \
-      result += ambient_term(LIGHTS(li_), m);                                                                 \
-    LIGHTS_OF_TYPE_(directional_light, (l_, to_light_), (G).ambient_end, (G).directional_end, LIGHTS, m,      \
-                    p, n, to_eye, VIS, (G).specular != 0u, result)                                            \
-    LIGHTS_OF_TYPE_(point_light, (l_, p, to_light_), (G).directional_end, (G).point_end, LIGHTS, m, p,        \
-                    n, to_eye, VIS, (G).specular != 0u, result)                                               \
-    LIGHTS_OF_TYPE_(spot_light, (l_, p, to_light_), (G).point_end, (G).spot_end, LIGHTS, m, p, n,             \
-                    to_eye, VIS, (G).specular != 0u, result)                                                  \
+#define SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, VIS)                                                        \
+  {                                                                                                                    \
+    result = vec3(0.0f);                                                                                               \
+    for (uint li_ = 0u; li_ < (G).ambient_end; ++li_) result += ambient_term(LIGHTS(li_), m);                          \
+    LIGHTS_OF_TYPE_(directional_light, (l_, to_light_), (G).ambient_end, (G).directional_end, LIGHTS, m, p, n, to_eye, \
+                    VIS, (G).specular != 0u, result)                                                                   \
+    LIGHTS_OF_TYPE_(point_light, (l_, p, to_light_), (G).directional_end, (G).point_end, LIGHTS, m, p, n, to_eye, VIS, \
+                    (G).specular != 0u, result)                                                                        \
+    LIGHTS_OF_TYPE_(spot_light, (l_, p, to_light_), (G).point_end, (G).spot_end, LIGHTS, m, p, n, to_eye, VIS,         \
+                    (G).specular != 0u, result)                                                                        \
   }
 #define SUM_LIGHTS(result, LIGHTS, G, m, p, n, to_eye) SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, NO_SHADOWS)
 #define NO_SHADOWS(l, p, n) 1.0f

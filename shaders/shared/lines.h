@@ -65,9 +65,7 @@ struct LinePush {
 };
 SHARED_STRUCT(LinePush, 32);
 
-SHARED_FN bool line_x_major(LineSeg s) {
-  return abs(s.x1 - s.x0) >= abs(s.y1 - s.y0);
-}
+SHARED_FN bool line_x_major(LineSeg s) { return abs(s.x1 - s.x0) >= abs(s.y1 - s.y0); }
 
 // The first pixel index along the major axis and the step count: the pixel
 // centres 256i + 128 in [a0, a1) when a1 > a0, in (a1, a0] when a1 < a0.

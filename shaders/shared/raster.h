@@ -62,8 +62,8 @@ SHARED_FN RasterTri raster_tri_of(RasterTriTexels r) {
 // Record i from a view of one word per texel (raster.comp) or of two (tiles.comp).
 SHARED_FN RasterTriTexels raster_tri_words_at(usamplerBuffer words, uint i) {
   RasterTriTexels r;
-  for (uint q = 0u; q < 5u; ++q) r.t[q] = uvec2(texelFetch(words, int(10u * i + 2u * q)).x,
-                                                texelFetch(words, int(10u * i + 2u * q + 1u)).x);
+  for (uint q = 0u; q < 5u; ++q)
+    r.t[q] = uvec2(texelFetch(words, int(10u * i + 2u * q)).x, texelFetch(words, int(10u * i + 2u * q + 1u)).x);
   return r;
 }
 SHARED_FN RasterTriTexels raster_tri_texels_at(usamplerBuffer pairs, uint i) {
@@ -115,15 +115,12 @@ SHARED_FN int clamped_floor_div(int64_t n, int64_t d, int lo, int hi) {
 
 // True for a top edge (horizontal, interior below in y-down images) or a
 // left edge (the interior to its right), for the canonical orientation.
-SHARED_FN bool is_top_left(int64_t dx, int64_t dy) {
-  return dy < 0 || (dy == 0 && dx > 0);
-}
+SHARED_FN bool is_top_left(int64_t dx, int64_t dy) { return dy < 0 || (dy == 0 && dx > 0); }
 
 // Narrows [xl, xr] to the pixels of row y whose centre passes the edge a->b:
 // E = dx*(py - ay) - dy*(px - ax) > 0, or = 0 on a top or left edge, with
 // px = 256x + 128. E is linear in x, so the bound is one exact division.
-SHARED_FN void clip_span_to_edge(int ax, int ay, int bx, int by, int y,
-                                 INOUT(int) xl, INOUT(int) xr) {
+SHARED_FN void clip_span_to_edge(int ax, int ay, int bx, int by, int y, INOUT(int) xl, INOUT(int) xr) {
   int64_t dx = int64_t(bx) - int64_t(ax);
   int64_t dy = int64_t(by) - int64_t(ay);
   int64_t t = is_top_left(dx, dy) ? int64_t(0) : int64_t(1);  // E >= t
@@ -141,8 +138,7 @@ SHARED_FN void clip_span_to_edge(int ax, int ay, int bx, int by, int y,
 
 // The span of row y: the pixels [xl, xr] inside the triangle (empty if xl > xr),
 // starting from the clamped bounding box columns [col_begin, col_end].
-SHARED_FN void triangle_span(RasterTri t, int y, int col_begin, int col_end,
-                             OUT(int) xl, OUT(int) xr) {
+SHARED_FN void triangle_span(RasterTri t, int y, int col_begin, int col_end, OUT(int) xl, OUT(int) xr) {
   xl = col_begin;
   xr = col_end;
   clip_span_to_edge(t.x0, t.y0, t.x1, t.y1, y, xl, xr);

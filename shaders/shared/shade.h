@@ -40,12 +40,12 @@
 #define SHADE_BINDING_TEXELS 14
 #define SHADE_BINDING_COUNT 15
 // The bindings shade.comp reads as texel buffers (host/kernels/kernels.h, shade_words.h).
-#define SHADE_TEXEL_BINDINGS                                                                          \
-  (TEXEL_BINDING(SHADE_BINDING_ZBUF, 2) | TEXEL_BINDING(SHADE_BINDING_TRIS, 4) |                       \
-   TEXEL_BINDING(SHADE_BINDING_VERTICES, 4) | TEXEL_BINDING(SHADE_BINDING_MATERIALS, 4) |               \
-   TEXEL_BINDING(SHADE_BINDING_LIGHTS, 4) | TEXEL_BINDING(SHADE_BINDING_CORNERS, 4) |                   \
-   TEXEL_BINDING(SHADE_BINDING_LBUF, 1) | TEXEL_BINDING(SHADE_BINDING_SHADOW_MAPS, 4) |               \
-   TEXEL_BINDING(SHADE_BINDING_SHADOW_TEXELS, 2) | TEXEL_BINDING(SHADE_BINDING_TEXTURES, 4) |         \
+#define SHADE_TEXEL_BINDINGS                                                                  \
+  (TEXEL_BINDING(SHADE_BINDING_ZBUF, 2) | TEXEL_BINDING(SHADE_BINDING_TRIS, 4) |              \
+   TEXEL_BINDING(SHADE_BINDING_VERTICES, 4) | TEXEL_BINDING(SHADE_BINDING_MATERIALS, 4) |     \
+   TEXEL_BINDING(SHADE_BINDING_LIGHTS, 4) | TEXEL_BINDING(SHADE_BINDING_CORNERS, 4) |         \
+   TEXEL_BINDING(SHADE_BINDING_LBUF, 1) | TEXEL_BINDING(SHADE_BINDING_SHADOW_MAPS, 4) |       \
+   TEXEL_BINDING(SHADE_BINDING_SHADOW_TEXELS, 2) | TEXEL_BINDING(SHADE_BINDING_TEXTURES, 4) | \
    TEXEL_BINDING(SHADE_BINDING_TEXELS, 1))
 #define SHADE_GROUP_SIZE 64
 
@@ -65,8 +65,8 @@
 // a GPU wants many groups in flight, so one pass there. The tile path's
 // subgroups take as many tiles each (tiles.comp).
 #define SHADE_PASSES_CPU 32u
-#define RUN_LIST_HEADER 4u  // groups x, y, z of the shading dispatch; runs listed
-#define RUN_LIST_COUNT 3u   // the header word that counts the runs listed
+#define RUN_LIST_HEADER 4u          // groups x, y, z of the shading dispatch; runs listed
+#define RUN_LIST_COUNT 3u           // the header word that counts the runs listed
 #define RUN_LIST_MAX_GROUPS 65535u  // the least maxComputeWorkGroupCount[0] allowed
 
 // Runs per invocation of the classify pass (for lavapipe's cost per
@@ -102,8 +102,8 @@
 // Bit 8 + PROC_* for each kind of procedural texture in the frame (texture.h):
 // wood and marble each sum eight octaves of noise.
 #define SHADE_FEATURE_PROC_SHIFT 8u
-#define SHADE_FEATURE_PROCEDURAL (((1u << PROC_CHECKER) | (1u << PROC_WOOD) | (1u << PROC_MARBLE)) << SHADE_FEATURE_PROC_SHIFT)
-
+#define SHADE_FEATURE_PROCEDURAL \
+  (((1u << PROC_CHECKER) | (1u << PROC_WOOD) | (1u << PROC_MARBLE)) << SHADE_FEATURE_PROC_SHIFT)
 
 #define TONEMAP_CLAMP 0u
 #define TONEMAP_REINHARD 1u
@@ -159,9 +159,9 @@ SHARED_STRUCT(CornersPush, 32);
 
 // Output bits (the specialization constants above).
 #define SHADE_WRITE_AOVS 1u
-#define SHADE_WRITE_COLOR 2u   // the linear color (an AOV); the image is always written
-#define SHADE_SHOW_SOLID 4u    // 0: the faces only hide lines (wireframe lines, hidden)
-#define SHADE_SHOW_LINES 8u    // composite the line buffer
+#define SHADE_WRITE_COLOR 2u  // the linear color (an AOV); the image is always written
+#define SHADE_SHOW_SOLID 4u   // 0: the faces only hide lines (wireframe lines, hidden)
+#define SHADE_SHOW_LINES 8u   // composite the line buffer
 // The tile path: store each pixel's z-buffer key (depth and id) for the caller;
 // the raster path always has its z-buffer, where its passes meet.
 #define SHADE_WRITE_ZBUF 16u
@@ -172,7 +172,7 @@ struct ShadePush {
   float bg_r, bg_g, bg_b;
   float exposure;  // linear scale, 2^EV
   float line_r, line_g, line_b;
-  uint tonemap;    // TONEMAP_*
+  uint tonemap;  // TONEMAP_*
   // The band of rows this dispatch shades (the per-pixel buffers hold only
   // these rows when the image is larger than one storage binding).
   uint row0, rows;
@@ -199,14 +199,12 @@ SHARED_FN bool needs_shading(uint id, uint line, uint outputs) {
 
 // NDC of the centre of pixel (x, y); row 0 is the top, NDC y points up.
 SHARED_FN vec2 pixel_ndc(int x, int y, uint width, uint height) {
-  return vec2((float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
-              1.0f - (float(y) + 0.5f) / float(height) * 2.0f);
+  return vec2((float(x) + 0.5f) / float(width) * 2.0f - 1.0f, 1.0f - (float(y) + 0.5f) / float(height) * 2.0f);
 }
 
 // Perspective-correct barycentric weights of the original triangle at `ndc`.
 SHARED_FN vec3 perspective_barycentrics(TriShade t, vec2 ndc) {
-  precise vec3 u = vec3(t.e0x * ndc.x + t.e0y * ndc.y + t.e0z,
-                        t.e1x * ndc.x + t.e1y * ndc.y + t.e1z,
+  precise vec3 u = vec3(t.e0x * ndc.x + t.e0y * ndc.y + t.e0z, t.e1x * ndc.x + t.e1y * ndc.y + t.e1z,
                         t.e2x * ndc.x + t.e2y * ndc.y + t.e2z);
   precise float sum = u.x + u.y + u.z;
   // Only a triangle seen exactly edge-on has sum 0, and it covers no pixel centre.
@@ -268,8 +266,7 @@ SHARED_FN SurfacePoint surface_point(Vertex a, Vertex b, Vertex c, vec3 w) {
 // Flat: the mean of the three vertex colors; Gouraud (and given colors): the
 // vertex colors interpolated (perspective-correct). Phong is lit per pixel.
 SHARED_FN vec3 corner_shading(uint shading, Corners c, vec3 w) {
-  if (shading == SHADING_FLAT)
-    return (corner_color(c, 0) + corner_color(c, 1) + corner_color(c, 2)) / 3.0f;
+  if (shading == SHADING_FLAT) return (corner_color(c, 0) + corner_color(c, 1) + corner_color(c, 2)) / 3.0f;
   return corner_color(c, 0) * w.x + corner_color(c, 1) * w.y + corner_color(c, 2) * w.z;
 }
 
@@ -318,8 +315,6 @@ SHARED_FN uint srgb8(float c) {
 }
 
 // Linear RGB -> 8-bit sRGB packed as RGBA in little-endian byte order.
-SHARED_FN uint pack_srgb8(vec3 c) {
-  return srgb8(c.x) | (srgb8(c.y) << 8) | (srgb8(c.z) << 16) | (255u << 24);
-}
+SHARED_FN uint pack_srgb8(vec3 c) { return srgb8(c.x) | (srgb8(c.y) << 8) | (srgb8(c.z) << 16) | (255u << 24); }
 
 #endif

@@ -21,11 +21,12 @@ layout(binding = SHADE_BINDING_SHADOW_MAPS) uniform usamplerBuffer shadow_map_te
 layout(binding = SHADE_BINDING_SHADOW_TEXELS) uniform usamplerBuffer shadow_texels;
 layout(binding = SHADE_BINDING_TEXTURES) uniform usamplerBuffer texture_texels;
 layout(binding = SHADE_BINDING_TEXELS) uniform usamplerBuffer texel_words;
-layout(constant_id = 0) const uint kFeatures = 0u;  // SHADE_FEATURE_*
+layout(constant_id = 0) const uint kFeatures = 0u;               // SHADE_FEATURE_*
 layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
-LIGHT_GROUP_CONSTANTS(2)  // constant_id 2-6: kLightGroups
-layout(constant_id = 7) const uint kShadowPcf = 0u;  // every shadow map's pcf (shadow.h)
-layout(constant_id = 8) const uint kPasses = 1u;  // of a group over the run list (shade.h); tiles per subgroup (tiles.comp)
+LIGHT_GROUP_CONSTANTS(2)                                         // constant_id 2-6: kLightGroups
+layout(constant_id = 7) const uint kShadowPcf = 0u;              // every shadow map's pcf (shadow.h)
+layout(constant_id = 8) const uint kPasses =
+    1u;  // of a group over the run list (shade.h); tiles per subgroup (tiles.comp)
 #include "shared/shade_words.h"
 #define TEXTURE_HEAD(i) texture_head_at(texture_texels, i)
 #define TEXTURE_LEVEL_OFFSET(i, level) texture_level_offset_at(texture_texels, i, level)
@@ -39,7 +40,8 @@ LIGHT_CACHE(FETCH_LIGHT)
 
 // The fraction of light l that reaches p (pass 2 of textbook 18.3).
 float light_visibility(Light l, vec3 p, vec3 n) {
-  ShadowMap m = shadow_map_at(shadow_map_texels, shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p));
+  ShadowMap m =
+      shadow_map_at(shadow_map_texels, shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p));
   vec3 to_light;
   incident_light(l, p, to_light);
   float v;
@@ -105,7 +107,8 @@ vec3 shade_visible(uint x, uint y, uint id, uint line, out AovTexel aov) {
   aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) c = shade_surface(x, y, shade_inputs(id), aov);
   if (line != 0u)
-    c = line == LINE_EDGE ? vec3(pc.line_r, pc.line_g, pc.line_b) : albedo(material_at(material_texels, line - LINE_MATERIAL));
+    c = line == LINE_EDGE ? vec3(pc.line_r, pc.line_g, pc.line_b)
+                          : albedo(material_at(material_texels, line - LINE_MATERIAL));
   return c;
 }
 

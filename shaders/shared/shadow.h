@@ -13,14 +13,14 @@
 
 struct ShadowMap {
   mat4 clip_from_world;
-  uint offset;   // its first texel in the shadow buffer
-  uint size;     // size x size texels
-  uint kind;     // SHADOW_*
-  uint pcf;      // percentage-closer filtering over (2 pcf + 1)^2 texels
+  uint offset;  // its first texel in the shadow buffer
+  uint size;    // size x size texels
+  uint kind;    // SHADOW_*
+  uint pcf;     // percentage-closer filtering over (2 pcf + 1)^2 texels
   float near, far;
-  float texel;   // a texel's world size: absolute (ortho) or per unit distance (perspective)
+  float texel;                      // a texel's world size: absolute (ortho) or per unit distance (perspective)
   float bias_constant, bias_slope;  // in texels: constant, and times tan(angle of incidence)
-  float pad0, pad1, pad2;  // to 7 texels of 16 bytes (shade_words.h)
+  float pad0, pad1, pad2;           // to 7 texels of 16 bytes (shade_words.h)
 };
 SHARED_STRUCT(ShadowMap, 112);
 
@@ -75,20 +75,20 @@ SHARED_FN uint shadow_map_of(uint first, uint count, vec3 light_position, vec3 p
 #else
 #define PCF_RADIUS(MAP) int(kShadowPcf)
 #endif
-#define SHADOW_VISIBILITY(result, MAP, p, cos_ln, FETCH)                                    \
-  {                                                                                         \
-    vec3 q_ = shadow_project(MAP, p);                                                       \
-    float d_ = shadow_distance(MAP, q_.z);                                                  \
-    float bias_ = shadow_bias(MAP, d_, cos_ln);                                             \
-    int r_ = PCF_RADIUS(MAP), n_ = int(MAP.size);                                           \
-    int cx_ = int(floor(q_.x)), cy_ = int(floor(q_.y));                                     \
-    float lit_ = 0.0f;                                                                      \
-    for (int dy_ = -r_; dy_ <= r_; ++dy_)                                                   \
-      for (int dx_ = -r_; dx_ <= r_; ++dx_) {                                               \
-        int x_ = clamp(cx_ + dx_, 0, n_ - 1), y_ = clamp(cy_ + dy_, 0, n_ - 1);             \
+#define SHADOW_VISIBILITY(result, MAP, p, cos_ln, FETCH)                                      \
+  {                                                                                           \
+    vec3 q_ = shadow_project(MAP, p);                                                         \
+    float d_ = shadow_distance(MAP, q_.z);                                                    \
+    float bias_ = shadow_bias(MAP, d_, cos_ln);                                               \
+    int r_ = PCF_RADIUS(MAP), n_ = int(MAP.size);                                             \
+    int cx_ = int(floor(q_.x)), cy_ = int(floor(q_.y));                                       \
+    float lit_ = 0.0f;                                                                        \
+    for (int dy_ = -r_; dy_ <= r_; ++dy_)                                                     \
+      for (int dx_ = -r_; dx_ <= r_; ++dx_) {                                                 \
+        int x_ = clamp(cx_ + dx_, 0, n_ - 1), y_ = clamp(cy_ + dy_, 0, n_ - 1);               \
         if (shadow_lit(MAP, FETCH(MAP.offset + uint(y_ * n_ + x_)), d_, bias_)) lit_ += 1.0f; \
-      }                                                                                     \
-    result = lit_ / float((2 * r_ + 1) * (2 * r_ + 1));                                     \
+      }                                                                                       \
+    result = lit_ / float((2 * r_ + 1) * (2 * r_ + 1));                                       \
   }
 
 #endif

@@ -11,7 +11,7 @@
 #define TEX_FORMAT_RGBA16F 0u  // two uints per texel: half (r, g), half (b, a); linear RGB
 #define TEX_FORMAT_R32F 1u     // one float per texel: height maps need more than 11 bits
 
-#define TEX_MAX_LEVELS 15u     // 16384 texels per side at most
+#define TEX_MAX_LEVELS 15u  // 16384 texels per side at most
 
 #define PROC_NONE 0u
 #define PROC_CHECKER 1u  // on the texture coordinates: `scale` squares per unit
@@ -79,11 +79,16 @@ SHARED_FN float footprint_lod(vec2 dx, vec2 dy, uint max_aniso, OUT(uint) probes
 // An integer hash (a 3D PCG variant, Jarzynski and Olano 2020): uint arithmetic
 // wraps alike in GLSL and C++, so both sides see the same lattice values.
 SHARED_FN uint hash3(int x, int y, int z) {
-  uint a = uint(x) * 1664525u + 1013904223u, b = uint(y) * 1664525u + 1013904223u,
-       c = uint(z) * 1664525u + 1013904223u;
-  a += b * c; b += c * a; c += a * b;
-  a ^= a >> 16u; b ^= b >> 16u; c ^= c >> 16u;
-  a += b * c; b += c * a; c += a * b;
+  uint a = uint(x) * 1664525u + 1013904223u, b = uint(y) * 1664525u + 1013904223u, c = uint(z) * 1664525u + 1013904223u;
+  a += b * c;
+  b += c * a;
+  c += a * b;
+  a ^= a >> 16u;
+  b ^= b >> 16u;
+  c ^= c >> 16u;
+  a += b * c;
+  b += c * a;
+  c += a * b;
   return a ^ b ^ c;
 }
 
@@ -140,7 +145,8 @@ SHARED_FN float filtered_square(float x, float w) {
 // least the frame's kinds: a kernel specialized for fewer skips the others.
 SHARED_FN float procedural_weight(uint type, vec3 q, vec3 fw, float amount, uint kinds) {
   float width = max(fw.x, max(fw.y, fw.z));
-  if ((kinds & (1u << PROC_CHECKER)) != 0u && type == PROC_CHECKER) return 0.5f - 0.5f * filtered_square(q.x, fw.x) * filtered_square(q.y, fw.y);
+  if ((kinds & (1u << PROC_CHECKER)) != 0u && type == PROC_CHECKER)
+    return 0.5f - 0.5f * filtered_square(q.x, fw.x) * filtered_square(q.y, fw.y);
   if ((kinds & (1u << PROC_WOOD)) != 0u && type == PROC_WOOD) {
     float r = length(vec2(q.x, q.z)) + amount * turbulence(q * 2.0f, width * 2.0f);
     float ring = r - floor(r);
@@ -170,8 +176,7 @@ SHARED_FN vec3 bumped_normal(vec3 n, vec3 ps, vec3 pt, float fs, float ft) {
 
 // The tangents dP/ds and dP/dt of a triangle from its corners' positions and
 // texture coordinates; zero where the texture coordinates are degenerate.
-SHARED_FN void triangle_tangents(vec3 p0, vec3 p1, vec3 p2, vec2 t0, vec2 t1, vec2 t2, OUT(vec3) ps,
-                                 OUT(vec3) pt) {
+SHARED_FN void triangle_tangents(vec3 p0, vec3 p1, vec3 p2, vec2 t0, vec2 t1, vec2 t2, OUT(vec3) ps, OUT(vec3) pt) {
   vec3 e1 = p1 - p0, e2 = p2 - p0;
   vec2 d1 = t1 - t0, d2 = t2 - t0;
   float det = d1.x * d2.y - d2.x * d1.y;

@@ -19,7 +19,7 @@
 #ifdef __cplusplus
 #define TEXTURE_PARAMS , const TextureInfo *textures, const uint *texels
 #define TEXTURE_ARGS , textures, texels
-#define TEXEL_PARAMS , const uint *texels
+#define TEXEL_PARAMS , const uint* texels
 #define TEXEL_ARGS , texels
 #define TEXTURE_HEAD(i) texture_head(textures[i])
 #define TEXTURE_LEVEL_OFFSET(i, level) textures[i].level_offset[level]
@@ -59,7 +59,8 @@ SHARED_FN vec4 bilinear(TextureHead ti, uint base, uint level, vec2 st TEXEL_PAR
   float fx = x - x0, fy = y - y0;
   int ix = int(x0), iy = int(y0);
   vec4 a = fetch_texel(ti, base, level, ix, iy TEXEL_ARGS), b = fetch_texel(ti, base, level, ix + 1, iy TEXEL_ARGS);
-  vec4 c = fetch_texel(ti, base, level, ix, iy + 1 TEXEL_ARGS), d = fetch_texel(ti, base, level, ix + 1, iy + 1 TEXEL_ARGS);
+  vec4 c = fetch_texel(ti, base, level, ix, iy + 1 TEXEL_ARGS),
+       d = fetch_texel(ti, base, level, ix + 1, iy + 1 TEXEL_ARGS);
   vec4 top = a + (b - a) * fx, bottom = c + (d - c) * fx;
   return top + (bottom - top) * fy;
 }

@@ -33,10 +33,10 @@ SHARED_FN uint tile_group(uint listed) { return min(listed, TILE_LISTED_SEVERAL)
 #define TILES_BINDING_COUNT 17
 // The shading pass's texel bindings but the z-buffer (written here) and the
 // run list and line buffer (here the tiles and their triangle lists).
-#define TILES_TEXEL_BINDINGS                                                                          \
-  ((SHADE_TEXEL_BINDINGS & ~(uint64_t(15) << (4 * SHADE_BINDING_ZBUF)) &                              \
-    ~(uint64_t(15) << (4 * SHADE_BINDING_LBUF))) |                                                   \
-   TEXEL_BINDING(TILES_BINDING_ENTRIES, 4) | TEXEL_BINDING(TILES_BINDING_TILE_TRIS, 1) |               \
+#define TILES_TEXEL_BINDINGS                                                             \
+  ((SHADE_TEXEL_BINDINGS & ~(uint64_t(15) << (4 * SHADE_BINDING_ZBUF)) &                 \
+    ~(uint64_t(15) << (4 * SHADE_BINDING_LBUF))) |                                       \
+   TEXEL_BINDING(TILES_BINDING_ENTRIES, 4) | TEXEL_BINDING(TILES_BINDING_TILE_TRIS, 1) | \
    TEXEL_BINDING(TILES_BINDING_RASTER_TRIS, 2))
 
 // A tile: its first pixel and its triangles, tile_tris[first, end) (indices
