@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Regenerates the figures and tables in docs/ that come from running vkscan:
+# docs/rendering.md's options (from each command's --help) and, unless
+# --options-only, docs/performance.md's benchmark tables (bench/run.sh) and
+# radiosity timing. Each goes between its <!-- NAME:begin --> and
+# <!-- NAME:end --> markers. Usage: bench/update_docs.sh [BUILD_DIR] [--options-only]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
+
+replace() { # FILE NAME CONTENT_FILE
+  python3 - "$1" "$2" "$3" <<'PY'
+import sys
+path, name, content = sys.argv[1], sys.argv[2], open(sys.argv[3]).read()
+text = open(path).read()
+begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+i, j = text.index(begin) + len(begin), text.index(end)
+open(path, "w").write(text[:i] + "\n" + content.rstrip("\n") + "\n" + text[j:])
+PY
+}
+
+options=$(mktemp)
+{
+  echo "## Options"
+  echo
+  echo "Generated from each command's \`--help\` by \`bench/update_docs.sh\`."
+  for cmd in render radiosity bench diff devices; do
+    echo
+    echo "### vkscan $cmd"
+    echo
+    echo '```'
+    "$build/vkscan" "$cmd" --help | sed "s|$build/vkscan|vkscan|"
+    echo '```'
+  done
+} > "$options"
+replace docs/rendering.md options "$options"
+[ "${2:-}" = --options-only ] && exit 0
+
+figures=$(mktemp)
+{
+  bench/run.sh "$build" 10
+  echo
+  start=$(date +%s.%N)
+  log=$("$build/vkscan" radiosity scenes/cornell.json --hemicube 128 -o "$(mktemp -d)/cornell.png" 2>&1)
+  secs=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+  shots=$(sed -n 's/.*shooting: \([0-9]*\) patches, \([0-9]*\) shots.*/\2/p' <<<"$log")
+  patches=$(sed -n 's/.*shooting: \([0-9]*\) patches.*/\1/p' <<<"$log")
+  rate=$(sed -n 's/.*, \([0-9]*\) shots\/s$/\1/p' <<<"$log" | tail -1)
+  printf 'Radiosity: the Cornell box, %s patches, N = 128, shooting to 1%% unshot power: %s shots in %.1f s (%s shots/s at the last report).\n' \
+    "$patches" "$shots" "$secs" "$rate"
+} > "$figures"
+replace docs/performance.md bench "$figures"
