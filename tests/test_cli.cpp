@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_support.h"
 #include "util/image_io.h"
 #include "support.h"
@@ -49,6 +51,36 @@ TEST_F(Cli, RendersWithAovsOnBothBackends) {
   // Both backends produce the same ids.
   if (fs::exists(dir / "gpu_ids.pfm")) {
     EXPECT_EQ(read_pfm((dir / "gpu_ids.pfm").string()).pixels, read_pfm((dir / "cpu_ids.pfm").string()).pixels);
+  }
+}
+
+// --stats reports the job's times beside the frame's stages: the scene's
+// load, the Vulkan device, the compute pipelines (created only on the GPU
+// backend), and the wall time of the whole render, which holds the others.
+TEST_F(Cli, StatsReportTheJobsTimes) {
+  const std::string obj = write("quad.obj", kQuad);
+  for (const char* backend : {"cpu", "gpu"}) {
+    const bool on_gpu = std::string(backend) == "gpu";
+    if (on_gpu && !test::shared_gpu().gpu) {
+      if (test::in_ci()) FAIL() << "CI=true and no Vulkan device";
+      continue;
+    }
+    Outcome r =
+        run("render " + obj + " -o " + out + " --width 64 --height 32 --backend " + backend + " --stats --json");
+    ASSERT_EQ(r.code, 0) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+    const nlohmann::json& ms = j.at("ms");
+    for (const char* key : {"load", "device", "pipelines", "wall"}) EXPECT_GE(ms.at(key).get<double>(), 0.0) << key;
+    EXPECT_GE(ms.at("wall").get<double>(),
+              ms.at("load").get<double>() + ms.at("device").get<double>() + ms.at("pipelines").get<double>());
+    if (on_gpu) {
+      EXPECT_GE(j.at("pipelines").get<int>(), 2) << "at least the corners' kernel and a tile kernel";
+      EXPECT_GT(ms.at("pipelines").get<double>(), 0.0);
+    } else {
+      EXPECT_EQ(j.at("pipelines").get<int>(), 0) << "the CPU reference creates none";
+      EXPECT_EQ(ms.at("pipelines").get<double>(), 0.0);
+    }
+    fs::remove(out);
   }
 }
 

@@ -22,8 +22,15 @@ namespace {
 
 constexpr int kCpuMaxDimension = 16384;  // the CPU reference's limit per side
 
+// The job's times besides the frame's stages: loading the scene, creating
+// the Vulkan device, the compute pipelines (and how many), the whole run.
+struct JobTimes {
+  double load_ms = 0, device_ms = 0, pipeline_ms = 0, wall_ms = 0;
+  uint32_t pipelines = 0;
+};
+
 void print_stats(const RenderOptions& o, const std::string& device, const FrameSettings& fs, const FrameStats& st,
-                 const FrameImages& im, double load_ms) {
+                 const FrameImages& im, const JobTimes& job) {
   if (o.json) {
     nlohmann::ordered_json j;
     j["scene"] = o.scene;
@@ -46,7 +53,11 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
     j["edges"] = st.edges;
     j["line_segments"] = st.line_segments;
     j["pixels_covered"] = im.covered;
-    j["ms"]["load"] = load_ms;
+    j["pipelines"] = job.pipelines;
+    j["ms"]["load"] = job.load_ms;
+    j["ms"]["device"] = job.device_ms;
+    j["ms"]["pipelines"] = job.pipeline_ms;
+    j["ms"]["wall"] = job.wall_ms;
     for (auto& t : st.host) j["ms"][t.name] = t.ms;
     for (auto& t : im.times) j["ms"][t.name] = t.ms;
     std::printf("%s\n", j.dump().c_str());
@@ -68,10 +79,17 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
     std::printf("edges drawn       %llu (%llu segments after clipping)\n", (unsigned long long)st.edges,
                 (unsigned long long)st.line_segments);
   std::printf("pixels covered    %llu\n", (unsigned long long)im.covered);
-  std::printf("time load         %.3f ms\n", load_ms);
+  std::printf("time load         %.3f ms\n", job.load_ms);
+  std::printf("time device       %.3f ms\n", job.device_ms);
+  std::printf("time pipelines    %.3f ms (%u created)\n", job.pipeline_ms, job.pipelines);
   for (auto& t : st.host) std::printf("time %-12s %.3f ms (host)\n", t.name.c_str(), t.ms);
   for (auto& t : im.times)
     std::printf("time %-12s %.3f ms (%s)\n", t.name.c_str(), t.ms, o.backend == Backend::gpu ? "gpu" : "cpu");
+  std::printf("time wall         %.3f ms (the whole render, files written)\n", job.wall_ms);
+}
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
 }  // namespace
@@ -230,16 +248,19 @@ int run_render(const RenderOptions& o) {
     check_output("--aov " + name + "=", path, {".pfm", ".png", ".exr"});
   }
 
-  auto t0 = std::chrono::steady_clock::now();
+  const auto start = std::chrono::steady_clock::now();
+  JobTimes job;
   Scene scene = load_scene(o.scene);
   for (const std::string& w : material_warnings(scene.materials))
     std::fprintf(stderr, "vkscan: warning: %s: %s\n", o.scene.c_str(), w.c_str());
-  double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  job.load_ms = ms_since(start);
   FrameSettings settings = frame_settings(o, scene);
 
   std::unique_ptr<Gpu> gpu;
   use_runtime_shaders(o);
+  const auto device_start = std::chrono::steady_clock::now();
   if (o.backend == Backend::gpu) gpu = std::make_unique<Gpu>(GpuOptions{o.device, o.validation});
+  job.device_ms = ms_since(device_start);
   check_size(settings, device_limit(gpu.get()));
 
   Frame frame = build_frame(scene.meshes, settings);
@@ -253,7 +274,9 @@ int run_render(const RenderOptions& o) {
 
   write_image(o.output, images, frame.exposure);
   for (auto& [name, path] : o.aovs) write_aov(name, path, frame, images);
-  if (o.stats) print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, load_ms);
+  if (gpu) job.pipelines = gpu->pipelines_created(), job.pipeline_ms = gpu->pipeline_ms();
+  job.wall_ms = ms_since(start);
+  if (o.stats) print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, job);
   if (gpu && gpu->validation_messages() > 0) {
     std::fprintf(stderr, "vkscan: error: %llu validation message(s)\n", (unsigned long long)gpu->validation_messages());
     return 3;

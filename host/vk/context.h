@@ -27,6 +27,10 @@ struct Context {
   VkCommandPool pool = VK_NULL_HANDLE;
   bool has_peer_features = false;  // geometryShader + dynamicRendering for the peer
   std::atomic<uint64_t> validation_messages{0};
+  // Compute pipelines created so far and the time that took (the driver
+  // compiles each: most of a short job's wall time on lavapipe).
+  uint32_t pipelines_created = 0;
+  double pipeline_ms = 0;
   PFN_vkCmdPushDescriptorSetKHR push_descriptors = nullptr;
 };
 

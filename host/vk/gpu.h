@@ -45,6 +45,8 @@ class Gpu {
   // and a texel buffer's element limit at the smallest texels (4 bytes).
   uint64_t binding_limit() const;
   uint64_t validation_messages() const;
+  uint32_t pipelines_created() const;  // compute pipelines, and the milliseconds spent creating them
+  double pipeline_ms() const;
   Context& context() { return *ctx_; }
 
  private:

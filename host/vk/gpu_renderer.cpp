@@ -35,6 +35,8 @@ uint64_t Gpu::binding_limit() const {
   return std::min<uint64_t>(max_storage_buffer_range(), uint64_t(ctx_->props.limits.maxTexelBufferElements) * 4);
 }
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
+uint32_t Gpu::pipelines_created() const { return ctx_->pipelines_created; }
+double Gpu::pipeline_ms() const { return ctx_->pipeline_ms; }
 
 // Kernel `id` with these specialization constants (see create_kernel).
 const Kernel& GpuRenderer::specialized(KernelId id, const std::vector<uint32_t>& constants) {

@@ -1,5 +1,7 @@
 #include "vk/kernel.h"
 
+#include <chrono>
+
 #include <stdexcept>
 #include <vector>
 
@@ -48,7 +50,10 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
   const Specialization spec(constants);
   cpi.stage.pSpecializationInfo = spec.get();
   cpi.layout = k.layout;
+  const auto t0 = std::chrono::steady_clock::now();
   VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &cpi, nullptr, &k.pipeline);
+  ctx.pipeline_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ctx.pipelines_created += r == VK_SUCCESS;
   vkDestroyShaderModule(ctx.device, module, nullptr);
   VK_CHECK(r);
   return k;
