@@ -151,14 +151,15 @@ void FrameBuilder::add_mesh(size_t m, const PassOptions& options) {
     const auto t0 = Clock::now();
     MeshVertices v;
     transform_vertices(mesh, options, v);
-    if (records_) add_mesh_shading(mesh, options, shade_base);
-    const bool cull = options.cull == Cull::back && mesh.cull;
+    const MeshPass pass{shade_base, options.force_shading ? options.shading : mesh.shading.value_or(options.shading),
+                        !mesh.colors.empty(), options.cull == Cull::back && mesh.cull};
+    if (records_) add_mesh_shading(mesh, pass);
     if (options.wireframe != Wireframe::off)
-      add_edges(mesh, v.world, v.normals, v.clip, cull, view_.eye_npc, first_face_, f_);
+      add_edges(mesh, v.world, v.normals, v.clip, pass.cull, view_.eye_npc, first_face_, f_);
     if (!mesh.lines.empty() && records_) add_line_primitives(mesh, v.clip, f_);
     const auto t1 = Clock::now();
     transform_ms_ += std::chrono::duration<double, std::milli>(t1 - t0).count();
-    join_blocks(triangle_pass(m, v, options, shade_base));
+    join_blocks(triangle_pass(m, v, options, pass));
     if (records_) vertex_offset_ += uint(mesh.positions.size());
     cull_ms_ += ms_since(t1);
   }
@@ -218,12 +219,10 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
 // What the mesh adds to the frame's shading: given corner colors
 // (radiosity), whether flat or Gouraud corners are lit, whether some lit
 // material has a highlight.
-void FrameBuilder::add_mesh_shading(const Mesh& mesh, const PassOptions& options, size_t shade_base) {
-  const Shading shading = options.force_shading ? options.shading : mesh.shading.value_or(options.shading);
-  const bool given = !mesh.colors.empty();  // displayed as given, unlit
-  f_.needs_corners |= !given && shading != Shading::phong;
-  if (given) {
-    f_.given_corners.resize(shade_base);
+void FrameBuilder::add_mesh_shading(const Mesh& mesh, const MeshPass& pass) {
+  f_.needs_corners |= !pass.given && pass.shading != Shading::phong;
+  if (pass.given) {
+    f_.given_corners.resize(pass.shade_base);
     for (const glm::uvec3& t : mesh.triangles) {
       Corners c;
       for (int i = 0; i < 3; ++i)
@@ -232,20 +231,19 @@ void FrameBuilder::add_mesh_shading(const Mesh& mesh, const PassOptions& options
     }
   }
   auto highlight = [&](uint material) { return f_.materials[material].ks != 0.0f; };
-  f_.highlights |= !given && (mesh.tri_materials.empty()
-                                  ? highlight(mesh.material)
-                                  : std::any_of(mesh.tri_materials.begin(), mesh.tri_materials.end(), highlight));
+  f_.highlights |= !pass.given && (mesh.tri_materials.empty()
+                                       ? highlight(mesh.material)
+                                       : std::any_of(mesh.tri_materials.begin(), mesh.tri_materials.end(), highlight));
 }
 
 // One pass over the mesh's triangles: each one's shading record, its verdict,
 // and for those inside the view volume their setup, block by block. Returns
 // the number of blocks used.
-size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOptions& options, size_t shade_base) {
+size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOptions& options, const MeshPass& pass) {
   const Mesh& mesh = meshes_[m];
   const bool solid = options.wireframe != Wireframe::lines;  // lines alone need no faces
-  const bool cull = options.cull == Cull::back && mesh.cull;
-  const Shading shading = options.force_shading ? options.shading : mesh.shading.value_or(options.shading);
-  const bool given = !mesh.colors.empty();
+  const bool cull = pass.cull;
+  const size_t shade_base = pass.shade_base;
   const uint clip_base = uint(v.clip.data() - clip_.get());
   return parallel_blocks(mesh.triangles.size(), [&](size_t b, size_t begin, size_t end) {
     TriangleBlock& out = blocks_[b];
@@ -261,7 +259,8 @@ size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOp
     const uint32_t* const faces_of = mesh.tri_faces.empty() ? nullptr : mesh.tri_faces.data();
     const uint32_t* const materials_of = mesh.tri_materials.empty() ? nullptr : mesh.tri_materials.data();
     const uint mesh_material = mesh.material, face_base = first_face_, id_base = id_, vertex_base = vertex_offset_;
-    const uint clip_at = clip_base, record_shading = shading_code(given ? std::nullopt : std::optional(shading));
+    const uint clip_at = clip_base,
+               record_shading = shading_code(pass.given ? std::nullopt : std::optional(pass.shading));
     const int width = view_.width, height = view_.height;
     const glm::dvec3* const world_at = v.world.data();
     const uint8_t* const faces_eye = v.facing.empty() ? nullptr : v.facing.data();

@@ -60,6 +60,14 @@ struct PassOptions {
   bool force_shading = false;        // every object in `shading`
 };
 
+// What the passes decide once per mesh.
+struct MeshPass {
+  size_t shade_base;  // the mesh's first shading record
+  Shading shading;    // its mode, after the frame's
+  bool given;         // corner colors given (radiosity): displayed as given, unlit
+  bool cull;          // back faces culled
+};
+
 // Builds one frame's records mesh by mesh. `records` false: a depth frame
 // (raster records and jobs only, for shadow maps and hemicubes).
 class FrameBuilder {
@@ -74,8 +82,8 @@ class FrameBuilder {
 
  private:
   void transform_vertices(const Mesh& mesh, const PassOptions& options, MeshVertices& out);
-  void add_mesh_shading(const Mesh& mesh, const PassOptions& options, size_t shade_base);
-  size_t triangle_pass(size_t m, const MeshVertices& v, const PassOptions& options, size_t shade_base);
+  void add_mesh_shading(const Mesh& mesh, const MeshPass& pass);
+  size_t triangle_pass(size_t m, const MeshVertices& v, const PassOptions& options, const MeshPass& pass);
   void join_blocks(size_t used);
 
   const std::vector<Mesh>& meshes_;

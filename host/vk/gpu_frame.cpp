@@ -136,25 +136,30 @@ void record_classify(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p
   stamp(cmd, p.queries, 5);
 }
 
+// The bindings shade.comp and tiles.comp share (shade_kernel.h): the z-buffer,
+// a pass's triangles, the materials, lights, maps and the per-pixel outputs.
+std::vector<Bound> shading_inputs(const GpuRenderer::Prepared& p, const GpuRenderer::Prepared::Pass& pass) {
+  return {{SHADE_BINDING_ZBUF, p.zbuf},
+          {SHADE_BINDING_TRIS, pass.shade},
+          {SHADE_BINDING_VERTICES, pass.vertices},
+          {SHADE_BINDING_MATERIALS, p.materials},
+          {SHADE_BINDING_LIGHTS, p.lights},
+          {SHADE_BINDING_CORNERS, pass.corners},
+          {SHADE_BINDING_COLOR, p.color},
+          {SHADE_BINDING_AOVS, p.aov},
+          {SHADE_BINDING_IMAGE, p.image},
+          {SHADE_BINDING_SHADOW_MAPS, p.shadow_maps},
+          {SHADE_BINDING_SHADOW_TEXELS, p.shadow_texels},
+          {SHADE_BINDING_TEXTURES, p.textures},
+          {SHADE_BINDING_TEXELS, p.texels}};
+}
+
 void record_shade(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, const GpuRenderer::Prepared::Pass& pass,
                   BandRows b) {
-  dispatch_indirect(ctx, cmd, *p.shade_kernel,
-                    {{SHADE_BINDING_ZBUF, p.zbuf},
-                     {SHADE_BINDING_TRIS, pass.shade},
-                     {SHADE_BINDING_VERTICES, pass.vertices},
-                     {SHADE_BINDING_MATERIALS, p.materials},
-                     {SHADE_BINDING_LIGHTS, p.lights},
-                     {SHADE_BINDING_CORNERS, pass.corners},
-                     {SHADE_BINDING_COLOR, p.color},
-                     {SHADE_BINDING_AOVS, p.aov},
-                     {SHADE_BINDING_RUNS, p.runs},
-                     {SHADE_BINDING_LBUF, p.lbuf},
-                     {SHADE_BINDING_IMAGE, p.image},
-                     {SHADE_BINDING_SHADOW_MAPS, p.shadow_maps},
-                     {SHADE_BINDING_SHADOW_TEXELS, p.shadow_texels},
-                     {SHADE_BINDING_TEXTURES, p.textures},
-                     {SHADE_BINDING_TEXELS, p.texels}},
-                    shade_push(p.f, pass, b.row0, b.rows), *p.runs);
+  std::vector<Bound> bindings = shading_inputs(p, pass);
+  bindings.push_back({SHADE_BINDING_RUNS, p.runs});
+  bindings.push_back({SHADE_BINDING_LBUF, p.lbuf});
+  dispatch_indirect(ctx, cmd, *p.shade_kernel, bindings, shade_push(p.f, pass, b.row0, b.rows), *p.runs);
   barrier(cmd);
 }
 
@@ -200,25 +205,12 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
   auto tiles = [&](VkCommandBuffer cmd, uint g) {  // group g's tiles
     const uint32_t count = f.tiles_in_group[g];
     if (!p.tile_kernels[g] || count == 0) return;
-    dispatch(ctx, cmd, *p.tile_kernels[g],
-             {{TILES_BINDING_ZBUF, p.zbuf},
-              {SHADE_BINDING_TRIS, pass.shade},
-              {SHADE_BINDING_VERTICES, pass.vertices},
-              {SHADE_BINDING_MATERIALS, p.materials},
-              {SHADE_BINDING_LIGHTS, p.lights},
-              {SHADE_BINDING_CORNERS, pass.corners},
-              {SHADE_BINDING_COLOR, p.color},
-              {SHADE_BINDING_AOVS, p.aov},
-              {TILES_BINDING_ENTRIES, p.tile_entries},
-              {TILES_BINDING_TILE_TRIS, p.tile_tris},
-              {SHADE_BINDING_IMAGE, p.image},
-              {SHADE_BINDING_SHADOW_MAPS, p.shadow_maps},
-              {SHADE_BINDING_SHADOW_TEXELS, p.shadow_texels},
-              {SHADE_BINDING_TEXTURES, p.textures},
-              {SHADE_BINDING_TEXELS, p.texels},
-              {TILES_BINDING_RASTER_TRIS, pass.tris},
-              {TILES_BINDING_COUNTERS, p.counters}},
-             TilesPush{sp, first_tile_of_group(f, g), count, 0, 0},
+    std::vector<Bound> bindings = shading_inputs(p, pass);
+    bindings.insert(bindings.end(), {{TILES_BINDING_ENTRIES, p.tile_entries},
+                                     {TILES_BINDING_TILE_TRIS, p.tile_tris},
+                                     {TILES_BINDING_RASTER_TRIS, pass.tris},
+                                     {TILES_BINDING_COUNTERS, p.counters}});
+    dispatch(ctx, cmd, *p.tile_kernels[g], bindings, TilesPush{sp, first_tile_of_group(f, g), count, 0, 0},
              (uint64_t(count) + shade_passes_ - 1) / shade_passes_ * TILE_WIDTH);  // kPasses tiles each
   };
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {

@@ -52,7 +52,9 @@ struct Bound {
   uint32_t binding;
   BufferRange range;
 };
-using Bindings = std::initializer_list<Bound>;
+// A list of them, written in place ({{...}, {...}}) or built (std::vector<Bound>).
+using Bindings = std::span<const Bound>;
+using BindingList = std::initializer_list<Bound>;
 
 // uint specialization constants 0, 1, ... as a pipeline takes them (get() is
 // null for none; it points into this object, which is not copied).
@@ -73,6 +75,10 @@ std::vector<const BufferRange*> by_binding(Bindings buffers, uint32_t count, con
 // buffer views where `texel_bindings` says so (TEXEL_BINDING).
 void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipelineLayout layout,
                   uint64_t texel_bindings, Bindings buffers, uint32_t count, const std::string& what);
+inline void push_buffers(Context& ctx, VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipelineLayout layout,
+                         uint64_t texel_bindings, BindingList buffers, uint32_t count, const std::string& what) {
+  push_buffers(ctx, cmd, point, layout, texel_bindings, Bindings(buffers.begin(), buffers.size()), count, what);
+}
 
 // Records one dispatch of `invocations` threads (spread over a 2D grid of groups
 // when it exceeds the 65,535-group limit; kernels index with LINEAR_INVOCATION).
@@ -83,6 +89,11 @@ template <class Push>
 void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k, Bindings buffers, const Push& push,
               uint64_t invocations) {
   dispatch_raw(ctx, cmd, k, buffers, &push, sizeof(Push), invocations);
+}
+template <class Push>
+void dispatch(Context& ctx, VkCommandBuffer cmd, const Kernel& k, BindingList buffers, const Push& push,
+              uint64_t invocations) {
+  dispatch_raw(ctx, cmd, k, Bindings(buffers.begin(), buffers.size()), &push, sizeof(Push), invocations);
 }
 
 // Records a dispatch whose group counts (x, y, z) the device wrote to the
