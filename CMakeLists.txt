@@ -29,6 +29,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(tinyexr REQUIRED)
 find_package(glslang REQUIRED)
+find_package(SPIRV-Tools-opt REQUIRED)
 find_program(GLSLANG glslangValidator REQUIRED)
 
 # Kernels: GLSL -> SPIR-V words (glslang's -x: a comma-separated list) that
@@ -61,7 +62,7 @@ add_library(vkscan_core STATIC
   host/frame/bands.cpp host/frame/plan.cpp host/frame/wireframe.cpp host/frame/shadows.cpp host/frame/shade_constants.cpp
   host/radiosity/radiosity.cpp host/radiosity/hemicube.cpp host/radiosity/patches.cpp
   host/reference/cpu_reference.cpp
-  host/kernels/shader_compiler.cpp
+  host/kernels/shader_compiler.cpp host/kernels/variants.cpp
   host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp
   host/vk/graphics_peer.cpp host/vk/gpu_renderer.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp
   host/vk/raster_pipeline.cpp host/vk/spirv.cpp
@@ -73,6 +74,7 @@ set_source_files_properties(host/kernels/shader_compiler.cpp PROPERTIES COMPILE_
 target_compile_definitions(vkscan_core PRIVATE VKSCAN_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
 target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
                       tinyexr::tinyexr glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+                      SPIRV-Tools-opt
                       nlohmann_json::nlohmann_json Threads::Threads)
 
 # The command line: its options, the render, radiosity, bench and diff commands.
@@ -83,6 +85,9 @@ target_link_libraries(vkscan_cli PUBLIC vkscan_core CLI11::CLI11)
 
 add_executable(vkscan host/app/main.cpp)
 target_link_libraries(vkscan PRIVATE vkscan_cli)
+# The minimal graphics program bench/startup.sh times vkscan's processes against.
+add_executable(vkscan_baseline_render bench/baseline_render.cpp)
+target_link_libraries(vkscan_baseline_render PRIVATE vkscan_cli)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -86,17 +86,24 @@ uint shade_tile_column(uint tile) {
   for (uint j = 0u; j < TILE_PRELOAD_MAX; ++j)
     if (kPreloaded && j < kListed) inputs[j] = shade_inputs(ids[j]);
   uint covered_here = 0u;
-  for (uint r = 0u; r < TILE_ROWS; ++r) {
+  // Not unrolled: the shading is inlined once, not TILE_ROWS times (the
+  // driver compiles each variant when it first runs, and lavapipe took
+  // 0.7 s a variant unrolled). key[] stays in registers: row r's key is
+  // picked by constant indices, not read at a variable one.
+  [[dont_unroll]] for (uint r = 0u; r < TILE_ROWS; ++r) {
+    uint64_t key_r = key[0];
+    [[unroll]] for (uint q = 1u; q < TILE_ROWS; ++q)
+      if (r == q) key_r = key[q];
     uint y = uint(y0) + r;
     bool inside = uint(x) < pc.width && y < pc.rows;
-    uint id = key_id(key[r]);
+    uint id = key_id(key_r);
     covered_here += inside && id != 0u ? 1u : 0u;
     if (!inside) continue;
     uint p = y * pc.width + uint(x);
     AovTexel aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
     if (kListed != 0u) {  // else the host fills the z-buffer and the image
-      if ((kOutputs & SHADE_WRITE_ZBUF) != 0u) zbuf[p] = key[r];
+      if ((kOutputs & SHADE_WRITE_ZBUF) != 0u) zbuf[p] = key_r;
       if (!kPreloaded) {
         c = shade_visible(uint(x), y, id, 0u, aov);
       } else if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) {

@@ -4,7 +4,8 @@ find_package(GTest REQUIRED)
 # the system's default Vulkan driver, e.g. a real GPU).
 file(GLOB LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd*.json)
 set(VKSCAN_TEST_ICD "${LAVAPIPE_ICD}" CACHE STRING "Vulkan ICD json the tests use (empty: loader default)")
-set(TEST_ENV "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}")
+# The tests' kernel variants are kept in the build folder, not the user's cache.
+set(TEST_ENV "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}" "VKSCAN_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache")
 if(VKSCAN_TEST_ICD)
   list(APPEND TEST_ENV "VK_DRIVER_FILES=${VKSCAN_TEST_ICD}" "VK_ICD_FILENAMES=${VKSCAN_TEST_ICD}")
 endif()
@@ -13,7 +14,7 @@ set(BUNNY /usr/share/glmark2/models/bunny.obj)
 add_executable(vkscan_tests test_raster.cpp test_viewing.cpp test_gpu.cpp test_peer.cpp test_cli.cpp
   test_lighting.cpp test_prototypes.cpp test_scene.cpp test_lines.cpp test_radiosity.cpp test_shadows.cpp
   test_textures.cpp test_texture_files.cpp test_gltf.cpp test_bands.cpp
-  test_tiles.cpp test_shaders.cpp test_texel_words.cpp test_scene_doc.cpp test_messy.cpp test_fuzz_corpus.cpp fuzz/targets.cpp)
+  test_tiles.cpp test_shaders.cpp test_texel_words.cpp test_scene_doc.cpp test_kernel_variants.cpp test_messy.cpp test_fuzz_corpus.cpp fuzz/targets.cpp)
 target_link_libraries(vkscan_tests PRIVATE vkscan_cli GTest::gtest_main)
 target_compile_definitions(vkscan_tests PRIVATE VKSCAN_EXE="$<TARGET_FILE:vkscan>" VKSCAN_BUNNY="${BUNNY}"
   VKSCAN_SCENES="${CMAKE_SOURCE_DIR}/scenes" VKSCAN_DOCS="${CMAKE_SOURCE_DIR}/docs" VKSCAN_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")

@@ -25,8 +25,8 @@ constexpr int kCpuMaxDimension = 16384;  // the CPU reference's limit per side
 // The job's times besides the frame's stages: loading the scene, creating
 // the Vulkan device, the compute pipelines (and how many), the whole run.
 struct JobTimes {
-  double load_ms = 0, device_ms = 0, pipeline_ms = 0, wall_ms = 0;
-  uint32_t pipelines = 0;
+  double load_ms = 0, device_ms = 0, wall_ms = 0;
+  Gpu::PipelineStats pipelines;
 };
 
 void print_stats(const RenderOptions& o, const std::string& device, const FrameSettings& fs, const FrameStats& st,
@@ -53,10 +53,11 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
     j["edges"] = st.edges;
     j["line_segments"] = st.line_segments;
     j["pixels_covered"] = im.covered;
-    j["pipelines"] = job.pipelines;
+    j["pipelines"] = job.pipelines.created;
+    j["pipelines_from_cache"] = job.pipelines.from_cache;
     j["ms"]["load"] = job.load_ms;
     j["ms"]["device"] = job.device_ms;
-    j["ms"]["pipelines"] = job.pipeline_ms;
+    j["ms"]["pipelines"] = job.pipelines.ms;
     j["ms"]["wall"] = job.wall_ms;
     for (auto& t : st.host) j["ms"][t.name] = t.ms;
     for (auto& t : im.times) j["ms"][t.name] = t.ms;
@@ -81,7 +82,8 @@ void print_stats(const RenderOptions& o, const std::string& device, const FrameS
   std::printf("pixels covered    %llu\n", (unsigned long long)im.covered);
   std::printf("time load         %.3f ms\n", job.load_ms);
   std::printf("time device       %.3f ms\n", job.device_ms);
-  std::printf("time pipelines    %.3f ms (%u created)\n", job.pipeline_ms, job.pipelines);
+  std::printf("time pipelines    %.3f ms (%u created, %u of them specialized by an earlier run)\n", job.pipelines.ms,
+              job.pipelines.created, job.pipelines.from_cache);
   for (auto& t : st.host) std::printf("time %-12s %.3f ms (host)\n", t.name.c_str(), t.ms);
   for (auto& t : im.times)
     std::printf("time %-12s %.3f ms (%s)\n", t.name.c_str(), t.ms, o.backend == Backend::gpu ? "gpu" : "cpu");
@@ -274,7 +276,7 @@ int run_render(const RenderOptions& o) {
 
   write_image(o.output, images, frame.exposure);
   for (auto& [name, path] : o.aovs) write_aov(name, path, frame, images);
-  if (gpu) job.pipelines = gpu->pipelines_created(), job.pipeline_ms = gpu->pipeline_ms();
+  if (gpu) job.pipelines = gpu->pipeline_stats();
   job.wall_ms = ms_since(start);
   if (o.stats) print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, job);
   if (gpu && gpu->validation_messages() > 0) {

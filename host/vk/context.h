@@ -27,9 +27,9 @@ struct Context {
   VkCommandPool pool = VK_NULL_HANDLE;
   bool has_peer_features = false;  // geometryShader + dynamicRendering for the peer
   std::atomic<uint64_t> validation_messages{0};
-  // Compute pipelines created so far and the time that took (the driver
-  // compiles each: most of a short job's wall time on lavapipe).
-  uint32_t pipelines_created = 0;
+  // Compute pipelines created so far, the wall time that took, and how many
+  // of their modules an earlier process had specialized (kernels/variants.h).
+  uint32_t pipelines_created = 0, variants_from_cache = 0;
   double pipeline_ms = 0;
   PFN_vkCmdPushDescriptorSetKHR push_descriptors = nullptr;
 };

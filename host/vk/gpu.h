@@ -45,8 +45,13 @@ class Gpu {
   // and a texel buffer's element limit at the smallest texels (4 bytes).
   uint64_t binding_limit() const;
   uint64_t validation_messages() const;
-  uint32_t pipelines_created() const;  // compute pipelines, and the milliseconds spent creating them
-  double pipeline_ms() const;
+  // Compute pipelines created, how many from modules an earlier process had
+  // specialized, and the milliseconds spent creating them.
+  struct PipelineStats {
+    uint32_t created = 0, from_cache = 0;
+    double ms = 0;
+  };
+  PipelineStats pipeline_stats() const;
   Context& context() { return *ctx_; }
 
  private:
@@ -93,7 +98,10 @@ class GpuRenderer {
 
  private:
   struct Kernels;
-  const struct Kernel& specialized(KernelId id, const std::vector<uint32_t>& constants);
+  // The kernels `wanted` names (a kernel and its specialization constants),
+  // those this renderer has not made yet created together, in order.
+  using KernelKey = std::pair<KernelId, std::vector<uint32_t>>;
+  std::vector<const struct Kernel*> kernels(const std::vector<KernelKey>& wanted);
   void select_kernels(Prepared& p, const LightGroups& groups);
   std::vector<StageTime> run_band(Prepared& p, size_t band);
   std::vector<StageTime> run_tiles(Prepared& p);

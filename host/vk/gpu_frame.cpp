@@ -29,11 +29,11 @@ void stamp(VkCommandBuffer cmd, VkQueryPool queries, uint32_t i) {
 }
 
 // Pass 1 of the shadows (textbook 18.3): every shadow map's z-buffer.
-void record_shadow_maps(Context& ctx, VkCommandBuffer cmd, const Kernel& raster, GpuRenderer::Prepared& p) {
+void record_shadow_maps(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p) {
   const Frame& f = p.f;
   for (size_t k = 0; k < f.shadow_frames.size(); ++k) {
     const Frame& sf = f.shadow_frames[k];
-    dispatch(ctx, cmd, raster,
+    dispatch(ctx, cmd, *p.raster_kernel,
              {{RASTER_BINDING_TRIS, p.shadow_tris[k]},
               {RASTER_BINDING_JOBS, p.shadow_jobs[k]},
               {RASTER_BINDING_ZBUF, p.shadow_texels}},
@@ -69,7 +69,7 @@ struct BandRows {
   bool first;  // the first band also clears the counts and renders the shadow maps and corners
 };
 
-void record_clear(Context& ctx, VkCommandBuffer cmd, const Kernel& raster, GpuRenderer::Prepared& p, BandRows b) {
+void record_clear(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, BandRows b) {
   const Frame& f = p.f;
   vkCmdResetQueryPool(cmd, p.queries, 0, GpuRenderer::Prepared::kStamps);
   stamp(cmd, p.queries, 0);
@@ -82,26 +82,25 @@ void record_clear(Context& ctx, VkCommandBuffer cmd, const Kernel& raster, GpuRe
   }
   barrier(cmd);
   stamp(cmd, p.queries, 1);
-  if (b.first) record_shadow_maps(ctx, cmd, raster, p);
+  if (b.first) record_shadow_maps(ctx, cmd, p);
   barrier(cmd);
 }
 
-void record_raster(Context& ctx, VkCommandBuffer cmd, const Kernel& raster, GpuRenderer::Prepared& p,
-                   const GpuRenderer::Prepared::Pass& pass, size_t band, BandRows b) {
+void record_raster(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, const GpuRenderer::Prepared::Pass& pass,
+                   size_t band, BandRows b) {
   const Frame& f = p.f;
   const auto [jobs, count] = pass.jobs[band];
-  dispatch(ctx, cmd, raster,
+  dispatch(ctx, cmd, *p.raster_kernel,
            {{RASTER_BINDING_TRIS, pass.tris}, {RASTER_BINDING_JOBS, jobs}, {RASTER_BINDING_ZBUF, p.zbuf}},
            RasterPush{uint(f.width), uint(f.height), count, 0u - uint(b.row0) * uint(f.width)}, count);
   barrier(cmd);
 }
 
-void record_lines_and_corners(Context& ctx, VkCommandBuffer cmd, const Kernel& lines, GpuRenderer::Prepared& p,
-                              BandRows b) {
+void record_lines_and_corners(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, BandRows b) {
   const Frame& f = p.f;
   stamp(cmd, p.queries, 2);
   if (p.wire)
-    dispatch(ctx, cmd, lines,
+    dispatch(ctx, cmd, *p.lines_kernel,
              {{LINES_BINDING_SEGS, p.segs},
               {LINES_BINDING_JOBS, p.line_jobs},
               {LINES_BINDING_ZBUF, p.zbuf},
@@ -176,10 +175,10 @@ std::vector<StageTime> GpuRenderer::run_band(Prepared& p, size_t band) {
   // work grows with the triangle count (a GPU watchdog's concern).
   using Step = std::function<void(VkCommandBuffer)>;
   std::vector<Step> steps;
-  steps.push_back([&](VkCommandBuffer cmd) { record_clear(ctx, cmd, k_->raster, p, b); });
+  steps.push_back([&](VkCommandBuffer cmd) { record_clear(ctx, cmd, p, b); });
   for (const Prepared::Pass& pass : p.passes)
-    steps.push_back([&](VkCommandBuffer cmd) { record_raster(ctx, cmd, k_->raster, p, pass, band, b); });
-  steps.push_back([&](VkCommandBuffer cmd) { record_lines_and_corners(ctx, cmd, k_->lines, p, b); });
+    steps.push_back([&](VkCommandBuffer cmd) { record_raster(ctx, cmd, p, pass, band, b); });
+  steps.push_back([&](VkCommandBuffer cmd) { record_lines_and_corners(ctx, cmd, p, b); });
   steps.push_back([&](VkCommandBuffer cmd) { record_classify(ctx, cmd, p, b); });
   for (const Prepared::Pass& pass : p.passes)
     steps.push_back([&](VkCommandBuffer cmd) { record_shade(ctx, cmd, p, pass, b); });
@@ -225,7 +224,7 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
     }
     barrier(cmd);
     stamp(cmd, p.queries, 1);
-    record_shadow_maps(ctx, cmd, k_->raster, p);
+    record_shadow_maps(ctx, cmd, p);
     barrier(cmd);
     stamp(cmd, p.queries, 2);
     record_corners(ctx, cmd, p);  // no lines on this path

@@ -13,8 +13,7 @@
 namespace vks {
 
 struct GpuRenderer::Kernels {
-  Kernel raster, lines, hemicube;
-  std::map<std::pair<KernelId, std::vector<uint32_t>>, Kernel> specialized;  // made when a frame first needs them
+  std::map<KernelKey, Kernel> made;  // when a frame first needs them
 };
 
 // A frame's device buffers and timestamp queries: uploaded once, run any number of times.
@@ -24,7 +23,9 @@ struct GpuRenderer::Prepared {
   bool aovs, write_color, wire, any_corners;
   bool keep_zbuf = true;  // the z-buffer is written and read back (always on the raster path)
   uint outputs;           // SHADE_WRITE_* and SHADE_SHOW_* bits
-  const Kernel *corners_kernel = nullptr, *classify_kernel = nullptr, *shade_kernel = nullptr;  // for this frame
+  // This frame's kernels (null: the frame does not dispatch it).
+  const Kernel *raster_kernel = nullptr, *lines_kernel = nullptr, *corners_kernel = nullptr, *classify_kernel = nullptr,
+               *shade_kernel = nullptr;
   // The tile path's kernel per group of tiles (tiles.h: tile_group), those the frame has.
   std::array<const Kernel*, TILE_GROUPS> tile_kernels{};
   uint64_t pixels;

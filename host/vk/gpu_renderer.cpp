@@ -35,32 +35,36 @@ uint64_t Gpu::binding_limit() const {
   return std::min<uint64_t>(max_storage_buffer_range(), uint64_t(ctx_->props.limits.maxTexelBufferElements) * 4);
 }
 uint64_t Gpu::validation_messages() const { return ctx_->validation_messages; }
-uint32_t Gpu::pipelines_created() const { return ctx_->pipelines_created; }
-double Gpu::pipeline_ms() const { return ctx_->pipeline_ms; }
+Gpu::PipelineStats Gpu::pipeline_stats() const {
+  return {ctx_->pipelines_created, ctx_->variants_from_cache, ctx_->pipeline_ms};
+}
 
-// Kernel `id` with these specialization constants (see create_kernel).
-const Kernel& GpuRenderer::specialized(KernelId id, const std::vector<uint32_t>& constants) {
-  Kernel& k = k_->specialized[{id, constants}];
-  if (!k.pipeline) k = create_kernel(gpu_.context(), kKernels[id], constants);
-  return k;
+std::vector<const Kernel*> GpuRenderer::kernels(const std::vector<KernelKey>& wanted) {
+  std::vector<KernelRequest> missing;
+  std::vector<const Kernel*> found;
+  for (const KernelKey& key : wanted) {
+    auto [at, fresh] = k_->made.try_emplace(key);
+    if (fresh) missing.push_back({&kKernels[key.first], key.second, &at->second});
+    found.push_back(&at->second);
+  }
+  try {
+    create_kernels(gpu_.context(), missing);
+  } catch (...) {  // none of this batch is kept, so that a later frame tries again
+    for (const KernelRequest& r : missing) destroy_kernel(gpu_.context(), *r.out);
+    for (const KernelKey& key : wanted)
+      if (auto at = k_->made.find(key); at != k_->made.end() && !at->second.pipeline) k_->made.erase(at);
+    throw;
+  }
+  return found;
 }
 
 GpuRenderer::GpuRenderer(Gpu& gpu)
     : gpu_(gpu),
       shade_passes_(gpu.context().props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? SHADE_PASSES_CPU : 1u),
-      k_(std::make_unique<Kernels>()) {
-  Context& ctx = gpu.context();
-  k_->raster = create_kernel(ctx, kKernels[kRaster]);
-  k_->lines = create_kernel(ctx, kKernels[kRasterLines]);
-  k_->hemicube = create_kernel(ctx, kKernels[kHemicubeSum]);
-}
+      k_(std::make_unique<Kernels>()) {}
 
 GpuRenderer::~GpuRenderer() {
-  Context& ctx = gpu_.context();
-  destroy_kernel(ctx, k_->raster);
-  destroy_kernel(ctx, k_->lines);
-  destroy_kernel(ctx, k_->hemicube);
-  for (auto& [key, k] : k_->specialized) destroy_kernel(ctx, k);
+  for (auto& [key, k] : k_->made) destroy_kernel(gpu_.context(), k);
 }
 
 namespace {
@@ -181,22 +185,32 @@ void upload_records(Context& ctx, Prepared& p, const GroupedLights& lights) {
 
 }  // namespace
 
-// The kernels the frame's path dispatches, and only those (lavapipe compiles each).
+// The kernels the frame's path dispatches, and only those (lavapipe compiles
+// each), created together.
 void GpuRenderer::select_kernels(Prepared& p, const LightGroups& groups) {
   const Frame& f = p.f;
-  p.corners_kernel = &specialized(kLightCorners, light_group_constants(groups));  // as shade.comp's
+  std::vector<KernelKey> wanted;
+  std::vector<const Kernel**> slots;
+  auto want = [&](const Kernel** slot, KernelId id, std::vector<uint32_t> constants) {
+    wanted.push_back({id, std::move(constants)});
+    slots.push_back(slot);
+  };
+  if (!p.plan.tiled() || !f.shadow_frames.empty()) want(&p.raster_kernel, kRaster, {});
+  if (!p.plan.tiled() && p.wire) want(&p.lines_kernel, kRasterLines, {});
+  if (f.needs_corners) want(&p.corners_kernel, kLightCorners, light_group_constants(groups));  // as shade.comp's
   std::vector<uint32_t> constants = shade_constants(f, groups, p.outputs, shade_passes_);
   if (p.plan.tiled()) {
     constants.push_back(0);
     for (uint g = 0; g < TILE_GROUPS; ++g) {
       constants.back() = g;  // kListed; group 0 only for the color and AOVs of the tiles without triangles
-      if (f.tiles_in_group[g] != 0 && (g != 0 || p.aovs || p.write_color))
-        p.tile_kernels[g] = &specialized(kTiles, constants);
+      if (f.tiles_in_group[g] != 0 && (g != 0 || p.aovs || p.write_color)) want(&p.tile_kernels[g], kTiles, constants);
     }
   } else {
-    p.classify_kernel = &specialized(kClassify, {p.outputs, shade_passes_});
-    p.shade_kernel = &specialized(kShade, constants);
+    want(&p.classify_kernel, kClassify, {p.outputs, shade_passes_});
+    want(&p.shade_kernel, kShade, constants);
   }
+  const std::vector<const Kernel*> made = kernels(wanted);
+  for (size_t i = 0; i < made.size(); ++i) *slots[i] = made[i];
 }
 
 std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color, bool zbuf) {
@@ -312,6 +326,7 @@ std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces, con
     upload(ctx, *tris.back(), f.tris);
     upload(ctx, *jobs.back(), f.jobs);
   }
+  const std::vector<const Kernel*> raster_and_sum = kernels({{kRaster, {}}, {kHemicubeSum, {}}});
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     vkCmdFillBuffer(cmd, row.buffer, 0, VK_WHOLE_SIZE, 0);
     for (size_t k = 0; k < faces.size(); ++k) {
@@ -319,12 +334,12 @@ std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces, con
       const uint cells_in_face = uint(f.width) * uint(f.height);
       vkCmdFillBuffer(cmd, zbuf.buffer, 0, VK_WHOLE_SIZE, 0);
       barrier(cmd);
-      dispatch(ctx, cmd, k_->raster,
+      dispatch(ctx, cmd, *raster_and_sum[0],
                {{RASTER_BINDING_TRIS, tris[k]}, {RASTER_BINDING_JOBS, jobs[k]}, {RASTER_BINDING_ZBUF, &zbuf}},
                RasterPush{uint(f.width), uint(f.height), uint(f.jobs.size()), 0}, f.jobs.size());
       barrier(cmd);
       const uint offset = k == 0 ? 0u : uint(faces[0].width) * uint(faces[0].height);
-      dispatch(ctx, cmd, k_->hemicube,
+      dispatch(ctx, cmd, *raster_and_sum[1],
                {{HEMICUBE_BINDING_ZBUF, &zbuf},
                 {HEMICUBE_BINDING_TRI_PATCH, &patch_of},
                 {HEMICUBE_BINDING_WEIGHTS, &cells},

@@ -7,6 +7,8 @@
 
 #include "vk/check.h"
 #include "vk/spirv.h"
+#include "kernels/variants.h"
+#include "util/parallel.h"
 
 namespace vks {
 
@@ -50,20 +52,27 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
   const Specialization spec(constants);
   cpi.stage.pSpecializationInfo = spec.get();
   cpi.layout = k.layout;
-  const auto t0 = std::chrono::steady_clock::now();
   VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &cpi, nullptr, &k.pipeline);
-  ctx.pipeline_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  ctx.pipelines_created += r == VK_SUCCESS;
   vkDestroyShaderModule(ctx.device, module, nullptr);
   VK_CHECK(r);
   return k;
 }
 
-Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants) {
-  std::string name = spec.file;
-  name = name.substr(0, name.find('.'));
-  return create_kernel(ctx, name, spirv::compute(spec.file), spec.bindings, spec.texel_bindings, spec.push_size,
-                       spec.group_size, constants);
+void create_kernels(Context& ctx, std::span<const KernelRequest> requests) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<uint8_t> from_cache(requests.size(), 0);
+  WorkerPool::get().run(requests.size(), [&](size_t i) {
+    const KernelSpec& spec = *requests[i].spec;
+    std::string name = spec.file;
+    name = name.substr(0, name.find('.'));
+    Variant v = kernel_variant(name, spirv::compute(spec.file), requests[i].constants);
+    from_cache[i] = v.from_cache;
+    *requests[i].out =
+        create_kernel(ctx, name, v.words, spec.bindings, spec.texel_bindings, spec.push_size, spec.group_size);
+  });
+  ctx.pipeline_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ctx.pipelines_created += uint32_t(requests.size());
+  for (uint8_t c : from_cache) ctx.variants_from_cache += c;
 }
 
 void destroy_kernel(Context& ctx, Kernel& k) {

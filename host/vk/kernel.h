@@ -33,9 +33,19 @@ struct Kernel {
 Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv, uint32_t bindings,
                      uint64_t texel_bindings, uint32_t push_size, uint32_t group_size,
                      std::span<const uint32_t> constants = {});
-// The kernel `spec` names, from spirv::compute(spec.file).
-Kernel create_kernel(Context& ctx, const KernelSpec& spec, std::span<const uint32_t> constants = {});
 void destroy_kernel(Context& ctx, Kernel& k);
+
+// A kernel of kernels.h to create: spirv::compute(spec.file) specialized
+// with `constants` ahead of the driver (kernels/variants.h).
+struct KernelRequest {
+  const KernelSpec* spec;
+  std::vector<uint32_t> constants;
+  Kernel* out;
+};
+// Creates them all, on the worker threads (the driver compiles each
+// pipeline, and lavapipe compiles one on one core), and adds to ctx's
+// pipeline counts and time (the batch's wall time).
+void create_kernels(Context& ctx, std::span<const KernelRequest> requests);
 
 // A binding: a whole buffer, or the window [offset, offset + size) of one
 // larger than a binding may be (a chunk's triangles).
