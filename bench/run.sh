@@ -19,19 +19,20 @@ row() {  # SCENE_NAME JSON
   if [ $first = 1 ]; then
     echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); device: $(text device "$json"); driver: $(text driver "$json"); $(date -u +%Y-%m-%d)"
     echo
-    echo "| scene | size | triangles | compute ms | graphics ms | ratio | host ms | host share | image match | bytes/pixel |"
-    echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+    echo "| scene | size | triangles | compute ms | graphics ms | ratio | host ms | host share | end to end | image match | bytes/pixel |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     first=0
   fi
-  local graphics="-" ratio="-" match="-"
+  local graphics="-" ratio="-" match="-" end_to_end="-"
   if [ -n "$(median baseline_ms "$json")" ]; then
     graphics=$(printf %.1f "$(median baseline_ms "$json")"); ratio=$(printf %.2f "$(field ratio "$json")")
+    end_to_end=$(printf %.2f "$(field end_to_end_ratio "$json")")
     match=$(printf %.4f "$(field image_match "$json")")
   fi
-  printf "| %s | %sx%s | %s | %.1f | %s | %s | %.1f | %.0f%% | %s | %.1f |\n" "$1" \
+  printf "| %s | %sx%s | %s | %.1f | %s | %s | %.1f | %.0f%% | %s | %s | %.1f |\n" "$1" \
     "$(field width "$json")" "$(field height "$json")" "$(field triangles "$json")" "$(median compute_ms "$json")" \
     "$graphics" "$ratio" "$(median host_ms "$json")" "$(awk "BEGIN{print 100*$(field host_share "$json")}")" \
-    "$match" "$(field bytes_per_pixel "$json")"
+    "$end_to_end" "$match" "$(field bytes_per_pixel "$json")"
 }
 
 declare -A ms tris px

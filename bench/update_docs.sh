@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Regenerates the figures and tables in docs/ that come from running vkscan:
 # docs/rendering.md's options (from each command's --help) and, unless
-# --options-only, docs/performance.md's benchmark tables (bench/run.sh) and
-# radiosity timing. Each goes between its <!-- NAME:begin --> and
-# <!-- NAME:end --> markers. Usage: bench/update_docs.sh [BUILD_DIR] [--options-only]
+# --options-only, docs/performance.md's benchmark tables (bench/run.sh),
+# radiosity timing and time to the first image (bench/startup.py; alone with
+# --startup-only). Each goes between its <!-- NAME:begin --> and
+# <!-- NAME:end --> markers.
+# Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -19,6 +21,14 @@ i, j = text.index(begin) + len(begin), text.index(end)
 open(path, "w").write(text[:i] + "\n" + content.rstrip("\n") + "\n" + text[j:])
 PY
 }
+
+startup() {
+  local table
+  table=$(mktemp)
+  /usr/bin/python3 bench/startup.py "$build" 3 > "$table"
+  replace docs/performance.md startup "$table"
+}
+[ "${2:-}" = --startup-only ] && { startup; exit 0; }
 
 options=$(mktemp)
 {
@@ -51,3 +61,4 @@ figures=$(mktemp)
     "$patches" "$shots" "$secs" "$rate"
 } > "$figures"
 replace docs/performance.md bench "$figures"
+startup

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
+#include "scene/scene.h"
 #include "util/image_io.h"
 #include "support.h"
 
@@ -52,6 +53,38 @@ TEST_F(Cli, RendersWithAovsOnBothBackends) {
   if (fs::exists(dir / "gpu_ids.pfm")) {
     EXPECT_EQ(read_pfm((dir / "gpu_ids.pfm").string()).pixels, read_pfm((dir / "cpu_ids.pfm").string()).pixels);
   }
+}
+
+// The object AOV: 1 + the index of the object a pixel shows (instance
+// masks), the background 0; each object's pixels are exactly those whose
+// triangle ids lie in its range.
+TEST_F(Cli, ObjectAovNumbersTheObjectsInSceneOrder) {
+  if (!test::shared_gpu().gpu && !test::in_ci()) GTEST_SKIP() << "no Vulkan device";
+  const std::string scene = std::string(VKSCAN_SCENES) + "/showcase.json";
+  const std::string ids = (dir / "ids.pfm").string(), objects = (dir / "objects.pfm").string();
+  Outcome r = run("render " + scene + " -o " + (dir / "o.png").string() + " --width 192 --height 108 --aov ids=" + ids +
+                  " --aov object=" + objects + " --aov object=" + (dir / "objects.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Scene s = load_scene(scene);
+  uint32_t first = 1;
+  std::vector<uint32_t> end_of;  // one past each object's last triangle id
+  for (const Mesh& m : s.meshes) end_of.push_back(first += uint32_t(m.triangles.size()));
+  PfmImage id = read_pfm(ids), object = read_pfm(objects);
+  ASSERT_EQ(id.pixels.size(), object.pixels.size());
+  std::vector<size_t> seen(s.meshes.size() + 1, 0);
+  for (size_t p = 0; p < id.pixels.size(); ++p) {
+    const uint32_t t = uint32_t(id.pixels[p]);
+    uint32_t expected = 0;
+    while (t != 0 && expected < end_of.size() && t >= end_of[expected]) ++expected;
+    if (t != 0) ++expected;
+    ASSERT_EQ(uint32_t(object.pixels[p]), expected) << "pixel " << p << ", triangle " << t;
+    ++seen[expected];
+  }
+  size_t shown = 0;
+  for (size_t k = 1; k < seen.size(); ++k) shown += seen[k] > 0;
+  EXPECT_GE(shown, 4u) << "the showcase shows most of its objects";
+  EXPECT_GT(seen[0], 0u) << "and background";
+  EXPECT_TRUE(fs::exists(dir / "objects.png"));
 }
 
 // --stats reports the job's times beside the frame's stages: the scene's

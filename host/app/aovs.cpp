@@ -36,14 +36,14 @@ void write_shadow(const std::string& name, const std::string& path, const Frame&
 }  // namespace
 
 void check_aov_name(const std::string& name, const std::string& path) {
-  static const char* names[] = {"depth", "ids", "color", "normal", "albedo"};
+  static const char* names[] = {"depth", "ids", "object", "color", "normal", "albedo"};
   for (const char* n : names)
     if (name == n) return;
   if (name == "shadow" || (name.rfind("shadow:", 0) == 0 && name.size() > 7 &&
                            name.find_first_not_of("0123456789", 7) == std::string::npos))
     return;
   throw std::invalid_argument("--aov " + name + "=" + path +
-                              ": unknown AOV (depth, ids, color, normal, albedo, shadow, shadow:LIGHT)");
+                              ": unknown AOV (depth, ids, object, color, normal, albedo, shadow, shadow:LIGHT)");
 }
 
 size_t shadow_light(const std::string& name, const std::string& path, const Frame& f) {
@@ -70,12 +70,17 @@ void write_image(const std::string& path, const FrameImages& im, float exposure)
   write_exr(path, im.width, im.height, 3, v);
 }
 
-void write_aov(const std::string& name, const std::string& path, const Frame& f, const FrameImages& im) {
+void write_aov(const std::string& name, const std::string& path, const Frame& f, const FrameImages& im,
+               const std::vector<Mesh>& meshes) {
   if (name.rfind("shadow", 0) == 0) return write_shadow(name, path, f, im);
   const size_t n = im.zbuf.size();
   std::vector<float> v;
   int channels = 1;
-  if (name == "depth" || name == "ids") {
+  if (name == "object") {
+    const std::vector<uint32_t> first = object_first_ids(meshes);
+    v.resize(n);
+    for (size_t p = 0; p < n; ++p) v[p] = float(object_of(first, key_id(im.zbuf[p])));
+  } else if (name == "depth" || name == "ids") {
     v.resize(n);
     for (size_t p = 0; p < n; ++p) v[p] = name == "depth" ? key_depth(im.zbuf[p]) : float(key_id(im.zbuf[p]));
   } else {  // color: linear RGB before the tone map; normal: WC xyz; albedo: Od

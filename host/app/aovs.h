@@ -1,4 +1,4 @@
-// The extra outputs of `vkscan render --aov NAME=FILE`: depth, ids, the linear
+// The extra outputs of `vkscan render --aov NAME=FILE`: depth, ids, objects, the linear
 // color, normals, albedo, and a light's shadow map; .pfm keeps the numbers,
 // .png makes them viewable.
 #pragma once
@@ -20,6 +20,9 @@ size_t shadow_light(const std::string& name, const std::string& path, const Fram
 // times the exposure (HDR: no tone map, no clamp).
 void write_image(const std::string& path, const FrameImages& images, float exposure);
 
-void write_aov(const std::string& name, const std::string& path, const Frame& frame, const FrameImages& images);
+// `meshes`: the frame's, for the object AOV (1 + the index of the mesh a
+// pixel shows, in scene order; 0 for the background).
+void write_aov(const std::string& name, const std::string& path, const Frame& frame, const FrameImages& images,
+               const std::vector<Mesh>& meshes);
 
 }  // namespace vks

@@ -120,6 +120,9 @@ void print_json(const Command& c, const FrameSettings& settings, const Frame& fr
   j["baseline"] = c.bench_baseline;
   if (!r.baseline.empty()) j["baseline_ms"] = to_json(bs);
   if (!r.baseline.empty()) j["ratio"] = bs.median / cs.median;
+  // The graphics pipeline transforms, culls and clips inside its draw: the
+  // fair whole-frame comparison counts vkscan's host stages too.
+  if (!r.baseline.empty()) j["end_to_end_ratio"] = bs.median / (cs.median + hs.median);
   j["device"] = gpu.device_name();
   j["driver"] = gpu.driver();
   for (auto& [name, v] : r.stages) j["gpu_stage_ms"][name] = stats_of(v).median;
@@ -146,6 +149,7 @@ void print_text(const Command& c, const FrameSettings& settings, const Frame& fr
     std::printf("baseline     %s: median %.3f ms (min %.3f, max %.3f)\n", c.bench_baseline.c_str(), bs.median, bs.min,
                 bs.max);
     std::printf("ratio        %.2f (baseline / compute)\n", bs.median / cs.median);
+    std::printf("end to end   %.2f (baseline / (compute + host))\n", bs.median / (cs.median + hs.median));
   }
   if (r.match >= 0) std::printf("image match  %.4f%% of pixels within 1/255 of the baseline\n", 100 * r.match);
   std::printf("memory       %.1f bytes per pixel\n", r.bytes_per_pixel);

@@ -112,8 +112,9 @@ struct RenderFlags {
     app->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
     width_opt =
         app->add_option("--line-width", line_width, "line width in pixels (default 1)")->check(CLI::Range(1, 64));
-    app->add_option("--aov", aovs,
-                    "extra output NAME=FILE (depth, ids, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
+    app->add_option(
+        "--aov", aovs,
+        "extra output NAME=FILE (depth, ids, object, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
     app->add_flag("--stats", o.stats, "print per-stage counts and times");
     app->add_flag("--watch", o.watch, "render again whenever the scene or a --shaders file changes");
     app->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");

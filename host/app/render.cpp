@@ -275,7 +275,7 @@ int run_render(const RenderOptions& o) {
   FrameImages images = gpu ? GpuRenderer(*gpu).render(frame, aovs, shadow_maps) : render_cpu(frame, aovs);
 
   write_image(o.output, images, frame.exposure);
-  for (auto& [name, path] : o.aovs) write_aov(name, path, frame, images);
+  for (auto& [name, path] : o.aovs) write_aov(name, path, frame, images, scene.meshes);
   if (gpu) job.pipelines = gpu->pipeline_stats();
   job.wall_ms = ms_since(start);
   if (o.stats) print_stats(o, gpu ? gpu->device_name() : "cpu reference", settings, frame.stats, images, job);

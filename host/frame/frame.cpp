@@ -121,4 +121,17 @@ Frame build_depth_frame(const std::vector<Mesh>& meshes, const DepthView& v) {
   return f;
 }
 
+std::vector<uint32_t> object_first_ids(const std::vector<Mesh>& meshes) {
+  std::vector<uint32_t> first;
+  uint32_t id = 1;
+  for (const Mesh& m : meshes) first.push_back(id), id += uint32_t(m.triangles.size());
+  first.push_back(id);  // one past the last mesh's
+  return first;
+}
+
+uint32_t object_of(const std::vector<uint32_t>& first_ids, uint32_t id) {
+  if (id == 0 || first_ids.empty() || id >= first_ids.back()) return 0;
+  return uint32_t(std::upper_bound(first_ids.begin(), first_ids.end(), id) - first_ids.begin());
+}
+
 }  // namespace vks

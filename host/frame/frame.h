@@ -168,6 +168,12 @@ uint map_features(const Frame& frame);
 
 // Whether some triangle takes its color from corners: lit ones (flat, Gouraud)
 // or given ones (radiosity).
+// Instance segmentation: the first triangle id of each mesh, in scene order
+// (ids count every mesh's triangles one after another, from 1), and the
+// object a triangle id shows: 1 + its mesh's index, 0 for the background.
+std::vector<uint32_t> object_first_ids(const std::vector<Mesh>& meshes);
+uint32_t object_of(const std::vector<uint32_t>& first_ids, uint32_t id);
+
 inline bool has_corners(const Frame& f) { return f.needs_corners || !f.given_corners.empty(); }
 
 // The tile path's tiles that list a triangle (they come first in f.tiles).
