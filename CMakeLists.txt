@@ -1,4 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries go into the Python module too
 project(vkscan LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -83,11 +84,34 @@ add_library(vkscan_cli STATIC
   host/app/radiosity_run.cpp host/app/aovs.cpp)
 target_link_libraries(vkscan_cli PUBLIC vkscan_core CLI11::CLI11)
 
+# The library API (include/vkscan/vkscan.h).
+add_library(vkscan_api STATIC host/api/vkscan.cpp)
+target_include_directories(vkscan_api PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(vkscan_api PUBLIC vkscan_cli)
+
 add_executable(vkscan host/app/main.cpp)
 target_link_libraries(vkscan PRIVATE vkscan_cli)
 # The minimal graphics program bench/startup.sh times vkscan's processes against.
 add_executable(vkscan_baseline_render bench/baseline_render.cpp)
 target_link_libraries(vkscan_baseline_render PRIVATE vkscan_cli)
+
+# The Python module, against Debian's /usr/bin/python3 (whose numpy, pytest
+# and dask the tests use), written to build/python/vkscan/.
+option(VKSCAN_PYTHON "build the Python module" ON)
+if(VKSCAN_PYTHON)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_vkscan NO_EXTRAS python/module.cpp)
+  target_link_libraries(_vkscan PRIVATE vkscan_api)
+  set(VKSCAN_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  set_target_properties(_vkscan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VKSCAN_PYTHON_DIR}/vkscan)
+  add_custom_command(TARGET _vkscan POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/python/vkscan/__init__.py
+            ${VKSCAN_PYTHON_DIR}/vkscan/__init__.py)
+  execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('purelib', 'deb_system'))"
+                  OUTPUT_VARIABLE VKSCAN_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+  install(DIRECTORY ${VKSCAN_PYTHON_DIR}/vkscan DESTINATION ${VKSCAN_PYTHON_SITE})
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -45,6 +45,13 @@ foreach(group slow peer kernels unit)
                        PROPERTIES ENVIRONMENT "${TEST_ENV}" LABELS ${group} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The Python module's tests, by Debian's python3 and pytest.
+if(VKSCAN_PYTHON)
+  add_test(NAME python COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES LABELS python ENVIRONMENT
+    "${TEST_ENV};PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;VKSCAN_EXE=$<TARGET_FILE:vkscan>;VKSCAN_SCENES=${CMAKE_SOURCE_DIR}/scenes;VKSCAN_BUNNY=${BUNNY}")
+endif()
+
 # libFuzzer targets (configure with clang and -DVKSCAN_FUZZ=ON; .ci/run does).
 option(VKSCAN_FUZZ "build the libFuzzer targets (clang only)" OFF)
 if(VKSCAN_FUZZ)

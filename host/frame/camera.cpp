@@ -40,6 +40,7 @@ glm::dmat4 projection_matrix(const Camera& c, double aspect) {
     double t = 1.0 / std::tan(glm::radians(double(c.fovy)) * 0.5);
     p[0][0] = t / aspect;
     p[1][1] = t;
+    if (c.lens) p[0][0] = c.lens->x, p[1][1] = c.lens->y, p[2][0] = c.lens->z, p[2][1] = c.lens->w;
     // z_clip = n/(f-n) z_v + nf/(f-n), w_clip = -z_v = d  =>  z/w = n(f-d)/(d(f-n)).
     p[2][2] = n / (f - n);
     p[3][2] = n * f / (f - n);

@@ -2,6 +2,7 @@
 // glm::lookAt, VC -> clip space by a reversed-depth projection (near plane
 // maps to depth 1, far plane to 0, as the textbook's z-buffer wants).
 #pragma once
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -18,6 +19,11 @@ struct Camera {
   float fovy = 45.0f;            // vertical field of view, degrees (perspective)
   glm::vec2 window{4.0f, 3.0f};  // view window in WC (parallel)
   float near = 0.1f, far = 100.0f;
+  // A pinhole camera's intrinsics in clip units, replacing fovy (perspective):
+  // x_clip = lens.x x_v + lens.z z_v, y_clip = lens.y y_v + lens.w z_v. From
+  // fx, fy, cx, cy in pixels of a W x H image with pixel (i, j)'s centre at
+  // (i, j): lens = (2 fx / W, 2 fy / H, 1 - (2 cx + 1) / W, (2 cy + 1) / H - 1).
+  std::optional<glm::dvec4> lens;
 };
 
 struct Bounds {

@@ -94,6 +94,12 @@ struct GltfImport {
 };
 GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures);
 
+// One material or light as the scene format writes it (docs/scene-format.md),
+// from JSON text; errors name `what` and the JSON path. A material's texture
+// files are read relative to the working folder, into scene.textures.
+MaterialDef material_from_json(const std::string& text, const std::string& what, Scene& scene);
+Light light_from_json(const std::string& text, const std::string& what);
+
 // The headlight of a bare mesh: ambient 0.1 and a directional light along the view.
 std::vector<Light> headlight(const Camera& camera);
 

@@ -234,4 +234,25 @@ Scene load_scene_json(const std::string& path) {
   return s;
 }
 
+namespace {
+json parse_text(const std::string& text, const std::string& what) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    syntax_error(what, text, e);
+  }
+  return {};
+}
+}  // namespace
+
+MaterialDef material_from_json(const std::string& text, const std::string& what, Scene& scene) {
+  const json doc = parse_text(text, what);
+  return read_material(Obj(doc, "", what, "material"), what, scene, std::filesystem::path());
+}
+
+Light light_from_json(const std::string& text, const std::string& what) {
+  const json doc = parse_text(text, what);
+  return read_light(Obj(doc, "", what, "light"));
+}
+
 }  // namespace vks

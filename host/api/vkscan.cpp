@@ -1,0 +1,271 @@
+// The library API (include/vkscan/vkscan.h) on the renderer's own types: a
+// Scene is a vks::Scene, a Camera becomes the frame's vks::Camera, and a
+// render is build_frame + GpuRenderer, the frame's memory kept for the next.
+#include "vkscan/vkscan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "app/render.h"
+#include "frame/camera.h"
+#include "frame/frame.h"
+#include "scene/scene.h"
+#include "vk/gpu.h"
+
+namespace vkscan {
+
+struct Scene::Impl {
+  vks::Scene scene;
+};
+
+namespace {
+
+void check_finite(const std::string& what, std::initializer_list<double> values) {
+  for (double v : values)
+    if (!std::isfinite(v)) throw std::invalid_argument(what + ": must be finite");
+}
+
+glm::mat4 to_glm(const Mat4& m, const std::string& what) {
+  glm::mat4 g;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      if (!std::isfinite(m[4 * r + c])) throw std::invalid_argument(what + ": must be finite");
+      g[c][r] = float(m[4 * r + c]);  // glm is column-major
+    }
+  if (g[0][3] != 0 || g[1][3] != 0 || g[2][3] != 0 || g[3][3] != 1)
+    throw std::invalid_argument(what + ": the last row must be (0, 0, 0, 1)");
+  return g;
+}
+
+vks::Mesh& object(vks::Scene& s, int index, const std::string& what) {
+  if (index < 0 || size_t(index) >= s.meshes.size())
+    throw std::invalid_argument(what + ": no object " + std::to_string(index) + " (the scene has " +
+                                std::to_string(s.meshes.size()) + ")");
+  return s.meshes[size_t(index)];
+}
+
+// A material or light given as an argument: its errors are the argument's.
+template <class Fn>
+auto as_argument(Fn fn) {
+  try {
+    return fn();
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
+}  // namespace
+
+Scene::Scene() : impl_(std::make_unique<Impl>()) { impl_->scene.headlight = true; }
+Scene::~Scene() = default;
+Scene::Scene(const Scene& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+Scene& Scene::operator=(const Scene& o) {
+  if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+
+Scene Scene::load(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw FileNotFound(path + ": no such file");
+  Scene s;
+  s.impl_->scene = vks::load_scene(path);
+  return s;
+}
+
+int Scene::add_mesh(const MeshArrays& a, const std::string& material_json, const Mat4* transform) {
+  if (a.vertex_count == 0 || !a.positions) throw std::invalid_argument("vertices: no vertices");
+  if (a.face_count == 0 || !a.faces) throw std::invalid_argument("faces: no faces");
+  vks::Mesh m;
+  m.name = "object " + std::to_string(impl_->scene.meshes.size());
+  for (size_t i = 0; i < a.vertex_count; ++i) {
+    const float* p = a.positions + 3 * i;
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw std::invalid_argument("vertices: row " + std::to_string(i) + " is not finite");
+    m.positions.push_back({p[0], p[1], p[2]});
+  }
+  for (size_t i = 0; i < a.face_count; ++i) {
+    const uint32_t* f = a.faces + 3 * i;
+    for (int k = 0; k < 3; ++k)
+      if (f[k] >= a.vertex_count)
+        throw std::invalid_argument("faces: row " + std::to_string(i) + " names vertex " + std::to_string(f[k]) +
+                                    " of " + std::to_string(a.vertex_count));
+    m.triangles.push_back({f[0], f[1], f[2]});
+  }
+  if (a.normals) {
+    for (size_t i = 0; i < a.vertex_count; ++i) {
+      const glm::vec3 n(a.normals[3 * i], a.normals[3 * i + 1], a.normals[3 * i + 2]);
+      if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z) || glm::length(n) == 0.0f)
+        throw std::invalid_argument("normals: row " + std::to_string(i) + " is not a finite, non-zero vector");
+      m.normals.push_back(glm::normalize(n));
+    }
+  } else {
+    vks::compute_normals(m, 40.0f);  // as an OBJ file without normals gets them
+  }
+  if (a.uvs)
+    for (size_t i = 0; i < m.positions.size(); ++i) m.uvs.push_back({a.uvs[2 * i], a.uvs[2 * i + 1]});
+  if (!material_json.empty()) {
+    impl_->scene.materials.push_back(
+        as_argument([&] { return vks::material_from_json(material_json, "material", impl_->scene); }));
+    m.material = uint32_t(impl_->scene.materials.size() - 1);
+  }
+  if (transform) m.model = to_glm(*transform, "transform");
+  impl_->scene.meshes.push_back(std::move(m));
+  return int(impl_->scene.meshes.size() - 1);
+}
+
+void Scene::set_transform(int index, const Mat4& transform) {
+  object(impl_->scene, index, "set_transform").model = to_glm(transform, "transform");
+}
+
+void Scene::remove(int index) {
+  vks::Mesh& m = object(impl_->scene, index, "remove");
+  m.triangles.clear(), m.tri_faces.clear(), m.tri_materials.clear(), m.lines.clear(), m.line_materials.clear();
+  m.face_count = 0;
+}
+
+void Scene::add_light(const std::string& light_json) {
+  impl_->scene.lights.push_back(as_argument([&] { return vks::light_from_json(light_json, "light"); }));
+  impl_->scene.headlight = false;
+}
+
+int Scene::object_count() const { return int(impl_->scene.meshes.size()); }
+
+Camera Camera::look_at(Vec3 eye, Vec3 target, Vec3 up, double fovy, double near, double far) {
+  check_finite("eye", {eye[0], eye[1], eye[2]});
+  check_finite("target", {target[0], target[1], target[2]});
+  check_finite("up", {up[0], up[1], up[2]});
+  if (!(fovy > 0 && fovy < 180)) throw std::invalid_argument("fovy: must lie in (0, 180) degrees");
+  Camera c;
+  c.eye = eye, c.target = target, c.up = up, c.fovy = fovy, c.near = near, c.far = far;
+  return c;
+}
+
+Camera Camera::from_intrinsics(double fx, double fy, double cx, double cy, const Mat4& pose, double near, double far,
+                               Convention convention) {
+  check_finite("fx, fy, cx, cy", {fx, fy, cx, cy});
+  if (!(fx > 0) || !(fy > 0)) throw std::invalid_argument("fx, fy: must be positive");
+  if (!(near > 0)) throw std::invalid_argument("near: must be > 0");
+  if (!(far > near)) throw std::invalid_argument("far: must be greater than near");
+  const glm::mat4 p = to_glm(pose, "pose");
+  const glm::vec3 x(p[0]), y(p[1]), z(p[2]);
+  const float tol = 1e-4f;
+  if (std::abs(glm::length(x) - 1) > tol || std::abs(glm::length(y) - 1) > tol || std::abs(glm::length(z) - 1) > tol ||
+      std::abs(glm::dot(x, y)) > tol || std::abs(glm::dot(y, z)) > tol || std::abs(glm::dot(x, z)) > tol ||
+      glm::dot(glm::cross(x, y), z) < 0)
+    throw std::invalid_argument("pose: its rotation must be orthonormal and right-handed");
+  const bool cv = convention == Convention::opencv;
+  const glm::vec3 forward = cv ? z : -z, camera_up = cv ? -y : y, eye(p[3]);
+  Camera c;
+  c.intrinsic = true;
+  c.eye = {eye.x, eye.y, eye.z};
+  c.target = {eye.x + forward.x, eye.y + forward.y, eye.z + forward.z};
+  c.up = {camera_up.x, camera_up.y, camera_up.z};
+  c.fx = fx, c.fy = fy, c.cx = cx, c.cy = cy, c.near = near, c.far = far;
+  return c;
+}
+
+Aov aov_named(const std::string& name) {
+  static const std::pair<const char*, Aov> names[] = {{"color", kColor},   {"linear", kLinear}, {"depth", kDepth},
+                                                      {"z", kZ},           {"ids", kIds},       {"object", kObject},
+                                                      {"normal", kNormal}, {"albedo", kAlbedo}};
+  for (auto& [n, a] : names)
+    if (name == n) return a;
+  throw std::invalid_argument("aovs: unknown AOV '" + name +
+                              "' (color, linear, depth, z, ids, object, normal, albedo)");
+}
+
+struct Renderer::Impl {
+  vks::Gpu gpu;
+  vks::GpuRenderer renderer;
+  int width, height;
+  vks::Frame reuse;
+  Impl(int w, int h, int device) : gpu(vks::GpuOptions{device, false}), renderer(gpu), width(w), height(h) {}
+};
+
+Renderer::Renderer(int width, int height, int device) {
+  if (width < 1 || height < 1) throw std::invalid_argument("width, height: must be at least 1");
+  impl_ = std::make_unique<Impl>(width, height, device);
+  const int limit = int(impl_->gpu.max_image_dimension());
+  if (width > limit || height > limit)
+    throw std::invalid_argument("width, height: at most " + std::to_string(limit) + " on " + device_name());
+}
+Renderer::~Renderer() = default;
+int Renderer::width() const { return impl_->width; }
+int Renderer::height() const { return impl_->height; }
+std::string Renderer::device_name() const { return impl_->gpu.device_name(); }
+uint32_t Renderer::pipelines_created() const { return impl_->gpu.pipeline_stats().created; }
+
+namespace {
+
+vks::Camera frame_camera(const Camera& c, const vks::Scene& scene, int w, int h) {
+  vks::CameraSpec spec;
+  spec.eye = glm::vec3(c.eye[0], c.eye[1], c.eye[2]);
+  spec.target = glm::vec3(c.target[0], c.target[1], c.target[2]);
+  spec.up = glm::vec3(c.up[0], c.up[1], c.up[2]);
+  spec.fovy = float(c.fovy);
+  if (c.near > 0) spec.near = float(c.near);
+  if (c.far > 0) spec.far = float(c.far);
+  vks::Camera out = vks::resolve_camera({}, spec, vks::world_bounds(scene.meshes), double(w) / double(h));
+  if (c.intrinsic) out.lens = glm::dvec4(2 * c.fx / w, 2 * c.fy / h, 1 - (2 * c.cx + 1) / w, (2 * c.cy + 1) / h - 1);
+  return out;
+}
+
+Images images_of(const vks::FrameImages& im, const vks::Scene& scene, const vks::Camera& cam, unsigned aovs) {
+  Images out;
+  out.width = im.width, out.height = im.height;
+  const size_t n = size_t(im.width) * size_t(im.height);
+  if (aovs & kColor) {
+    out.color.resize(n * 3);
+    for (size_t p = 0; p < n; ++p)
+      for (int k = 0; k < 3; ++k) out.color[3 * p + k] = uint8_t(im.rgba8[p] >> (8 * k));
+  }
+  auto rgb = [&](std::vector<float>& v, auto at) {
+    v.resize(n * 3);
+    for (size_t p = 0; p < n; ++p) {
+      const glm::vec3 c = at(p);
+      v[3 * p] = c.x, v[3 * p + 1] = c.y, v[3 * p + 2] = c.z;
+    }
+  };
+  if (aovs & kLinear) rgb(out.linear, [&](size_t p) { return glm::vec3(im.color[p]); });
+  if (aovs & kNormal) rgb(out.normal, [&](size_t p) { return glm::vec3(im.aovs[p].nx, im.aovs[p].ny, im.aovs[p].nz); });
+  if (aovs & kAlbedo) rgb(out.albedo, [&](size_t p) { return glm::vec3(im.aovs[p].ar, im.aovs[p].ag, im.aovs[p].ab); });
+  if (aovs & kDepth) out.depth.resize(n);
+  if (aovs & kZ) out.z.resize(n);
+  if (aovs & kIds) out.ids.resize(n);
+  if (aovs & kObject) out.object.resize(n);
+  const std::vector<uint32_t> first = vks::object_first_ids(scene.meshes);
+  const double near = cam.near, far = cam.far;
+  for (size_t p = 0; p < n && (aovs & (kDepth | kZ | kIds | kObject)); ++p) {
+    const uint32_t id = key_id(im.zbuf[p]);
+    const float depth = key_depth(im.zbuf[p]);
+    if (aovs & kDepth) out.depth[p] = depth;
+    // Inverts depth = n (f - d) / (d (f - n)) (frame/camera.h).
+    if (aovs & kZ) out.z[p] = id == 0 ? 0.0f : float(near * far / (double(depth) * (far - near) + near));
+    if (aovs & kIds) out.ids[p] = id;
+    if (aovs & kObject) out.object[p] = vks::object_of(first, id);
+  }
+  return out;
+}
+
+}  // namespace
+
+Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs) {
+  if (aovs == 0 || aovs >= (kAlbedo << 1)) throw std::invalid_argument("aovs: none, or an unknown one, asked for");
+  const vks::Scene& s = scene.impl().scene;
+  vks::RenderOptions o;
+  o.width = impl_->width, o.height = impl_->height;
+  vks::FrameSettings settings = vks::frame_settings(o, s);
+  settings.camera = frame_camera(camera, s, impl_->width, impl_->height);
+  if (s.headlight) settings.lights = vks::headlight(settings.camera);
+  vks::Frame f = vks::build_frame(s.meshes, settings, std::move(impl_->reuse));
+  const vks::FrameImages im = impl_->renderer.render(f, (aovs & (kNormal | kAlbedo)) != 0);
+  Images out = images_of(im, s, settings.camera, aovs);
+  impl_->reuse = std::move(f);
+  return out;
+}
+
+}  // namespace vkscan

@@ -1,0 +1,165 @@
+// The Python module's native part (vkscan._vkscan): the C++ API with NumPy
+// arrays in and out. python/vkscan/__init__.py wraps it (dicts for
+// materials and lights, tuples of AOV names).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "vkscan/vkscan.h"
+
+namespace py = pybind11;
+
+namespace {
+
+// A vector's memory handed to NumPy without a copy: the array owns it.
+template <class T>
+py::array_t<T> owned(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
+  auto* held = new std::vector<T>(std::move(v));
+  py::capsule free_when_done(held, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>(shape, held->data(), free_when_done);
+}
+
+// `a` as a C-contiguous (rows, cols) array of T, refused with `name` unless it
+// has that shape and a kind of number NumPy can convert exactly enough.
+template <class T>
+py::array_t<T, py::array::c_style> rows_of(const py::object& a, const char* name, py::ssize_t cols, const char* kinds) {
+  py::array arr = py::array::ensure(a);
+  if (!arr) throw py::value_error(std::string(name) + ": expected an array");
+  const char kind = arr.dtype().kind();
+  if (std::string(kinds).find(kind) == std::string::npos)
+    throw py::value_error(std::string(name) + ": expected " + (std::string(kinds) == "iu" ? "integers" : "numbers") +
+                          ", got dtype " + std::string(py::str(arr.dtype())));
+  if (arr.ndim() != 2 || arr.shape(1) != cols)
+    throw py::value_error(std::string(name) + ": expected shape (N, " + std::to_string(cols) + ")");
+  if (std::string(kinds) == "iu" && arr.size() > 0) {
+    py::object low = arr.attr("min")();
+    if (low.cast<long long>() < 0) throw py::value_error(std::string(name) + ": negative index");
+  }
+  return py::array_t<T, py::array::c_style>::ensure(arr);
+}
+
+vkscan::Mat4 mat4_of(const py::object& m, const char* name) {
+  auto a = rows_of<double>(m, name, 4, "fiu");
+  if (a.shape(0) != 4) throw py::value_error(std::string(name) + ": expected shape (4, 4)");
+  vkscan::Mat4 out;
+  for (int i = 0; i < 16; ++i) out[i] = a.data()[i];
+  return out;
+}
+
+vkscan::Vec3 vec3_of(const py::object& v, const char* name) {
+  std::vector<double> d;
+  try {
+    d = v.cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(std::string(name) + ": expected three numbers");
+  }
+  if (d.size() != 3) throw py::value_error(std::string(name) + ": expected three numbers");
+  return {d[0], d[1], d[2]};
+}
+
+int add_mesh(vkscan::Scene& s, const py::object& vertices, const py::object& faces, const py::object& normals,
+             const py::object& uvs, const std::string& material, const py::object& transform) {
+  auto v = rows_of<float>(vertices, "vertices", 3, "fiu");
+  auto f = rows_of<uint32_t>(faces, "faces", 3, "iu");
+  vkscan::MeshArrays m;
+  m.positions = v.data(), m.vertex_count = size_t(v.shape(0));
+  m.faces = f.data(), m.face_count = size_t(f.shape(0));
+  py::array_t<float, py::array::c_style> n, t;
+  if (!normals.is_none()) {
+    n = rows_of<float>(normals, "normals", 3, "fiu");
+    if (n.shape(0) != v.shape(0)) throw py::value_error("normals: expected one per vertex");
+    m.normals = n.data();
+  }
+  if (!uvs.is_none()) {
+    t = rows_of<float>(uvs, "uvs", 2, "fiu");
+    if (t.shape(0) != v.shape(0)) throw py::value_error("uvs: expected one per vertex");
+    m.uvs = t.data();
+  }
+  vkscan::Mat4 model;
+  if (!transform.is_none()) model = mat4_of(transform, "transform");
+  return s.add_mesh(m, material, transform.is_none() ? nullptr : &model);
+}
+
+py::dict render(vkscan::Renderer& r, const vkscan::Scene& s, const vkscan::Camera& c,
+                const std::vector<std::string>& names) {
+  unsigned aovs = 0;
+  for (const std::string& n : names) aovs |= vkscan::aov_named(n);
+  if (aovs == 0) throw py::value_error("aovs: name at least one");
+  vkscan::Images im;
+  {
+    py::gil_scoped_release free_python;
+    im = r.render(s, c, aovs);
+  }
+  const py::ssize_t h = im.height, w = im.width;
+  py::dict out;
+  for (const std::string& n : names) {
+    if (out.contains(n)) continue;
+    if (n == "color") out[n.c_str()] = owned(std::move(im.color), {h, w, 3});
+    if (n == "linear") out[n.c_str()] = owned(std::move(im.linear), {h, w, 3});
+    if (n == "normal") out[n.c_str()] = owned(std::move(im.normal), {h, w, 3});
+    if (n == "albedo") out[n.c_str()] = owned(std::move(im.albedo), {h, w, 3});
+    if (n == "depth") out[n.c_str()] = owned(std::move(im.depth), {h, w});
+    if (n == "z") out[n.c_str()] = owned(std::move(im.z), {h, w});
+    if (n == "ids") out[n.c_str()] = owned(std::move(im.ids), {h, w});
+    if (n == "object") out[n.c_str()] = owned(std::move(im.object), {h, w});
+  }
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_vkscan, m) {
+  m.doc() = "vkscan's renderer: scenes, cameras and AOVs as NumPy arrays";
+  py::register_exception<vkscan::FileNotFound>(m, "FileNotFound", PyExc_FileNotFoundError);
+
+  py::class_<vkscan::Camera>(m, "Camera")
+      .def_static(
+          "look_at",
+          [](const py::object& eye, const py::object& target, const py::object& up, double fovy,
+             std::optional<double> near, std::optional<double> far) {
+            return vkscan::Camera::look_at(vec3_of(eye, "eye"), vec3_of(target, "target"), vec3_of(up, "up"), fovy,
+                                           near.value_or(0), far.value_or(0));
+          },
+          py::arg("eye"), py::arg("target"), py::arg("up") = py::make_tuple(0, 1, 0), py::arg("fovy") = 45.0,
+          py::arg("near") = py::none(), py::arg("far") = py::none())
+      .def_static(
+          "from_intrinsics",
+          [](double fx, double fy, double cx, double cy, const py::object& pose, double near, double far,
+             const std::string& convention) {
+            if (convention != "opencv" && convention != "opengl")
+              throw py::value_error("convention: 'opencv' or 'opengl', not '" + convention + "'");
+            return vkscan::Camera::from_intrinsics(
+                fx, fy, cx, cy, mat4_of(pose, "pose"), near, far,
+                convention == "opencv" ? vkscan::Convention::opencv : vkscan::Convention::opengl);
+          },
+          py::arg("fx"), py::arg("fy"), py::arg("cx"), py::arg("cy"), py::arg("pose"), py::arg("near"), py::arg("far"),
+          py::arg("convention") = "opencv");
+
+  py::class_<vkscan::Scene>(m, "Scene")
+      .def(py::init<>())
+      .def_static("load", &vkscan::Scene::load, py::arg("path"))
+      .def("_add_mesh", &add_mesh, py::arg("vertices"), py::arg("faces"), py::arg("normals"), py::arg("uvs"),
+           py::arg("material"), py::arg("transform"))
+      .def(
+          "set_transform",
+          [](vkscan::Scene& s, int i, const py::object& t) { s.set_transform(i, mat4_of(t, "matrix")); },
+          py::arg("index"), py::arg("matrix"))
+      .def("remove", &vkscan::Scene::remove, py::arg("index"))
+      .def("_add_light", &vkscan::Scene::add_light)
+      .def_property_readonly("object_count", &vkscan::Scene::object_count);
+
+  py::class_<vkscan::Renderer>(m, "Renderer")
+      .def(py::init([](int w, int h, std::optional<int> device) {
+             py::gil_scoped_release free_python;
+             return std::make_unique<vkscan::Renderer>(w, h, device.value_or(-1));
+           }),
+           py::arg("width"), py::arg("height"), py::arg("device") = py::none())
+      .def_property_readonly("width", &vkscan::Renderer::width)
+      .def_property_readonly("height", &vkscan::Renderer::height)
+      .def_property_readonly("device_name", &vkscan::Renderer::device_name)
+      .def_property_readonly("pipelines_created", &vkscan::Renderer::pipelines_created)
+      .def("_render", &render, py::arg("scene"), py::arg("camera"), py::arg("aovs"));
+}

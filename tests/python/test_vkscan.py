@@ -1,0 +1,276 @@
+"""The Python module against the command line, closed forms and bad input."""
+import os
+import resource
+import subprocess
+import zlib
+
+import numpy as np
+import pytest
+
+import vkscan
+
+EXE = os.environ["VKSCAN_EXE"]
+SCENES = os.environ["VKSCAN_SCENES"]
+BUNNY = os.environ.get("VKSCAN_BUNNY", "/usr/share/glmark2/models/bunny.obj")
+W, H = 160, 96
+
+
+def read_pfm(path):
+    with open(path, "rb") as f:
+        kind = f.readline().strip()
+        w, h = map(int, f.readline().split())
+        scale = float(f.readline())
+        data = np.frombuffer(f.read(), dtype="<f4" if scale < 0 else ">f4")
+    channels = 3 if kind == b"PF" else 1
+    return data.reshape(h, w, channels)[::-1].squeeze()  # PFM rows run bottom to top
+
+
+def read_png_rgb(path):
+    """An 8-bit RGB or RGBA PNG (as vkscan writes them) decoded with zlib: RGB, rows top to bottom."""
+    with open(path, "rb") as f:
+        data = f.read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, w, h, bpp = 8, b"", 0, 0, 4
+    while pos < len(data):
+        n = int.from_bytes(data[pos:pos + 4], "big")
+        kind, body = data[pos + 4:pos + 8], data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h = int.from_bytes(body[:4], "big"), int.from_bytes(body[4:8], "big")
+            assert body[8] == 8 and body[9] in (2, 6), "8-bit RGB or RGBA"
+            bpp = 3 if body[9] == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw = np.frombuffer(zlib.decompress(idat), np.uint8).reshape(h, 1 + bpp * w)
+    out = np.zeros((h, bpp * w), np.int32)
+    for y in range(h):
+        kind, line = raw[y, 0], raw[y, 1:].astype(np.int32)
+        up = out[y - 1] if y else np.zeros(bpp * w, np.int32)
+        row = np.zeros(bpp * w, np.int32)
+        for x in range(bpp * w):
+            left = row[x - bpp] if x >= bpp else 0
+            corner = up[x - bpp] if x >= bpp else 0
+            if kind == 0:
+                pred = 0
+            elif kind == 1:
+                pred = left
+            elif kind == 2:
+                pred = up[x]
+            elif kind == 3:
+                pred = (left + up[x]) // 2
+            else:
+                pa, pb, pc = abs(up[x] - corner), abs(left - corner), abs(left + up[x] - 2 * corner)
+                pred = left if pa <= pb and pa <= pc else up[x] if pb <= pc else corner
+            row[x] = (line[x] + pred) & 255
+        out[y] = row
+    return out.reshape(h, w, bpp)[:, :, :3].astype(np.uint8)
+
+
+@pytest.fixture(scope="module")
+def renderer():
+    return vkscan.Renderer(W, H)
+
+
+def cli(args, tmp_path):
+    r = subprocess.run([EXE] + args, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return r
+
+
+CAMERA = dict(eye=(0.4, 1.2, 4.5), target=(0, 0.3, 0), up=(0, 1, 0), fovy=40, near=0.5, far=20)
+
+
+def camera_flags():
+    c = CAMERA
+    return ["--eye", ",".join(map(str, c["eye"])), "--target", ",".join(map(str, c["target"])),
+            "--up", ",".join(map(str, c["up"])), "--fovy", str(c["fovy"]), "--near", str(c["near"]),
+            "--far", str(c["far"])]
+
+
+@pytest.mark.parametrize("scene", ["showcase.json", "textured.json", "bunny"])
+def test_every_aov_equals_the_cli(renderer, tmp_path, scene):
+    path = BUNNY if scene == "bunny" else os.path.join(SCENES, scene)
+    out = renderer.render(vkscan.Scene.load(path), vkscan.Camera.look_at(**CAMERA),
+                          aovs=("color", "linear", "depth", "ids", "object", "normal", "albedo"))
+    files = {n: str(tmp_path / f"{n}.pfm") for n in ("depth", "ids", "object", "color", "normal", "albedo")}
+    args = ["render", path, "-o", str(tmp_path / "cli.exr"), "--width", str(W), "--height", str(H)] + camera_flags()
+    for name, f in files.items():
+        args += ["--aov", f"{name}={f}"]
+    cli(args, tmp_path)
+    cli(["render", path, "-o", str(tmp_path / "cli.png"), "--width", str(W), "--height", str(H)] + camera_flags(),
+        tmp_path)
+    assert np.array_equal(read_pfm(files["depth"]), out["depth"])
+    assert np.array_equal(read_pfm(files["ids"]).astype(np.uint32), out["ids"])
+    assert np.array_equal(read_pfm(files["object"]).astype(np.uint32), out["object"])
+    assert np.array_equal(read_pfm(files["color"]), out["linear"])
+    assert np.array_equal(read_pfm(files["normal"]), out["normal"])
+    assert np.array_equal(read_pfm(files["albedo"]), out["albedo"])
+    assert out["color"].dtype == np.uint8 and out["color"].shape == (H, W, 3)
+    # The 8-bit image: the CLI's PNG's pixels.
+    assert np.array_equal(read_png_rgb(str(tmp_path / "cli.png")), out["color"])
+    assert out["object"].max() >= 1 and (out["object"] == 0).any()
+
+
+def look_at_pose(eye, target, up):
+    """The OpenCV camera-to-world matrix of a look-at camera (x right, y down, z forward)."""
+    eye, target, up = map(np.asarray, (eye, target, up))
+    z = (target - eye) / np.linalg.norm(target - eye)
+    x = np.cross(z, up)
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    pose = np.eye(4)
+    pose[:3, 0], pose[:3, 1], pose[:3, 2], pose[:3, 3] = x, y, z, eye
+    return pose
+
+
+def test_intrinsics_equal_the_look_at_camera_they_describe(renderer):
+    scene = vkscan.Scene.load(os.path.join(SCENES, "showcase.json"))
+    c = CAMERA
+    fy = H / (2 * np.tan(np.radians(c["fovy"]) / 2))
+    pose = look_at_pose(c["eye"], c["target"], c["up"])
+    for convention, p in (("opencv", pose), ("opengl", pose @ np.diag([1.0, -1.0, -1.0, 1.0]))):
+        cam = vkscan.Camera.from_intrinsics(fy, fy, (W - 1) / 2, (H - 1) / 2, p, c["near"], c["far"], convention)
+        a = renderer.render(scene, cam, aovs=("ids", "depth"))
+        b = renderer.render(scene, vkscan.Camera.look_at(**c), aovs=("ids", "depth"))
+        # The same camera up to float rounding of the two matrices: ids may
+        # differ only where an edge passes within rounding of a pixel centre,
+        # and depth by a few 1e-4 where a surface is seen at a grazing angle
+        # (a focal length or centre off by one pixel moves it by percents).
+        assert np.mean(a["ids"] != b["ids"]) < 0.002, convention
+        same = a["ids"] == b["ids"]
+        assert np.allclose(a["depth"][same], b["depth"][same], rtol=1e-3, atol=1e-7)
+
+
+def plane_facing_camera(distance, half=1.0):
+    v = np.array([[-half, -half, -distance], [half, -half, -distance], [half, half, -distance],
+                  [-half, half, -distance]], np.float32)
+    f = np.array([[0, 1, 2], [0, 2, 3]], np.uint32)
+    return v, f
+
+
+def test_z_is_the_distance_along_the_view_axis_and_intrinsics_project_onto_their_pixel(renderer):
+    s = vkscan.Scene()
+    v, f = plane_facing_camera(3.0, half=2.0)
+    s.add_mesh(v, f)
+    # An off-centre principal point and fx != fy: the camera at the origin looking down -z (OpenCV z forward).
+    fx, fy, cx, cy = 150.0, 140.0, 70.0, 40.0
+    pose = np.diag([1.0, -1.0, -1.0, 1.0])
+    out = renderer.render(s, vkscan.Camera.from_intrinsics(fx, fy, cx, cy, pose, 0.5, 10.0), aovs=("z", "ids"))
+    drawn = out["ids"] != 0
+    assert drawn.mean() > 0.5
+    assert np.allclose(out["z"][drawn], 3.0, rtol=1e-5), (out["z"][drawn].min(), out["z"][drawn].max())
+    assert (out["z"][~drawn] == 0).all()
+    # The plane's corner (2, 2, -3) in OpenCV camera space is (2, -2, 3): u = fx 2/3 + cx, v = -fy 2/3 + cy.
+    # A point a little inside each corner lands on a pixel the plane covers; a little outside, on background.
+    for (X, Y), inside in (((1.9, 1.9), True), ((2.1, 1.9), False), ((-1.9, -1.9), True), ((-1.9, -2.1), False)):
+        u, v_ = fx * X / 3 + cx, fy * -Y / 3 + cy
+        i, j = int(round(u)), int(round(v_))
+        if 0 <= i < W and 0 <= j < H:
+            assert drawn[j, i] == inside, (X, Y, i, j)
+
+
+def sphere_arrays(rings=10, segments=20):
+    v = [(0, 1, 0)]
+    for j in range(1, rings):
+        th = np.pi * j / rings
+        for i in range(segments):
+            ph = 2 * np.pi * i / segments
+            v.append((np.sin(th) * np.cos(ph), np.cos(th), -np.sin(th) * np.sin(ph)))
+    v.append((0, -1, 0))
+    at = lambda j, i: 1 + (j - 1) * segments + i % segments
+    f = [(0, at(1, i), at(1, i + 1)) for i in range(segments)]
+    for j in range(1, rings - 1):
+        for i in range(segments):
+            f += [(at(j, i), at(j + 1, i), at(j + 1, i + 1)), (at(j, i), at(j + 1, i + 1), at(j, i + 1))]
+    south = len(v) - 1
+    f += [(south, at(rings - 1, i + 1), at(rings - 1, i)) for i in range(segments)]
+    return np.array(v, np.float32), np.array(f, np.uint32)
+
+
+def test_a_scene_from_arrays_equals_the_same_mesh_from_an_obj_file(renderer, tmp_path):
+    v, f = sphere_arrays()
+    obj = tmp_path / "sphere.obj"
+    with open(obj, "w") as out:
+        for p in v:
+            out.write("v %r %r %r\n" % tuple(float(x) for x in p))
+        for t in f:
+            out.write("f %d %d %d\n" % tuple(int(x) + 1 for x in t))
+    built = vkscan.Scene()
+    built.add_mesh(v, f)
+    cam = vkscan.Camera.look_at((0.5, 0.8, 3.2), (0, 0, 0), near=0.5, far=10)
+    a = renderer.render(built, cam, aovs=("color", "ids", "depth", "normal"))
+    b = renderer.render(vkscan.Scene.load(str(obj)), cam, aovs=("color", "ids", "depth", "normal"))
+    for k in a:
+        assert np.array_equal(a[k], b[k]), k
+
+
+def test_objects_move_and_go_between_frames(renderer):
+    s = vkscan.Scene()
+    v, f = sphere_arrays(6, 12)
+    left = s.add_mesh(v, f, transform=np.array([[0.5, 0, 0, -1], [0, 0.5, 0, 0], [0, 0, 0.5, 0], [0, 0, 0, 1]]))
+    right = s.add_mesh(v, f, material={"Od": [0.9, 0.2, 0.1]})
+    assert (left, right) == (0, 1) and s.object_count == 2
+    cam = vkscan.Camera.look_at((0, 0, 5), (0, 0, 0), near=1, far=10)
+    both = renderer.render(s, cam, aovs=("object",))["object"]
+    assert set(np.unique(both)) == {0, 1, 2}
+    s.set_transform(right, np.array([[0.5, 0, 0, 1], [0, 0.5, 0, 0], [0, 0, 0.5, 0], [0, 0, 0, 1]]))
+    moved = renderer.render(s, cam, aovs=("object",))["object"]
+    assert (moved[:, W // 2 + 10:] == 2).any() and not (moved[:, : W // 2 - 10] == 2).any()
+    s.remove(left)
+    gone = renderer.render(s, cam, aovs=("object",))["object"]
+    assert set(np.unique(gone)) == {0, 2}, "the other object keeps its number"
+
+
+def test_a_hundred_frames_create_no_pipeline_after_the_first_and_keep_memory_flat():
+    r = vkscan.Renderer(W, H)
+    scene = vkscan.Scene.load(BUNNY)
+    cam = vkscan.Camera.look_at((0.2, 0.3, 2.5), (0, 0.1, 0), near=0.5, far=10)
+    first = r.render(scene, cam, aovs=("color", "depth"))
+    made = r.pipelines_created
+    assert made > 0
+    rss = []
+    for k in range(100):
+        out = r.render(scene, cam, aovs=("color", "depth"))
+        if k in (9, 99):
+            rss.append(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+    assert r.pipelines_created == made
+    assert np.array_equal(out["color"], first["color"])
+    assert rss[1] - rss[0] < 8 * 1024, f"peak memory grew by {rss[1] - rss[0]} KiB over 90 frames"
+
+
+def test_bad_input_is_refused_with_the_arguments_name(renderer, tmp_path):
+    s = vkscan.Scene()
+    v, f = plane_facing_camera(3.0)
+    cases = [
+        (lambda: s.add_mesh(v[:, :2], f), "vertices: expected shape (N, 3)"),
+        (lambda: s.add_mesh(v.astype(str), f), "vertices: expected numbers"),
+        (lambda: s.add_mesh(np.where(v == v[0, 0], np.nan, v), f), "vertices: row 0 is not finite"),
+        (lambda: s.add_mesh(v, f + 4), "faces: row 0 names vertex 4 of 4"),
+        (lambda: s.add_mesh(v, f.astype(np.float32)), "faces: expected integers"),
+        (lambda: s.add_mesh(v, f.astype(np.int64) - 1), "faces: negative index"),
+        (lambda: s.add_mesh(v, f, normals=v[:2]), "normals: expected one per vertex"),
+        (lambda: s.add_mesh(v, f, transform=np.eye(3)), "transform: expected shape (N, 4)"),
+        (lambda: s.add_mesh(v, f, material={"kd": "much"}), "material: /kd"),
+        (lambda: s.add_mesh(v, f, material={"colour": [1, 0, 0]}), "colour"),
+        (lambda: s.set_transform(7, np.eye(4)), "set_transform: no object 7"),
+        (lambda: s.add_light({"type": "laser"}), "light: /type"),
+        (lambda: vkscan.Camera.look_at((0, 0, 0), (0, 0, 1), fovy=200), "fovy"),
+        (lambda: vkscan.Camera.from_intrinsics(100, 100, 50, 50, np.eye(4), 0.1, 10, "directx"), "convention"),
+        (lambda: vkscan.Camera.from_intrinsics(100, 100, 50, 50, 2 * np.eye(4), 0.1, 10), "pose"),
+        (lambda: vkscan.Camera.from_intrinsics(100, 100, 50, 50, np.eye(4), 1, 0.5), "far"),
+        (lambda: renderer.render(s, vkscan.Camera.look_at((0, 0, 1), (0, 0, 0)), aovs=("colour",)), "aovs"),
+        (lambda: vkscan.Renderer(0, 10), "width"),
+    ]
+    for call, message in cases:
+        with pytest.raises(ValueError) as e:
+            call()
+        assert message in str(e.value), (message, str(e.value))
+    with pytest.raises(FileNotFoundError):
+        vkscan.Scene.load(str(tmp_path / "missing.obj"))
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"objects": [{"prototype": "cube"}], "camera": {"fovy": 500}}')
+    cli_message = subprocess.run([EXE, "render", str(bad), "-o", str(tmp_path / "x.png")], capture_output=True,
+                                 text=True).stderr.strip()
+    with pytest.raises(RuntimeError) as e:
+        vkscan.Scene.load(str(bad))
+    assert str(e.value) in cli_message and str(e.value)
