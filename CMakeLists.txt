@@ -105,9 +105,9 @@ if(VKSCAN_PYTHON)
   target_link_libraries(_vkscan PRIVATE vkscan_api)
   set(VKSCAN_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
   set_target_properties(_vkscan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VKSCAN_PYTHON_DIR}/vkscan)
+  file(GLOB VKSCAN_PY CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/vkscan/*.py)
   add_custom_command(TARGET _vkscan POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/python/vkscan/__init__.py
-            ${VKSCAN_PYTHON_DIR}/vkscan/__init__.py)
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VKSCAN_PY} ${VKSCAN_PYTHON_DIR}/vkscan/)
   execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('purelib', 'deb_system'))"
                   OUTPUT_VARIABLE VKSCAN_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
   install(DIRECTORY ${VKSCAN_PYTHON_DIR}/vkscan DESTINATION ${VKSCAN_PYTHON_SITE})

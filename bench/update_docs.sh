@@ -5,7 +5,8 @@
 # radiosity timing and time to the first image (bench/startup.py; alone with
 # --startup-only). Each goes between its <!-- NAME:begin --> and
 # <!-- NAME:end --> markers.
-# Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only]
+# The Python module's frames (bench/python_frames.py) too, alone with --python-only.
+# Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only | --python-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -29,6 +30,20 @@ startup() {
   replace docs/performance.md startup "$table"
 }
 [ "${2:-}" = --startup-only ] && { startup; exit 0; }
+
+python_frames() {
+  local table
+  table=$(mktemp)
+  {
+    echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); $(date -u +%Y-%m-%d)"
+    echo
+    for aovs in color "color depth object"; do
+      echo "- $(PYTHONPATH="$build/python" /usr/bin/python3 bench/python_frames.py "$build" scenes/bench/bunny.json 20 $aovs)"
+    done
+  } > "$table"
+  replace docs/performance.md python "$table"
+}
+[ "${2:-}" = --python-only ] && { python_frames; exit 0; }
 
 options=$(mktemp)
 {
@@ -62,3 +77,4 @@ figures=$(mktemp)
 } > "$figures"
 replace docs/performance.md bench "$figures"
 startup
+python_frames

@@ -125,6 +125,7 @@ PYBIND11_MODULE(_vkscan, m) {
           },
           py::arg("eye"), py::arg("target"), py::arg("up") = py::make_tuple(0, 1, 0), py::arg("fovy") = 45.0,
           py::arg("near") = py::none(), py::arg("far") = py::none())
+      .def_static("default", &vkscan::Camera::scene_default)
       .def_static(
           "from_intrinsics",
           [](double fx, double fy, double cx, double cy, const py::object& pose, double near, double far,
@@ -149,7 +150,8 @@ PYBIND11_MODULE(_vkscan, m) {
           py::arg("index"), py::arg("matrix"))
       .def("remove", &vkscan::Scene::remove, py::arg("index"))
       .def("_add_light", &vkscan::Scene::add_light)
-      .def_property_readonly("object_count", &vkscan::Scene::object_count);
+      .def_property_readonly("object_count", &vkscan::Scene::object_count)
+      .def_property_readonly("bounds", &vkscan::Scene::bounds);
 
   py::class_<vkscan::Renderer>(m, "Renderer")
       .def(py::init([](int w, int h, std::optional<int> device) {

@@ -11,6 +11,7 @@
 #include "frame/camera.h"
 #include "frame/frame.h"
 #include "scene/scene.h"
+#include "util/parallel.h"
 #include "vk/gpu.h"
 
 namespace vkscan {
@@ -134,6 +135,11 @@ void Scene::add_light(const std::string& light_json) {
 
 int Scene::object_count() const { return int(impl_->scene.meshes.size()); }
 
+std::array<Vec3, 2> Scene::bounds() const {
+  const vks::Bounds b = vks::world_bounds(impl_->scene.meshes);
+  return {Vec3{b.lo.x, b.lo.y, b.lo.z}, Vec3{b.hi.x, b.hi.y, b.hi.z}};
+}
+
 Camera Camera::look_at(Vec3 eye, Vec3 target, Vec3 up, double fovy, double near, double far) {
   check_finite("eye", {eye[0], eye[1], eye[2]});
   check_finite("target", {target[0], target[1], target[2]});
@@ -141,6 +147,12 @@ Camera Camera::look_at(Vec3 eye, Vec3 target, Vec3 up, double fovy, double near,
   if (!(fovy > 0 && fovy < 180)) throw std::invalid_argument("fovy: must lie in (0, 180) degrees");
   Camera c;
   c.eye = eye, c.target = target, c.up = up, c.fovy = fovy, c.near = near, c.far = far;
+  return c;
+}
+
+Camera Camera::scene_default() {
+  Camera c;
+  c.from_scene = true;
   return c;
 }
 
@@ -202,6 +214,8 @@ uint32_t Renderer::pipelines_created() const { return impl_->gpu.pipeline_stats(
 namespace {
 
 vks::Camera frame_camera(const Camera& c, const vks::Scene& scene, int w, int h) {
+  const vks::Bounds bounds = vks::world_bounds(scene.meshes);
+  if (c.from_scene) return vks::resolve_camera(scene.camera, {}, bounds, double(w) / double(h));
   vks::CameraSpec spec;
   spec.eye = glm::vec3(c.eye[0], c.eye[1], c.eye[2]);
   spec.target = glm::vec3(c.target[0], c.target[1], c.target[2]);
@@ -209,7 +223,7 @@ vks::Camera frame_camera(const Camera& c, const vks::Scene& scene, int w, int h)
   spec.fovy = float(c.fovy);
   if (c.near > 0) spec.near = float(c.near);
   if (c.far > 0) spec.far = float(c.far);
-  vks::Camera out = vks::resolve_camera({}, spec, vks::world_bounds(scene.meshes), double(w) / double(h));
+  vks::Camera out = vks::resolve_camera({}, spec, bounds, double(w) / double(h));
   if (c.intrinsic) out.lens = glm::dvec4(2 * c.fx / w, 2 * c.fy / h, 1 - (2 * c.cx + 1) / w, (2 * c.cy + 1) / h - 1);
   return out;
 }
@@ -220,15 +234,16 @@ Images images_of(const vks::FrameImages& im, const vks::Scene& scene, const vks:
   const size_t n = size_t(im.width) * size_t(im.height);
   if (aovs & kColor) {
     out.color.resize(n * 3);
-    for (size_t p = 0; p < n; ++p)
+    vks::parallel_for(n, [&](size_t p) {
       for (int k = 0; k < 3; ++k) out.color[3 * p + k] = uint8_t(im.rgba8[p] >> (8 * k));
+    });
   }
   auto rgb = [&](std::vector<float>& v, auto at) {
     v.resize(n * 3);
-    for (size_t p = 0; p < n; ++p) {
+    vks::parallel_for(n, [&](size_t p) {
       const glm::vec3 c = at(p);
       v[3 * p] = c.x, v[3 * p + 1] = c.y, v[3 * p + 2] = c.z;
-    }
+    });
   };
   if (aovs & kLinear) rgb(out.linear, [&](size_t p) { return glm::vec3(im.color[p]); });
   if (aovs & kNormal) rgb(out.normal, [&](size_t p) { return glm::vec3(im.aovs[p].nx, im.aovs[p].ny, im.aovs[p].nz); });
@@ -239,15 +254,16 @@ Images images_of(const vks::FrameImages& im, const vks::Scene& scene, const vks:
   if (aovs & kObject) out.object.resize(n);
   const std::vector<uint32_t> first = vks::object_first_ids(scene.meshes);
   const double near = cam.near, far = cam.far;
-  for (size_t p = 0; p < n && (aovs & (kDepth | kZ | kIds | kObject)); ++p) {
-    const uint32_t id = key_id(im.zbuf[p]);
-    const float depth = key_depth(im.zbuf[p]);
-    if (aovs & kDepth) out.depth[p] = depth;
-    // Inverts depth = n (f - d) / (d (f - n)) (frame/camera.h).
-    if (aovs & kZ) out.z[p] = id == 0 ? 0.0f : float(near * far / (double(depth) * (far - near) + near));
-    if (aovs & kIds) out.ids[p] = id;
-    if (aovs & kObject) out.object[p] = vks::object_of(first, id);
-  }
+  if (aovs & (kDepth | kZ | kIds | kObject))
+    vks::parallel_for(n, [&](size_t p) {
+      const uint32_t id = key_id(im.zbuf[p]);
+      const float depth = key_depth(im.zbuf[p]);
+      if (aovs & kDepth) out.depth[p] = depth;
+      // Inverts depth = n (f - d) / (d (f - n)) (frame/camera.h).
+      if (aovs & kZ) out.z[p] = id == 0 ? 0.0f : float(near * far / (double(depth) * (far - near) + near));
+      if (aovs & kIds) out.ids[p] = id;
+      if (aovs & kObject) out.object[p] = vks::object_of(first, id);
+    });
   return out;
 }
 
@@ -262,7 +278,12 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs)
   settings.camera = frame_camera(camera, s, impl_->width, impl_->height);
   if (s.headlight) settings.lights = vks::headlight(settings.camera);
   vks::Frame f = vks::build_frame(s.meshes, settings, std::move(impl_->reuse));
-  const vks::FrameImages im = impl_->renderer.render(f, (aovs & (kNormal | kAlbedo)) != 0);
+  // Only what the AOVs read is kept and read back: the tile path then writes
+  // no z-buffer for a color-only frame, and no linear color unless asked.
+  auto prepared = impl_->renderer.prepare(f, (aovs & (kNormal | kAlbedo)) != 0, (aovs & kLinear) != 0,
+                                          (aovs & (kDepth | kZ | kIds | kObject)) != 0);
+  impl_->renderer.run(*prepared);
+  const vks::FrameImages im = impl_->renderer.read(*prepared);
   Images out = images_of(im, s, settings.camera, aovs);
   impl_->reuse = std::move(f);
   return out;

@@ -60,10 +60,24 @@ Buffer make(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool host
 }  // namespace
 
 Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what, bool windowed) {
-  return make(ctx, size,
-              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra_usage,
-              false, what, windowed);
+  Buffer b = make(ctx, size,
+                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra_usage,
+                  false, what, windowed);
+  b.extra_usage = extra_usage;
+  return b;
+}
+
+Buffer BufferPool::take(VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what, bool windowed) {
+  const VkDeviceSize rounded = size < 16 ? 16 : size;
+  for (size_t i = 0; i < free.size(); ++i)
+    if (free[i].size == rounded && free[i].extra_usage == extra_usage) {
+      Buffer b = free[i];
+      free[i] = free.back();
+      free.pop_back();
+      return b;
+    }
+  return create_buffer(ctx, size, extra_usage, what, windowed);
 }
 
 VkBufferView texel_view(Context& ctx, const Buffer& b, VkDeviceSize offset, VkDeviceSize size, uint32_t words) {

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstddef>
 #include <deque>
+#include <memory>
 #include <span>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -25,6 +26,7 @@ struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VkDeviceSize size = 0;
+  VkBufferUsageFlags extra_usage = 0;    // create_buffer's, to match a buffer for reuse
   void* mapped = nullptr;                // non-null when the memory is host visible
   mutable std::vector<TexelView> views;  // a cache: made on first use, freed with the buffer
 };
@@ -59,17 +61,37 @@ void upload(Context& ctx, Buffer& b, const std::vector<T>& v) {
   upload(ctx, b, v.data(), v.size() * sizeof(T));
 }
 
-// Owns a set of buffers for one frame and frees them on scope exit.
+// The buffers a finished frame gave back, for the next frame to take where
+// it needs the same size and usage: a render loop's frames then allocate
+// nothing, and touch no fresh pages (on lavapipe a page fault on new memory
+// costs more than filling it). Contents are undefined, as Vulkan's are.
+struct BufferPool {
+  Context& ctx;
+  std::vector<Buffer> free;
+  explicit BufferPool(Context& c) : ctx(c) {}
+  ~BufferPool() { trim(); }
+  Buffer take(VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what, bool windowed);
+  void give(Buffer b) { free.push_back(b); }
+  void trim() {  // frees what no frame took
+    for (Buffer& b : free) destroy_buffer(ctx, b);
+    free.clear();
+  }
+};
+
+// Owns a set of buffers for one frame; on scope exit frees them, or gives
+// them back to `pool`.
 struct BufferSet {
   Context& ctx;
+  std::shared_ptr<BufferPool> pool;
   std::deque<Buffer> buffers;  // a deque keeps references stable
-  explicit BufferSet(Context& c) : ctx(c) {}
+  explicit BufferSet(Context& c, std::shared_ptr<BufferPool> p = nullptr) : ctx(c), pool(std::move(p)) {}
   ~BufferSet() {
-    for (auto& b : buffers) destroy_buffer(ctx, b);
+    for (auto& b : buffers) pool ? pool->give(b) : destroy_buffer(ctx, b);
   }
   Buffer& add(VkDeviceSize size, VkBufferUsageFlags extra_usage = 0, const char* what = "a buffer",
               bool windowed = false) {
-    return buffers.emplace_back(create_buffer(ctx, size, extra_usage, what, windowed));
+    return buffers.emplace_back(pool ? pool->take(size, extra_usage, what, windowed)
+                                     : create_buffer(ctx, size, extra_usage, what, windowed));
   }
 };
 

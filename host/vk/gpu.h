@@ -111,6 +111,8 @@ class GpuRenderer {
   uint32_t shade_passes_;
   bool tile_path_ = true;
   std::unique_ptr<Kernels> k_;
+  // The buffers of frames this renderer prepared and that are gone, for the next (vk/buffer.h).
+  std::shared_ptr<struct BufferPool> pool_;
 };
 
 // The benchmark baseline: the frame's triangles (all of them, culled and

@@ -47,8 +47,8 @@ struct GpuRenderer::Prepared {
   std::vector<Buffer*> shadow_tris, shadow_jobs;
   static constexpr uint32_t kStamps = kMaxStages + 1;
   VkQueryPool queries = VK_NULL_HANDLE;
-  Prepared(Context& c, const Frame& frame, bool a, bool col)
-      : ctx(c), f(frame), aovs(a), write_color(col), buffers(c) {}
+  Prepared(Context& c, const Frame& frame, bool a, bool col, std::shared_ptr<BufferPool> pool)
+      : ctx(c), f(frame), aovs(a), write_color(col), buffers(c, std::move(pool)) {}
   ~Prepared() {
     if (queries) vkDestroyQueryPool(ctx.device, queries, nullptr);
   }

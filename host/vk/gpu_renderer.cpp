@@ -61,7 +61,8 @@ std::vector<const Kernel*> GpuRenderer::kernels(const std::vector<KernelKey>& wa
 GpuRenderer::GpuRenderer(Gpu& gpu)
     : gpu_(gpu),
       shade_passes_(gpu.context().props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? SHADE_PASSES_CPU : 1u),
-      k_(std::make_unique<Kernels>()) {}
+      k_(std::make_unique<Kernels>()),
+      pool_(std::make_shared<BufferPool>(gpu.context())) {}
 
 GpuRenderer::~GpuRenderer() {
   for (auto& [key, k] : k_->made) destroy_kernel(gpu_.context(), k);
@@ -215,7 +216,7 @@ void GpuRenderer::select_kernels(Prepared& p, const LightGroups& groups) {
 
 std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color, bool zbuf) {
   Context& ctx = gpu_.context();
-  auto p = std::make_shared<Prepared>(ctx, f, aovs, color);
+  auto p = std::make_shared<Prepared>(ctx, f, aovs, color, pool_);
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = has_corners(f);
@@ -234,6 +235,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   add_pixel_buffers(ctx, *p, color);
   add_map_buffers(ctx, *p);
   upload_records(ctx, *p, lights);
+  pool_->trim();  // what the earlier frames left and this one did not take
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
   qpi.queryCount = Prepared::kStamps;

@@ -38,7 +38,11 @@ struct Camera {
   static Camera from_intrinsics(double fx, double fy, double cx, double cy, const Mat4& pose, double near, double far,
                                 Convention convention = Convention::opencv);
 
-  bool intrinsic = false;
+  // The camera `vkscan render` uses without camera flags: the scene file's,
+  // else one that frames the scene's box (resolved when a frame is rendered).
+  static Camera scene_default();
+
+  bool intrinsic = false, from_scene = false;
   Vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
   double fovy = 45, near = 0, far = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;  // with intrinsic
@@ -79,6 +83,9 @@ class Scene {
   // One light as the scene format writes it: {"type": "point", ...}.
   void add_light(const std::string& light_json);
   int object_count() const;
+  // The box of every object's vertices in world coordinates (lo, hi), for
+  // placing cameras; lo > hi when the scene is empty.
+  std::array<Vec3, 2> bounds() const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }

@@ -274,3 +274,12 @@ def test_bad_input_is_refused_with_the_arguments_name(renderer, tmp_path):
     with pytest.raises(RuntimeError) as e:
         vkscan.Scene.load(str(bad))
     assert str(e.value) in cli_message and str(e.value)
+
+
+def test_the_default_camera_is_the_clis(renderer, tmp_path):
+    path = os.path.join(SCENES, "showcase.json")
+    out = renderer.render(vkscan.Scene.load(path), vkscan.Camera.default(), aovs=("ids",))
+    ids = str(tmp_path / "ids.pfm")
+    cli(["render", path, "-o", str(tmp_path / "x.png"), "--width", str(W), "--height", str(H), "--aov", f"ids={ids}"],
+        tmp_path)
+    assert np.array_equal(read_pfm(ids).astype(np.uint32), out["ids"])
