@@ -8,7 +8,7 @@ JOBS.json is a list of jobs (or {"jobs": [...]}), each
             or {"fx": 500, "fy": 500, "cx": 319.5, "cy": 239.5, "pose": [[...4 rows...]],
                 "near": 0.1, "far": 100, "convention": "opencv"},
      "width": 640, "height": 480, "aovs": ["color", "depth", "object"]}
-and gives DIR/NAME.png (the color) and DIR/NAME.npz (every AOV asked for, as
+("scene" relative to the job file's folder, or absolute) and gives DIR/NAME.png (the color) and DIR/NAME.npz (every AOV asked for, as
 arrays). A job whose two files exist is skipped, so a rerun resumes; each file
 is written whole under a temporary name and renamed. A job that fails is
 reported by name and the others go on; the exit code is 1 if any failed, 2 for
@@ -59,9 +59,12 @@ def read_jobs(path):
     if not isinstance(jobs, list) or not jobs:
         raise JobFileError(f"{path}: expected a list of jobs (or {{\"jobs\": [...]}})")
     names = set()
+    folder = os.path.dirname(os.path.abspath(path))
     for i, job in enumerate(jobs):
         where = f"{path}: /{'jobs/' if isinstance(doc, dict) else ''}{i}"
         check_job(job, where)
+        # Relative to the job file, and absolute for the workers, wherever they run.
+        job["scene"] = os.path.normpath(os.path.join(folder, job["scene"]))
         if job["name"] in names:
             raise JobFileError(f"{where}/name: '{job['name']}' is the name of an earlier job")
         names.add(job["name"])

@@ -1,6 +1,8 @@
 """python3 -m vkscan.batch: the same files in-process and on a Dask cluster,
 failures by name, resuming, and a bad job file's message."""
 import json
+import socket
+import time
 import math
 import os
 import subprocess
@@ -22,7 +24,7 @@ def turntable_jobs(n=24):
                      "camera": {"eye": [3 * math.sin(a), 1.0, 3 * math.cos(a)], "target": [0, 0.3, 0],
                                 "near": 0.5, "far": 20},
                      "aovs": ["color", "depth", "object"]})
-    jobs[5]["camera"] = {"fx": 60.0, "fy": 60.0, "cx": 31.5, "cy": 23.5, "near": 0.5, "far": 20,
+    jobs[min(5, n - 1)]["camera"] = {"fx": 60.0, "fy": 60.0, "cx": 31.5, "cy": 23.5, "near": 0.5, "far": 20,
                          "pose": [[1, 0, 0, 0], [0, -1, 0, 0.3], [0, 0, -1, 3], [0, 0, 0, 1]]}
     return jobs
 
@@ -108,3 +110,32 @@ def test_the_examples_run(tmp_path):
     from vkscan.batch import read_jobs
     jobs = read_jobs(os.path.join(root, "examples", "dataset_jobs.json"))
     assert [j["name"] for j in jobs] == ["showcase_front", "showcase_side", "bunny_pinhole"]
+
+
+def test_a_running_cluster_joined_by_its_address_writes_the_same_files(tmp_path):
+    """dask-scheduler and dask-worker as the README starts them, then --scheduler ADDRESS."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    address = f"tcp://127.0.0.1:{port}"
+    env = dict(os.environ)  # the workers run elsewhere: the module's folder as an absolute path
+    env["PYTHONPATH"] = os.pathsep.join(os.path.abspath(p) for p in env.get("PYTHONPATH", "").split(os.pathsep) if p)
+    procs = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+                               "--port", str(port), "--dashboard-address", ":0"], env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    try:
+        time.sleep(3)
+        procs.append(subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nworkers",
+                                       "1", "--nthreads", "1"], cwd=str(tmp_path), env=env,
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        jobs = tmp_path / "jobs.json"
+        jobs.write_text(json.dumps(turntable_jobs(4)))
+        r = batch(str(jobs), "--out", str(tmp_path / "cluster"), "--scheduler", address)
+        assert r.returncode == 0, r.stderr
+        r = batch(str(jobs), "--out", str(tmp_path / "alone"))
+        assert r.returncode == 0, r.stderr
+        assert files_of(tmp_path / "cluster") == files_of(tmp_path / "alone")
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            p.wait(timeout=30)
