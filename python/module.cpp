@@ -5,6 +5,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <malloc.h>
+
 #include <string>
 #include <vector>
 
@@ -113,6 +115,12 @@ py::dict render(vkscan::Renderer& r, const vkscan::Scene& s, const vkscan::Camer
 
 PYBIND11_MODULE(_vkscan, m) {
   m.doc() = "vkscan's renderer: scenes, cameras and AOVs as NumPy arrays";
+  // As vkscan's main() does: a frame allocates and frees the same large
+  // buffers (read-backs, AOV arrays) every time; glibc would map each afresh
+  // and the page faults cost more than the frame (a 1080p depth frame 150 ms
+  // instead of 20). Freed memory under 32 MiB now stays with the process.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   py::register_exception<vkscan::FileNotFound>(m, "FileNotFound", PyExc_FileNotFoundError);
 
   py::class_<vkscan::Camera>(m, "Camera")
