@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 
 #include "app/render.h"
 #include "frame/camera.h"
@@ -191,6 +192,7 @@ Aov aov_named(const std::string& name) {
 }
 
 struct Renderer::Impl {
+  std::mutex frame;  // one frame at a time: the Python module renders without the GIL
   vks::Gpu gpu;
   vks::GpuRenderer renderer;
   int width, height;
@@ -271,6 +273,7 @@ Images images_of(const vks::FrameImages& im, const vks::Scene& scene, const vks:
 
 Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs) {
   if (aovs == 0 || aovs >= (kAlbedo << 1)) throw std::invalid_argument("aovs: none, or an unknown one, asked for");
+  std::lock_guard<std::mutex> one_at_a_time(impl_->frame);
   const vks::Scene& s = scene.impl().scene;
   vks::RenderOptions o;
   o.width = impl_->width, o.height = impl_->height;

@@ -125,7 +125,7 @@ class Renderer {
   int width() const;
   int height() const;
   std::string device_name() const;
-  // Renders one frame. Kernels are made on the first frame that needs them
+  // Renders one frame (calls from several threads take turns). Kernels are made on the first frame that needs them
   // and reused (a second frame of the same kind creates no pipeline), and the
   // host frame's memory is kept for the next frame.
   Images render(const Scene& scene, const Camera& camera, unsigned aovs = kColor);

@@ -283,3 +283,23 @@ def test_the_default_camera_is_the_clis(renderer, tmp_path):
     cli(["render", path, "-o", str(tmp_path / "x.png"), "--width", str(W), "--height", str(H), "--aov", f"ids={ids}"],
         tmp_path)
     assert np.array_equal(read_pfm(ids).astype(np.uint32), out["ids"])
+
+
+def test_frames_from_several_threads_take_turns(renderer):
+    import threading
+    scene = vkscan.Scene.load(BUNNY)
+    cams = [vkscan.Camera.look_at((2 * np.sin(a), 0.5, 2 * np.cos(a)), (0, 0, 0), near=0.5, far=10)
+            for a in np.linspace(0, 3, 6)]
+    alone = [renderer.render(scene, c, aovs=("color", "ids")) for c in cams]
+    together = [None] * len(cams)
+
+    def work(k):
+        together[k] = renderer.render(scene, cams[k], aovs=("color", "ids"))
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(len(cams))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(alone, together):
+        assert np.array_equal(a["color"], b["color"]) and np.array_equal(a["ids"], b["ids"])
