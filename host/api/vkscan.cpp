@@ -215,8 +215,7 @@ uint32_t Renderer::pipelines_created() const { return impl_->gpu.pipeline_stats(
 
 namespace {
 
-vks::Camera frame_camera(const Camera& c, const vks::Scene& scene, int w, int h) {
-  const vks::Bounds bounds = vks::world_bounds(scene.meshes);
+vks::Camera frame_camera(const Camera& c, const vks::Scene& scene, const vks::Bounds& bounds, int w, int h) {
   if (c.from_scene) return vks::resolve_camera(scene.camera, {}, bounds, double(w) / double(h));
   vks::CameraSpec spec;
   spec.eye = glm::vec3(c.eye[0], c.eye[1], c.eye[2]);
@@ -254,15 +253,13 @@ Images images_of(const vks::FrameImages& im, const vks::Scene& scene, const vks:
   if (aovs & kZ) out.z.resize(n);
   if (aovs & kIds) out.ids.resize(n);
   if (aovs & kObject) out.object.resize(n);
-  const std::vector<uint32_t> first = vks::object_first_ids(scene.meshes);
-  const double near = cam.near, far = cam.far;
+  const std::vector<uint32_t> first = (aovs & kObject) ? vks::object_first_ids(scene.meshes) : std::vector<uint32_t>{};
   if (aovs & (kDepth | kZ | kIds | kObject))
     vks::parallel_for(n, [&](size_t p) {
       const uint32_t id = key_id(im.zbuf[p]);
       const float depth = key_depth(im.zbuf[p]);
       if (aovs & kDepth) out.depth[p] = depth;
-      // Inverts depth = n (f - d) / (d (f - n)) (frame/camera.h).
-      if (aovs & kZ) out.z[p] = id == 0 ? 0.0f : float(near * far / (double(depth) * (far - near) + near));
+      if (aovs & kZ) out.z[p] = id == 0 ? 0.0f : float(vks::view_distance(cam, depth));
       if (aovs & kIds) out.ids[p] = id;
       if (aovs & kObject) out.object[p] = vks::object_of(first, id);
     });
@@ -277,8 +274,9 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs)
   const vks::Scene& s = scene.impl().scene;
   vks::RenderOptions o;
   o.width = impl_->width, o.height = impl_->height;
-  vks::FrameSettings settings = vks::frame_settings(o, s);
-  settings.camera = frame_camera(camera, s, impl_->width, impl_->height);
+  const vks::Bounds bounds = vks::world_bounds(s.meshes);
+  vks::FrameSettings settings = vks::frame_settings(o, s, bounds);
+  settings.camera = frame_camera(camera, s, bounds, impl_->width, impl_->height);
   if (s.headlight) settings.lights = vks::headlight(settings.camera);
   vks::Frame f = vks::build_frame(s.meshes, settings, std::move(impl_->reuse));
   // Only what the AOVs read is kept and read back: the tile path then writes

@@ -188,10 +188,13 @@ static CameraSpec named_camera(const Scene& scene, const std::string& name) {
 }
 
 FrameSettings frame_settings(const RenderOptions& o, const Scene& scene) {
+  return frame_settings(o, scene, world_bounds(scene.meshes));
+}
+
+FrameSettings frame_settings(const RenderOptions& o, const Scene& scene, const Bounds& bounds) {
   if ((o.width && *o.width <= 0) || (o.height && *o.height <= 0))
     throw std::invalid_argument("--width/--height must be positive (got " + std::to_string(o.width.value_or(1)) +
                                 " x " + std::to_string(o.height.value_or(1)) + ")");
-  const Bounds bounds = world_bounds(scene.meshes);
   FrameSettings settings;
   settings.width = o.width.value_or(scene.width);
   settings.height = o.height.value_or(scene.height);

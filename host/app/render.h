@@ -50,6 +50,9 @@ Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bo
 
 // The frame settings the options and the scene describe (flags win).
 FrameSettings frame_settings(const RenderOptions& o, const Scene& scene);
+// The same with the scene's world_bounds() already at hand (a render loop
+// computes them once a frame: they transform every vertex).
+FrameSettings frame_settings(const RenderOptions& o, const Scene& scene, const Bounds& bounds);
 
 class Gpu;
 // The largest image side: the device's, or the CPU reference's 16384.

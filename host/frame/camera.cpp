@@ -55,6 +55,12 @@ glm::dmat4 projection_matrix(const Camera& c, double aspect) {
   return p;
 }
 
+double view_distance(const Camera& c, double depth) {
+  const double n = c.near, f = c.far;
+  if (c.projection == Projection::parallel) return f - depth * (f - n);
+  return n * f / (depth * (f - n) + n);
+}
+
 glm::dvec4 eye_homogeneous(const Camera& c) {
   if (c.projection == Projection::perspective) return glm::dvec4(glm::dvec3(c.eye), 1.0);
   return glm::dvec4(glm::normalize(glm::dvec3(c.eye) - glm::dvec3(c.target)), 0.0);

@@ -46,6 +46,9 @@ glm::dmat4 view_matrix(const Camera& c);
 // Parallel: depth = (f - d) / (f - n). Both keep Vulkan's clip volume 0 <= z <= w.
 glm::dmat4 projection_matrix(const Camera& c, double aspect);
 
+// The view distance d of a (reversed) window depth: projection_matrix's depth inverted.
+double view_distance(const Camera& c, double depth);
+
 // The eye as a homogeneous WC point: (eye, 1), or for a parallel camera the
 // direction towards the viewer with w = 0 (the eye at infinity).
 glm::dvec4 eye_homogeneous(const Camera& c);
