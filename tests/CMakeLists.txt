@@ -29,6 +29,10 @@ add_dependencies(vkscan_tests vkscan)
 #   unit     everything else
 # Each test is discovered once: the filters do not overlap.
 include(GoogleTest)
+# The environment comes through `env` as the tests' launcher: a list given as
+# the ENVIRONMENT property of gtest_discover_tests is split into separate
+# arguments, which pair up as other properties and swallow the LABELS.
+set_property(TARGET vkscan_tests PROPERTY CROSSCOMPILING_EMULATOR /usr/bin/env ${TEST_ENV})
 set(SLOW_TESTS "BandsGpu.A16384SquareImageRendersInBands:BandsGpu.TenMillionTrianglesRenderInChunks")
 set(KERNEL_TESTS "*Gpu*:*Textures*:*Shadows*:*Lines*")
 foreach(group slow peer kernels unit)
@@ -41,8 +45,7 @@ foreach(group slow peer kernels unit)
   else()
     set(filter "*-${SLOW_TESTS}:Peer.*:${KERNEL_TESTS}")
   endif()
-  gtest_discover_tests(vkscan_tests TEST_FILTER "${filter}"
-                       PROPERTIES ENVIRONMENT "${TEST_ENV}" LABELS ${group} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(vkscan_tests TEST_FILTER "${filter}" PROPERTIES LABELS ${group} DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # The Python module's tests, by Debian's python3 and pytest.
