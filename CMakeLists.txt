@@ -78,16 +78,17 @@ target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::
                       SPIRV-Tools-opt
                       nlohmann_json::nlohmann_json Threads::Threads)
 
-# The command line: its options, the render, radiosity, bench and diff commands.
+# The library API (include/vkscan/vkscan.h), and the frame settings every
+# command shares with it.
+add_library(vkscan_api STATIC host/api/scene.cpp host/api/renderer.cpp host/api/frame_settings.cpp)
+target_include_directories(vkscan_api PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(vkscan_api PUBLIC vkscan_core)
+
+# The command line, on the API: its options, the render, radiosity, bench and diff commands.
 add_library(vkscan_cli STATIC
   host/app/cli.cpp host/app/render.cpp host/app/watch.cpp host/app/bench.cpp host/app/diff.cpp
   host/app/radiosity_run.cpp host/app/aovs.cpp)
-target_link_libraries(vkscan_cli PUBLIC vkscan_core CLI11::CLI11)
-
-# The library API (include/vkscan/vkscan.h).
-add_library(vkscan_api STATIC host/api/vkscan.cpp)
-target_include_directories(vkscan_api PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(vkscan_api PUBLIC vkscan_cli)
+target_link_libraries(vkscan_cli PUBLIC vkscan_api CLI11::CLI11)
 
 add_executable(vkscan host/app/main.cpp)
 target_link_libraries(vkscan PRIVATE vkscan_cli)

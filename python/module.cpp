@@ -24,6 +24,15 @@ py::array_t<T> owned(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
   return py::array_t<T>(shape, held->data(), free_when_done);
 }
 
+// The RGBA8 image as (H, W, 3) uint8 without a copy: a view that skips each
+// pixel's fourth byte, owning the renderer's buffer.
+py::array rgb_view(std::vector<uint32_t>&& rgba, py::ssize_t h, py::ssize_t w) {
+  auto* held = new std::vector<uint32_t>(std::move(rgba));
+  py::capsule free_when_done(held, [](void* p) { delete static_cast<std::vector<uint32_t>*>(p); });
+  const auto* bytes = reinterpret_cast<const uint8_t*>(held->data());
+  return py::array_t<uint8_t>({h, w, py::ssize_t(3)}, {4 * w, py::ssize_t(4), py::ssize_t(1)}, bytes, free_when_done);
+}
+
 // `a` as a C-contiguous (rows, cols) array of T, refused with `name` unless it
 // has that shape and a kind of number NumPy can convert exactly enough.
 template <class T>
@@ -85,21 +94,45 @@ int add_mesh(vkscan::Scene& s, const py::object& vertices, const py::object& fac
   return s.add_mesh(m, material, transform.is_none() ? nullptr : &model);
 }
 
+// render()'s keyword settings: None leaves the scene's.
+vkscan::Settings settings_of(const py::dict& kw) {
+  vkscan::Settings s;
+  auto text = [&](const char* key, std::optional<std::string>& to) {
+    if (kw.contains(key) && !kw[key].is_none()) {
+      if (!py::isinstance<py::str>(kw[key])) throw py::value_error(std::string(key) + ": expected a name");
+      to = kw[key].cast<std::string>();
+    }
+  };
+  text("shading", s.shading), text("cull", s.cull), text("wireframe", s.wireframe), text("tonemap", s.tonemap);
+  text("texture_filter", s.texture_filter);
+  auto given = [&](const char* key) { return kw.contains(key) && !kw[key].is_none(); };
+  try {
+    if (given("exposure")) s.exposure = kw["exposure"].cast<double>();
+    if (given("shadows")) s.shadows = kw["shadows"].cast<bool>();
+    if (given("line_width")) s.line_width = kw["line_width"].cast<int>();
+  } catch (const py::cast_error&) {
+    throw py::value_error("exposure, shadows, line_width: expected a number, a bool and an integer");
+  }
+  if (given("line_color")) s.line_color = vec3_of(kw["line_color"], "line_color");
+  return s;
+}
+
 py::dict render(vkscan::Renderer& r, const vkscan::Scene& s, const vkscan::Camera& c,
-                const std::vector<std::string>& names) {
+                const std::vector<std::string>& names, const py::dict& settings) {
   unsigned aovs = 0;
-  for (const std::string& n : names) aovs |= vkscan::aov_named(n);
+  for (const std::string& n : names) aovs |= n == "shadow" ? unsigned(vkscan::kShadow) : vkscan::aov_named(n);
   if (aovs == 0) throw py::value_error("aovs: name at least one");
+  const vkscan::Settings frame_settings = settings_of(settings);
   vkscan::Images im;
   {
     py::gil_scoped_release free_python;
-    im = r.render(s, c, aovs);
+    im = r.render(s, c, aovs, frame_settings);
   }
   const py::ssize_t h = im.height, w = im.width;
   py::dict out;
   for (const std::string& n : names) {
     if (out.contains(n)) continue;
-    if (n == "color") out[n.c_str()] = owned(std::move(im.color), {h, w, 3});
+    if (n == "color") out[n.c_str()] = rgb_view(std::move(im.color), h, w);
     if (n == "linear") out[n.c_str()] = owned(std::move(im.linear), {h, w, 3});
     if (n == "normal") out[n.c_str()] = owned(std::move(im.normal), {h, w, 3});
     if (n == "albedo") out[n.c_str()] = owned(std::move(im.albedo), {h, w, 3});
@@ -107,6 +140,12 @@ py::dict render(vkscan::Renderer& r, const vkscan::Scene& s, const vkscan::Camer
     if (n == "z") out[n.c_str()] = owned(std::move(im.z), {h, w});
     if (n == "ids") out[n.c_str()] = owned(std::move(im.ids), {h, w});
     if (n == "object") out[n.c_str()] = owned(std::move(im.object), {h, w});
+    if (n == "shadow") {  // one array per light, None for a light without shadows
+      py::list maps;
+      for (vkscan::ShadowMaps& m : im.shadow_maps)
+        maps.append(m.depth.empty() ? py::object(py::none()) : owned(std::move(m.depth), {m.height, m.width}));
+      out["shadow"] = maps;
+    }
   }
   return out;
 }
@@ -133,7 +172,8 @@ PYBIND11_MODULE(_vkscan, m) {
           },
           py::arg("eye"), py::arg("target"), py::arg("up") = py::make_tuple(0, 1, 0), py::arg("fovy") = 45.0,
           py::arg("near") = py::none(), py::arg("far") = py::none())
-      .def_static("default", &vkscan::Camera::scene_default)
+      .def_static(
+          "default", [](const std::string& name) { return vkscan::Camera::scene_default(name); }, py::arg("name") = "")
       .def_static(
           "from_intrinsics",
           [](double fx, double fy, double cx, double cy, const py::object& pose, double near, double far,
@@ -162,14 +202,24 @@ PYBIND11_MODULE(_vkscan, m) {
       .def_property_readonly("bounds", &vkscan::Scene::bounds);
 
   py::class_<vkscan::Renderer>(m, "Renderer")
-      .def(py::init([](int w, int h, std::optional<int> device) {
+      .def(py::init([](int w, int h, const py::object& device) {
+             vkscan::RendererOptions o;
+             if (py::isinstance<py::str>(device)) {
+               if (device.cast<std::string>() != "cpu")
+                 throw py::value_error("device: an index of `vkscan devices`, \"cpu\" or None");
+               o.cpu = true;
+             } else if (!device.is_none()) {
+               if (!py::isinstance<py::int_>(device))
+                 throw py::value_error("device: an index of `vkscan devices`, \"cpu\" or None");
+               o.device = device.cast<int>();
+             }
              py::gil_scoped_release free_python;
-             return std::make_unique<vkscan::Renderer>(w, h, device.value_or(-1));
+             return std::make_unique<vkscan::Renderer>(w, h, o);
            }),
            py::arg("width"), py::arg("height"), py::arg("device") = py::none())
       .def_property_readonly("width", &vkscan::Renderer::width)
       .def_property_readonly("height", &vkscan::Renderer::height)
       .def_property_readonly("device_name", &vkscan::Renderer::device_name)
       .def_property_readonly("pipelines_created", &vkscan::Renderer::pipelines_created)
-      .def("_render", &render, py::arg("scene"), py::arg("camera"), py::arg("aovs"));
+      .def("_render", &render, py::arg("scene"), py::arg("camera"), py::arg("aovs"), py::arg("settings"));
 }

@@ -1,34 +1,19 @@
 // `vkscan render`: load -> frame -> backend -> outputs, as the command line asks.
 #pragma once
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <glm/glm.hpp>
-
-#include "frame/frame.h"
-#include "scene/scene.h"
+#include "api/frame_settings.h"
 
 namespace vks {
 
 enum class Backend { gpu, cpu };
 
-struct RenderOptions {
+// The frame's flags (--width, --camera, --shading, ...) are the overrides.
+struct RenderOptions : FrameOverrides {
   std::string scene;
   std::string output = "out.png";
-  std::optional<int> width, height;
-  CameraSpec camera;
-  std::string camera_name;  // --camera: one of the scene's named cameras (glTF)
-  std::optional<Shading> shading;
-  std::optional<Cull> cull;
-  std::optional<float> exposure;
-  std::optional<uint> tonemap;
-  std::optional<Wireframe> wireframe;
-  std::optional<bool> shadows;
-  std::optional<int> max_anisotropy;  // --texture-filter
-  std::optional<glm::vec3> line_color;
-  std::optional<int> line_width;
   Backend backend = Backend::gpu;
   int device = -1;
   bool stats = false, json = false;
@@ -43,21 +28,6 @@ struct RenderOptions {
 // --shaders and -D: compiles the folder's kernels for this process (see
 // shader_compiler.h). Throws std::invalid_argument for -D without --shaders.
 void use_runtime_shaders(const RenderOptions& o);
-
-// The camera: a default that frames `bounds`, overridden part by part by the
-// scene's camera and then by the command line's. Throws std::invalid_argument.
-Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds, double aspect);
-
-// The frame settings the options and the scene describe (flags win).
-FrameSettings frame_settings(const RenderOptions& o, const Scene& scene);
-// The same with the scene's world_bounds() already at hand (a render loop
-// computes them once a frame: they transform every vertex).
-FrameSettings frame_settings(const RenderOptions& o, const Scene& scene, const Bounds& bounds);
-
-class Gpu;
-// The largest image side: the device's, or the CPU reference's 16384.
-int device_limit(const Gpu* gpu);
-void check_size(const FrameSettings& s, int limit);
 
 // Fails before any work if `path` could not be written as one of the allowed
 // file types (a missing folder, a wrong extension).

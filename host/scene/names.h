@@ -65,4 +65,12 @@ std::optional<T> find_name(const Named<T> (&table)[N], std::string_view name) {
   return std::nullopt;
 }
 
+// The name of `value` in `table` (each value has one).
+template <class T, size_t N>
+const char* name_of(const Named<T> (&table)[N], T value) {
+  for (const Named<T>& n : table)
+    if (n.value == value) return n.name;
+  return table[0].name;
+}
+
 }  // namespace vks

@@ -76,6 +76,7 @@ class GpuRenderer {
   std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false, bool color = true, bool zbuf = true);
   std::vector<StageTime> run(Prepared& prepared);
   FrameImages read(Prepared& prepared);
+  std::vector<uint64_t> read_shadow_maps(Prepared& prepared);  // every map's z-buffer keys
   // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines, run list).
   double bytes_per_pixel(const Prepared& prepared) const;
   // The most bytes one per-pixel buffer may take before the image is split

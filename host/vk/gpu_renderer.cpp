@@ -292,6 +292,12 @@ FrameImages GpuRenderer::read(Prepared& p) {
   return out;
 }
 
+std::vector<uint64_t> GpuRenderer::read_shadow_maps(Prepared& p) {
+  std::vector<uint64_t> keys(p.shadow_texels->size / sizeof(uint64_t));
+  download(gpu_.context(), *p.shadow_texels, keys.data(), keys.size() * sizeof(uint64_t));
+  return keys;
+}
+
 double GpuRenderer::bytes_per_pixel(const Prepared& p) const {
   double bytes = 0;
   for (const Buffer* b : {p.zbuf, p.color, p.image, p.aov, p.lbuf, p.runs})
@@ -303,10 +309,7 @@ FrameImages GpuRenderer::render(const Frame& f, bool aovs, bool shadow_maps) {
   std::shared_ptr<Prepared> p = prepare(f, aovs);
   std::vector<StageTime> times = run(*p);
   FrameImages out = read(*p);
-  if (shadow_maps) {
-    out.shadow_texels.resize(p->shadow_texels->size / sizeof(uint64_t));
-    download(gpu_.context(), *p->shadow_texels, out.shadow_texels.data(), out.shadow_texels.size() * sizeof(uint64_t));
-  }
+  if (shadow_maps) out.shadow_texels = read_shadow_maps(*p);
   out.times = std::move(times);
   return out;
 }

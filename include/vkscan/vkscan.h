@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,11 +39,23 @@ struct Camera {
   static Camera from_intrinsics(double fx, double fy, double cx, double cy, const Mat4& pose, double near, double far,
                                 Convention convention = Convention::opencv);
 
-  // The camera `vkscan render` uses without camera flags: the scene file's,
-  // else one that frames the scene's box (resolved when a frame is rendered).
-  static Camera scene_default();
+  // Parts of a camera that replace the scene camera's, as `vkscan render`'s
+  // camera flags do; a part left unset keeps the scene's (or the default's).
+  struct Parts {
+    std::optional<Vec3> eye, target, up;
+    std::optional<double> fovy, near, far;
+    std::optional<bool> parallel;                 // a parallel projection
+    std::optional<std::array<double, 2>> window;  // its window's width and height in scene units
+  };
+  // The camera `vkscan render` uses: the scene file's (`name`: one of the
+  // cameras its file brings, by name or index; "" its own), else one that
+  // frames the scene's box, with `parts` replaced (resolved when a frame is
+  // rendered, fitting near and far to the box where they are not given).
+  static Camera scene_default(const std::string& name = "", const Parts& parts = {});
 
   bool intrinsic = false, from_scene = false;
+  std::string scene_camera;  // with from_scene
+  Parts parts;               // with from_scene
   Vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
   double fovy = 45, near = 0, far = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;  // with intrinsic
@@ -83,6 +96,11 @@ class Scene {
   // One light as the scene format writes it: {"type": "point", ...}.
   void add_light(const std::string& light_json);
   int object_count() const;
+  // The image size the scene file asks for (its render.width and height).
+  std::array<int, 2> image_size() const;
+  // What the loader noticed but did not refuse (a material that reflects
+  // more light than it receives, ...), one sentence each.
+  std::vector<std::string> warnings() const;
   // The box of every object's vertices in world coordinates (lo, hi), for
   // placing cameras; lo > hi when the scene is empty.
   std::array<Vec3, 2> bounds() const;
@@ -94,9 +112,24 @@ class Scene {
   std::unique_ptr<Impl> impl_;
 };
 
+// How a frame is drawn where it should differ from the scene file's render
+// settings (`vkscan render`'s flags of the same names); a part left unset
+// keeps the scene's. Names are the scene format's.
+struct Settings {
+  std::optional<std::string> shading;         // flat, gouraud or phong, for every object
+  std::optional<std::string> cull;            // back or none
+  std::optional<std::string> wireframe;       // off, lines, hidden or overlay
+  std::optional<std::string> tonemap;         // clamp or reinhard
+  std::optional<std::string> texture_filter;  // trilinear or anisotropic
+  std::optional<double> exposure;             // in stops: the color is scaled by 2^exposure
+  std::optional<bool> shadows;                // the lights' shadow maps on or off
+  std::optional<Vec3> line_color;             // the wireframe's, linear RGB
+  std::optional<int> line_width;              // the wireframe's, in pixels
+};
+
 // What render() returns; each field is filled when its AOV was asked for.
 enum Aov : unsigned {
-  kColor = 1u << 0,   // uint8 sRGB, 3 per pixel: the PNG's pixels
+  kColor = 1u << 0,   // 8-bit sRGB: the PNG's pixels
   kLinear = 1u << 1,  // float linear RGB before the tone map (the CLI's color AOV)
   kDepth = 1u << 2,   // float, the CLI's depth AOV: reversed window depth, 1 at near, 0 where nothing is drawn
   kZ = 1u << 3,       // float, distance along the view axis in scene units, 0 where nothing is drawn
@@ -104,21 +137,57 @@ enum Aov : unsigned {
   kObject = 1u << 5,  // uint32, 1 + the object's index, 0 = background
   kNormal = 1u << 6,  // float world-space normal, 3 per pixel
   kAlbedo = 1u << 7,  // float Od, 3 per pixel
+  kShadow = 1u << 8,  // every shadow-casting light's shadow maps (Images::shadow_maps)
 };
 // "color", "linear", ... -> the bit; throws std::invalid_argument naming it.
 Aov aov_named(const std::string& name);
 
+// A light's shadow maps side by side (a point light's six cube faces in the
+// order +x -x +y -y +z -z), each texel its reversed depth: 1 at the light's
+// near plane, 0 where nothing was drawn. Empty for a light without shadows.
+struct ShadowMaps {
+  int width = 0, height = 0;
+  std::vector<float> depth;
+};
+
+// What a frame did: the host stages' counts and every stage's time.
+struct FrameReport {
+  uint64_t triangles_in = 0, culled_box = 0, culled_backface = 0, culled_outside = 0, clipped = 0, pieces = 0,
+           rasterized = 0, raster_jobs = 0, tiles = 0, tiles_shaded = 0, tile_entries = 0, tiles_preloaded = 0,
+           edges = 0, line_segments = 0, pixels_covered = 0;
+  bool lines = false;                                              // the frame drew wireframe lines
+  std::vector<std::pair<std::string, double>> host_ms, device_ms;  // stage name, milliseconds
+};
+
 struct Images {
   int width = 0, height = 0;
-  std::vector<uint8_t> color;
+  // One uint32 per pixel, its bytes in memory red, green, blue and 255 (the
+  // PNG's pixels as RGBA8): the renderer's own image, handed over uncopied.
+  std::vector<uint32_t> color;
   std::vector<float> linear, depth, z, normal, albedo;
   std::vector<uint32_t> ids, object;
+  std::vector<ShadowMaps> shadow_maps;  // with kShadow: one per light of the frame, in order
+  double exposure = 1;                  // the factor `linear` is scaled by before the tone map
+  FrameReport report;
+};
+
+// Compiles every kernel of `folder` (*.comp, as shaders/ holds them) with
+// `defines` (NAME or NAME=VALUE) for the Renderers this process makes from
+// now on, in place of the built-in ones. Throws std::runtime_error with the
+// compiler's messages.
+void use_shaders(const std::string& folder, const std::vector<std::string>& defines = {});
+
+struct RendererOptions {
+  int device = -1;          // an index of `vkscan devices`, -1 picks as the CLI does
+  bool cpu = false;         // the scalar CPU reference instead of a Vulkan device
+  bool validation = false;  // Vulkan's validation layer on (validation_messages() counts)
 };
 
 class Renderer {
  public:
   // device: an index of `vkscan devices`, -1 picks as the CLI does.
   Renderer(int width, int height, int device = -1);
+  Renderer(int width, int height, const RendererOptions& options);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -128,8 +197,16 @@ class Renderer {
   // Renders one frame (calls from several threads take turns). Kernels are made on the first frame that needs them
   // and reused (a second frame of the same kind creates no pipeline), and the
   // host frame's memory is kept for the next frame.
-  Images render(const Scene& scene, const Camera& camera, unsigned aovs = kColor);
+  Images render(const Scene& scene, const Camera& camera, unsigned aovs = kColor, const Settings& settings = {});
   uint32_t pipelines_created() const;
+  // The kernels' pipelines made so far: how many, how many of them from the
+  // kernel cache an earlier process left, and the milliseconds they took.
+  struct PipelineStats {
+    uint32_t created = 0, from_cache = 0;
+    double ms = 0;
+  };
+  PipelineStats pipeline_stats() const;
+  uint64_t validation_messages() const;
 
  private:
   struct Impl;

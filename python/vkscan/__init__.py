@@ -11,7 +11,10 @@ AOVs: color (uint8 sRGB, the PNG's pixels), linear (float32 RGB before the
 tone map), depth (float32 reversed window depth, 1 at near, 0 where nothing
 is drawn), z (float32 distance along the view axis, 0 where nothing is
 drawn), ids (uint32 triangle ids), object (uint32, 1 + the object's index),
-normal and albedo (float32 RGB). Bad arguments raise ValueError naming the
+normal and albedo (float32 RGB), shadow (a list with one float32 array per
+light: its shadow maps side by side as reversed depth, None for a light
+that casts none). `Renderer(w, h, device="cpu")` renders with the CPU
+reference instead of a Vulkan device. Bad arguments raise ValueError naming the
 argument; a missing file FileNotFoundError; a bad file or a device failure
 RuntimeError, with the message `vkscan render` prints.
 """
@@ -40,11 +43,22 @@ def _add_light(self, light):
     self._add_light(_json_text(light, "light"))
 
 
-def _render(self, scene, camera, aovs=("color",)):
-    """A dict of NumPy arrays, one per AOV name, rows top to bottom."""
+def _render(self, scene, camera, aovs=("color",), *, shading=None, cull=None, wireframe=None, tonemap=None,
+            texture_filter=None, exposure=None, shadows=None, line_color=None, line_width=None):
+    """A dict of NumPy arrays, one per AOV name, rows top to bottom.
+
+    The keyword settings replace the scene file's render settings for this
+    frame (None keeps the scene's), as `vkscan render`'s flags of the same
+    names: shading "flat", "gouraud" or "phong"; cull "back" or "none";
+    wireframe "off", "lines", "hidden" or "overlay"; tonemap "clamp" or
+    "reinhard"; texture_filter "trilinear" or "anisotropic"; exposure in
+    stops; shadows True or False; line_color (r, g, b); line_width in pixels.
+    """
     if isinstance(aovs, str):
         aovs = (aovs,)
-    return self._render(scene, camera, list(aovs))
+    settings = dict(shading=shading, cull=cull, wireframe=wireframe, tonemap=tonemap, texture_filter=texture_filter,
+                    exposure=exposure, shadows=shadows, line_color=line_color, line_width=line_width)
+    return self._render(scene, camera, list(aovs), settings)
 
 
 Scene.add_mesh = _add_mesh

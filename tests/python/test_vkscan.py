@@ -303,3 +303,58 @@ def test_frames_from_several_threads_take_turns(renderer):
         t.join()
     for a, b in zip(alone, together):
         assert np.array_equal(a["color"], b["color"]) and np.array_equal(a["ids"], b["ids"])
+
+
+def test_settings_equal_the_clis_flags_and_the_cpu_reference_its_backend(renderer, tmp_path):
+    path = os.path.join(SCENES, "showcase.json")
+    scene = vkscan.Scene.load(path)
+    cam = vkscan.Camera.look_at(**CAMERA)
+    settings = dict(shading="flat", wireframe="overlay", tonemap="reinhard", exposure=0.5, shadows=False,
+                    line_color=(1, 0.5, 0), line_width=2, cull="none", texture_filter="trilinear")
+    flags = ["--shading", "flat", "--wireframe", "overlay", "--tonemap", "reinhard", "--exposure", "0.5",
+             "--shadows", "off", "--line-color", "1,0.5,0", "--line-width", "2", "--cull", "none",
+             "--texture-filter", "trilinear"]
+    base = ["render", path, "--width", str(W), "--height", str(H)] + camera_flags()
+    out = renderer.render(scene, cam, **settings)["color"]
+    cli(base + flags + ["-o", str(tmp_path / "flags.png")], tmp_path)
+    assert np.array_equal(read_png_rgb(str(tmp_path / "flags.png")), out)
+    assert not np.array_equal(renderer.render(scene, cam)["color"], out), "the settings change the picture"
+    cpu = vkscan.Renderer(W, H, device="cpu")
+    assert cpu.device_name == "cpu reference" and cpu.pipelines_created == 0
+    cli(base + ["--backend", "cpu", "-o", str(tmp_path / "cpu.png")], tmp_path)
+    assert np.array_equal(read_png_rgb(str(tmp_path / "cpu.png")), cpu.render(scene, cam)["color"])
+
+
+def test_shadow_maps_equal_the_clis(renderer, tmp_path):
+    path = os.path.join(SCENES, "showcase.json")
+    maps = renderer.render(vkscan.Scene.load(path), vkscan.Camera.look_at(**CAMERA), aovs=("shadow",))["shadow"]
+    casting = [k for k, m in enumerate(maps) if m is not None]
+    assert casting, "showcase.json has shadow-casting lights"
+    for k in casting[:2]:
+        f = str(tmp_path / f"shadow{k}.pfm")
+        cli(["render", path, "-o", str(tmp_path / "x.png"), "--width", str(W), "--height", str(H)] + camera_flags() +
+            ["--aov", f"shadow:{k}={f}"], tmp_path)
+        assert maps[k].dtype == np.float32 and np.array_equal(read_pfm(f), maps[k])
+        assert 0 < maps[k].max() <= 1
+
+
+def test_color_is_the_renderers_own_buffer_and_bad_settings_are_refused(renderer):
+    s = vkscan.Scene()
+    v, f = plane_facing_camera(3.0)
+    s.add_mesh(v, f)
+    cam = vkscan.Camera.look_at((0, 0, 1), (0, 0, -3), near=0.5, far=10)
+    color = renderer.render(s, cam)["color"]
+    assert not color.flags.owndata and color.base is not None, "a view, no copy"
+    assert color.strides == (4 * W, 4, 1)
+    cases = [(dict(shading="glossy"), "shading: 'glossy' is not flat, gouraud or phong"),
+             (dict(wireframe="dotted"), "wireframe"), (dict(exposure=float("nan")), "exposure: must be finite"),
+             (dict(line_width=0), "line_width"), (dict(line_color=(1, 2)), "line_color"),
+             (dict(shading=3), "shading: expected a name")]
+    for kw, message in cases:
+        with pytest.raises(ValueError) as e:
+            renderer.render(s, cam, **kw)
+        assert message in str(e.value), (message, str(e.value))
+    for device in ("gpu", 1.5):
+        with pytest.raises(ValueError) as e:
+            vkscan.Renderer(W, H, device=device)
+        assert "device" in str(e.value)

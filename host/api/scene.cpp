@@ -1,25 +1,15 @@
-// The library API (include/vkscan/vkscan.h) on the renderer's own types: a
-// Scene is a vks::Scene, a Camera becomes the frame's vks::Camera, and a
-// render is build_frame + GpuRenderer, the frame's memory kept for the next.
-#include "vkscan/vkscan.h"
+// The library API's scenes and cameras (include/vkscan/vkscan.h): a Scene is
+// a vks::Scene; a Camera is resolved into the frame's vks::Camera when a frame
+// is rendered (host/api/renderer.cpp).
+#include "api/scene_impl.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <mutex>
 
-#include "app/render.h"
-#include "frame/camera.h"
 #include "frame/frame.h"
-#include "scene/scene.h"
-#include "util/parallel.h"
-#include "vk/gpu.h"
 
 namespace vkscan {
-
-struct Scene::Impl {
-  vks::Scene scene;
-};
 
 namespace {
 
@@ -72,9 +62,14 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 
 Scene Scene::load(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw FileNotFound(path + ": no such file");
   Scene s;
-  s.impl_->scene = vks::load_scene(path);
+  try {
+    s.impl_->scene = vks::load_scene(path);
+  } catch (const std::exception& e) {
+    // The loader's own message, as the CLI prints it, but as a missing file.
+    if (!std::filesystem::exists(path)) throw FileNotFound(e.what());
+    throw;
+  }
   return s;
 }
 
@@ -136,6 +131,10 @@ void Scene::add_light(const std::string& light_json) {
 
 int Scene::object_count() const { return int(impl_->scene.meshes.size()); }
 
+std::array<int, 2> Scene::image_size() const { return {impl_->scene.width, impl_->scene.height}; }
+
+std::vector<std::string> Scene::warnings() const { return vks::material_warnings(impl_->scene.materials); }
+
 std::array<Vec3, 2> Scene::bounds() const {
   const vks::Bounds b = vks::world_bounds(impl_->scene.meshes);
   return {Vec3{b.lo.x, b.lo.y, b.lo.z}, Vec3{b.hi.x, b.hi.y, b.hi.z}};
@@ -151,9 +150,18 @@ Camera Camera::look_at(Vec3 eye, Vec3 target, Vec3 up, double fovy, double near,
   return c;
 }
 
-Camera Camera::scene_default() {
+Camera Camera::scene_default(const std::string& name, const Parts& parts) {
+  auto vec = [](const std::optional<Vec3>& v, const char* what) {
+    if (v) check_finite(what, {(*v)[0], (*v)[1], (*v)[2]});
+  };
+  vec(parts.eye, "eye"), vec(parts.target, "target"), vec(parts.up, "up");
+  for (auto [v, what] : {std::pair{parts.fovy, "fovy"}, {parts.near, "near"}, {parts.far, "far"}})
+    if (v) check_finite(what, {*v});
+  if (parts.window) check_finite("window", {(*parts.window)[0], (*parts.window)[1]});
   Camera c;
   c.from_scene = true;
+  c.scene_camera = name;
+  c.parts = parts;
   return c;
 }
 
@@ -189,105 +197,6 @@ Aov aov_named(const std::string& name) {
     if (name == n) return a;
   throw std::invalid_argument("aovs: unknown AOV '" + name +
                               "' (color, linear, depth, z, ids, object, normal, albedo)");
-}
-
-struct Renderer::Impl {
-  std::mutex frame;  // one frame at a time: the Python module renders without the GIL
-  vks::Gpu gpu;
-  vks::GpuRenderer renderer;
-  int width, height;
-  vks::Frame reuse;
-  Impl(int w, int h, int device) : gpu(vks::GpuOptions{device, false}), renderer(gpu), width(w), height(h) {}
-};
-
-Renderer::Renderer(int width, int height, int device) {
-  if (width < 1 || height < 1) throw std::invalid_argument("width, height: must be at least 1");
-  impl_ = std::make_unique<Impl>(width, height, device);
-  const int limit = int(impl_->gpu.max_image_dimension());
-  if (width > limit || height > limit)
-    throw std::invalid_argument("width, height: at most " + std::to_string(limit) + " on " + device_name());
-}
-Renderer::~Renderer() = default;
-int Renderer::width() const { return impl_->width; }
-int Renderer::height() const { return impl_->height; }
-std::string Renderer::device_name() const { return impl_->gpu.device_name(); }
-uint32_t Renderer::pipelines_created() const { return impl_->gpu.pipeline_stats().created; }
-
-namespace {
-
-vks::Camera frame_camera(const Camera& c, const vks::Scene& scene, const vks::Bounds& bounds, int w, int h) {
-  if (c.from_scene) return vks::resolve_camera(scene.camera, {}, bounds, double(w) / double(h));
-  vks::CameraSpec spec;
-  spec.eye = glm::vec3(c.eye[0], c.eye[1], c.eye[2]);
-  spec.target = glm::vec3(c.target[0], c.target[1], c.target[2]);
-  spec.up = glm::vec3(c.up[0], c.up[1], c.up[2]);
-  spec.fovy = float(c.fovy);
-  if (c.near > 0) spec.near = float(c.near);
-  if (c.far > 0) spec.far = float(c.far);
-  vks::Camera out = vks::resolve_camera({}, spec, bounds, double(w) / double(h));
-  if (c.intrinsic) out.lens = glm::dvec4(2 * c.fx / w, 2 * c.fy / h, 1 - (2 * c.cx + 1) / w, (2 * c.cy + 1) / h - 1);
-  return out;
-}
-
-Images images_of(const vks::FrameImages& im, const vks::Scene& scene, const vks::Camera& cam, unsigned aovs) {
-  Images out;
-  out.width = im.width, out.height = im.height;
-  const size_t n = size_t(im.width) * size_t(im.height);
-  if (aovs & kColor) {
-    out.color.resize(n * 3);
-    vks::parallel_for(n, [&](size_t p) {
-      for (int k = 0; k < 3; ++k) out.color[3 * p + k] = uint8_t(im.rgba8[p] >> (8 * k));
-    });
-  }
-  auto rgb = [&](std::vector<float>& v, auto at) {
-    v.resize(n * 3);
-    vks::parallel_for(n, [&](size_t p) {
-      const glm::vec3 c = at(p);
-      v[3 * p] = c.x, v[3 * p + 1] = c.y, v[3 * p + 2] = c.z;
-    });
-  };
-  if (aovs & kLinear) rgb(out.linear, [&](size_t p) { return glm::vec3(im.color[p]); });
-  if (aovs & kNormal) rgb(out.normal, [&](size_t p) { return glm::vec3(im.aovs[p].nx, im.aovs[p].ny, im.aovs[p].nz); });
-  if (aovs & kAlbedo) rgb(out.albedo, [&](size_t p) { return glm::vec3(im.aovs[p].ar, im.aovs[p].ag, im.aovs[p].ab); });
-  if (aovs & kDepth) out.depth.resize(n);
-  if (aovs & kZ) out.z.resize(n);
-  if (aovs & kIds) out.ids.resize(n);
-  if (aovs & kObject) out.object.resize(n);
-  const std::vector<uint32_t> first = (aovs & kObject) ? vks::object_first_ids(scene.meshes) : std::vector<uint32_t>{};
-  if (aovs & (kDepth | kZ | kIds | kObject))
-    vks::parallel_for(n, [&](size_t p) {
-      const uint32_t id = key_id(im.zbuf[p]);
-      const float depth = key_depth(im.zbuf[p]);
-      if (aovs & kDepth) out.depth[p] = depth;
-      if (aovs & kZ) out.z[p] = id == 0 ? 0.0f : float(vks::view_distance(cam, depth));
-      if (aovs & kIds) out.ids[p] = id;
-      if (aovs & kObject) out.object[p] = vks::object_of(first, id);
-    });
-  return out;
-}
-
-}  // namespace
-
-Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs) {
-  if (aovs == 0 || aovs >= (kAlbedo << 1)) throw std::invalid_argument("aovs: none, or an unknown one, asked for");
-  std::lock_guard<std::mutex> one_at_a_time(impl_->frame);
-  const vks::Scene& s = scene.impl().scene;
-  vks::RenderOptions o;
-  o.width = impl_->width, o.height = impl_->height;
-  const vks::Bounds bounds = vks::world_bounds(s.meshes);
-  vks::FrameSettings settings = vks::frame_settings(o, s, bounds);
-  settings.camera = frame_camera(camera, s, bounds, impl_->width, impl_->height);
-  if (s.headlight) settings.lights = vks::headlight(settings.camera);
-  vks::Frame f = vks::build_frame(s.meshes, settings, std::move(impl_->reuse));
-  // Only what the AOVs read is kept and read back: the tile path then writes
-  // no z-buffer for a color-only frame, and no linear color unless asked.
-  auto prepared = impl_->renderer.prepare(f, (aovs & (kNormal | kAlbedo)) != 0, (aovs & kLinear) != 0,
-                                          (aovs & (kDepth | kZ | kIds | kObject)) != 0);
-  impl_->renderer.run(*prepared);
-  const vks::FrameImages im = impl_->renderer.read(*prepared);
-  Images out = images_of(im, s, settings.camera, aovs);
-  impl_->reuse = std::move(f);
-  return out;
 }
 
 }  // namespace vkscan

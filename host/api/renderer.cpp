@@ -1,0 +1,221 @@
+// The library API's Renderer (include/vkscan/vkscan.h): a frame is the
+// scene's settings with the caller's replaced (api/frame_settings.h), then
+// build_frame and the GPU path or the CPU reference, the frame's memory kept
+// for the next; the images are the renderer's own buffers where they can be.
+#include <cmath>
+#include <mutex>
+
+#include "api/frame_settings.h"
+#include "api/scene_impl.h"
+#include "frame/camera.h"
+#include "kernels/shader_compiler.h"
+#include "reference/cpu_reference.h"
+#include "scene/names.h"
+#include "util/parallel.h"
+#include "vk/gpu.h"
+
+namespace vkscan {
+namespace {
+
+template <class T, size_t N>
+std::optional<T> choice(const std::optional<std::string>& name, const vks::Named<T> (&table)[N], const char* what) {
+  if (!name) return std::nullopt;
+  if (std::optional<T> v = vks::find_name(table, *name)) return v;
+  throw std::invalid_argument(std::string(what) + ": '" + *name + "' is not " + vks::name_list(table));
+}
+
+glm::vec3 vec3(const Vec3& v) { return glm::vec3(float(v[0]), float(v[1]), float(v[2])); }
+
+// The caller's settings and camera parts as the frame's overrides.
+vks::FrameOverrides overrides(const Settings& s, const Camera& c, int width, int height) {
+  vks::FrameOverrides o;
+  o.width = width, o.height = height;
+  o.shading = choice(s.shading, vks::kShadingNames, "shading");
+  o.cull = choice(s.cull, vks::kCullNames, "cull");
+  o.wireframe = choice(s.wireframe, vks::kWireframeNames, "wireframe");
+  o.tonemap = choice(s.tonemap, vks::kTonemapNames, "tonemap");
+  o.max_anisotropy = choice(s.texture_filter, vks::kTextureFilterNames, "texture_filter");
+  if (s.exposure && !std::isfinite(*s.exposure)) throw std::invalid_argument("exposure: must be finite");
+  if (s.exposure) o.exposure = float(*s.exposure);
+  o.shadows = s.shadows;
+  if (s.line_color) {
+    const glm::vec3 lc = vec3(*s.line_color);
+    if (!(lc.x >= 0 && lc.y >= 0 && lc.z >= 0) || !std::isfinite(lc.x + lc.y + lc.z))
+      throw std::invalid_argument("line_color: three finite numbers >= 0");
+    o.line_color = lc;
+  }
+  if (s.line_width && (*s.line_width < 1 || *s.line_width > 64))
+    throw std::invalid_argument("line_width: from 1 to 64 pixels");
+  o.line_width = s.line_width;
+  if (!c.from_scene) return o;
+  o.camera_name = c.scene_camera;
+  const Camera::Parts& p = c.parts;
+  if (p.eye) o.camera.eye = vec3(*p.eye);
+  if (p.target) o.camera.target = vec3(*p.target);
+  if (p.up) o.camera.up = vec3(*p.up);
+  if (p.fovy) o.camera.fovy = float(*p.fovy);
+  if (p.near) o.camera.near = float(*p.near);
+  if (p.far) o.camera.far = float(*p.far);
+  if (p.parallel) o.camera.projection = *p.parallel ? vks::Projection::parallel : vks::Projection::perspective;
+  if (p.window) o.camera.window = glm::vec2(float((*p.window)[0]), float((*p.window)[1]));
+  return o;
+}
+
+// A look-at or intrinsic camera (not the scene's), fitted to the box where
+// near and far are not given.
+vks::Camera frame_camera(const Camera& c, const vks::Bounds& bounds, int w, int h) {
+  vks::CameraSpec spec;
+  spec.eye = vec3(c.eye), spec.target = vec3(c.target), spec.up = vec3(c.up);
+  spec.fovy = float(c.fovy);
+  if (c.near > 0) spec.near = float(c.near);
+  if (c.far > 0) spec.far = float(c.far);
+  vks::Camera out = vks::resolve_camera({}, spec, bounds, double(w) / double(h));
+  if (c.intrinsic) out.lens = glm::dvec4(2 * c.fx / w, 2 * c.fy / h, 1 - (2 * c.cx + 1) / w, (2 * c.cy + 1) / h - 1);
+  return out;
+}
+
+// Every light's maps side by side, as `vkscan render --aov shadow` writes them.
+std::vector<ShadowMaps> shadow_maps_of(const vks::Frame& f, const std::vector<uint64_t>& keys) {
+  std::vector<ShadowMaps> out(f.lights.size());
+  for (size_t i = 0; i < f.lights.size(); ++i) {
+    const Light& l = f.lights[i];
+    if (l.shadow_map == 0) continue;
+    const int size = int(f.shadow_maps[l.shadow_map - 1].size), count = int(l.shadow_maps);
+    ShadowMaps& m = out[i];
+    m.width = size * count, m.height = size;
+    m.depth.resize(size_t(m.width) * size);
+    for (int k = 0; k < count; ++k) {
+      const ShadowMap& map = f.shadow_maps[l.shadow_map - 1 + k];
+      for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+          m.depth[size_t(y) * m.width + k * size + x] = key_depth(keys[map.offset + y * size + x]);
+    }
+  }
+  return out;
+}
+
+FrameReport report_of(const vks::Frame& f, const vks::FrameImages& im) {
+  const vks::FrameStats& st = f.stats;
+  FrameReport r;
+  r.triangles_in = st.triangles_in, r.culled_box = st.culled_box, r.culled_backface = st.culled_backface;
+  r.culled_outside = st.culled_outside, r.clipped = st.clipped, r.pieces = st.pieces, r.rasterized = st.rasterized;
+  r.raster_jobs = st.jobs, r.tiles = st.tiles, r.tiles_shaded = st.tiles_shaded, r.tile_entries = st.tile_entries;
+  r.tiles_preloaded = st.tiles_preloaded, r.edges = st.edges, r.line_segments = st.line_segments;
+  r.pixels_covered = im.covered;
+  r.lines = f.wireframe != vks::Wireframe::off;
+  for (const vks::StageTime& t : st.host) r.host_ms.emplace_back(t.name, t.ms);
+  for (const vks::StageTime& t : im.times) r.device_ms.emplace_back(t.name, t.ms);
+  return r;
+}
+
+// The AOVs asked for, from the frame's buffers: the color buffer is handed
+// over as it is (RGBA8, what a PNG holds); the rest are unpacked in parallel.
+Images images_of(vks::FrameImages& im, const vks::Frame& f, const vks::Scene& scene, const vks::Camera& cam,
+                 unsigned aovs) {
+  Images out;
+  out.width = im.width, out.height = im.height, out.exposure = f.exposure;
+  out.report = report_of(f, im);
+  const size_t n = size_t(im.width) * size_t(im.height);
+  if (aovs & kColor) out.color = std::move(im.rgba8);
+  auto rgb = [&](std::vector<float>& v, auto at) {
+    v.resize(n * 3);
+    vks::parallel_for(n, [&](size_t p) {
+      const glm::vec3 c = at(p);
+      v[3 * p] = c.x, v[3 * p + 1] = c.y, v[3 * p + 2] = c.z;
+    });
+  };
+  if (aovs & kLinear) rgb(out.linear, [&](size_t p) { return glm::vec3(im.color[p]); });
+  if (aovs & kNormal) rgb(out.normal, [&](size_t p) { return glm::vec3(im.aovs[p].nx, im.aovs[p].ny, im.aovs[p].nz); });
+  if (aovs & kAlbedo) rgb(out.albedo, [&](size_t p) { return glm::vec3(im.aovs[p].ar, im.aovs[p].ag, im.aovs[p].ab); });
+  if (aovs & kDepth) out.depth.resize(n);
+  if (aovs & kZ) out.z.resize(n);
+  if (aovs & kIds) out.ids.resize(n);
+  if (aovs & kObject) out.object.resize(n);
+  const std::vector<uint32_t> first = (aovs & kObject) ? vks::object_first_ids(scene.meshes) : std::vector<uint32_t>{};
+  if (aovs & (kDepth | kZ | kIds | kObject))
+    vks::parallel_for(n, [&](size_t p) {
+      const uint32_t id = key_id(im.zbuf[p]);
+      const float depth = key_depth(im.zbuf[p]);
+      if (aovs & kDepth) out.depth[p] = depth;
+      if (aovs & kZ) out.z[p] = id == 0 ? 0.0f : float(vks::view_distance(cam, depth));
+      if (aovs & kIds) out.ids[p] = id;
+      if (aovs & kObject) out.object[p] = vks::object_of(first, id);
+    });
+  if (aovs & kShadow) out.shadow_maps = shadow_maps_of(f, im.shadow_texels);
+  return out;
+}
+
+}  // namespace
+
+void use_shaders(const std::string& folder, const std::vector<std::string>& defines) {
+  vks::load_runtime_shaders(folder, defines);
+}
+
+struct Renderer::Impl {
+  std::mutex frame;               // one frame at a time: the Python module renders without the GIL
+  std::unique_ptr<vks::Gpu> gpu;  // null: the CPU reference
+  std::unique_ptr<vks::GpuRenderer> renderer;
+  int width, height;
+  vks::Frame reuse;
+};
+
+Renderer::Renderer(int width, int height, int device) : Renderer(width, height, RendererOptions{device}) {}
+
+Renderer::Renderer(int width, int height, const RendererOptions& options) : impl_(std::make_unique<Impl>()) {
+  if (width < 1 || height < 1) throw std::invalid_argument("width, height: must be at least 1");
+  impl_->width = width, impl_->height = height;
+  if (!options.cpu) {
+    impl_->gpu = std::make_unique<vks::Gpu>(vks::GpuOptions{options.device, options.validation});
+    impl_->renderer = std::make_unique<vks::GpuRenderer>(*impl_->gpu);
+  }
+  const int limit = vks::device_limit(impl_->gpu.get());
+  if (width > limit || height > limit)
+    throw std::invalid_argument("width, height: " + std::to_string(width) + " x " + std::to_string(height) + ": " +
+                                (impl_->gpu ? "the device" : "the CPU reference") + " allows at most " +
+                                std::to_string(limit) + " per side (" + device_name() + ")");
+}
+Renderer::~Renderer() = default;
+int Renderer::width() const { return impl_->width; }
+int Renderer::height() const { return impl_->height; }
+std::string Renderer::device_name() const { return impl_->gpu ? impl_->gpu->device_name() : "cpu reference"; }
+uint32_t Renderer::pipelines_created() const { return pipeline_stats().created; }
+Renderer::PipelineStats Renderer::pipeline_stats() const {
+  if (!impl_->gpu) return {};
+  const vks::Gpu::PipelineStats s = impl_->gpu->pipeline_stats();
+  return {s.created, s.from_cache, s.ms};
+}
+uint64_t Renderer::validation_messages() const { return impl_->gpu ? impl_->gpu->validation_messages() : 0; }
+
+Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs, const Settings& settings) {
+  if (aovs == 0 || aovs >= (kShadow << 1)) throw std::invalid_argument("aovs: none, or an unknown one, asked for");
+  const vks::FrameOverrides o = overrides(settings, camera, impl_->width, impl_->height);
+  std::lock_guard<std::mutex> one_at_a_time(impl_->frame);
+  const vks::Scene& s = scene.impl().scene;
+  const vks::Bounds bounds = vks::world_bounds(s.meshes);
+  vks::FrameSettings fs = vks::frame_settings(o, s, bounds);
+  if (!camera.from_scene) {
+    fs.camera = frame_camera(camera, bounds, impl_->width, impl_->height);
+    if (s.headlight) fs.lights = vks::headlight(fs.camera);
+  }
+  vks::Frame f = vks::build_frame(s.meshes, fs, std::move(impl_->reuse));
+  vks::check_textures(s, f, impl_->gpu.get());
+  const bool normal_albedo = (aovs & (kNormal | kAlbedo)) != 0;
+  vks::FrameImages im;
+  if (impl_->gpu) {
+    // Only what the AOVs read is kept and read back: the tile path then writes
+    // no z-buffer for a color-only frame, and no linear color unless asked.
+    auto prepared =
+        impl_->renderer->prepare(f, normal_albedo, (aovs & kLinear) != 0, (aovs & (kDepth | kZ | kIds | kObject)) != 0);
+    std::vector<vks::StageTime> times = impl_->renderer->run(*prepared);
+    im = impl_->renderer->read(*prepared);
+    if (aovs & kShadow) im.shadow_texels = impl_->renderer->read_shadow_maps(*prepared);
+    im.times = std::move(times);
+  } else {
+    im = vks::render_cpu(f, normal_albedo);
+  }
+  Images out = images_of(im, f, s, fs.camera, aovs);
+  impl_->reuse = std::move(f);
+  return out;
+}
+
+}  // namespace vkscan
