@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -148,6 +149,20 @@ void parallel_for(size_t n, Fn&& fn, size_t min_per_thread = 4096) {
         for (size_t i = begin; i < end; ++i) fn(i);
       },
       min_per_thread);
+}
+
+// memcpy in blocks of at least 64 KiB on the pool's threads. For a frame's
+// uploads and read-backs: one thread's memcpy of a 1080p frame's 8 MB of
+// records left them dirty in one core's cache, and the kernels reading them
+// on every core ran 1.3 ms slower than on records already in the caches;
+// split, the whole frame took 0.6 ms less (bench/python_frames.py).
+inline void parallel_copy(void* to, const void* from, size_t bytes) {
+  parallel_blocks(
+      bytes,
+      [&](size_t, size_t begin, size_t end) {
+        std::memcpy(static_cast<char*>(to) + begin, static_cast<const char*>(from) + begin, end - begin);
+      },
+      size_t(1) << 16);
 }
 
 }  // namespace vks

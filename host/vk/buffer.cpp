@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "util/parallel.h"
 #include "vk/check.h"
 
 namespace vks {
@@ -111,7 +112,7 @@ void destroy_buffer(Context& ctx, Buffer& b) {
 void upload(Context& ctx, Buffer& b, const void* data, size_t bytes) {
   if (bytes == 0) return;
   if (b.mapped) {
-    std::memcpy(b.mapped, data, bytes);
+    parallel_copy(b.mapped, data, bytes);
     return;
   }
   Buffer staging = make(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
@@ -126,7 +127,7 @@ void upload(Context& ctx, Buffer& b, const void* data, size_t bytes) {
 void download(Context& ctx, const Buffer& b, void* data, size_t bytes) {
   if (bytes == 0) return;
   if (b.mapped) {
-    std::memcpy(data, b.mapped, bytes);
+    parallel_copy(data, b.mapped, bytes);
     return;
   }
   Buffer staging = make(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
