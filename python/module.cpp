@@ -25,11 +25,12 @@ py::array_t<T> owned(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
 }
 
 // The RGBA8 image as (H, W, 3) uint8 without a copy: a view that skips each
-// pixel's fourth byte, owning the renderer's buffer.
-py::array rgb_view(std::vector<uint32_t>&& rgba, py::ssize_t h, py::ssize_t w) {
-  auto* held = new std::vector<uint32_t>(std::move(rgba));
-  py::capsule free_when_done(held, [](void* p) { delete static_cast<std::vector<uint32_t>*>(p); });
-  const auto* bytes = reinterpret_cast<const uint8_t*>(held->data());
+// pixel's fourth byte, keeping the renderer's buffer alive (it goes back to
+// the renderer when NumPy frees the array).
+py::array rgb_view(const vkscan::Pixels<uint32_t>& rgba, py::ssize_t h, py::ssize_t w) {
+  auto* held = new std::shared_ptr<const uint32_t>(rgba.shared());
+  py::capsule free_when_done(held, [](void* p) { delete static_cast<std::shared_ptr<const uint32_t>*>(p); });
+  const auto* bytes = reinterpret_cast<const uint8_t*>(rgba.data());
   return py::array_t<uint8_t>({h, w, py::ssize_t(3)}, {4 * w, py::ssize_t(4), py::ssize_t(1)}, bytes, free_when_done);
 }
 
@@ -132,7 +133,7 @@ py::dict render(vkscan::Renderer& r, const vkscan::Scene& s, const vkscan::Camer
   py::dict out;
   for (const std::string& n : names) {
     if (out.contains(n)) continue;
-    if (n == "color") out[n.c_str()] = rgb_view(std::move(im.color), h, w);
+    if (n == "color") out[n.c_str()] = rgb_view(im.color, h, w);
     if (n == "linear") out[n.c_str()] = owned(std::move(im.linear), {h, w, 3});
     if (n == "normal") out[n.c_str()] = owned(std::move(im.normal), {h, w, 3});
     if (n == "albedo") out[n.c_str()] = owned(std::move(im.albedo), {h, w, 3});

@@ -111,12 +111,13 @@ FrameReport report_of(const vks::Frame& f, const vks::FrameImages& im) {
 // The AOVs asked for, from the frame's buffers: the color buffer is handed
 // over as it is (RGBA8, what a PNG holds); the rest are unpacked in parallel.
 Images images_of(vks::FrameImages& im, const vks::Frame& f, const vks::Scene& scene, const vks::Camera& cam,
-                 unsigned aovs) {
+                 unsigned aovs, Pixels<uint32_t> color) {
   Images out;
+  out.color = std::move(color);
   out.width = im.width, out.height = im.height, out.exposure = f.exposure;
   out.report = report_of(f, im);
   const size_t n = size_t(im.width) * size_t(im.height);
-  if (aovs & kColor) out.color = std::move(im.rgba8);
+  if ((aovs & kColor) && out.color.empty()) out.color = Pixels<uint32_t>(std::move(im.rgba8));
   auto rgb = [&](std::vector<float>& v, auto at) {
     v.resize(n * 3);
     vks::parallel_for(n, [&](size_t p) {
@@ -152,8 +153,10 @@ void use_shaders(const std::string& folder, const std::vector<std::string>& defi
 }
 
 struct Renderer::Impl {
-  std::mutex frame;               // one frame at a time: the Python module renders without the GIL
-  std::unique_ptr<vks::Gpu> gpu;  // null: the CPU reference
+  std::mutex frame;  // one frame at a time: the Python module renders without the GIL
+  // Null: the CPU reference. Shared with the images handed out, whose
+  // buffers go back to the device's pool: the device outlives them.
+  std::shared_ptr<vks::Gpu> gpu;
   std::unique_ptr<vks::GpuRenderer> renderer;
   int width, height;
   vks::Frame reuse;
@@ -165,7 +168,7 @@ Renderer::Renderer(int width, int height, const RendererOptions& options) : impl
   if (width < 1 || height < 1) throw std::invalid_argument("width, height: must be at least 1");
   impl_->width = width, impl_->height = height;
   if (!options.cpu) {
-    impl_->gpu = std::make_unique<vks::Gpu>(vks::GpuOptions{options.device, options.validation});
+    impl_->gpu = std::make_shared<vks::Gpu>(vks::GpuOptions{options.device, options.validation});
     impl_->renderer = std::make_unique<vks::GpuRenderer>(*impl_->gpu);
   }
   const int limit = vks::device_limit(impl_->gpu.get());
@@ -201,19 +204,29 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
   vks::check_textures(s, f, impl_->gpu.get());
   const bool normal_albedo = (aovs & (kNormal | kAlbedo)) != 0;
   vks::FrameImages im;
+  Pixels<uint32_t> color;
   if (impl_->gpu) {
     // Only what the AOVs read is kept and read back: the tile path then writes
     // no z-buffer for a color-only frame, and no linear color unless asked.
     auto prepared =
         impl_->renderer->prepare(f, normal_albedo, (aovs & kLinear) != 0, (aovs & (kDepth | kZ | kIds | kObject)) != 0);
     std::vector<vks::StageTime> times = impl_->renderer->run(*prepared);
-    im = impl_->renderer->read(*prepared);
+    // The image itself is handed over, not copied, where the device allows.
+    std::shared_ptr<const uint32_t> image = (aovs & kColor) ? impl_->renderer->release_image(*prepared) : nullptr;
+    im = impl_->renderer->read(*prepared, (aovs & kColor) && !image);
+    if (image) {
+      // The device outlives the buffer: it goes back to the device's pool.
+      auto owner = std::make_shared<std::pair<std::shared_ptr<vks::Gpu>, std::shared_ptr<const uint32_t>>>(
+          impl_->gpu, std::move(image));
+      color = Pixels<uint32_t>(std::shared_ptr<const uint32_t>(owner, owner->second.get()),
+                               size_t(impl_->width) * size_t(impl_->height));
+    }
     if (aovs & kShadow) im.shadow_texels = impl_->renderer->read_shadow_maps(*prepared);
     im.times = std::move(times);
   } else {
     im = vks::render_cpu(f, normal_albedo);
   }
-  Images out = images_of(im, f, s, fs.camera, aovs);
+  Images out = images_of(im, f, s, fs.camera, aovs, std::move(color));
   impl_->reuse = std::move(f);
   return out;
 }

@@ -73,7 +73,7 @@ size_t shadow_light(const std::string& name, const std::string& path, const std:
 }
 
 void write_image(const std::string& path, const vkscan::Images& im) {
-  if (file_extension(path) != ".exr") return write_png(path, im.width, im.height, im.color);
+  if (file_extension(path) != ".exr") return write_png(path, im.width, im.height, im.color.data());
   std::vector<float> v(im.linear.size());
   for (size_t i = 0; i < v.size(); ++i) v[i] = float(im.linear[i] * im.exposure);
   write_exr(path, im.width, im.height, 3, v);

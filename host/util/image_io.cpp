@@ -44,8 +44,12 @@ void write_atomically(const std::string& path, Emit&& emit) {
 std::string file_extension(const std::string& path) { return std::filesystem::path(path).extension().string(); }
 
 void write_png(const std::string& path, int width, int height, const std::vector<uint32_t>& rgba8) {
+  write_png(path, width, height, rgba8.data());
+}
+
+void write_png(const std::string& path, int width, int height, const uint32_t* rgba8) {
   std::vector<unsigned char> rgb(size_t(width) * height * 3);
-  for (size_t p = 0; p < rgba8.size(); ++p)
+  for (size_t p = 0; p < size_t(width) * height; ++p)
     for (int c = 0; c < 3; ++c) rgb[p * 3 + c] = (rgba8[p] >> (8 * c)) & 0xFF;
   write_atomically(path, [&](const std::string& temp) {
     return stbi_write_png(temp.c_str(), width, height, 3, rgb.data(), width * 3) != 0;

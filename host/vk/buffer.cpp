@@ -71,13 +71,16 @@ Buffer create_buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags extra_u
 
 Buffer BufferPool::take(VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what, bool windowed) {
   const VkDeviceSize rounded = size < 16 ? 16 : size;
-  for (size_t i = 0; i < free.size(); ++i)
-    if (free[i].size == rounded && free[i].extra_usage == extra_usage) {
-      Buffer b = free[i];
-      free[i] = free.back();
-      free.pop_back();
-      return b;
-    }
+  {
+    std::lock_guard<std::mutex> lock(m);
+    for (size_t i = 0; i < free.size(); ++i)
+      if (free[i].size == rounded && free[i].extra_usage == extra_usage) {
+        Buffer b = free[i];
+        free[i] = free.back();
+        free.pop_back();
+        return b;
+      }
+  }
   return create_buffer(ctx, size, extra_usage, what, windowed);
 }
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <deque>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -65,17 +66,26 @@ void upload(Context& ctx, Buffer& b, const std::vector<T>& v) {
 // it needs the same size and usage: a render loop's frames then allocate
 // nothing, and touch no fresh pages (on lavapipe a page fault on new memory
 // costs more than filling it). Contents are undefined, as Vulkan's are.
+// A buffer may come back from any thread (an image handed to a caller comes
+// back when the caller lets go of it), so the list is locked.
 struct BufferPool {
   Context& ctx;
-  std::vector<Buffer> free;
   explicit BufferPool(Context& c) : ctx(c) {}
   ~BufferPool() { trim(); }
   Buffer take(VkDeviceSize size, VkBufferUsageFlags extra_usage, const char* what, bool windowed);
-  void give(Buffer b) { free.push_back(b); }
+  void give(Buffer b) {
+    std::lock_guard<std::mutex> lock(m);
+    free.push_back(b);
+  }
   void trim() {  // frees what no frame took
+    std::lock_guard<std::mutex> lock(m);
     for (Buffer& b : free) destroy_buffer(ctx, b);
     free.clear();
   }
+
+ private:
+  std::mutex m;
+  std::vector<Buffer> free;
 };
 
 // Owns a set of buffers for one frame; on scope exit frees them, or gives
@@ -86,12 +96,19 @@ struct BufferSet {
   std::deque<Buffer> buffers;  // a deque keeps references stable
   explicit BufferSet(Context& c, std::shared_ptr<BufferPool> p = nullptr) : ctx(c), pool(std::move(p)) {}
   ~BufferSet() {
-    for (auto& b : buffers) pool ? pool->give(b) : destroy_buffer(ctx, b);
+    for (auto& b : buffers)
+      if (b.buffer != VK_NULL_HANDLE) pool ? pool->give(b) : destroy_buffer(ctx, b);
   }
   Buffer& add(VkDeviceSize size, VkBufferUsageFlags extra_usage = 0, const char* what = "a buffer",
               bool windowed = false) {
     return buffers.emplace_back(pool ? pool->take(size, extra_usage, what, windowed)
                                      : create_buffer(ctx, size, extra_usage, what, windowed));
+  }
+  // `b` (one of this set's) is the caller's from now on.
+  Buffer release(Buffer& b) {
+    Buffer out = b;
+    b = Buffer{};
+    return out;
   }
 };
 

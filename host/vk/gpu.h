@@ -75,7 +75,12 @@ class GpuRenderer {
   // tile path neither clears nor writes one (read() then returns none).
   std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false, bool color = true, bool zbuf = true);
   std::vector<StageTime> run(Prepared& prepared);
-  FrameImages read(Prepared& prepared);
+  // `image`: read the 8-bit image back too (else take it with release_image).
+  FrameImages read(Prepared& prepared, bool image = true);
+  // The 8-bit image's buffer itself, handed over where the host sees the
+  // device's memory and the frame is one band (else null: read() it): it
+  // goes back to this renderer's pool when the last copy of the pointer goes.
+  std::shared_ptr<const uint32_t> release_image(Prepared& prepared);
   std::vector<uint64_t> read_shadow_maps(Prepared& prepared);  // every map's z-buffer keys
   // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines, run list).
   double bytes_per_pixel(const Prepared& prepared) const;
@@ -106,7 +111,7 @@ class GpuRenderer {
   void select_kernels(Prepared& p, const LightGroups& groups);
   std::vector<StageTime> run_band(Prepared& p, size_t band);
   std::vector<StageTime> run_tiles(Prepared& p);
-  void download_rows(Prepared& p, int row0, int rows, FrameImages& out);
+  void download_rows(Prepared& p, int row0, int rows, FrameImages& out, bool image = true);
   Gpu& gpu_;
   uint64_t band_limit_ = UINT64_MAX;
   uint32_t shade_passes_;

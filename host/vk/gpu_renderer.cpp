@@ -245,19 +245,17 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
 
 // The per-pixel buffers' first `rows` rows, downloaded to row `row0` of `out`
 // (sized for the whole frame on first use).
-void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& out) {
+void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& out, bool image) {
   Context& ctx = gpu_.context();
-  if (out.rgba8.size() != p.pixels) {
-    out.rgba8.resize(p.pixels);
-    if (p.keep_zbuf) out.zbuf.resize(p.pixels);
-    if (p.write_color) out.color.resize(p.pixels);
-    if (p.wire) out.lines.resize(p.pixels);
-    if (p.aovs) out.aovs.resize(p.pixels);
-  }
+  auto fit = [&](auto& v, bool wanted) {
+    if (wanted && v.size() != p.pixels) v.resize(p.pixels);
+  };
+  fit(out.rgba8, image), fit(out.zbuf, p.keep_zbuf), fit(out.color, p.write_color), fit(out.lines, p.wire);
+  fit(out.aovs, p.aovs);
   const uint64_t px = uint64_t(p.f.width) * uint64_t(rows), at = uint64_t(p.f.width) * uint64_t(row0);
   if (p.keep_zbuf) download(ctx, *p.zbuf, out.zbuf.data() + at, px * sizeof(uint64_t));
   if (p.write_color) download(ctx, *p.color, out.color.data() + at, px * sizeof(glm::vec4));
-  download(ctx, *p.image, out.rgba8.data() + at, px * sizeof(uint32_t));
+  if (image) download(ctx, *p.image, out.rgba8.data() + at, px * sizeof(uint32_t));
   if (p.wire) download(ctx, *p.lbuf, out.lines.data() + at, px * sizeof(uint32_t));
   if (p.aovs) download(ctx, *p.aov, out.aovs.data() + at, px * sizeof(AovTexel));
 }
@@ -278,10 +276,10 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
   return total;
 }
 
-FrameImages GpuRenderer::read(Prepared& p) {
+FrameImages GpuRenderer::read(Prepared& p, bool image) {
   FrameImages out;
   if (p.plan.bands.size() == 1) {
-    download_rows(p, 0, p.f.height, out);
+    download_rows(p, 0, p.f.height, out, image);
   } else {
     out = std::move(p.banded);
   }
@@ -290,6 +288,17 @@ FrameImages GpuRenderer::read(Prepared& p) {
   download(gpu_.context(), *p.counters, &covered, sizeof(covered));
   out.covered = covered;
   return out;
+}
+
+std::shared_ptr<const uint32_t> GpuRenderer::release_image(Prepared& p) {
+  if (p.plan.bands.size() != 1 || !p.image->mapped) return nullptr;
+  struct Held {
+    std::shared_ptr<BufferPool> pool;
+    Buffer buffer;
+    ~Held() { pool->give(buffer); }
+  };
+  std::shared_ptr<Held> held(new Held{pool_, p.buffers.release(*p.image)});
+  return std::shared_ptr<const uint32_t>(held, static_cast<const uint32_t*>(held->buffer.mapped));
 }
 
 std::vector<uint64_t> GpuRenderer::read_shadow_maps(Prepared& p) {

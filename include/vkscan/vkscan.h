@@ -159,11 +159,38 @@ struct FrameReport {
   std::vector<std::pair<std::string, double>> host_ms, device_ms;  // stage name, milliseconds
 };
 
+// Values an image holds, kept alive by this handle (copies share them): the
+// renderer's own buffer where the host sees the device's memory (lavapipe),
+// else a copy read back from the device. A buffer goes back to its Renderer
+// for a later frame when the last handle lets go of it.
+template <class T>
+class Pixels {
+ public:
+  Pixels() = default;
+  Pixels(std::shared_ptr<const T> values, size_t count) : values_(std::move(values)), count_(count) {}
+  explicit Pixels(std::vector<T> v) {
+    auto held = std::make_shared<const std::vector<T>>(std::move(v));
+    count_ = held->size();
+    values_ = std::shared_ptr<const T>(held, held->data());
+  }
+  const T* data() const { return values_.get(); }
+  size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  const T& operator[](size_t i) const { return values_.get()[i]; }
+  const T* begin() const { return data(); }
+  const T* end() const { return data() + count_; }
+  const std::shared_ptr<const T>& shared() const { return values_; }  // for a binding that keeps them alive
+
+ private:
+  std::shared_ptr<const T> values_;
+  size_t count_ = 0;
+};
+
 struct Images {
   int width = 0, height = 0;
   // One uint32 per pixel, its bytes in memory red, green, blue and 255 (the
-  // PNG's pixels as RGBA8): the renderer's own image, handed over uncopied.
-  std::vector<uint32_t> color;
+  // PNG's pixels as RGBA8).
+  Pixels<uint32_t> color;
   std::vector<float> linear, depth, z, normal, albedo;
   std::vector<uint32_t> ids, object;
   std::vector<ShadowMaps> shadow_maps;  // with kShadow: one per light of the frame, in order

@@ -358,3 +358,24 @@ def test_color_is_the_renderers_own_buffer_and_bad_settings_are_refused(renderer
         with pytest.raises(ValueError) as e:
             vkscan.Renderer(W, H, device=device)
         assert "device" in str(e.value)
+
+
+def test_images_kept_stay_theirs_and_outlive_the_renderer():
+    """The color array is the renderer's own buffer: frames kept at once each
+    keep their own, a later frame never writes into an earlier one's, and the
+    arrays stay valid after the renderer is gone."""
+    r = vkscan.Renderer(W, H)
+    scene = vkscan.Scene.load(BUNNY)
+    cams = [vkscan.Camera.look_at((2 * np.sin(a), 0.4, 2 * np.cos(a)), (0, 0.1, 0), near=0.5, far=10)
+            for a in (0.0, 1.0, 2.0)]
+    copies = [r.render(scene, c)["color"].copy() for c in cams]
+    kept = [r.render(scene, c)["color"] for c in cams]  # all three alive together
+    assert len({k.__array_interface__["data"][0] for k in kept}) == 3, "three buffers"
+    for k, c in zip(kept, copies):
+        assert np.array_equal(k, c)
+    del r
+    import gc
+    gc.collect()
+    for k, c in zip(kept, copies):
+        assert np.array_equal(k, c), "valid after the renderer is gone"
+    assert not np.array_equal(copies[0], copies[1])
