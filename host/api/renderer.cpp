@@ -194,7 +194,7 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
   const vks::FrameOverrides o = overrides(settings, camera, impl_->width, impl_->height);
   std::lock_guard<std::mutex> one_at_a_time(impl_->frame);
   const vks::Scene& s = scene.impl().scene;
-  const vks::Bounds bounds = vks::world_bounds(s.meshes);
+  const vks::Bounds& bounds = scene.impl().bounds;
   vks::FrameSettings fs = vks::frame_settings(o, s, bounds);
   if (!camera.from_scene) {
     fs.camera = frame_camera(camera, bounds, impl_->width, impl_->height);

@@ -65,6 +65,7 @@ Scene Scene::load(const std::string& path) {
   Scene s;
   try {
     s.impl_->scene = vks::load_scene(path);
+    s.impl_->changed();
   } catch (const std::exception& e) {
     // The loader's own message, as the CLI prints it, but as a missing file.
     if (!std::filesystem::exists(path)) throw FileNotFound(e.what());
@@ -111,17 +112,20 @@ int Scene::add_mesh(const MeshArrays& a, const std::string& material_json, const
   }
   if (transform) m.model = to_glm(*transform, "transform");
   impl_->scene.meshes.push_back(std::move(m));
+  impl_->changed();
   return int(impl_->scene.meshes.size() - 1);
 }
 
 void Scene::set_transform(int index, const Mat4& transform) {
   object(impl_->scene, index, "set_transform").model = to_glm(transform, "transform");
+  impl_->changed();
 }
 
 void Scene::remove(int index) {
   vks::Mesh& m = object(impl_->scene, index, "remove");
   m.triangles.clear(), m.tri_faces.clear(), m.tri_materials.clear(), m.lines.clear(), m.line_materials.clear();
   m.face_count = 0;
+  impl_->changed();
 }
 
 void Scene::add_light(const std::string& light_json) {
@@ -136,7 +140,7 @@ std::array<int, 2> Scene::image_size() const { return {impl_->scene.width, impl_
 std::vector<std::string> Scene::warnings() const { return vks::material_warnings(impl_->scene.materials); }
 
 std::array<Vec3, 2> Scene::bounds() const {
-  const vks::Bounds b = vks::world_bounds(impl_->scene.meshes);
+  const vks::Bounds& b = impl_->bounds;
   return {Vec3{b.lo.x, b.lo.y, b.lo.z}, Vec3{b.hi.x, b.hi.y, b.hi.z}};
 }
 
