@@ -36,7 +36,7 @@ find_program(GLSLANG glslangValidator REQUIRED)
 # Kernels: GLSL -> SPIR-V words (glslang's -x: a comma-separated list) that
 # host/vk/spirv.cpp includes. The depfile makes a change to a shaders/shared/
 # header rebuild the kernels that include it.
-set(SHADERS raster.comp raster_lines.comp light_corners.comp hemicube_sum.comp classify.comp shade.comp tiles.comp peer.vert peer.frag baseline.vert baseline.frag)
+set(SHADERS raster.comp raster_lines.comp light_corners.comp hemicube_sum.comp classify.comp shade.comp tiles.comp shadow_tiles.comp peer.vert peer.frag baseline.vert baseline.frag)
 set(SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${SPIRV_DIR})
 set(SPIRV_INCS)

@@ -16,7 +16,6 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared/tiles.h"
 #extension GL_KHR_shader_subgroup_arithmetic : require
-#extension GL_KHR_shader_subgroup_shuffle : require
 #extension GL_EXT_control_flow_attributes : require
 
 layout(local_size_x = SHADE_GROUP_SIZE) in;
@@ -32,23 +31,7 @@ ShadePush pc;  // = push.shade, read at the top of main() (bridge.h: PUSH_ONCE)
 layout(constant_id = 9) const uint kListed = TILE_LISTED_SEVERAL;
 const bool kPreloaded = kListed != 0u && kListed <= TILE_PRELOAD_MAX;
 
-// This invocation's place in the dispatch, counted by subgroups, so that the
-// TILE_WIDTH columns of a tile are consecutive lanes of one subgroup (or of
-// TILE_WIDTH / gl_SubgroupSize consecutive subgroups, when those are smaller).
-uint lane_linear;
-
-// Keeps in key[r] the nearest of t's fragments and key[r]'s at pixel
-// (x, y0 + r), r < TILE_ROWS.
-void nearest_in_column(RasterTri t, int x, int y0, inout uint64_t key[TILE_ROWS]) {
-  int64_t e0 = edge_at(t.x0, t.y0, t.x1, t.y1, x, y0), e1 = edge_at(t.x1, t.y1, t.x2, t.y2, x, y0),
-          e2 = edge_at(t.x2, t.y2, t.x0, t.y0, x, y0);
-  int64_t s0 = (int64_t(t.x1) - int64_t(t.x0)) * SUBPIXEL_ONE, s1 = (int64_t(t.x2) - int64_t(t.x1)) * SUBPIXEL_ONE,
-          s2 = (int64_t(t.x0) - int64_t(t.x2)) * SUBPIXEL_ONE;
-  for (uint r = 0u; r < TILE_ROWS; ++r) {  // constant bounds: unrolled, key[] in registers
-    if (e0 >= 0 && e1 >= 0 && e2 >= 0) key[r] = max(key[r], depth_key(depth_at(t, x, y0 + int(r)), t.id));
-    e0 += s0, e1 += s1, e2 += s2;
-  }
-}
+#include "shared/tile_columns.h"
 
 // Column lane_linear % TILE_WIDTH of tile `tile` of the dispatch's
 // entries; returns how many of its pixels show a triangle.
@@ -65,22 +48,7 @@ uint shade_tile_column(uint tile) {
       nearest_in_column(t, x, y0, key);
     }
   } else if (kListed != 0u) {
-    // The tile's w lanes of this subgroup load w listed triangles at once,
-    // one each, and hand them round by subgroupShuffle: lavapipe gathers a
-    // texel fetch lane by lane even where every lane asks for the same one.
-    const uint w = min(TILE_WIDTH, gl_SubgroupSize), base = gl_SubgroupInvocationID & ~(w - 1u);
-    uint listed = entry.w - entry.z;
-    for (uint k0 = 0u; k0 < listed; k0 += w) {
-      uint mine = min(k0 + gl_SubgroupInvocationID - base, listed - 1u);
-      RasterTriTexels mine_texels = raster_tri_texels_at(raster_tri_texels, texelFetch(tile_tri_texels, int(entry.z + mine)).x);
-      uint n = min(w, listed - k0);
-      for (uint j = 0u; j < n; ++j) {
-        RasterTriTexels r;
-        for (uint q = 0u; q < 5u; ++q) r.t[q] = subgroupShuffle(mine_texels.t[q], base + j);
-        RasterTri t = raster_tri_of(r);
-        nearest_in_column(t, x, y0, key);
-      }
-    }
+    nearest_of_listed(entry, x, y0, key);
   }
   ShadeInputs inputs[TILE_PRELOAD_MAX];
   for (uint j = 0u; j < TILE_PRELOAD_MAX; ++j)
@@ -125,8 +93,7 @@ uint shade_tile_column(uint tile) {
 void main() {
   pc = push.shade;
   load_lights();
-  uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-  lane_linear = group * SHADE_GROUP_SIZE + gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocationID;
+  set_lane_linear(SHADE_GROUP_SIZE);
   uint first = lane_linear / TILE_WIDTH * kPasses;
   uint covered_here = 0u;  // this lane's, summed over the subgroup at the end
   [[dont_unroll]] for (uint i = 0u; i < kPasses && first + i < push.tile_count; ++i)

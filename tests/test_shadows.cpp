@@ -37,13 +37,22 @@ struct Outcome {
   int checked = 0, wrong = 0, shadowed = 0;
 };
 
-Outcome check(const Light& light, float margin, bool enabled = true, int pcf = 1) {
+// The 8 x 8 ground square around the origin, facing up, and a prototype.
+Mesh ground_square() {
   Mesh ground;
   ground.positions = {{-4, 0, 4}, {4, 0, 4}, {4, 0, -4}, {-4, 0, -4}};
   add_polygon(ground, {0, 1, 2, 3});
+  return ground;
+}
+Mesh prototype(PrototypeKind kind) {
   Prototype p;
-  p.kind = PrototypeKind::cube;
-  Mesh box = make_prototype(p);
+  p.kind = kind;
+  return make_prototype(p);
+}
+
+Outcome check(const Light& light, float margin, bool enabled = true, int pcf = 1) {
+  const Mesh ground = ground_square();
+  Mesh box = prototype(PrototypeKind::cube);
   box.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1.5f, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
   FrameSettings s;
   s.width = s.height = 256;
@@ -138,6 +147,39 @@ TEST(Shadows, SwitchedOffEverythingIsLit) {
   Outcome o = check(Light{LIGHT_DIRECTIONAL, 1, 1, 1, 0, 0, 0, d.x, d.y, d.z, 1, 0}, kMargin, false);
   EXPECT_GT(o.shadowed, 2000);
   EXPECT_EQ(o.wrong, 0);
+}
+
+// Pass 1 takes the tile path (shadow_tiles.comp) where a map's tiles list few
+// triangles, and raster.comp where they list many: both leave the keys the
+// CPU reference's rasterization leaves, bit for bit, in every map (a spot's
+// one and a point light's six, of a sphere over the ground).
+TEST(Shadows, MapsOnTheTilePathEqualTheRasterizedOnes) {
+  if (!test::shared_gpu().gpu) GTEST_SKIP() << "no Vulkan device";
+  Mesh ball = prototype(PrototypeKind::sphere);
+  ball.model = glm::translate(glm::mat4(1.0f), glm::vec3(0.3f, 1.2f, -0.2f));
+  FrameSettings s;
+  s.width = s.height = 96;
+  s.camera.eye = {0, 6, 6}, s.camera.target = {0, 0, 0}, s.camera.near = 1, s.camera.far = 20;
+  s.materials = {Material{0.2f, 0.8f, 0, 1, 1, 1, 1, 1, 1, 1, 0, 0}};
+  glm::vec3 d = glm::normalize(glm::vec3(-0.1f, -1.0f, 0.05f));
+  Light spot{LIGHT_SPOT, 1, 1, 1, 0.6f, 4.0f, -0.3f, d.x, d.y, d.z, 1, 0, std::cos(glm::radians(45.0f)), 2};
+  Light point{LIGHT_POINT, 1, 1, 1, 0.9f, 2.6f, 0.7f, 0, 0, 0, 1, 0};
+  spot.shadow_maps = point.shadow_maps = 1;
+  s.lights = {spot, point};
+  s.shadows.resolution = 256;
+  Frame f = build_frame({ground_square(), ball}, s);
+  ASSERT_EQ(f.shadow_frames.size(), 7u);
+  const std::vector<uint64_t> reference = render_cpu(f).shadow_texels;
+  size_t drawn = 0;
+  for (uint64_t k : reference) drawn += k != 0;
+  EXPECT_GT(drawn, reference.size() / 4);
+  for (const Frame& sf : f.shadow_frames) EXPECT_FALSE(sf.tiles.empty()) << "the tile path";
+  EXPECT_TRUE(GpuRenderer(*test::shared_gpu().gpu).render(f, false, true).shadow_texels == reference);
+  for (Frame& sf : f.shadow_frames) {  // the same maps rasterized
+    sf.tiles.clear(), sf.tile_tris.clear(), sf.tiles_in_group = {};
+    make_raster_jobs(sf, sf.jobs);
+  }
+  EXPECT_TRUE(GpuRenderer(*test::shared_gpu().gpu).render(f, false, true).shadow_texels == reference);
 }
 
 }  // namespace

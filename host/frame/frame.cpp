@@ -115,7 +115,7 @@ Frame build_depth_frame(const std::vector<Mesh>& meshes, const DepthView& v) {
   f.clip_from_world = glm::mat4(v.clip_from_world);
   run_geometry(meshes, view, false, {v.cull, Wireframe::off, Shading::phong, false}, f);
   const auto t0 = Clock::now();
-  make_raster_jobs(f, f.jobs);
+  if (!v.tiles || !tile_frame(f, kTileMeanListMax)) make_raster_jobs(f, f.jobs);
   f.stats.host.push_back({"jobs", ms_since(t0)});
   count_records(f);
   return f;

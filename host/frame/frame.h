@@ -155,6 +155,9 @@ struct DepthView {
   int width = 0, height = 0;
   glm::dmat4 clip_from_world{1.0};
   Cull cull = Cull::back;
+  // The tile path's lists instead of raster jobs where the tiles list few
+  // enough triangles (tiles.h: tile_frame); a shadow map's, not a hemicube's.
+  bool tiles = false;
 };
 Frame build_depth_frame(const std::vector<Mesh>& meshes, const DepthView& view);
 

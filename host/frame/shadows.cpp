@@ -86,6 +86,7 @@ void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, F
       DepthView view;
       view.width = view.height = size;
       view.cull = Cull::none;  // both sides cast shadows; the bias keeps surfaces from shadowing themselves
+      view.tiles = true;
       view.clip_from_world = projection_matrix(c, 1.0) * view_matrix(c);
       map.clip_from_world = glm::mat4(view.clip_from_world);
       map.near = c.near, map.far = c.far;

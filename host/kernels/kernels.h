@@ -26,7 +26,17 @@ struct KernelSpec {
   uint32_t group_size;
 };
 
-enum KernelId { kRaster, kRasterLines, kLightCorners, kHemicubeSum, kClassify, kShade, kTiles, kKernelCount };
+enum KernelId {
+  kRaster,
+  kRasterLines,
+  kLightCorners,
+  kHemicubeSum,
+  kClassify,
+  kShade,
+  kTiles,
+  kShadowTiles,
+  kKernelCount
+};
 
 inline constexpr KernelSpec kKernels[kKernelCount] = {
     {"raster.comp", RASTER_BINDING_COUNT, RASTER_TEXEL_BINDINGS, sizeof(RasterPush), RASTER_GROUP_SIZE},
@@ -36,6 +46,8 @@ inline constexpr KernelSpec kKernels[kKernelCount] = {
     {"classify.comp", CLASSIFY_BINDING_COUNT, CLASSIFY_TEXEL_BINDINGS, sizeof(ClassifyPush), SHADE_GROUP_SIZE},
     {"shade.comp", SHADE_BINDING_COUNT, SHADE_TEXEL_BINDINGS, sizeof(ShadePush), SHADE_GROUP_SIZE},
     {"tiles.comp", TILES_BINDING_COUNT, TILES_TEXEL_BINDINGS, sizeof(TilesPush), SHADE_GROUP_SIZE},
+    {"shadow_tiles.comp", SHADOW_TILES_BINDING_COUNT, SHADOW_TILES_TEXEL_BINDINGS, sizeof(ShadowTilesPush),
+     SHADE_GROUP_SIZE},
 };
 
 }  // namespace vks

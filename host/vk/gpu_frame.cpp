@@ -28,17 +28,29 @@ void stamp(VkCommandBuffer cmd, VkQueryPool queries, uint32_t i) {
   vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, i);
 }
 
-// Pass 1 of the shadows (textbook 18.3): every shadow map's z-buffer.
+// Pass 1 of the shadows (textbook 18.3): every shadow map's z-buffer, tile
+// by tile where its frame took the tile path (no atomics), else rasterized.
 void record_shadow_maps(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p) {
   const Frame& f = p.f;
   for (size_t k = 0; k < f.shadow_frames.size(); ++k) {
     const Frame& sf = f.shadow_frames[k];
+    const uint32_t offset = f.shadow_maps[k].offset;
+    if (!sf.tiles.empty()) {
+      const uint32_t tiles = tiles_with_triangles(sf);
+      dispatch(ctx, cmd, *p.shadow_tiles_kernel,
+               {{SHADOW_TILES_BINDING_TEXELS, p.shadow_texels},
+                {SHADOW_TILES_BINDING_ENTRIES, p.shadow_tiles[k]},
+                {SHADOW_TILES_BINDING_TILE_TRIS, p.shadow_tile_tris[k]},
+                {SHADOW_TILES_BINDING_RASTER_TRIS, p.shadow_tris[k]}},
+               ShadowTilesPush{uint(sf.width), offset, tiles, p.tiles_per_subgroup},
+               (uint64_t(tiles) + p.tiles_per_subgroup - 1) / p.tiles_per_subgroup * TILE_WIDTH);
+      continue;
+    }
     dispatch(ctx, cmd, *p.raster_kernel,
              {{RASTER_BINDING_TRIS, p.shadow_tris[k]},
               {RASTER_BINDING_JOBS, p.shadow_jobs[k]},
               {RASTER_BINDING_ZBUF, p.shadow_texels}},
-             RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), f.shadow_maps[k].offset},
-             sf.jobs.size());
+             RasterPush{uint(sf.width), uint(sf.height), uint(sf.jobs.size()), offset}, sf.jobs.size());
   }
 }
 

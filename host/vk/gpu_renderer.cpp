@@ -158,8 +158,12 @@ void add_map_buffers(Context& ctx, Prepared& p) {
     texels += uint64_t(sf.width) * sf.height;
     p.shadow_tris.push_back(&b.add(sf.tris.size() * sizeof(RasterTri)));
     p.shadow_jobs.push_back(&b.add(sf.jobs.size() * sizeof(RasterJob)));
+    p.shadow_tiles.push_back(&b.add(sf.tiles.size() * sizeof(TileEntry)));
+    p.shadow_tile_tris.push_back(&b.add(sf.tile_tris.size() * sizeof(uint32_t)));
     upload(ctx, *p.shadow_tris.back(), sf.tris);
     upload(ctx, *p.shadow_jobs.back(), sf.jobs);
+    upload(ctx, *p.shadow_tiles.back(), sf.tiles);
+    upload(ctx, *p.shadow_tile_tris.back(), sf.tile_tris);
   }
   p.shadow_maps = &b.add(f.shadow_maps.size() * sizeof(ShadowMap));
   p.shadow_texels = &b.add(texels * sizeof(uint64_t), 0, "the shadow maps");
@@ -196,7 +200,12 @@ void GpuRenderer::select_kernels(Prepared& p, const LightGroups& groups) {
     wanted.push_back({id, std::move(constants)});
     slots.push_back(slot);
   };
-  if (!p.plan.tiled() || !f.shadow_frames.empty()) want(&p.raster_kernel, kRaster, {});
+  // Shadow maps on the tile path where their frames took it, else rasterized.
+  auto shadow_tiled = [](const Frame& sf) { return !sf.tiles.empty(); };
+  if (!p.plan.tiled() || !std::all_of(f.shadow_frames.begin(), f.shadow_frames.end(), shadow_tiled))
+    want(&p.raster_kernel, kRaster, {});
+  if (std::any_of(f.shadow_frames.begin(), f.shadow_frames.end(), shadow_tiled))
+    want(&p.shadow_tiles_kernel, kShadowTiles, {});
   if (!p.plan.tiled() && p.wire) want(&p.lines_kernel, kRasterLines, {});
   if (f.needs_corners) want(&p.corners_kernel, kLightCorners, light_group_constants(groups));  // as shade.comp's
   std::vector<uint32_t> constants = shade_constants(f, groups, p.outputs, shade_passes_);
@@ -217,6 +226,7 @@ void GpuRenderer::select_kernels(Prepared& p, const LightGroups& groups) {
 std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool aovs, bool color, bool zbuf) {
   Context& ctx = gpu_.context();
   auto p = std::make_shared<Prepared>(ctx, f, aovs, color, pool_);
+  p->tiles_per_subgroup = shade_passes_;
   p->pixels = uint64_t(f.width) * uint64_t(f.height);
   p->wire = !f.segs.empty();  // wireframe edges, or line and point primitives
   p->any_corners = has_corners(f);

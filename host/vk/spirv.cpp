@@ -27,6 +27,9 @@ const uint32_t shade_words[] = {
 const uint32_t tiles_words[] = {
 #include "tiles.comp.inc"
 };
+const uint32_t shadow_tiles_words[] = {
+#include "shadow_tiles.comp.inc"
+};
 const uint32_t baseline_vert_words[] = {
 #include "baseline.vert.inc"
 };
@@ -61,6 +64,7 @@ std::span<const uint32_t> light_corners() { return light_corners_words; }
 std::span<const uint32_t> classify() { return classify_words; }
 std::span<const uint32_t> shade() { return shade_words; }
 std::span<const uint32_t> tiles() { return tiles_words; }
+std::span<const uint32_t> shadow_tiles() { return shadow_tiles_words; }
 std::span<const uint32_t> baseline_vert() { return baseline_vert_words; }
 std::span<const uint32_t> baseline_frag() { return baseline_frag_words; }
 std::span<const uint32_t> peer_vert() { return peer_vert_words; }
@@ -73,6 +77,7 @@ std::vector<std::pair<std::string, std::span<const uint32_t>>> all() {
           {"classify.comp.spv", classify()},
           {"shade.comp.spv", shade()},
           {"tiles.comp.spv", tiles()},
+          {"shadow_tiles.comp.spv", shadow_tiles()},
           {"peer.vert.spv", peer_vert()},
           {"peer.frag.spv", peer_frag()},
           {"baseline.vert.spv", baseline_vert()},

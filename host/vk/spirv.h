@@ -23,6 +23,7 @@ std::span<const uint32_t> hemicube_sum();
 std::span<const uint32_t> classify();
 std::span<const uint32_t> shade();
 std::span<const uint32_t> tiles();
+std::span<const uint32_t> shadow_tiles();
 std::span<const uint32_t> peer_vert();
 std::span<const uint32_t> baseline_vert();
 std::span<const uint32_t> baseline_frag();

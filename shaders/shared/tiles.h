@@ -54,6 +54,26 @@ struct TilesPush {
 };
 SHARED_STRUCT(TilesPush, 96);
 
+// shadow_tiles.comp: pass 1 of the shadows on the tile path, a shadow map's
+// z-buffer keys found tile by tile as tiles.comp finds the view's (the host
+// fills the maps with 0 first, so the tiles no triangle reaches are skipped).
+#define SHADOW_TILES_BINDING_TEXELS 0
+#define SHADOW_TILES_BINDING_ENTRIES 1
+#define SHADOW_TILES_BINDING_TILE_TRIS 2
+#define SHADOW_TILES_BINDING_RASTER_TRIS 3
+#define SHADOW_TILES_BINDING_COUNT 4
+#define SHADOW_TILES_TEXEL_BINDINGS                                                                    \
+  (TEXEL_BINDING(SHADOW_TILES_BINDING_ENTRIES, 4) | TEXEL_BINDING(SHADOW_TILES_BINDING_TILE_TRIS, 1) | \
+   TEXEL_BINDING(SHADOW_TILES_BINDING_RASTER_TRIS, 2))
+
+struct ShadowTilesPush {
+  uint size;        // the map's side, in texels
+  uint offset;      // its first texel in the shadow buffer
+  uint tile_count;  // the tiles with triangles, entries [0, tile_count)
+  uint passes;      // the tiles a subgroup takes one after another
+};
+SHARED_STRUCT(ShadowTilesPush, 16);
+
 // Edge a->b's function at the centre of pixel (x, y) less its fill-rule
 // threshold: the pixel passes the edge exactly when this is >= 0, the test
 // clip_span_to_edge solves for a whole row. It grows by (bx - ax) * 256 per row.
