@@ -39,7 +39,8 @@ void nearest_of_listed(uvec4 entry, int x, int y0, inout uint64_t key[TILE_ROWS]
   uint listed = entry.w - entry.z;
   for (uint k0 = 0u; k0 < listed; k0 += w) {
     uint mine = min(k0 + gl_SubgroupInvocationID - base, listed - 1u);
-    RasterTriTexels mine_texels = raster_tri_texels_at(raster_tri_texels, texelFetch(tile_tri_texels, int(entry.z + mine)).x);
+    RasterTriTexels mine_texels =
+        raster_tri_texels_at(raster_tri_texels, texelFetch(tile_tri_texels, int(entry.z + mine)).x);
     uint n = min(w, listed - k0);
     for (uint j = 0u; j < n; ++j) {
       RasterTriTexels r;
