@@ -148,6 +148,16 @@ Images images_of(vks::FrameImages& im, const vks::Frame& f, const vks::Scene& sc
 
 }  // namespace
 
+LookAt resolve_camera(const Scene& scene, const Camera& camera, int width, int height) {
+  if (width < 1 || height < 1) throw std::invalid_argument("width, height: must be at least 1");
+  const vks::Bounds& bounds = scene.impl().bounds;
+  const vks::Camera c =
+      camera.from_scene ? vks::frame_settings(overrides({}, camera, width, height), scene.impl().scene, bounds).camera
+                        : frame_camera(camera, bounds, width, height);
+  auto vec = [](glm::vec3 v) { return Vec3{v.x, v.y, v.z}; };
+  return {vec(c.eye), vec(c.target), vec(c.up), c.fovy, c.near, c.far};
+}
+
 void use_shaders(const std::string& folder, const std::vector<std::string>& defines) {
   vks::load_runtime_shaders(folder, defines);
 }

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/sequence.h"
 #include "scene/names.h"
 #include "vk/gpu.h"
 
@@ -50,7 +51,9 @@ struct ViewFlags {
   void add(CLI::App* app, RenderOptions& o) {
     app->add_option("scene", o.scene, "the scene (.json), a mesh (.obj) or a glTF file (.gltf, .glb)")->required();
     app->add_option("--camera", o.camera_name, "a camera of a glTF file, by name or index");
-    app->add_option("-o,--output", o.output, "output PNG (default out.png)");
+    app->add_option("-o,--output", o.output,
+                    "output PNG or EXR (default out.png); - writes PNGs to standard output; "
+                    "{frame} or {frame:04} in the name numbers a sequence's frames");
     width_opt = app->add_option("--width", width, "image width in pixels (default: the scene's, or 800)");
     height_opt = app->add_option("--height", height, "image height in pixels (default: the scene's, or 600)");
     eye_opt = app->add_option("--eye", eye, "camera position x,y,z")->delimiter(',');
@@ -97,6 +100,7 @@ struct RenderFlags {
   std::vector<float> line_color;
   int line_width = 1;
   std::vector<std::string> aovs;
+  std::string frames;
   CLI::Option *exposure_opt, *width_opt;
 
   void add(CLI::App* app, RenderOptions& o) {
@@ -115,6 +119,10 @@ struct RenderFlags {
     app->add_option(
         "--aov", aovs,
         "extra output NAME=FILE (depth, ids, object, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
+    app->add_option("--turntable", o.turntable,
+                    "N frames, the eye turned about the up axis through the target by 360/N degrees each")
+        ->check(CLI::Range(1, 1000000));
+    app->add_option("--frames", frames, "A:B: frames A to B - 1 of the sequence (default: all)");
     app->add_flag("--stats", o.stats, "print per-stage counts and times");
     app->add_flag("--watch", o.watch, "render again whenever the scene or a --shaders file changes");
     app->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");
@@ -138,6 +146,7 @@ struct RenderFlags {
       throw std::invalid_argument("--line-color: channels must be finite and not negative");
     o.line_color = lc;
     if (width_opt->count()) o.line_width = line_width;
+    if (!frames.empty()) o.frames = frame_range(frames);
     for (const std::string& a : aovs) {
       const size_t eq = a.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == a.size())

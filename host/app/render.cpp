@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "app/aovs.h"
+#include "app/sequence.h"
 #include "scene/names.h"
 #include "util/image_io.h"
 #include "vk/spirv.h"
@@ -179,15 +181,70 @@ std::unique_ptr<vkscan::Renderer> make_renderer(const RenderOptions& o, int widt
   }
 }
 
-int run_render(const RenderOptions& o) {
-  check_output("-o", o.output, {".png", ".exr"});
-  if (!o.dump_spirv.empty()) dump_spirv(o.dump_spirv);
+// The frames the job renders: the one frame, or --frames A:B of the
+// turntable's N (all of them by default).
+std::array<int, 2> frames_of(const RenderOptions& o) {
+  const int n = std::max(1, o.turntable);
+  const std::array<int, 2> r = o.frames.value_or(std::array<int, 2>{0, n});
+  if (r[1] > n)
+    throw std::invalid_argument("--frames " + std::to_string(r[0]) + ":" + std::to_string(r[1]) +
+                                (o.turntable ? ": the turntable has frames 0 to " + std::to_string(n - 1)
+                                             : ": a single frame (0:1); a sequence needs --turntable N"));
+  return r;
+}
+
+// Every output's name checked before any work: its type and folder (as
+// frame `first` names it), and in a sequence its frame number.
+unsigned check_outputs(const RenderOptions& o, int first) {
+  const bool sequence = o.turntable > 1;
+  auto check = [&](const std::string& flag, const std::string& pattern, std::initializer_list<const char*> types) {
+    if (sequence && !names_frames(flag, pattern))
+      throw std::invalid_argument(flag + " " + pattern +
+                                  ": a sequence needs {frame} in the name (e.g. out_{frame:04}.png)");
+    check_output(flag, frame_name(flag, pattern, first), types);
+  };
+  if (o.output == "-") {
+    if (o.stats) throw std::invalid_argument("--stats: -o - writes the images to standard output");
+  } else {
+    check("-o", o.output, {".png", ".exr"});
+  }
   unsigned aovs = vkscan::kColor | (file_extension(o.output) == ".exr" ? vkscan::kLinear : 0u);
   for (auto& [name, path] : o.aovs) {
     check_aov_name(name, path);
-    check_output("--aov " + name + "=", path, {".pfm", ".png", ".exr"});
+    check("--aov " + name + "=", path, {".pfm", ".png", ".exr"});
     aovs |= aov_bit(name);
   }
+  return aovs;
+}
+
+// Frame k's camera: the flags' (or the scene's), with a turntable's eye
+// turned about the start camera's up axis through its target.
+vkscan::Camera frame_camera(const RenderOptions& o, const vkscan::LookAt& start, int k) {
+  vkscan::Camera c = camera_of(o);
+  if (o.turntable == 0) return c;
+  vkscan::Camera::Parts p = c.parts;
+  p.eye = turntable_eye(start.eye, start.target, start.up, k, o.turntable);
+  p.target = start.target, p.up = start.up;
+  return vkscan::Camera::scene_default(o.camera_name, p);
+}
+
+void write_frame(const RenderOptions& o, const vkscan::Images& images, int k) {
+  for (auto& [name, path] : o.aovs)  // every name checked before any file is written
+    if (name.rfind("shadow", 0) == 0) shadow_light(name, path, images.shadow_maps);
+  if (o.output == "-") {
+    const std::vector<unsigned char> png = encode_png(images.width, images.height, images.color.data());
+    if (std::fwrite(png.data(), 1, png.size(), stdout) != png.size() || std::fflush(stdout) != 0)
+      throw std::runtime_error("-o -: cannot write to standard output");
+  } else {
+    write_image(frame_name("-o", o.output, k), images);
+  }
+  for (auto& [name, path] : o.aovs) write_aov(name, frame_name("--aov " + name + "=", path, k), images);
+}
+
+int run_render(const RenderOptions& o) {
+  const std::array<int, 2> frames = frames_of(o);
+  const unsigned aovs = check_outputs(o, frames[0]);
+  if (!o.dump_spirv.empty()) dump_spirv(o.dump_spirv);
 
   const auto start = std::chrono::steady_clock::now();
   JobTimes job;
@@ -198,18 +255,21 @@ int run_render(const RenderOptions& o) {
   check_size_flags(o);
   use_runtime_shaders(o);
   const auto device_start = std::chrono::steady_clock::now();
-  const std::unique_ptr<vkscan::Renderer> renderer =
-      make_renderer(o, o.width.value_or(scene.image_size()[0]), o.height.value_or(scene.image_size()[1]));
+  const int width = o.width.value_or(scene.image_size()[0]), height = o.height.value_or(scene.image_size()[1]);
+  const std::unique_ptr<vkscan::Renderer> renderer = make_renderer(o, width, height);
   job.device_ms = ms_since(device_start);
 
-  const vkscan::Images images = renderer->render(scene, camera_of(o), aovs, settings_of(o));
-  for (auto& [name, path] : o.aovs)  // every name checked before any file is written
-    if (name.rfind("shadow", 0) == 0) shadow_light(name, path, images.shadow_maps);
-  write_image(o.output, images);
-  for (auto& [name, path] : o.aovs) write_aov(name, path, images);
-  job.pipelines = renderer->pipeline_stats();
-  job.wall_ms = ms_since(start);
-  if (o.stats) print_stats(o, renderer->device_name(), images, job);
+  const vkscan::LookAt first = vkscan::resolve_camera(scene, camera_of(o), width, height);
+  const bool progress = frames[1] - frames[0] > 1 && ::isatty(2);
+  for (int k = frames[0]; k < frames[1]; ++k) {
+    const vkscan::Images images = renderer->render(scene, frame_camera(o, first, k), aovs, settings_of(o));
+    write_frame(o, images, k);
+    job.pipelines = renderer->pipeline_stats();
+    job.wall_ms = ms_since(start);
+    if (o.stats) print_stats(o, renderer->device_name(), images, job);
+    if (progress) std::fprintf(stderr, "\rvkscan: frame %d (%d of %d)", k, k - frames[0] + 1, frames[1] - frames[0]);
+  }
+  if (progress) std::fprintf(stderr, "\n");
   if (renderer->validation_messages() > 0) {
     std::fprintf(stderr, "vkscan: error: %llu validation message(s)\n",
                  (unsigned long long)renderer->validation_messages());

@@ -1,5 +1,7 @@
 // `vkscan render`: load -> frame -> backend -> outputs, as the command line asks.
 #pragma once
+#include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,7 +15,9 @@ enum class Backend { gpu, cpu };
 // The frame's flags (--width, --camera, --shading, ...) are the overrides.
 struct RenderOptions : FrameOverrides {
   std::string scene;
-  std::string output = "out.png";
+  std::string output = "out.png";            // "-": PNGs to standard output; {frame} names a sequence's frames
+  int turntable = 0;                         // --turntable N: N frames around the up axis (0: one frame)
+  std::optional<std::array<int, 2>> frames;  // --frames A:B of them
   Backend backend = Backend::gpu;
   int device = -1;
   bool stats = false, json = false;

@@ -13,6 +13,8 @@ std::string file_extension(const std::string& path);
 // RGBA8 pixels (row 0 at the top) -> 8-bit RGB PNG.
 void write_png(const std::string& path, int width, int height, const std::vector<uint32_t>& rgba8);
 void write_png(const std::string& path, int width, int height, const uint32_t* rgba8);  // width x height of them
+// The same PNG's bytes, for a stream.
+std::vector<unsigned char> encode_png(int width, int height, const uint32_t* rgba8);
 
 // Linear floats (`channels` 1 or 3 per pixel, row 0 at the top) -> PFM, whose
 // rows are stored bottom to top, little endian (negative scale).

@@ -61,6 +61,12 @@ struct Camera {
   double fx = 0, fy = 0, cx = 0, cy = 0;  // with intrinsic
 };
 
+// A camera as a frame sees it, every part explicit.
+struct LookAt {
+  Vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
+  double fovy = 45, near = 0, far = 0;
+};
+
 // A mesh given as arrays (row-major, float32 / uint32 as NumPy holds them):
 // vertex_count x 3 positions, face_count x 3 vertex indices (counter-clockwise
 // seen from the front), optional per-vertex normals (x 3) and texture
@@ -197,6 +203,13 @@ struct Images {
   double exposure = 1;                  // the factor `linear` is scaled by before the tone map
   FrameReport report;
 };
+
+class Scene;
+// The camera a frame of `scene` at width x height sees through `camera`, as
+// Renderer::render() resolves it: the scene's camera with the parts replaced,
+// the default framing of the scene's box where it has none, near and far
+// fitted to the box where they are not given.
+LookAt resolve_camera(const Scene& scene, const Camera& camera, int width, int height);
 
 // Compiles every kernel of `folder` (*.comp, as shaders/ holds them) with
 // `defines` (NAME or NAME=VALUE) for the Renderers this process makes from

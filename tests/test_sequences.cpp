@@ -1,0 +1,109 @@
+// Sequences from one `vkscan render`: a turntable's frames against single
+// renders from the eye each frame should have, the frame range, the output
+// name templates, and PNGs streamed to standard output.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "app/sequence.h"
+#include "cli_support.h"
+
+namespace vks {
+namespace {
+
+const std::string kScene = std::string(VKSCAN_SCENES) + "/showcase.json";
+// The start camera: eye - target = (0.4, 0.9, 4.5), turned about +y.
+const std::string kView = kScene + " --width 96 --height 64 --target 0,0.3,0 --up 0,1,0 --near 0.5 --far 20";
+
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The PNG files one after another in `stream`, split at each IEND chunk.
+std::vector<std::string> split_pngs(const std::string& stream) {
+  std::vector<std::string> out;
+  size_t at = 0;
+  while (at + 8 <= stream.size() && stream.compare(at, 8, "\x89PNG\r\n\x1a\n") == 0) {
+    size_t pos = at + 8;
+    for (bool end = false; !end && pos + 12 <= stream.size();) {
+      const auto* b = reinterpret_cast<const unsigned char*>(stream.data() + pos);
+      const size_t n = (size_t(b[0]) << 24) | (size_t(b[1]) << 16) | (size_t(b[2]) << 8) | b[3];
+      end = stream.compare(pos + 4, 4, "IEND") == 0;
+      pos += 12 + n;
+    }
+    out.push_back(stream.substr(at, pos - at));
+    at = pos;
+  }
+  EXPECT_EQ(at, stream.size()) << "nothing but PNGs";
+  return out;
+}
+
+// Frame k of 8 turns the eye by 45 k degrees counter-clockwise seen from
+// above (right-handed about +up): after 90 degrees the eye that was at +z is
+// at +x. Each frame equals `vkscan render --eye` from there, byte for byte.
+TEST_F(Cli, TurntableFramesAreTheEyeTurnedAboutUp) {
+  Outcome r = run("render " + kView + " --eye 0.4,1.2,4.5 --turntable 8 -o " + (dir / "t_{frame:02}.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (int k = 0; k < 8; ++k) EXPECT_TRUE(fs::exists(dir / ("t_0" + std::to_string(k) + ".png"))) << k;
+  const std::pair<int, const char*> turned[] = {
+      {0, "0.4,1.2,4.5"}, {2, "4.5,1.2,-0.4"}, {4, "-0.4,1.2,-4.5"}, {6, "-4.5,1.2,0.4"}};
+  for (auto [k, eye] : turned) {
+    const std::string single = (dir / ("single_" + std::to_string(k) + ".png")).string();
+    ASSERT_EQ(run("render " + kView + " --eye " + std::string(eye) + " -o " + single).code, 0);
+    EXPECT_EQ(bytes_of(single), bytes_of(dir / ("t_0" + std::to_string(k) + ".png"))) << "frame " << k;
+  }
+  EXPECT_NE(bytes_of(dir / "t_01.png"), bytes_of(dir / "t_00.png"));
+}
+
+TEST_F(Cli, FrameRangeAndTemplatesNameTheFrames) {
+  Outcome r = run("render " + kView + " --eye 0.4,1.2,4.5 --turntable 8 --frames 3:5 -o " +
+                  (dir / "f{frame}.png").string() + " --aov depth=" + (dir / "d{frame:03}.pfm").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<std::string> names;
+  for (auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"d003.pfm", "d004.pfm", "f3.png", "f4.png"}));
+  EXPECT_EQ(frame_name("-o", "a{frame:04}b{frame}.png", 7), "a0007b7.png");
+  EXPECT_EQ(frame_name("-o", "x{frame:01}.png", 12), "x12.png");
+}
+
+TEST_F(Cli, SequenceOutputsNeedTheirFrameNumber) {
+  const std::string seq = "render " + kView + " --turntable 4 ";
+  const std::pair<std::string, std::string> cases[] = {
+      {seq + "-o " + out, "-o " + out + ": a sequence needs {frame} in the name"},
+      {seq + "-o " + (dir / "{frame}.png").string() + " --aov depth=" + (dir / "d.pfm").string(),
+       "--aov depth= " + (dir / "d.pfm").string() + ": a sequence needs {frame}"},
+      {seq + "-o " + (dir / "{fr}.png").string(), "braces may only hold {frame} or {frame:0W}"},
+      {seq + "-o " + (dir / "{frame:4}.png").string(), "braces may only hold"},
+      {seq + "--frames 2:9 -o " + (dir / "{frame}.png").string(), "--frames 2:9: the turntable has frames 0 to 3"},
+      {seq + "--frames 3:3 -o " + (dir / "{frame}.png").string(), "--frames 3:3: expected A:B with A < B"},
+      {seq + "--frames x -o " + (dir / "{frame}.png").string(), "--frames x: expected A:B"},
+      {"render " + kView + " --frames 0:2 -o " + (dir / "{frame}.png").string(), "a sequence needs --turntable N"},
+      {seq + "-o - --stats", "--stats: -o - writes the images to standard output"},
+      {seq + "--turntable 0 -o " + (dir / "{frame}.png").string(), "--turntable"},
+  };
+  for (auto& [args, message] : cases) {
+    Outcome r = run(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.output.find(message), std::string::npos) << "expected '" << message << "' in:\n" << r.output;
+    EXPECT_TRUE(fs::is_empty(dir)) << args;
+  }
+}
+
+// -o - writes the frames as one PNG after another (what `ffmpeg -f image2pipe`
+// reads), the same bytes as the files, and nothing else on standard output.
+TEST_F(Cli, FramesStreamToStandardOutput) {
+  const std::string stream = (dir / "stream").string();
+  Outcome r = run_shell(std::string("VKSCAN_VALIDATION=1 ") + VKSCAN_EXE + " render " + kView +
+                        " --eye 0.4,1.2,4.5 --turntable 4 -o - > " + stream);
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(run("render " + kView + " --eye 0.4,1.2,4.5 --turntable 4 -o " + (dir / "{frame}.png").string()).code, 0);
+  const std::vector<std::string> pngs = split_pngs(bytes_of(stream));
+  ASSERT_EQ(pngs.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(pngs[size_t(k)], bytes_of(dir / (std::to_string(k) + ".png"))) << k;
+}
+
+}  // namespace
+}  // namespace vks
