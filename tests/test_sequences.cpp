@@ -8,6 +8,7 @@
 
 #include "app/sequence.h"
 #include "cli_support.h"
+#include "support.h"
 
 namespace vks {
 namespace {
@@ -103,6 +104,27 @@ TEST_F(Cli, FramesStreamToStandardOutput) {
   const std::vector<std::string> pngs = split_pngs(bytes_of(stream));
   ASSERT_EQ(pngs.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(pngs[size_t(k)], bytes_of(dir / (std::to_string(k) + ".png"))) << k;
+}
+
+// The pipe the docs show: ffmpeg reads the stream as images and encodes them
+// into an MP4 file whose frames ffprobe counts (Debian's ffmpeg, installed by
+// .ci/install).
+TEST_F(Cli, StreamEncodesWithFfmpeg) {
+  if (run_shell("command -v ffmpeg && command -v ffprobe").code != 0) {
+    if (test::in_ci()) FAIL() << "CI=true and no ffmpeg";
+    GTEST_SKIP() << "no ffmpeg";
+  }
+  const std::string mp4 = (dir / "turn.mp4").string();
+  Outcome r =
+      run_shell(std::string("VKSCAN_VALIDATION=1 ") + VKSCAN_EXE + " render " + kView +
+                " --eye 0.4,1.2,4.5 --turntable 6 -o - | ffmpeg -v error -f image2pipe -framerate 24 -i - " + mp4);
+  ASSERT_EQ(r.code, 0) << r.output;
+  Outcome frames = run_shell(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height -of csv=p=0 " +
+      mp4);
+  ASSERT_EQ(frames.code, 0) << frames.output;
+  EXPECT_EQ(frames.output, "96,64,6\n");
 }
 
 }  // namespace
