@@ -119,15 +119,29 @@ vkscan::Settings settings_of(const py::dict& kw) {
 }
 
 py::dict render(vkscan::Renderer& r, const vkscan::Scene& s, const vkscan::Camera& c,
-                const std::vector<std::string>& names, const py::dict& settings) {
+                const std::vector<std::string>& names, const py::dict& settings, const py::object& previous_camera,
+                const py::object& previous_transforms) {
   unsigned aovs = 0;
   for (const std::string& n : names) aovs |= n == "shadow" ? unsigned(vkscan::kShadow) : vkscan::aov_named(n);
   if (aovs == 0) throw py::value_error("aovs: name at least one");
   const vkscan::Settings frame_settings = settings_of(settings);
+  std::optional<vkscan::Previous> previous;
+  if (!previous_camera.is_none() || !previous_transforms.is_none()) {
+    previous.emplace();
+    previous->camera = c;
+    if (!previous_camera.is_none()) {
+      if (!py::isinstance<vkscan::Camera>(previous_camera))
+        throw py::value_error("previous_camera: expected a vkscan.Camera");
+      previous->camera = previous_camera.cast<vkscan::Camera>();
+    }
+    if (!previous_transforms.is_none())
+      for (const py::handle& t : previous_transforms)
+        previous->transforms.push_back(mat4_of(py::reinterpret_borrow<py::object>(t), "previous_transforms"));
+  }
   vkscan::Images im;
   {
     py::gil_scoped_release free_python;
-    im = r.render(s, c, aovs, frame_settings);
+    im = r.render(s, c, aovs, frame_settings, previous ? &*previous : nullptr);
   }
   const py::ssize_t h = im.height, w = im.width;
   py::dict out;
@@ -141,6 +155,7 @@ py::dict render(vkscan::Renderer& r, const vkscan::Scene& s, const vkscan::Camer
     if (n == "z") out[n.c_str()] = owned(std::move(im.z), {h, w});
     if (n == "ids") out[n.c_str()] = owned(std::move(im.ids), {h, w});
     if (n == "object") out[n.c_str()] = owned(std::move(im.object), {h, w});
+    if (n == "motion") out[n.c_str()] = owned(std::move(im.motion), {h, w, 2});
     if (n == "shadow") {  // one array per light, None for a light without shadows
       py::list maps;
       for (vkscan::ShadowMaps& m : im.shadow_maps)
@@ -222,5 +237,6 @@ PYBIND11_MODULE(_vkscan, m) {
       .def_property_readonly("height", &vkscan::Renderer::height)
       .def_property_readonly("device_name", &vkscan::Renderer::device_name)
       .def_property_readonly("pipelines_created", &vkscan::Renderer::pipelines_created)
-      .def("_render", &render, py::arg("scene"), py::arg("camera"), py::arg("aovs"), py::arg("settings"));
+      .def("_render", &render, py::arg("scene"), py::arg("camera"), py::arg("aovs"), py::arg("settings"),
+           py::arg("previous_camera"), py::arg("previous_transforms"));
 }

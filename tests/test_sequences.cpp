@@ -9,13 +9,19 @@
 #include "app/sequence.h"
 #include "cli_support.h"
 #include "support.h"
+#include "util/image_io.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace vks {
 namespace {
 
 const std::string kScene = std::string(VKSCAN_SCENES) + "/showcase.json";
 // The start camera: eye - target = (0.4, 0.9, 4.5), turned about +y.
-const std::string kView = kScene + " --width 96 --height 64 --target 0,0.3,0 --up 0,1,0 --near 0.5 --far 20";
+const std::string kView = kScene + " --width 96 --height 64 --target 0,0.3,0 --up 0,1,0 --fovy 45 --near 0.5 --far 20";
 
 std::string bytes_of(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -104,6 +110,58 @@ TEST_F(Cli, FramesStreamToStandardOutput) {
   const std::vector<std::string> pngs = split_pngs(bytes_of(stream));
   ASSERT_EQ(pngs.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(pngs[size_t(k)], bytes_of(dir / (std::to_string(k) + ".png"))) << k;
+}
+
+// A turntable's motion AOV takes each pixel of frame k to where its surface
+// point was in frame k - 1. The oracle: the point rebuilt from the depth AOV
+// through frame k's camera, projected through frame k - 1's (both written
+// here with GLM from the turned eyes). Frame 0 moves against itself (all 0),
+// and a range starting later still moves against the frame before.
+TEST_F(Cli, TurntableMotionIsWhereThePointWasTheFrameBefore) {
+  const std::string seq = "render " + kView + " --eye 0.4,1.2,4.5 --turntable 24 ";
+  ASSERT_EQ(run(seq + "--frames 0:3 -o " + (dir / "f{frame}.png").string() +
+                " --aov motion=" + (dir / "m{frame}.pfm").string() + " --aov depth=" + (dir / "d{frame}.pfm").string())
+                .code,
+            0);
+  ASSERT_EQ(run(seq + "--frames 2:3 -o " + (dir / "g{frame}.png").string() +
+                " --aov motion=" + (dir / "n{frame}.pfm").string())
+                .code,
+            0);
+  const PfmImage m0 = read_pfm((dir / "m0.pfm").string()), m2 = read_pfm((dir / "m2.pfm").string());
+  const PfmImage depth = read_pfm((dir / "d2.pfm").string());
+  ASSERT_EQ(m2.channels, 3);
+  for (float v : m0.pixels) ASSERT_EQ(v, 0.0f);
+  EXPECT_EQ(read_pfm((dir / "n2.pfm").string()).pixels, m2.pixels);
+  const int w = m2.width, h = m2.height;
+  const double n = 0.5, f = 20, t = 1 / std::tan(glm::radians(22.5));
+  auto view = [&](int k) {  // eye - target = (0.4, 0.9, 4.5) turned by 15 k degrees about +y
+    const double a = glm::radians(15.0 * k);
+    const glm::dvec3 target(0, double(0.3f), 0), v = glm::dvec3(double(0.4f), double(1.2f), 4.5) - target;
+    const glm::dvec3 eye =
+        target + glm::dvec3(v.x * std::cos(a) + v.z * std::sin(a), v.y, -v.x * std::sin(a) + v.z * std::cos(a));
+    return glm::lookAt(glm::dvec3(glm::vec3(eye)), target, glm::dvec3(0, 1, 0));
+  };
+  const glm::dmat4 world_from_view2 = glm::inverse(view(2)), view1 = view(1);
+  int drawn = 0, close = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t q = size_t(y) * w + x;
+      const double z = depth.pixels[q];
+      if (z == 0) {
+        EXPECT_EQ(m2.pixels[3 * q], 0.0f) << "the background";
+        continue;
+      }
+      ++drawn;
+      const double d = n * f / (z * (f - n) + n);  // the reversed depth's distance along the view axis
+      const double xn = 2 * (x + 0.5) / w - 1, yn = 1 - 2 * (y + 0.5) / h;
+      const glm::dvec4 p = world_from_view2 * glm::dvec4(xn * d * double(w) / h / t, yn * d / t, -d, 1);
+      const glm::dvec4 v1 = view1 * p;  // in frame 1's view: project as its camera does
+      const double u = (t * h / w * v1.x / -v1.z + 1) * 0.5 * w, vv = (1 - t * v1.y / -v1.z) * 0.5 * h;
+      close +=
+          std::abs(u - (x + 0.5) - m2.pixels[3 * q]) < 0.05 && std::abs(vv - (y + 0.5) - m2.pixels[3 * q + 1]) < 0.05;
+    }
+  EXPECT_GT(drawn, w * h / 3);
+  EXPECT_GT(close, drawn * 99 / 100);
 }
 
 // The pipe the docs show: ffmpeg reads the stream as images and encodes them

@@ -8,6 +8,7 @@
 #include "api/frame_settings.h"
 #include "api/scene_impl.h"
 #include "frame/camera.h"
+#include "frame/motion.h"
 #include "kernels/shader_compiler.h"
 #include "reference/cpu_reference.h"
 #include "scene/names.h"
@@ -148,12 +149,53 @@ Images images_of(vks::FrameImages& im, const vks::Frame& f, const vks::Scene& sc
 
 }  // namespace
 
+namespace {
+
+// The camera a frame sees through `camera`, as render() resolves it.
+vks::Camera camera_for(const Scene& scene, const Camera& camera, int width, int height) {
+  const vks::Bounds& bounds = scene.impl().bounds;
+  return camera.from_scene
+             ? vks::frame_settings(overrides({}, camera, width, height), scene.impl().scene, bounds).camera
+             : frame_camera(camera, bounds, width, height);
+}
+
+glm::dmat4 clip_from_world(const vks::Camera& c, int width, int height) {
+  return vks::projection_matrix(c, double(width) / double(height)) * vks::view_matrix(c);
+}
+
+// The motion AOV of a frame whose triangle ids are `ids`, against `previous`.
+std::vector<float> motion_of(const Scene& scene, const vks::Camera& now, const Previous* previous,
+                             const std::vector<uint32_t>& ids, int width, int height) {
+  vks::MotionFrames m;
+  m.width = width, m.height = height;
+  m.clip_from_world = clip_from_world(now, width, height);
+  m.previous_clip_from_world =
+      previous ? clip_from_world(camera_for(scene, previous->camera, width, height), width, height) : m.clip_from_world;
+  if (previous && !previous->transforms.empty()) {
+    if (previous->transforms.size() != size_t(scene.object_count()))
+      throw std::invalid_argument("previous transforms: " + std::to_string(previous->transforms.size()) +
+                                  " given, one per object (" + std::to_string(scene.object_count()) + ")");
+    for (const Mat4& t : previous->transforms) {
+      glm::dmat4 g;
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+          if (!std::isfinite(t[4 * r + c])) throw std::invalid_argument("previous transforms: must be finite");
+          g[c][r] = t[4 * r + c];
+        }
+      m.previous_models.push_back(g);
+    }
+  }
+  const std::vector<glm::vec2> v = vks::motion_vectors(scene.impl().scene.meshes, ids, m);
+  std::vector<float> out(v.size() * 2);
+  for (size_t p = 0; p < v.size(); ++p) out[2 * p] = v[p].x, out[2 * p + 1] = v[p].y;
+  return out;
+}
+
+}  // namespace
+
 LookAt resolve_camera(const Scene& scene, const Camera& camera, int width, int height) {
   if (width < 1 || height < 1) throw std::invalid_argument("width, height: must be at least 1");
-  const vks::Bounds& bounds = scene.impl().bounds;
-  const vks::Camera c =
-      camera.from_scene ? vks::frame_settings(overrides({}, camera, width, height), scene.impl().scene, bounds).camera
-                        : frame_camera(camera, bounds, width, height);
+  const vks::Camera c = camera_for(scene, camera, width, height);
   auto vec = [](glm::vec3 v) { return Vec3{v.x, v.y, v.z}; };
   return {vec(c.eye), vec(c.target), vec(c.up), c.fovy, c.near, c.far};
 }
@@ -199,8 +241,9 @@ Renderer::PipelineStats Renderer::pipeline_stats() const {
 }
 uint64_t Renderer::validation_messages() const { return impl_->gpu ? impl_->gpu->validation_messages() : 0; }
 
-Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs, const Settings& settings) {
-  if (aovs == 0 || aovs >= (kShadow << 1)) throw std::invalid_argument("aovs: none, or an unknown one, asked for");
+Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs, const Settings& settings,
+                        const Previous* previous) {
+  if (aovs == 0 || aovs >= (kMotion << 1)) throw std::invalid_argument("aovs: none, or an unknown one, asked for");
   const vks::FrameOverrides o = overrides(settings, camera, impl_->width, impl_->height);
   std::lock_guard<std::mutex> one_at_a_time(impl_->frame);
   const vks::Scene& s = scene.impl().scene;
@@ -218,8 +261,8 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
   if (impl_->gpu) {
     // Only what the AOVs read is kept and read back: the tile path then writes
     // no z-buffer for a color-only frame, and no linear color unless asked.
-    auto prepared =
-        impl_->renderer->prepare(f, normal_albedo, (aovs & kLinear) != 0, (aovs & (kDepth | kZ | kIds | kObject)) != 0);
+    auto prepared = impl_->renderer->prepare(f, normal_albedo, (aovs & kLinear) != 0,
+                                             (aovs & (kDepth | kZ | kIds | kObject | kMotion)) != 0);
     std::vector<vks::StageTime> times = impl_->renderer->run(*prepared);
     // The image itself is handed over, not copied, where the device allows.
     std::shared_ptr<const uint32_t> image = (aovs & kColor) ? impl_->renderer->release_image(*prepared) : nullptr;
@@ -236,7 +279,11 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
   } else {
     im = vks::render_cpu(f, normal_albedo);
   }
-  Images out = images_of(im, f, s, fs.camera, aovs, std::move(color));
+  Images out = images_of(im, f, s, fs.camera, aovs | ((aovs & kMotion) ? kIds : 0u), std::move(color));
+  if (aovs & kMotion) {
+    out.motion = motion_of(scene, fs.camera, previous, out.ids, impl_->width, impl_->height);
+    if (!(aovs & kIds)) out.ids.clear();
+  }
   impl_->reuse = std::move(f);
   return out;
 }

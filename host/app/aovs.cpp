@@ -41,14 +41,15 @@ std::vector<float> as_floats(const std::vector<T>& v) {
 }  // namespace
 
 void check_aov_name(const std::string& name, const std::string& path) {
-  static const char* names[] = {"depth", "ids", "object", "color", "normal", "albedo"};
+  static const char* names[] = {"depth", "ids", "object", "color", "normal", "albedo", "motion"};
   for (const char* n : names)
     if (name == n) return;
   if (name == "shadow" || (name.rfind("shadow:", 0) == 0 && name.size() > 7 &&
                            name.find_first_not_of("0123456789", 7) == std::string::npos))
     return;
-  throw std::invalid_argument("--aov " + name + "=" + path +
-                              ": unknown AOV (depth, ids, object, color, normal, albedo, shadow, shadow:LIGHT)");
+  throw std::invalid_argument(
+      "--aov " + name + "=" + path +
+      ": unknown AOV (depth, ids, object, color, normal, albedo, motion, shadow, shadow:LIGHT)");
 }
 
 unsigned aov_bit(const std::string& name) {
@@ -88,6 +89,11 @@ void write_aov(const std::string& name, const std::string& path, const vkscan::I
   if (name == "object") return write_floats(name, path, w, h, 1, as_floats(im.object));
   if (name == "ids") return write_floats(name, path, w, h, 1, as_floats(im.ids));
   if (name == "depth") return write_floats(name, path, w, h, 1, im.depth);
+  if (name == "motion") {  // (dx, dy, 0): three channels, as PFM and EXR viewers show them
+    std::vector<float> v(size_t(w) * size_t(h) * 3, 0.0f);
+    for (size_t p = 0; p < size_t(w) * size_t(h); ++p) v[3 * p] = im.motion[2 * p], v[3 * p + 1] = im.motion[2 * p + 1];
+    return write_floats(name, path, w, h, 3, v);
+  }
   // color: linear RGB before the tone map; normal: WC xyz; albedo: Od
   write_floats(name, path, w, h, 3, name == "color" ? im.linear : name == "normal" ? im.normal : im.albedo);
 }

@@ -118,7 +118,8 @@ struct RenderFlags {
         app->add_option("--line-width", line_width, "line width in pixels (default 1)")->check(CLI::Range(1, 64));
     app->add_option(
         "--aov", aovs,
-        "extra output NAME=FILE (depth, ids, object, color, normal, albedo, shadow or shadow:LIGHT; .pfm or .png)");
+        "extra output NAME=FILE (depth, ids, object, color, normal, albedo, motion, shadow or shadow:LIGHT; .pfm, "
+        ".exr or .png)");
     app->add_option("--turntable", o.turntable,
                     "N frames, the eye turned about the up axis through the target by 360/N degrees each")
         ->check(CLI::Range(1, 1000000));

@@ -211,7 +211,10 @@ unsigned check_outputs(const RenderOptions& o, int first) {
   unsigned aovs = vkscan::kColor | (file_extension(o.output) == ".exr" ? vkscan::kLinear : 0u);
   for (auto& [name, path] : o.aovs) {
     check_aov_name(name, path);
-    check("--aov " + name + "=", path, {".pfm", ".png", ".exr"});
+    if (name == "motion")  // numbers, not a picture
+      check("--aov " + name + "=", path, {".pfm", ".exr"});
+    else
+      check("--aov " + name + "=", path, {".pfm", ".png", ".exr"});
     aovs |= aov_bit(name);
   }
   return aovs;
@@ -262,7 +265,9 @@ int run_render(const RenderOptions& o) {
   const vkscan::LookAt first = vkscan::resolve_camera(scene, camera_of(o), width, height);
   const bool progress = frames[1] - frames[0] > 1 && ::isatty(2);
   for (int k = frames[0]; k < frames[1]; ++k) {
-    const vkscan::Images images = renderer->render(scene, frame_camera(o, first, k), aovs, settings_of(o));
+    // The motion AOV's frame before: a turntable's frame k - 1 (frame 0's is itself).
+    const vkscan::Previous previous{frame_camera(o, first, std::max(0, k - 1)), {}};
+    const vkscan::Images images = renderer->render(scene, frame_camera(o, first, k), aovs, settings_of(o), &previous);
     write_frame(o, images, k);
     job.pipelines = renderer->pipeline_stats();
     job.wall_ms = ms_since(start);

@@ -144,6 +144,7 @@ enum Aov : unsigned {
   kNormal = 1u << 6,  // float world-space normal, 3 per pixel
   kAlbedo = 1u << 7,  // float Od, 3 per pixel
   kShadow = 1u << 8,  // every shadow-casting light's shadow maps (Images::shadow_maps)
+  kMotion = 1u << 9,  // float (dx, dy) per pixel: to where the surface point was in the previous frame
 };
 // "color", "linear", ... -> the bit; throws std::invalid_argument naming it.
 Aov aov_named(const std::string& name);
@@ -200,7 +201,12 @@ struct Images {
   std::vector<float> linear, depth, z, normal, albedo;
   std::vector<uint32_t> ids, object;
   std::vector<ShadowMaps> shadow_maps;  // with kShadow: one per light of the frame, in order
-  double exposure = 1;                  // the factor `linear` is scaled by before the tone map
+  // With kMotion, 2 per pixel: the displacement in pixels (x right, y down)
+  // from the pixel's centre to where the surface point it shows was in the
+  // previous frame (Previous), camera and object motion both; 0 for the
+  // background and where nothing moved.
+  std::vector<float> motion;
+  double exposure = 1;  // the factor `linear` is scaled by before the tone map
   FrameReport report;
 };
 
@@ -216,6 +222,13 @@ LookAt resolve_camera(const Scene& scene, const Camera& camera, int width, int h
 // now on, in place of the built-in ones. Throws std::runtime_error with the
 // compiler's messages.
 void use_shaders(const std::string& folder, const std::vector<std::string>& defines = {});
+
+// The frame before, for the motion AOV: its camera, and each object's model
+// matrix then, in scene order (empty: the objects did not move).
+struct Previous {
+  Camera camera;
+  std::vector<Mat4> transforms;
+};
 
 struct RendererOptions {
   int device = -1;          // an index of `vkscan devices`, -1 picks as the CLI does
@@ -237,7 +250,9 @@ class Renderer {
   // Renders one frame (calls from several threads take turns). Kernels are made on the first frame that needs them
   // and reused (a second frame of the same kind creates no pipeline), and the
   // host frame's memory is kept for the next frame.
-  Images render(const Scene& scene, const Camera& camera, unsigned aovs = kColor, const Settings& settings = {});
+  // `previous`: the frame before, for kMotion (null: this frame itself, so all motion is 0).
+  Images render(const Scene& scene, const Camera& camera, unsigned aovs = kColor, const Settings& settings = {},
+                const Previous* previous = nullptr);
   uint32_t pipelines_created() const;
   // The kernels' pipelines made so far: how many, how many of them from the
   // kernel cache an earlier process left, and the milliseconds they took.

@@ -44,7 +44,8 @@ def _add_light(self, light):
 
 
 def _render(self, scene, camera, aovs=("color",), *, shading=None, cull=None, wireframe=None, tonemap=None,
-            texture_filter=None, exposure=None, shadows=None, line_color=None, line_width=None):
+            texture_filter=None, exposure=None, shadows=None, line_color=None, line_width=None,
+            previous_camera=None, previous_transforms=None):
     """A dict of NumPy arrays, one per AOV name, rows top to bottom.
 
     The keyword settings replace the scene file's render settings for this
@@ -53,12 +54,18 @@ def _render(self, scene, camera, aovs=("color",), *, shading=None, cull=None, wi
     wireframe "off", "lines", "hidden" or "overlay"; tonemap "clamp" or
     "reinhard"; texture_filter "trilinear" or "anisotropic"; exposure in
     stops; shadows True or False; line_color (r, g, b); line_width in pixels.
+
+    The "motion" AOV, float32 (H, W, 2), holds each pixel's displacement (x
+    right, y down, in pixels) to where its surface point was in the frame
+    before: seen through `previous_camera` (default: this camera), with each
+    object's model matrix `previous_transforms[i]` (default: as now). The
+    background gets 0.
     """
     if isinstance(aovs, str):
         aovs = (aovs,)
     settings = dict(shading=shading, cull=cull, wireframe=wireframe, tonemap=tonemap, texture_filter=texture_filter,
                     exposure=exposure, shadows=shadows, line_color=line_color, line_width=line_width)
-    return self._render(scene, camera, list(aovs), settings)
+    return self._render(scene, camera, list(aovs), settings, previous_camera, previous_transforms)
 
 
 Scene.add_mesh = _add_mesh

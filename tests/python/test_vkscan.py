@@ -379,3 +379,42 @@ def test_images_kept_stay_theirs_and_outlive_the_renderer():
     for k, c in zip(kept, copies):
         assert np.array_equal(k, c), "valid after the renderer is gone"
     assert not np.array_equal(copies[0], copies[1])
+
+
+def test_motion_is_the_exact_displacement_of_camera_and_object_motion(renderer):
+    """A plane 3 units ahead, seen by a pinhole camera: moving the camera (or
+    the object) by d = 0.3 across the view moves every point of the plane by
+    fx d / 3 pixels in the image, the other way."""
+    fx, fy, cx, cy = 120.0, 120.0, (W - 1) / 2, (H - 1) / 2
+
+    def pose(x):
+        p = np.diag([1.0, -1.0, -1.0, 1.0])  # OpenCV axes looking down -z
+        p[0, 3] = x
+        return p
+
+    cam = lambda x: vkscan.Camera.from_intrinsics(fx, fy, cx, cy, pose(x), 0.5, 10.0)
+    s = vkscan.Scene()
+    v, f = plane_facing_camera(3.0, half=4.0)
+    s.add_mesh(v, f)
+    still = renderer.render(s, cam(0.0), aovs=("motion",))["motion"]
+    assert still.shape == (H, W, 2) and still.dtype == np.float32 and (still == 0).all()
+    # The camera was 0.3 to the right: a point now at u was at u - fx 0.3 / 3.
+    moved = renderer.render(s, cam(0.0), aovs=("motion", "ids"), previous_camera=cam(0.3))
+    drawn = moved["ids"] != 0
+    assert drawn.all()
+    assert np.allclose(moved["motion"][..., 0], -fx * 0.1, atol=1e-3)
+    assert np.allclose(moved["motion"][..., 1], 0, atol=1e-3)
+    # The object was 0.3 to the left of where it is now: the same picture of motion.
+    s2 = vkscan.Scene()
+    i = s2.add_mesh(v, f)
+    other = s2.add_mesh(v * np.float32(0.05) + np.float32([0, 0, -1.0]), f)  # a small square nearer, still
+    left = np.eye(4)
+    left[0, 3] = -0.3
+    out = renderer.render(s2, cam(0.0), aovs=("motion", "object"), previous_transforms=[left, np.eye(4)])
+    on_plane = out["object"] == i + 1
+    assert on_plane.mean() > 0.5 and (out["object"] == other + 1).any()
+    assert np.allclose(out["motion"][on_plane][:, 0], -fx * 0.1, atol=1e-3)
+    assert (out["motion"][out["object"] == other + 1] == 0).all()
+    with pytest.raises(ValueError) as e:
+        renderer.render(s2, cam(0.0), aovs=("motion",), previous_transforms=[left])
+    assert "previous transforms" in str(e.value)
