@@ -191,6 +191,11 @@ TEST_F(Cli, BadTexturesFailWithTheFileAndJsonPath) {
   write("bad.png", "\x89PNG\r\n\x1a\n this is not a PNG at all");
   scene = write("s.json", plane_scene(8, R"({ "texture": "bad.png" })"));
   expect_error(scene + " --backend cpu", "bad.png: cannot decode the image");
+  // Only PNG and JPEG are read: a PNM file (whose header stb's parser would
+  // overflow on) is refused as any other unknown type.
+  write("p.ppm", "P6\n2 2\n255\n" + std::string(12, '\x7f'));
+  scene = write("s.json", plane_scene(8, R"({ "texture": "p.ppm" })"));
+  expect_error(scene + " --backend cpu", "p.ppm: cannot decode the image");
   write_png((dir / "wide.png").string(), 16385, 1, std::vector<uint32_t>(16385, 0xff808080u));
   scene = write("s.json", plane_scene(8, R"({ "texture": "wide.png" })"));
   expect_error(scene + " --backend cpu", "the texture is 16385 x 1 texels; at most 16384 per side");

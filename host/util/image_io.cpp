@@ -14,6 +14,11 @@
 #include <stb/stb_image_write.h>
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_FAILURE_USERMSG
+// The formats vkscan reads (textures, `vkscan diff`), and no other: stb's
+// other parsers are left out, among them its PNM header's, whose numbers
+// overflow an int (found by fuzz_image).
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
 #include <stb/stb_image.h>
 #include <tinyexr.h>
 
