@@ -196,8 +196,7 @@ Camera Camera::from_intrinsics(double fx, double fy, double cx, double cy, const
 Aov aov_named(const std::string& name) {
   static const std::pair<const char*, Aov> names[] = {{"color", kColor},   {"linear", kLinear}, {"depth", kDepth},
                                                       {"z", kZ},           {"ids", kIds},       {"object", kObject},
-                                                      {"normal", kNormal}, {"albedo", kAlbedo},
-                                                      {"motion", kMotion}};
+                                                      {"normal", kNormal}, {"albedo", kAlbedo}, {"motion", kMotion}};
   for (auto& [n, a] : names)
     if (name == n) return a;
   throw std::invalid_argument("aovs: unknown AOV '" + name +
