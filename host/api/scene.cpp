@@ -65,7 +65,7 @@ Scene Scene::load(const std::string& path) {
   Scene s;
   try {
     s.impl_->scene = vks::load_scene(path);
-    s.impl_->changed();
+    s.impl_->loaded();
   } catch (const std::exception& e) {
     // The loader's own message, as the CLI prints it, but as a missing file.
     if (!std::filesystem::exists(path)) throw FileNotFound(e.what());
@@ -112,20 +112,19 @@ int Scene::add_mesh(const MeshArrays& a, const std::string& material_json, const
   }
   if (transform) m.model = to_glm(*transform, "transform");
   impl_->scene.meshes.push_back(std::move(m));
-  impl_->changed();
+  impl_->moved(impl_->scene.meshes.size() - 1);
   return int(impl_->scene.meshes.size() - 1);
 }
 
 void Scene::set_transform(int index, const Mat4& transform) {
   object(impl_->scene, index, "set_transform").model = to_glm(transform, "transform");
-  impl_->changed();
+  impl_->moved(size_t(index));
 }
 
 void Scene::remove(int index) {
   vks::Mesh& m = object(impl_->scene, index, "remove");
   m.triangles.clear(), m.tri_faces.clear(), m.tri_materials.clear(), m.lines.clear(), m.line_materials.clear();
-  m.face_count = 0;
-  impl_->changed();
+  m.face_count = 0;  // its vertices stay, and with them the scene's box
 }
 
 void Scene::add_light(const std::string& light_json) {

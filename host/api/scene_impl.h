@@ -1,5 +1,6 @@
 // What a vkscan::Scene holds, for the API's own files.
 #pragma once
+#include "frame/camera.h"
 #include "scene/scene.h"
 #include "vkscan/vkscan.h"
 
@@ -9,9 +10,24 @@ struct Scene::Impl {
   vks::Scene scene;
   // The box of every object's vertices in world coordinates, kept with each
   // change: a frame needs it for its camera, and computing it transforms
-  // every vertex.
-  vks::Bounds bounds = vks::world_bounds({});
-  void changed() { bounds = vks::world_bounds(scene.meshes); }
+  // every vertex. Kept per object too, so that moving one object transforms
+  // only its own vertices.
+  vks::Bounds bounds;
+  std::vector<vks::Bounds> object_bounds;
+  void loaded() {
+    object_bounds.clear();
+    for (const vks::Mesh& m : scene.meshes) object_bounds.push_back(vks::world_bounds(m));
+    join();
+  }
+  void moved(size_t object) {
+    object_bounds.resize(scene.meshes.size());
+    object_bounds[object] = vks::world_bounds(scene.meshes[object]);
+    join();
+  }
+  void join() {
+    bounds = vks::Bounds{};
+    for (const vks::Bounds& b : object_bounds) bounds.add(b);
+  }
 };
 
 }  // namespace vkscan

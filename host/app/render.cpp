@@ -262,12 +262,15 @@ int run_render(const RenderOptions& o) {
   const std::unique_ptr<vkscan::Renderer> renderer = make_renderer(o, width, height);
   job.device_ms = ms_since(device_start);
 
-  const vkscan::LookAt first = vkscan::resolve_camera(scene, camera_of(o), width, height);
+  // A turntable turns the start camera as a frame resolves it.
+  const vkscan::LookAt first =
+      o.turntable ? vkscan::resolve_camera(scene, camera_of(o), width, height) : vkscan::LookAt{};
+  const vkscan::Settings settings = settings_of(o);
   const bool progress = frames[1] - frames[0] > 1 && ::isatty(2);
   for (int k = frames[0]; k < frames[1]; ++k) {
     // The motion AOV's frame before: a turntable's frame k - 1 (frame 0's is itself).
     const vkscan::Previous previous{frame_camera(o, first, std::max(0, k - 1)), {}};
-    const vkscan::Images images = renderer->render(scene, frame_camera(o, first, k), aovs, settings_of(o), &previous);
+    const vkscan::Images images = renderer->render(scene, frame_camera(o, first, k), aovs, settings, &previous);
     write_frame(o, images, k);
     job.pipelines = renderer->pipeline_stats();
     job.wall_ms = ms_since(start);

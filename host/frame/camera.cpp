@@ -66,10 +66,15 @@ glm::dvec4 eye_homogeneous(const Camera& c) {
   return glm::dvec4(glm::normalize(glm::dvec3(c.eye) - glm::dvec3(c.target)), 0.0);
 }
 
+Bounds world_bounds(const Mesh& m) {
+  Bounds b;
+  for (const glm::vec3& p : m.positions) b.add(glm::vec3(m.model * glm::vec4(p, 1.0f)));
+  return b;
+}
+
 Bounds world_bounds(const std::vector<Mesh>& meshes) {
   Bounds b;
-  for (const Mesh& m : meshes)
-    for (const glm::vec3& p : m.positions) b.add(glm::vec3(m.model * glm::vec4(p, 1.0f)));
+  for (const Mesh& m : meshes) b.add(world_bounds(m));
   return b;
 }
 

@@ -37,6 +37,7 @@ struct Bounds {
 // default camera frames, and what the shadow maps and the radiosity patches
 // are sized by.
 Bounds world_bounds(const std::vector<Mesh>& meshes);
+Bounds world_bounds(const Mesh& mesh);
 
 // Throws std::invalid_argument naming the offending setting.
 void validate(const Camera& c);

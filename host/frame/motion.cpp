@@ -26,11 +26,13 @@ std::vector<glm::vec2> motion_vectors(const std::vector<Mesh>& meshes, const std
   const int w = m.width, h = m.height;
   const std::vector<uint32_t> first = object_first_ids(meshes);
   const glm::dmat4 world_from_clip = glm::inverse(m.clip_from_world);
+  std::vector<glm::dmat4> models(meshes.size());
+  for (size_t i = 0; i < meshes.size(); ++i) models[i] = glm::dmat4(meshes[i].model);
   std::vector<glm::dmat4> back(meshes.size(), glm::dmat4(1.0));  // this frame's world to the previous frame's
   std::vector<char> still(meshes.size(), m.previous_clip_from_world == m.clip_from_world);  // exactly 0, no rounding
   for (size_t i = 0; i < meshes.size() && !m.previous_models.empty(); ++i)
-    if (m.previous_models[i] != glm::dmat4(meshes[i].model)) {
-      back[i] = m.previous_models[i] * glm::inverse(glm::dmat4(meshes[i].model));
+    if (m.previous_models[i] != models[i]) {
+      back[i] = m.previous_models[i] * glm::inverse(models[i]);
       still[i] = false;
     }
   std::vector<glm::vec2> out(size_t(w) * size_t(h), glm::vec2(0.0f));
@@ -40,7 +42,7 @@ std::vector<glm::vec2> motion_vectors(const std::vector<Mesh>& meshes, const std
     if (object == 0 || still[object - 1]) return;
     const Mesh& mesh = meshes[object - 1];
     const glm::uvec3 t = mesh.triangles[id - first[object - 1]];
-    const glm::dmat4 model(mesh.model);
+    const glm::dmat4& model = models[object - 1];
     const glm::dvec3 a(model * glm::dvec4(glm::dvec3(mesh.positions[t.x]), 1.0)),
         b(model * glm::dvec4(glm::dvec3(mesh.positions[t.y]), 1.0)),
         c(model * glm::dvec4(glm::dvec3(mesh.positions[t.z]), 1.0));
