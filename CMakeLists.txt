@@ -58,7 +58,8 @@ endforeach()
 add_library(vkscan_core STATIC
   host/util/image_io.cpp
   host/scene/scene.cpp host/scene/scene_json.cpp host/scene/scene_keys.cpp host/scene/scene_objects.cpp host/scene/obj.cpp
-  host/scene/gltf.cpp host/scene/gltf_accessors.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
+  host/scene/animation.cpp host/scene/scene_animation.cpp
+  host/scene/gltf.cpp host/scene/gltf_accessors.cpp host/scene/gltf_animation.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
   host/frame/frame.cpp host/frame/frame_stages.cpp host/frame/camera.cpp host/frame/clip.cpp host/frame/setup.cpp host/frame/tiles.cpp
   host/frame/bands.cpp host/frame/plan.cpp host/frame/wireframe.cpp host/frame/shadows.cpp host/frame/shade_constants.cpp
   host/frame/motion.cpp
@@ -81,7 +82,7 @@ target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::
 
 # The library API (include/vkscan/vkscan.h), and the frame settings every
 # command shares with it.
-add_library(vkscan_api STATIC host/api/scene.cpp host/api/renderer.cpp host/api/frame_settings.cpp)
+add_library(vkscan_api STATIC host/api/scene.cpp host/api/scene_animation.cpp host/api/renderer.cpp host/api/frame_settings.cpp)
 target_include_directories(vkscan_api PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(vkscan_api PUBLIC vkscan_core)
 

@@ -72,7 +72,8 @@ TEST_F(Cli, FrameRangeAndTemplatesNameTheFrames) {
   for (auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"d003.pfm", "d004.pfm", "f3.png", "f4.png"}));
-  EXPECT_EQ(frame_name("-o", "a{frame:04}b{frame}.png", 7), "a0007b7.png");
+  EXPECT_EQ(frame_name("-o", "a{frame:04}b.png", 7), "a0007b.png");
+  EXPECT_THROW(frame_name("-o", "a{frame:04}b{frame}.png", 7), std::invalid_argument);
   EXPECT_EQ(frame_name("-o", "x{frame:01}.png", 12), "x12.png");
 }
 

@@ -28,7 +28,8 @@ CameraSpec named_camera(const Scene& scene, const std::string& name) {
 
 }  // namespace
 
-Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds, double aspect) {
+Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds, double aspect,
+                      const Bounds* framing) {
   CameraSpec o = scene;  // the command line's parts override the scene's
   auto take = [](auto& to, const auto& from) {
     if (from) to = from;
@@ -38,17 +39,18 @@ Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bo
   take(o.near, flags.near), take(o.far, flags.far);
   if (o.fovy && !(*o.fovy > 0.0f && *o.fovy < 180.0f))
     throw std::invalid_argument("--fovy " + std::to_string(*o.fovy) + ": must lie in (0, 180)");
-  Camera c = frame_bounds(bounds, aspect, o.fovy.value_or(45.0f));
+  const Bounds& framed = framing ? *framing : bounds;
+  Camera c = frame_bounds(framed, aspect, o.fovy.value_or(45.0f));
   if (o.eye) c.eye = *o.eye;
   if (o.target) c.target = *o.target;
   if (o.up) c.up = *o.up;
   if (o.projection) c.projection = *o.projection;
   if (c.projection == Projection::parallel) {
     // The default window shows the whole box at the image's aspect.
-    float r = glm::length(bounds.hi - bounds.lo) * 0.55f;
+    float r = glm::length(framed.hi - framed.lo) * 0.55f;
     c.window = o.window.value_or(aspect >= 1 ? glm::vec2(2 * r * aspect, 2 * r) : glm::vec2(2 * r, 2 * r / aspect));
   }
-  if ((o.eye || o.target) && !(o.near && o.far)) {
+  if ((o.eye || o.target || framing) && !(o.near && o.far)) {
     // Fit near and far to the box as seen from the actual eye.
     glm::vec3 center = (bounds.lo + bounds.hi) * 0.5f;
     float r = glm::length(bounds.hi - bounds.lo) * 0.5f;
@@ -114,8 +116,9 @@ FrameSettings frame_settings(const FrameOverrides& o, const Scene& scene, const 
   if (o.shadows) settings.shadows.enabled = *o.shadows;
   settings.line_color = o.line_color.value_or(scene.line_color);
   settings.line_width = o.line_width.value_or(scene.line_width);
-  settings.camera = resolve_camera(o.camera_name.empty() ? scene.camera : named_camera(scene, o.camera_name), o.camera,
-                                   bounds, double(settings.width) / double(settings.height));
+  settings.camera =
+      resolve_camera(o.camera_name.empty() ? scene.camera : named_camera(scene, o.camera_name), o.camera, bounds,
+                     double(settings.width) / double(settings.height), scene.framing ? &*scene.framing : nullptr);
   settings.materials.clear();
   for (auto& d : scene.materials) settings.materials.push_back(d.m);
   settings.lights = scene.headlight ? headlight(settings.camera) : scene.lights;

@@ -32,9 +32,11 @@ struct FrameOverrides {
 // Throws std::invalid_argument for a width or height given and not positive.
 void check_size_flags(const FrameOverrides& o);
 
-// The camera: a default that frames `bounds`, overridden part by part by the
-// scene's camera and then by `flags`. Throws std::invalid_argument.
-Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds, double aspect);
+// The camera: a default that frames `framing` (null: `bounds`), overridden
+// part by part by the scene's camera and then by `flags`, near and far fitted
+// to `bounds` where not given. Throws std::invalid_argument.
+Camera resolve_camera(const CameraSpec& scene, const CameraSpec& flags, const Bounds& bounds, double aspect,
+                      const Bounds* framing = nullptr);
 
 // The frame settings the overrides and the scene describe (overrides win).
 FrameSettings frame_settings(const FrameOverrides& o, const Scene& scene);

@@ -1,5 +1,7 @@
 // What a vkscan::Scene holds, for the API's own files.
 #pragma once
+#include <optional>
+
 #include "frame/camera.h"
 #include "scene/scene.h"
 #include "vkscan/vkscan.h"
@@ -14,6 +16,8 @@ struct Scene::Impl {
   // only its own vertices.
   vks::Bounds bounds;
   std::vector<vks::Bounds> object_bounds;
+  // The scene as first posed by an animation, which each pose starts from.
+  std::optional<vks::RestPose> rest;
   void loaded() {
     object_bounds.clear();
     for (const vks::Mesh& m : scene.meshes) object_bounds.push_back(vks::world_bounds(m));

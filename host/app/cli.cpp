@@ -101,6 +101,7 @@ struct RenderFlags {
   int line_width = 1;
   std::vector<std::string> aovs;
   std::string frames;
+  double fps = 0;
   CLI::Option *exposure_opt, *width_opt;
 
   void add(CLI::App* app, RenderOptions& o) {
@@ -124,6 +125,10 @@ struct RenderFlags {
                     "N frames, the eye turned about the up axis through the target by 360/N degrees each")
         ->check(CLI::Range(1, 1000000));
     app->add_option("--frames", frames, "A:B: frames A to B - 1 of the sequence (default: all)");
+    app->add_option("--animation", o.animation,
+                    "NAME|INDEX: play the file's animation (a glTF file's; a scene file's plays unless none)");
+    app->add_option("--fps", fps, "frames per second the animation is played at (default: the scene's, or 24)")
+        ->check(CLI::Range(1e-3, 1e6));
     app->add_flag("--stats", o.stats, "print per-stage counts and times");
     app->add_flag("--watch", o.watch, "render again whenever the scene or a --shaders file changes");
     app->add_option("--dump-spirv", o.dump_spirv, "write the kernels' SPIR-V (and spirv-dis text) into DIR");
@@ -148,6 +153,7 @@ struct RenderFlags {
     o.line_color = lc;
     if (width_opt->count()) o.line_width = line_width;
     if (!frames.empty()) o.frames = frame_range(frames);
+    if (fps > 0) o.fps = fps;
     for (const std::string& a : aovs) {
       const size_t eq = a.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == a.size())

@@ -181,22 +181,55 @@ std::unique_ptr<vkscan::Renderer> make_renderer(const RenderOptions& o, int widt
   }
 }
 
-// The frames the job renders: the one frame, or --frames A:B of the
-// turntable's N (all of them by default).
-std::array<int, 2> frames_of(const RenderOptions& o) {
-  const int n = std::max(1, o.turntable);
-  const std::array<int, 2> r = o.frames.value_or(std::array<int, 2>{0, n});
-  if (r[1] > n)
-    throw std::invalid_argument("--frames " + std::to_string(r[0]) + ":" + std::to_string(r[1]) +
-                                (o.turntable ? ": the turntable has frames 0 to " + std::to_string(n - 1)
-                                             : ": a single frame (0:1); a sequence needs --turntable N"));
-  return r;
+// What makes the job's frames: a turntable, an animation, or neither (one
+// frame); all of them, and the part --frames asks for.
+struct Frames {
+  int animation = -1;  // the scene's animation played, or -1
+  double fps = 0;      // --fps, or 0: the animation's own
+  std::array<int, 2> all{0, 1}, range{0, 1};
+  bool sequence() const { return all[1] - all[0] > 1; }
+};
+
+// A scene file's animation plays unless --animation none; a glTF file's
+// when --animation names it.
+int animation_of(const RenderOptions& o, const vkscan::Scene& scene) {
+  if (o.animation == "none") return -1;
+  if (!o.animation.empty()) return scene.find_animation(o.animation, "--animation");
+  return file_extension(o.scene) == ".json" && !scene.animations().empty() ? 0 : -1;
+}
+
+Frames frames_of(const RenderOptions& o, const vkscan::Scene& scene) {
+  Frames f;
+  f.animation = animation_of(o, scene);
+  if (f.animation >= 0 && o.turntable)
+    throw std::invalid_argument(
+        "--turntable: the scene plays an animation, and a turntable turns a still scene "
+        "(--animation none stops it)");
+  if (o.fps && f.animation < 0)
+    throw std::invalid_argument(
+        "--fps: no animation plays (" +
+        std::string(scene.animations().empty() ? "the scene has none" : "a glTF file's plays with --animation") + ")");
+  if (f.animation >= 0) {
+    f.fps = o.fps.value_or(0);
+    f.all = scene.frame_range(f.animation, f.fps);
+  } else if (o.turntable) {
+    f.all = {0, o.turntable};
+  }
+  f.range = o.frames.value_or(f.all);
+  if (f.range[0] < f.all[0] || f.range[1] > f.all[1]) {
+    const std::string asked = "--frames " + std::to_string(f.range[0]) + ":" + std::to_string(f.range[1]);
+    const std::string have = std::to_string(f.all[0]) + " to " + std::to_string(f.all[1] - 1);
+    if (f.animation >= 0) throw std::invalid_argument(asked + ": outside the animation, whose frames are " + have);
+    throw std::invalid_argument(asked + (o.turntable ? ": the turntable has frames " + have
+                                                     : ": a single frame (0:1); a sequence needs --turntable N "
+                                                       "or an animation"));
+  }
+  return f;
 }
 
 // Every output's name checked before any work: its type and folder (as
 // frame `first` names it), and in a sequence its frame number.
-unsigned check_outputs(const RenderOptions& o, int first) {
-  const bool sequence = o.turntable > 1;
+unsigned check_outputs(const RenderOptions& o, bool sequence, int first) {
   auto check = [&](const std::string& flag, const std::string& pattern, std::initializer_list<const char*> types) {
     if (sequence && !names_frames(flag, pattern))
       throw std::invalid_argument(flag + " " + pattern +
@@ -221,14 +254,33 @@ unsigned check_outputs(const RenderOptions& o, int first) {
 }
 
 // Frame k's camera: the flags' (or the scene's), with a turntable's eye
-// turned about the start camera's up axis through its target.
-vkscan::Camera frame_camera(const RenderOptions& o, const vkscan::LookAt& start, int k) {
+// turned about the start camera's up axis through its target. An
+// animation's frame poses the scene first, its camera tracks included.
+vkscan::Camera frame_camera(const RenderOptions& o, const Frames& f, vkscan::Scene& scene, const vkscan::LookAt& start,
+                            int k) {
   vkscan::Camera c = camera_of(o);
+  if (f.animation >= 0) scene.pose(f.animation, scene.frame_time(f.animation, k, f.fps));
   if (o.turntable == 0) return c;
   vkscan::Camera::Parts p = c.parts;
   p.eye = turntable_eye(start.eye, start.target, start.up, k, o.turntable);
   p.target = start.target, p.up = start.up;
   return vkscan::Camera::scene_default(o.camera_name, p);
+}
+
+// The motion AOV's frame before k: frame k - 1 (the first frame's is
+// itself), with every part of its camera explicit (an animation's camera
+// moves) and each object's transform then.
+vkscan::Previous previous_frame(const RenderOptions& o, const Frames& f, vkscan::Scene& scene,
+                                const vkscan::LookAt& start, int k, int width, int height) {
+  const int before = std::max(f.all[0], k - 1);
+  vkscan::Previous previous{frame_camera(o, f, scene, start, before), {}};
+  if (f.animation < 0) return previous;
+  const vkscan::LookAt then = vkscan::resolve_camera(scene, previous.camera, width, height);
+  vkscan::Camera::Parts p = previous.camera.parts;
+  p.eye = then.eye, p.target = then.target, p.up = then.up, p.fovy = then.fovy;
+  previous.camera = vkscan::Camera::scene_default(o.camera_name, p);
+  for (int i = 0; i < scene.object_count(); ++i) previous.transforms.push_back(scene.transform(i));
+  return previous;
 }
 
 void write_frame(const RenderOptions& o, const vkscan::Images& images, int k) {
@@ -245,16 +297,15 @@ void write_frame(const RenderOptions& o, const vkscan::Images& images, int k) {
 }
 
 int run_render(const RenderOptions& o) {
-  const std::array<int, 2> frames = frames_of(o);
-  const unsigned aovs = check_outputs(o, frames[0]);
   if (!o.dump_spirv.empty()) dump_spirv(o.dump_spirv);
-
   const auto start = std::chrono::steady_clock::now();
   JobTimes job;
-  const vkscan::Scene scene = vkscan::Scene::load(o.scene);
+  vkscan::Scene scene = vkscan::Scene::load(o.scene);
+  job.load_ms = ms_since(start);
+  const Frames frames = frames_of(o, scene);
+  const unsigned aovs = check_outputs(o, frames.sequence(), frames.range[0]);
   for (const std::string& w : scene.warnings())
     std::fprintf(stderr, "vkscan: warning: %s: %s\n", o.scene.c_str(), w.c_str());
-  job.load_ms = ms_since(start);
   check_size_flags(o);
   use_runtime_shaders(o);
   const auto device_start = std::chrono::steady_clock::now();
@@ -266,16 +317,19 @@ int run_render(const RenderOptions& o) {
   const vkscan::LookAt first =
       o.turntable ? vkscan::resolve_camera(scene, camera_of(o), width, height) : vkscan::LookAt{};
   const vkscan::Settings settings = settings_of(o);
-  const bool progress = frames[1] - frames[0] > 1 && ::isatty(2);
-  for (int k = frames[0]; k < frames[1]; ++k) {
-    // The motion AOV's frame before: a turntable's frame k - 1 (frame 0's is itself).
-    const vkscan::Previous previous{frame_camera(o, first, std::max(0, k - 1)), {}};
-    const vkscan::Images images = renderer->render(scene, frame_camera(o, first, k), aovs, settings, &previous);
+  const int count = frames.range[1] - frames.range[0];
+  const bool progress = count > 1 && ::isatty(2);
+  for (int k = frames.range[0]; k < frames.range[1]; ++k) {
+    const vkscan::Previous previous = (aovs & vkscan::kMotion)
+                                          ? previous_frame(o, frames, scene, first, k, width, height)
+                                          : vkscan::Previous{camera_of(o), {}};
+    const vkscan::Camera camera = frame_camera(o, frames, scene, first, k);
+    const vkscan::Images images = renderer->render(scene, camera, aovs, settings, &previous);
     write_frame(o, images, k);
     job.pipelines = renderer->pipeline_stats();
     job.wall_ms = ms_since(start);
     if (o.stats) print_stats(o, renderer->device_name(), images, job);
-    if (progress) std::fprintf(stderr, "\rvkscan: frame %d (%d of %d)", k, k - frames[0] + 1, frames[1] - frames[0]);
+    if (progress) std::fprintf(stderr, "\rvkscan: frame %d (%d of %d)", k, k - frames.range[0] + 1, count);
   }
   if (progress) std::fprintf(stderr, "\n");
   if (renderer->validation_messages() > 0) {

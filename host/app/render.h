@@ -17,7 +17,9 @@ struct RenderOptions : FrameOverrides {
   std::string scene;
   std::string output = "out.png";            // "-": PNGs to standard output; {frame} names a sequence's frames
   int turntable = 0;                         // --turntable N: N frames around the up axis (0: one frame)
-  std::optional<std::array<int, 2>> frames;  // --frames A:B of them
+  std::optional<std::array<int, 2>> frames;  // --frames A:B of them (or of the animation's)
+  std::string animation;                     // --animation NAME|INDEX|none (a scene file's plays unless none)
+  std::optional<double> fps;                 // --fps: the animation played at these frames per second
   Backend backend = Backend::gpu;
   int device = -1;
   bool stats = false, json = false;

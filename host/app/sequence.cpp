@@ -7,6 +7,7 @@ namespace vks {
 
 std::string frame_name(const std::string& flag, const std::string& pattern, int frame) {
   std::string out;
+  int fields = 0;
   for (size_t i = 0; i < pattern.size(); ++i) {
     if (pattern[i] != '{' && pattern[i] != '}') {
       out += pattern[i];
@@ -20,6 +21,8 @@ std::string frame_name(const std::string& flag, const std::string& pattern, int 
     else if (field != "{frame}")
       throw std::invalid_argument(flag + " " + pattern +
                                   ": braces may only hold {frame} or {frame:0W} (W digits, 1 to 9)");
+    if (++fields > 1)
+      throw std::invalid_argument(flag + " " + pattern + ": the frame's number may appear once in a name");
     std::string digits = std::to_string(frame);
     if (int(digits.size()) < width) digits.insert(0, size_t(width) - digits.size(), '0');
     out += digits;

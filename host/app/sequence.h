@@ -8,9 +8,9 @@
 
 namespace vks {
 
-// The name of frame k: each `{frame}` or `{frame:0W}` (W from 1 to 9) of
+// The name of frame k: the `{frame}` or `{frame:0W}` (W from 1 to 9) of
 // `pattern` replaced. Throws std::invalid_argument naming `flag` for any
-// other use of braces.
+// other use of braces, and for a second field.
 std::string frame_name(const std::string& flag, const std::string& pattern, int frame);
 // Whether `pattern` names its frame at all (checked with frame_name).
 bool names_frames(const std::string& flag, const std::string& pattern);

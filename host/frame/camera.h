@@ -26,6 +26,14 @@ struct Camera {
   std::optional<glm::dvec4> lens;
 };
 
+// Camera settings as far as they are given; the rest comes from framing the scene.
+struct CameraSpec {
+  std::optional<glm::vec3> eye, target, up;
+  std::optional<Projection> projection;
+  std::optional<float> fovy, near, far;
+  std::optional<glm::vec2> window;
+};
+
 struct Bounds {
   glm::vec3 lo{1e30f}, hi{-1e30f};
   void add(glm::vec3 p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }

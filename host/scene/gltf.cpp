@@ -15,6 +15,7 @@
 #include <tiny_gltf.h>
 
 #include "scene/gltf_accessors.h"
+#include "scene/gltf_animation.h"
 #include "scene/scene.h"
 
 namespace vks {
@@ -108,15 +109,18 @@ Light punctual_light(const GltfAccessors& r, const tinygltf::Light& l, const glm
   return out;
 }
 
-// The default scene's node tree, flattened into one mesh in the file's space.
+// The default scene's node tree, flattened into one mesh in the file's space,
+// or (rigged) one mesh per node in the node's space, hung on the node tree.
 class GltfLoader {
  public:
   GltfLoader(const std::string& path, const tinygltf::Model& model, std::vector<MaterialDef>& materials,
-             TextureSet& textures);
+             TextureSet& textures, bool rigged);
   GltfImport load();
 
  private:
-  void visit(int index, const glm::mat4& parent);
+  void visit(int index, int parent_node, const glm::mat4& parent);
+  void add_node(const tinygltf::Node& node, int parent_node);
+  Mesh& mesh() { return out_.meshes.back(); }
   void add_camera(const tinygltf::Node& node, const glm::mat4& world);
   void add_light(const tinygltf::Node& node, const glm::mat4& world, const std::string& at);
   void add_primitive(int mesh_index, size_t primitive, const glm::mat4& world);
@@ -130,30 +134,42 @@ class GltfLoader {
   GltfAccessors r_;
   std::vector<MaterialDef>& materials_;
   uint32_t first_material_, fallback_;  // the file's materials, and glTF's default after them
-  bool any_uv_ = false, used_fallback_ = false;
-  std::vector<int> on_path_;  // the nodes from a root to the one visited
+  bool used_fallback_ = false;
+  const bool rigged_;
+  std::vector<bool> any_uv_;   // per mesh
+  std::vector<int> on_path_;   // the nodes from a root to the one visited
+  std::vector<int> rig_node_;  // per file node: its index in out_.rig, or -1
   GltfImport out_;
 };
 
 GltfLoader::GltfLoader(const std::string& path, const tinygltf::Model& model, std::vector<MaterialDef>& materials,
-                       TextureSet& textures)
-    : model_(model), r_{path, model}, materials_(materials), first_material_(uint32_t(materials.size())) {
+                       TextureSet& textures, bool rigged)
+    : model_(model),
+      r_{path, model},
+      materials_(materials),
+      first_material_(uint32_t(materials.size())),
+      rigged_(rigged),
+      rig_node_(model.nodes.size(), -1) {
   for (const tinygltf::Material& g : model.materials)
     materials.push_back(
         phong_from_pbr(g, base_color_texture(path, model, g.pbrMetallicRoughness.baseColorTexture.index, textures)));
   fallback_ = uint32_t(materials.size());
-  out_.mesh.name = path;
+  if (!rigged_) out_.meshes.emplace_back().name = path, any_uv_.push_back(false);
 }
 
 GltfImport GltfLoader::load() {
-  for (int n : roots()) visit(n, glm::mat4(1.0f));
+  for (int n : roots()) visit(n, -1, glm::mat4(1.0f));
   if (used_fallback_) {
     MaterialDef white = phong_from_pbr(tinygltf::Material{}, 0);  // white, rough
     white.name = "glTF default";
     materials_.push_back(white);
   }
-  if (!any_uv_) out_.mesh.uvs.clear();
-  if (out_.mesh.triangles.empty() && out_.mesh.lines.empty()) throw std::runtime_error(r_.path + ": nothing to draw");
+  for (size_t i = 0; i < out_.meshes.size(); ++i)
+    if (!any_uv_[i]) out_.meshes[i].uvs.clear();
+  bool empty = true;
+  for (const Mesh& m : out_.meshes) empty &= m.triangles.empty() && m.lines.empty();
+  if (empty) throw std::runtime_error(r_.path + ": nothing to draw");
+  if (rigged_) out_.animations = gltf_animations(r_, rig_node_);
   return std::move(out_);
 }
 
@@ -174,7 +190,7 @@ std::vector<int> GltfLoader::roots() const {
   return roots;
 }
 
-void GltfLoader::visit(int index, const glm::mat4& parent) {
+void GltfLoader::visit(int index, int parent_node, const glm::mat4& parent) {
   const std::string at = "/nodes/" + std::to_string(index);
   if (index < 0 || size_t(index) >= model_.nodes.size()) r_.fail(at, "no such node");
   if (std::find(on_path_.begin(), on_path_.end(), index) != on_path_.end())
@@ -182,18 +198,31 @@ void GltfLoader::visit(int index, const glm::mat4& parent) {
   on_path_.push_back(index);
   const tinygltf::Node& node = model_.nodes[size_t(index)];
   const glm::mat4 world = parent * local_matrix(node);
+  if (rigged_) {
+    // A node drawn twice (two parents) is two rig nodes; its channels move the first.
+    if (rig_node_[size_t(index)] < 0) rig_node_[size_t(index)] = int(out_.rig.nodes.size());
+    add_node(node, parent_node);
+  }
+  const int here = int(out_.rig.nodes.size()) - 1;
   if (node.camera >= 0 && size_t(node.camera) < model_.cameras.size()) add_camera(node, world);
   add_light(node, world, at);
   if (node.mesh >= 0) {
     if (size_t(node.mesh) >= model_.meshes.size()) r_.fail(at, "no mesh " + std::to_string(node.mesh));
+    if (rigged_) {
+      out_.meshes.emplace_back().name = node.name.empty() ? r_.path + at : node.name;
+      out_.meshes.back().model = world;
+      any_uv_.push_back(false);
+      out_.rig.objects.push_back({here, out_.meshes.size() - 1});
+    }
     for (size_t p = 0; p < model_.meshes[size_t(node.mesh)].primitives.size(); ++p) add_primitive(node.mesh, p, world);
   }
-  for (int child : node.children) visit(child, world);
+  for (int child : node.children) visit(child, rigged_ ? here : -1, world);
   on_path_.pop_back();
 }
 
-void GltfLoader::add_camera(const tinygltf::Node& node, const glm::mat4& world) {
+void GltfLoader::add_camera(const tinygltf::Node& node, const glm::mat4& placed) {
   const tinygltf::Camera& c = model_.cameras[size_t(node.camera)];
+  const glm::mat4 world = rigged_ ? glm::mat4(1.0f) : placed;  // rigged: in the node's space
   CameraSpec s;
   s.eye = glm::vec3(world * glm::vec4(0, 0, 0, 1));
   s.target = *s.eye + glm::normalize(glm::vec3(world * glm::vec4(0, 0, -1, 0)));
@@ -210,6 +239,10 @@ void GltfLoader::add_camera(const tinygltf::Node& node, const glm::mat4& world) 
     s.far = float(far);
   else
     s.near.reset();  // an infinite far plane: near and far fitted to the scene instead
+  if (rigged_) {
+    out_.rig.cameras.push_back({int(out_.rig.nodes.size()) - 1, out_.cameras.size()});
+    out_.rig.local_cameras.push_back(s);
+  }
   out_.cameras.push_back({c.name.empty() ? node.name : c.name, s});
 }
 
@@ -218,7 +251,21 @@ void GltfLoader::add_light(const tinygltf::Node& node, const glm::mat4& world, c
   if (light == node.extensions.end() || !light->second.Has("light")) return;
   const int li = light->second.Get("light").GetNumberAsInt();
   if (li < 0 || size_t(li) >= model_.lights.size()) r_.fail(at, "no light " + std::to_string(li));
+  if (!rigged_) return out_.lights.push_back(punctual_light(r_, model_.lights[size_t(li)], world, at));
+  out_.rig.lights.push_back({int(out_.rig.nodes.size()) - 1, out_.lights.size()});
+  out_.rig.local_lights.push_back(punctual_light(r_, model_.lights[size_t(li)], glm::mat4(1.0f), at));
   out_.lights.push_back(punctual_light(r_, model_.lights[size_t(li)], world, at));
+}
+
+// The node's rest transform in the rig, after its parent.
+void GltfLoader::add_node(const tinygltf::Node& n, int parent_node) {
+  NodeRig::Node& node = out_.rig.nodes.emplace_back();
+  node.parent = parent_node;
+  if (n.matrix.size() == 16) node.matrix = local_matrix(n);
+  if (n.translation.size() == 3) node.translation = glm::vec3(n.translation[0], n.translation[1], n.translation[2]);
+  if (n.rotation.size() == 4)
+    node.rotation = glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2]));
+  if (n.scale.size() == 3) node.scale = glm::vec3(n.scale[0], n.scale[1], n.scale[2]);
 }
 
 void GltfLoader::add_primitive(int mesh_index, size_t primitive, const glm::mat4& world) {
@@ -234,9 +281,11 @@ void GltfLoader::add_primitive(int mesh_index, size_t primitive, const glm::mat4
   const std::vector<float> pos = attribute("POSITION", 3), nor = attribute("NORMAL", 3),
                            uv = attribute("TEXCOORD_0", 2);
   const size_t count = pos.size() / 3;
-  std::vector<glm::vec3> placed(count);  // in the file's space, through the node's matrices
+  // In the file's space, through the node's matrices (rigged: the node's space).
+  const glm::mat4 to_placed = rigged_ ? glm::mat4(1.0f) : world;
+  std::vector<glm::vec3> placed(count);
   for (size_t i = 0; i < count; ++i)
-    placed[i] = glm::vec3(world * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1));
+    placed[i] = glm::vec3(to_placed * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1));
   if ((!nor.empty() && nor.size() != pos.size()) || (!uv.empty() && uv.size() / 2 != count))
     r_.fail(at, "attributes of different lengths");
   std::vector<uint32_t> idx;
@@ -262,7 +311,7 @@ void GltfLoader::add_primitive(int mesh_index, size_t primitive, const glm::mat4
 // is a line from a vertex to itself).
 void GltfLoader::add_lines(int mode, const std::vector<glm::vec3>& placed, const std::vector<uint32_t>& idx,
                            uint32_t material) {
-  Mesh& mesh = out_.mesh;
+  Mesh& mesh = this->mesh();
   const uint32_t base = uint32_t(mesh.positions.size());
   for (const glm::vec3& p : placed) {
     mesh.positions.push_back(p);
@@ -288,7 +337,7 @@ void GltfLoader::add_lines(int mode, const std::vector<glm::vec3>& placed, const
 void GltfLoader::add_triangles(int mode, const std::vector<glm::vec3>& placed, const std::vector<uint32_t>& idx,
                                const std::vector<float>& nor, const std::vector<float>& uv, const glm::mat4& world,
                                uint32_t material) {
-  Mesh& mesh = out_.mesh;
+  Mesh& mesh = this->mesh();
   std::vector<glm::uvec3> tris;
   for (size_t k = 0; k + 2 < idx.size(); k += mode == TINYGLTF_MODE_TRIANGLES ? 3 : 1) {
     if (mode == TINYGLTF_MODE_TRIANGLE_FAN)
@@ -298,8 +347,9 @@ void GltfLoader::add_triangles(int mode, const std::vector<glm::vec3>& placed, c
     else
       tris.push_back({idx[k], idx[k + 1], idx[k + 2]});
   }
-  any_uv_ |= !uv.empty();
-  const glm::mat3 normal_matrix = glm::inverse(glm::transpose(glm::mat3(world)));
+  any_uv_.back() = any_uv_.back() || !uv.empty();
+  // Rigged, the frame applies the model's normal matrix.
+  const glm::mat3 normal_matrix = rigged_ ? glm::mat3(1.0f) : glm::inverse(glm::transpose(glm::mat3(world)));
   const bool flip = glm::determinant(glm::mat3(world)) < 0;  // mirrored: keep the front faces counter-clockwise
   const bool flat = nor.empty();
   const uint32_t base = uint32_t(mesh.positions.size());
@@ -312,10 +362,12 @@ void GltfLoader::add_triangles(int mode, const std::vector<glm::vec3>& placed, c
   if (!flat)
     for (uint32_t i = 0; i < placed.size(); ++i) vertex(i, {});
   for (glm::uvec3 t : tris) {
+    // The face's normal as the file winds it: placed through a mirror (not
+    // rigged) it points the other way; rigged, the model's normal matrix turns it.
+    glm::vec3 n = glm::cross(placed[t.y] - placed[t.x], placed[t.z] - placed[t.x]);
+    n = glm::length(n) > 0 ? glm::normalize(n) * (flip && !rigged_ ? -1.0f : 1.0f) : glm::vec3(0.0f);
     if (flip) std::swap(t.y, t.z);
     if (flat) {
-      glm::vec3 n = glm::cross(placed[t.y] - placed[t.x], placed[t.z] - placed[t.x]);
-      n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0.0f);
       const uint32_t v0 = uint32_t(mesh.positions.size());
       vertex(t.x, n), vertex(t.y, n), vertex(t.z, n);
       t = {v0, v0 + 1, v0 + 2};
@@ -330,7 +382,8 @@ void GltfLoader::add_triangles(int mode, const std::vector<glm::vec3>& placed, c
 
 }  // namespace
 
-GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures) {
+GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures,
+                     bool animated) {
   std::FILE* probe = std::fopen(path.c_str(), "rb");
   if (!probe) throw std::runtime_error(path + ": cannot open file");
   std::fclose(probe);
@@ -342,7 +395,7 @@ GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& material
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   while (!err.empty() && std::isspace((unsigned char)err.back())) err.pop_back();
   if (!ok) throw std::runtime_error(path + ": " + (err.empty() ? "cannot parse glTF" : err));
-  return GltfLoader(path, model, materials, textures).load();
+  return GltfLoader(path, model, materials, textures, animated && !model.animations.empty()).load();
 }
 
 }  // namespace vks

@@ -140,4 +140,7 @@ struct Obj {
 // its material, deformations and transform.
 Mesh read_object(Obj o, Scene& s, const std::filesystem::path& folder);
 
+// The scene's "animation", read after its objects and lights (which its tracks name).
+Animation read_animation(Obj o, const Scene& s);
+
 }  // namespace vks

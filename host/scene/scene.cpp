@@ -12,12 +12,15 @@ Scene load_scene(const std::string& path) {
   s.path = path;
   if (ext == ".gltf" || ext == ".glb") {
     // The file's lights with a little ambient light (glTF has none), or the headlight.
-    GltfImport g = load_gltf(path, s.materials, *s.textures);
-    s.meshes.push_back(std::move(g.mesh));
+    GltfImport g = load_gltf(path, s.materials, *s.textures, true);
+    s.meshes = std::move(g.meshes);
     s.cameras = std::move(g.cameras);
     s.headlight = g.lights.empty();
     if (!s.headlight) s.lights.push_back(Light{LIGHT_AMBIENT, 0.1f, 0.1f, 0.1f});
     s.lights.insert(s.lights.end(), g.lights.begin(), g.lights.end());
+    s.animations = std::move(g.animations);
+    s.rig = std::move(g.rig);
+    for (NodeRig::Attached& l : s.rig.lights) l.index += s.headlight ? 0 : 1;  // after the ambient light
     return s;
   }
   if (ext != ".obj")

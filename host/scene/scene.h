@@ -12,17 +12,10 @@
 
 #include "frame/camera.h"
 #include "frame/frame.h"
+#include "scene/animation.h"
 #include "scene/mesh.h"
 
 namespace vks {
-
-// Camera settings as far as they are given; the rest comes from framing the scene.
-struct CameraSpec {
-  std::optional<glm::vec3> eye, target, up;
-  std::optional<Projection> projection;
-  std::optional<float> fovy, near, far;
-  std::optional<glm::vec2> window;
-};
 
 struct MaterialDef {
   std::string name;
@@ -60,8 +53,13 @@ struct Scene {
   uint tonemap = TONEMAP_CLAMP;
   std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
   std::vector<Light> lights;
-  bool headlight = false;            // a bare mesh: lit from the camera once it is known
-  std::vector<NamedCamera> cameras;  // a bare glTF file's, for --camera NAME|INDEX
+  bool headlight = false;             // a bare mesh: lit from the camera once it is known
+  std::vector<NamedCamera> cameras;   // a bare glTF file's, for --camera NAME|INDEX
+  std::vector<Animation> animations;  // the scene file's `animation`, or a bare glTF file's
+  NodeRig rig;                        // a bare glTF file's nodes, where it has animations
+  // What the default camera frames, where not the objects' box: an animated
+  // scene's box at its first pose, so that the default camera stands still.
+  std::optional<Bounds> framing;
   std::vector<Mesh> meshes;
   std::shared_ptr<TextureSet> textures = std::make_shared<TextureSet>();
   int max_anisotropy = 1;  // render.texture_filter: "trilinear" (1) or "anisotropic" (8)
@@ -87,12 +85,18 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
 // made flat as the specification asks), its materials appended to
 // `materials` (metallic-roughness mapped onto Phong, docs/rendering.md), its base color
 // textures added to `textures`, KHR_lights_punctual lights and the cameras.
+// With `animated` and a file that has animations: one mesh per node instead,
+// in the node's space with its world matrix as the model, the node tree in
+// `rig` (lights and cameras hung on their nodes) and the animations.
 struct GltfImport {
-  Mesh mesh;
+  std::vector<Mesh> meshes;
   std::vector<Light> lights;
   std::vector<NamedCamera> cameras;
+  NodeRig rig;
+  std::vector<Animation> animations;
 };
-GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures);
+GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures,
+                     bool animated = false);
 
 // One material or light as the scene format writes it (docs/scene-format.md),
 // from JSON text; errors name `what` and the JSON path. A material's texture

@@ -229,6 +229,8 @@ Scene load_scene_json(const std::string& path) {
   if (!objects.is_array() || objects.empty()) root.fail("/objects", "expected a list of objects");
   for (size_t i = 0; i < objects.size(); ++i)
     s.meshes.push_back(read_object(Obj(objects[i], "/objects/" + std::to_string(i), path, "object"), s, folder));
+  if (root.has("animation"))
+    s.animations.push_back(read_animation(Obj(root.at("animation"), "/animation", path, "animation"), s));
   if (root.has("radiosity")) read_radiosity(Obj(root.at("radiosity"), "/radiosity", path, "radiosity"), s.radiosity);
   root.done();
   return s;

@@ -7,7 +7,7 @@ namespace vks {
 
 const std::vector<SceneSection>& scene_sections() {
   static const std::vector<SceneSection> sections = {
-      {"scene", {"camera", "image", "render", "materials", "lights", "objects", "radiosity"}},
+      {"scene", {"camera", "image", "render", "materials", "lights", "objects", "radiosity", "animation"}},
       {"camera", {"eye", "target", "up", "projection", "fovy", "window", "near", "far"}},
       {"image", {"width", "height", "background"}},
       {"render",
@@ -26,6 +26,9 @@ const std::vector<SceneSection>& scene_sections() {
       {"rotate", {"axis", "degrees"}},
       {"deform", {"twist", "taper", "bend"}},
       {"radiosity_mesh", {"positions", "colors", "triangles"}},
+      {"animation", {"name", "fps", "frames", "tracks"}},
+      {"track", {"camera", "object", "light", "property", "interpolation", "keys"}},
+      {"key", {"time", "value"}},
       {"radiosity", {"max_patch_area", "hemicube", "hemicube_points", "solver", "tolerance"}},
   };
   return sections;

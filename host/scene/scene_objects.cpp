@@ -166,7 +166,7 @@ Mesh read_object(Obj o, Scene& s, const std::filesystem::path& folder) {
     float crease = o.number("crease_angle", 40, 0, 180);
     try {
       if (file.extension() == ".gltf" || file.extension() == ".glb")  // geometry and materials only
-        m = load_gltf(file.string(), s.materials, *s.textures).mesh;
+        m = std::move(load_gltf(file.string(), s.materials, *s.textures).meshes.front());
       else
         m = load_obj(file.string(), s.materials, material.value_or(0), crease, s.textures.get());
     } catch (const std::exception& e) {

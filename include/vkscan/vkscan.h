@@ -110,6 +110,29 @@ class Scene {
   // The box of every object's vertices in world coordinates (lo, hi), for
   // placing cameras; lo > hi when the scene is empty.
   std::array<Vec3, 2> bounds() const;
+  // An object's model matrix (row-major, as set_transform takes it).
+  Mat4 transform(int index) const;
+
+  // The animations the file brings: the scene format's `animation`, or a
+  // glTF file's, in the file's order. Frame k of one shows the time
+  // start + k / fps; its frames are first to end - 1 (at its own fps).
+  struct Animation {
+    std::string name;
+    double start = 0, end = 0;  // seconds: the keys' range
+    double fps = 24;            // the scene file's, or 24
+    int first = 0, end_frame = 1;
+  };
+  std::vector<Animation> animations() const;
+  // The animation `name_or_index` names (its name, or its index as text);
+  // throws std::invalid_argument naming `flag` and the animations there are.
+  int find_animation(const std::string& name_or_index, const std::string& flag = "animation") const;
+  // Frames first to end - 1 of animation `index` played at `fps` (0: its own).
+  std::array<int, 2> frame_range(int index, double fps = 0) const;
+  double frame_time(int index, int frame, double fps = 0) const;
+  // Every object, light and camera of the file as animation `index` has them
+  // at `seconds`, from the scene as it was when first posed; the default
+  // camera keeps framing the box of that first pose, so that it stands still.
+  void pose(int index, double seconds);
 
   struct Impl;
   const Impl& impl() const { return *impl_; }

@@ -72,8 +72,8 @@ int gltf(const uint8_t* data, size_t size) {
     const bool binary = size >= 4 && std::string(reinterpret_cast<const char*>(data), 4) == "glTF";
     std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
     TextureSet textures;
-    GltfImport g = load_gltf(as_file(data, size, binary ? ".glb" : ".gltf"), materials, textures);
-    build_small({g.mesh}, materials);
+    GltfImport g = load_gltf(as_file(data, size, binary ? ".glb" : ".gltf"), materials, textures, true);
+    build_small(g.meshes, materials);
   });
 }
 
