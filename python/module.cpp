@@ -215,7 +215,35 @@ PYBIND11_MODULE(_vkscan, m) {
       .def("remove", &vkscan::Scene::remove, py::arg("index"))
       .def("_add_light", &vkscan::Scene::add_light)
       .def_property_readonly("object_count", &vkscan::Scene::object_count)
-      .def_property_readonly("bounds", &vkscan::Scene::bounds);
+      .def_property_readonly("bounds", &vkscan::Scene::bounds)
+      .def(
+          "transform",
+          [](const vkscan::Scene& s, int i) {
+            const vkscan::Mat4 t = s.transform(i);
+            py::array_t<double> out({4, 4});
+            std::copy(t.begin(), t.end(), out.mutable_data());
+            return out;
+          },
+          py::arg("index"))
+      .def_property_readonly("animations",
+                             [](const vkscan::Scene& s) {
+                               py::list out;
+                               for (const vkscan::Scene::Animation& a : s.animations())
+                                 out.append(py::dict(py::arg("name") = a.name, py::arg("start") = a.start,
+                                                     py::arg("end") = a.end, py::arg("fps") = a.fps,
+                                                     py::arg("frames") = py::make_tuple(a.first, a.end_frame)));
+                               return out;
+                             })
+      .def(
+          "_animation",
+          [](const vkscan::Scene& s, const py::object& which) {
+            if (py::isinstance<py::int_>(which)) return which.cast<int>();
+            return s.find_animation(py::str(which).cast<std::string>());
+          },
+          py::arg("animation"))
+      .def("_frame_range", &vkscan::Scene::frame_range, py::arg("animation"), py::arg("fps"))
+      .def("_frame_time", &vkscan::Scene::frame_time, py::arg("animation"), py::arg("frame"), py::arg("fps"))
+      .def("_pose", &vkscan::Scene::pose, py::arg("animation"), py::arg("seconds"));
 
   py::class_<vkscan::Renderer>(m, "Renderer")
       .def(py::init([](int w, int h, const py::object& device) {

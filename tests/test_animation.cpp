@@ -220,12 +220,12 @@ TEST_F(GltfAnimation, FramesMatchTransformsWrittenByHand) {
   ASSERT_EQ(r.code, 0) << r.output;
   for (int k = 0; k < 5; ++k) {
     SCOPED_TRACE(k);
-    const std::string hand = (dir / ("hand" + std::to_string(k) + ".png")).string();
-    ASSERT_EQ(run("render " + still(0.5 * k, "still" + std::to_string(k) + ".gltf") + view + " -o " + hand).code, 0);
+    const std::string n = std::to_string(k), hand = (dir / ("hand" + n + ".png")).string();
+    const std::string frame = (dir / ("f" + n + ".png")).string();
+    ASSERT_EQ(run("render " + still(0.5 * k, "still" + n + ".gltf") + view + " -o " + hand).code, 0);
     // Vertices placed by the node matrices (the still file) or the model matrix (the animation) round
     // differently in the last bit: an edge pixel or two may change.
-    Outcome d = run("diff " + (dir / ("f" + std::to_string(k) + ".png")).string() + " " + hand +
-                    " --tolerance 2 --max-fraction 0.002");
+    Outcome d = run("diff " + frame + " " + hand + " --tolerance 2 --max-fraction 0.002");
     EXPECT_EQ(d.code, 0) << d.output;
   }
   EXPECT_FALSE(fs::exists(dir / "f5.png"));

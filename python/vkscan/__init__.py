@@ -43,6 +43,22 @@ def _add_light(self, light):
     self._add_light(_json_text(light, "light"))
 
 
+def _pose(self, animation, seconds):
+    """Moves the objects, lights and camera as `animation` (its name or index
+    in `animations`) has them at `seconds`, from the scene as first posed."""
+    self._pose(self._animation(animation), seconds)
+
+
+def _frame_range(self, animation, fps=None):
+    """(first, end): the animation's frames first to end - 1 at `fps` (None: its own)."""
+    return tuple(self._frame_range(self._animation(animation), fps or 0.0))
+
+
+def _frame_time(self, animation, frame, fps=None):
+    """The time in seconds frame `frame` of the animation shows at `fps` (None: its own)."""
+    return self._frame_time(self._animation(animation), frame, fps or 0.0)
+
+
 def _render(self, scene, camera, aovs=("color",), *, shading=None, cull=None, wireframe=None, tonemap=None,
             texture_filter=None, exposure=None, shadows=None, line_color=None, line_width=None,
             previous_camera=None, previous_transforms=None):
@@ -70,4 +86,7 @@ def _render(self, scene, camera, aovs=("color",), *, shading=None, cull=None, wi
 
 Scene.add_mesh = _add_mesh
 Scene.add_light = _add_light
+Scene.pose = _pose
+Scene.frame_range = _frame_range
+Scene.frame_time = _frame_time
 Renderer.render = _render

@@ -418,3 +418,24 @@ def test_motion_is_the_exact_displacement_of_camera_and_object_motion(renderer):
     with pytest.raises(ValueError) as e:
         renderer.render(s2, cam(0.0), aovs=("motion",), previous_transforms=[left])
     assert "previous transforms" in str(e.value)
+
+
+def test_a_posed_scene_renders_the_clis_animation_frame(renderer, tmp_path):
+    path = os.path.join(SCENES, "animated.json")
+    scene = vkscan.Scene.load(path)
+    (animation,) = scene.animations
+    assert animation["name"] == "spin" and animation["frames"] == (0, 48) and animation["fps"] == 24
+    assert scene.frame_range("spin") == (0, 48)
+    assert scene.frame_time(0, 12) == 0.5
+    rest = scene.transform(1)
+    scene.pose("spin", scene.frame_time("spin", 12))
+    # The box turned 90 degrees about +y at 0.5 s (half of the 180 degrees to 1 s), after its own transform.
+    turned = scene.transform(1)
+    quarter = np.array([[0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]], float)
+    assert np.allclose(turned, quarter @ rest, atol=1e-6)
+    out = renderer.render(scene, vkscan.Camera.default(), aovs=("color",))
+    frame = str(tmp_path / "f{frame}.png")
+    cli(["render", path, "-o", frame, "--width", str(W), "--height", str(H), "--frames", "12:13"], tmp_path)
+    assert np.array_equal(read_png_rgb(str(tmp_path / "f12.png")), out["color"])
+    with pytest.raises(ValueError, match="the scene's animations are 0 'spin'"):
+        scene.pose("walk", 0)
