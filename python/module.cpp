@@ -225,15 +225,15 @@ PYBIND11_MODULE(_vkscan, m) {
             return out;
           },
           py::arg("index"))
-      .def_property_readonly("animations",
-                             [](const vkscan::Scene& s) {
-                               py::list out;
-                               for (const vkscan::Scene::Animation& a : s.animations())
-                                 out.append(py::dict(py::arg("name") = a.name, py::arg("start") = a.start,
-                                                     py::arg("end") = a.end, py::arg("fps") = a.fps,
-                                                     py::arg("frames") = py::make_tuple(a.first, a.end_frame)));
-                               return out;
-                             })
+      .def_property_readonly(
+          "animations",
+          [](const vkscan::Scene& s) {
+            py::list out;
+            for (const vkscan::Scene::Animation& a : s.animations())
+              out.append(py::dict(py::arg("name") = a.name, py::arg("start") = a.start, py::arg("end") = a.end,
+                                  py::arg("fps") = a.fps, py::arg("frames") = py::make_tuple(a.first, a.end_frame)));
+            return out;
+          })
       .def(
           "_animation",
           [](const vkscan::Scene& s, const py::object& which) {
