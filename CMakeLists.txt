@@ -55,8 +55,9 @@ endforeach()
 
 # The renderer as a library: scenes, frames, kernels, the Vulkan backend, the
 # CPU reference and radiosity. The command line (host/app) is built on top.
+find_library(LIBDEFLATE deflate REQUIRED)  # Debian's libdeflate-dev: the PNG writer's DEFLATE
 add_library(vkscan_core STATIC
-  host/util/image_io.cpp
+  host/util/image_io.cpp host/util/png.cpp
   host/scene/scene.cpp host/scene/scene_json.cpp host/scene/scene_keys.cpp host/scene/scene_objects.cpp host/scene/obj.cpp
   host/scene/animation.cpp host/scene/scene_animation.cpp
   host/scene/gltf.cpp host/scene/gltf_accessors.cpp host/scene/gltf_animation.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
@@ -78,7 +79,7 @@ target_compile_definitions(vkscan_core PRIVATE VKSCAN_SHADER_DIR="${CMAKE_SOURCE
 target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
                       tinyexr::tinyexr glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
                       SPIRV-Tools-opt
-                      nlohmann_json::nlohmann_json Threads::Threads)
+                      nlohmann_json::nlohmann_json Threads::Threads ${LIBDEFLATE})
 
 # The library API (include/vkscan/vkscan.h), and the frame settings every
 # command shares with it.
@@ -89,7 +90,7 @@ target_link_libraries(vkscan_api PUBLIC vkscan_core)
 # The command line, on the API: its options, the render, radiosity, bench and diff commands.
 add_library(vkscan_cli STATIC
   host/app/cli.cpp host/app/render.cpp host/app/watch.cpp host/app/bench.cpp host/app/diff.cpp
-  host/app/radiosity_run.cpp host/app/aovs.cpp host/app/sequence.cpp)
+  host/app/radiosity_run.cpp host/app/aovs.cpp host/app/sequence.cpp host/app/frame_writer.cpp)
 target_link_libraries(vkscan_cli PUBLIC vkscan_api CLI11::CLI11)
 
 add_executable(vkscan host/app/main.cpp)

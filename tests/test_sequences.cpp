@@ -186,5 +186,27 @@ TEST_F(Cli, StreamEncodesWithFfmpeg) {
   EXPECT_EQ(frames.output, "96,64,6\n");
 }
 
+// The shadow maps depend on the lights, the geometry and its transforms, not
+// on the camera: a turntable renders them for its first frame only (and its
+// frames still equal single renders, above); an animated object renders
+// them again each frame.
+TEST_F(Cli, ATurntableKeepsItsShadowMapsAndAMovingObjectRendersThem) {
+  auto kept_per_frame = [&](const std::string& args) {
+    Outcome r = run("render " + args + " --stats --json -o " + (dir / "k{frame}.png").string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    std::vector<int> kept;
+    for (size_t at = r.output.find("\"shadow_maps_kept\":"); at != std::string::npos;
+         at = r.output.find("\"shadow_maps_kept\":", at + 1))
+      kept.push_back(r.output.compare(at + 19, 4, "true") == 0);
+    return kept;
+  };
+  EXPECT_EQ(kept_per_frame(kView + " --eye 0.4,1.2,4.5 --turntable 4"), (std::vector<int>{0, 1, 1, 1}));
+  EXPECT_EQ(kept_per_frame(std::string(VKSCAN_SCENES) + "/animated.json --width 64 --height 48 --frames 0:3"),
+            (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(kept_per_frame(std::string(VKSCAN_SCENES) + "/animated.json --width 64 --height 48 --frames 0:2 "
+                                                        "--backend cpu"),
+            (std::vector<int>{0, 0}));
+}
+
 }  // namespace
 }  // namespace vks

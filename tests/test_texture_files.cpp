@@ -9,6 +9,8 @@
 #include <fstream>
 
 #include <stb/stb_image.h>
+// The JPEG writer, for a texture file to read (vkscan itself writes PNGs by util/png.cpp).
+#define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
 
 #include "cli_support.h"

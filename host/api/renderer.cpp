@@ -104,6 +104,7 @@ FrameReport report_of(const vks::Frame& f, const vks::FrameImages& im) {
   r.tiles_preloaded = st.tiles_preloaded, r.edges = st.edges, r.line_segments = st.line_segments;
   r.pixels_covered = im.covered;
   r.lines = f.wireframe != vks::Wireframe::off;
+  r.shadow_maps = f.shadow_maps.size(), r.shadow_maps_kept = f.shadow_maps_kept;
   for (const vks::StageTime& t : st.host) r.host_ms.emplace_back(t.name, t.ms);
   for (const vks::StageTime& t : im.times) r.device_ms.emplace_back(t.name, t.ms);
   return r;
@@ -204,6 +205,23 @@ void use_shaders(const std::string& folder, const std::vector<std::string>& defi
   vks::load_runtime_shaders(folder, defines);
 }
 
+// What the shadow maps of a frame depend on: the geometry, every object's
+// transform, the lights (a headlight's follows the camera) and the shadow
+// settings. A frame whose key is the frame before's keeps its maps.
+uint64_t shadow_key(const Scene::Impl& scene, const vks::FrameSettings& fs) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a
+  auto add = [&h](const void* data, size_t size) {
+    for (size_t i = 0; i < size; ++i) h = (h ^ static_cast<const unsigned char*>(data)[i]) * 1099511628211ull;
+  };
+  add(&scene.geometry, sizeof scene.geometry);
+  for (const vks::Mesh& m : scene.scene.meshes) add(&m.model, sizeof m.model);
+  for (const Light& l : fs.lights) add(&l, sizeof l);
+  const vks::ShadowSettings& s = fs.shadows;
+  for (float v : {float(s.enabled), float(s.resolution), s.bias_constant, s.bias_slope, float(s.pcf)})
+    add(&v, sizeof v);
+  return h;
+}
+
 struct Renderer::Impl {
   std::mutex frame;  // one frame at a time: the Python module renders without the GIL
   // Null: the CPU reference. Shared with the images handed out, whose
@@ -212,6 +230,9 @@ struct Renderer::Impl {
   std::unique_ptr<vks::GpuRenderer> renderer;
   int width, height;
   vks::Frame reuse;
+  // The GPU path's shadow maps of the last frame, and what they depend on.
+  bool shadow_maps_held = false;
+  uint64_t shadow_key = 0;
 };
 
 Renderer::Renderer(int width, int height, int device) : Renderer(width, height, RendererOptions{device}) {}
@@ -253,6 +274,9 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
     fs.camera = frame_camera(camera, bounds, impl_->width, impl_->height);
     if (s.headlight) fs.lights = vks::headlight(fs.camera);
   }
+  const uint64_t key = shadow_key(scene.impl(), fs);
+  fs.keep_shadow_maps = impl_->gpu && impl_->shadow_maps_held && key == impl_->shadow_key;
+  impl_->shadow_maps_held = false;  // until this frame's are kept
   vks::Frame f = vks::build_frame(s.meshes, fs, std::move(impl_->reuse));
   vks::check_textures(s, f, impl_->gpu.get());
   const bool normal_albedo = (aovs & (kNormal | kAlbedo)) != 0;
@@ -264,6 +288,8 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
     auto prepared = impl_->renderer->prepare(f, normal_albedo, (aovs & kLinear) != 0,
                                              (aovs & (kDepth | kZ | kIds | kObject | kMotion)) != 0);
     std::vector<vks::StageTime> times = impl_->renderer->run(*prepared);
+    impl_->shadow_maps_held = impl_->renderer->keep_shadow_maps(*prepared);
+    impl_->shadow_key = key;
     // The image itself is handed over, not copied, where the device allows.
     std::shared_ptr<const uint32_t> image = (aovs & kColor) ? impl_->renderer->release_image(*prepared) : nullptr;
     im = impl_->renderer->read(*prepared, (aovs & kColor) && !image);

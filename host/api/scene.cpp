@@ -65,6 +65,7 @@ Scene Scene::load(const std::string& path) {
   Scene s;
   try {
     s.impl_->scene = vks::load_scene(path);
+    s.impl_->geometry = Impl::next_geometry();
     s.impl_->loaded();
   } catch (const std::exception& e) {
     // The loader's own message, as the CLI prints it, but as a missing file.
@@ -112,6 +113,7 @@ int Scene::add_mesh(const MeshArrays& a, const std::string& material_json, const
   }
   if (transform) m.model = to_glm(*transform, "transform");
   impl_->scene.meshes.push_back(std::move(m));
+  impl_->geometry = Impl::next_geometry();
   impl_->moved(impl_->scene.meshes.size() - 1);
   return int(impl_->scene.meshes.size() - 1);
 }
@@ -125,6 +127,7 @@ void Scene::remove(int index) {
   vks::Mesh& m = object(impl_->scene, index, "remove");
   m.triangles.clear(), m.tri_faces.clear(), m.tri_materials.clear(), m.lines.clear(), m.line_materials.clear();
   m.face_count = 0;  // its vertices stay, and with them the scene's box
+  impl_->geometry = Impl::next_geometry();
 }
 
 void Scene::add_light(const std::string& light_json) {

@@ -1,5 +1,6 @@
 // What a vkscan::Scene holds, for the API's own files.
 #pragma once
+#include <atomic>
 #include <optional>
 
 #include "frame/camera.h"
@@ -18,6 +19,13 @@ struct Scene::Impl {
   std::vector<vks::Bounds> object_bounds;
   // The scene as first posed by an animation, which each pose starts from.
   std::optional<vks::RestPose> rest;
+  // Which geometry the objects hold: a new number whenever an object comes
+  // or goes (transforms aside), so that a renderer knows its shadow maps hold.
+  uint64_t geometry = next_geometry();
+  static uint64_t next_geometry() {
+    static std::atomic<uint64_t> counter{0};
+    return ++counter;
+  }
   void loaded() {
     object_bounds.clear();
     for (const vks::Mesh& m : scene.meshes) object_bounds.push_back(vks::world_bounds(m));

@@ -13,6 +13,7 @@
 
 #include "app/cli.h"
 #include "reference/cpu_reference.h"
+#include "util/image_io.h"
 #include "vk/gpu.h"
 
 namespace vks {
@@ -59,7 +60,8 @@ namespace {
 struct BenchResult {
   std::map<std::string, std::vector<double>> host, stages;  // per host stage and GPU stage
   std::vector<double> host_total, compute, baseline;
-  double match = -1;  // fraction of pixels within 1/255 of the baseline's image
+  std::vector<double> png;  // encoding the frame's image as a PNG, as a sequence writes each frame
+  double match = -1;        // fraction of pixels within 1/255 of the baseline's image
   double bytes_per_pixel = 0;
 };
 
@@ -130,6 +132,7 @@ void print_json(const Command& c, const FrameSettings& settings, const Frame& fr
   j["host_ms"] = to_json(hs);
   j["host_share"] = hs.median / (hs.median + cs.median);
   j["bytes_per_pixel"] = r.bytes_per_pixel;
+  j["png_ms"] = to_json(stats_of(r.png));
   if (r.match >= 0) j["image_match"] = r.match;
   std::printf("%s\n", j.dump().c_str());
 }
@@ -153,6 +156,7 @@ void print_text(const Command& c, const FrameSettings& settings, const Frame& fr
   }
   if (r.match >= 0) std::printf("image match  %.4f%% of pixels within 1/255 of the baseline\n", 100 * r.match);
   std::printf("memory       %.1f bytes per pixel\n", r.bytes_per_pixel);
+  std::printf("png encode   median %.3f ms (one thread)\n", stats_of(r.png).median);
 }
 
 }  // namespace
@@ -176,6 +180,8 @@ int run_bench(const Command& c) {
   });
   const FrameImages ours = renderer.read(*prepared);
   r.bytes_per_pixel = renderer.bytes_per_pixel(*prepared);
+  r.png = time_frames("png", std::min(c.bench_frames, 5),
+                      [&] { encode_png(frame.width, frame.height, ours.rgba8.data()); });
   time_baseline(c, gpu, frame, ours, r);
   if (c.bench_json)
     print_json(c, settings, frame, gpu, r);

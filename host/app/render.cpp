@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "app/aovs.h"
+#include "app/frame_writer.h"
 #include "app/sequence.h"
 #include "scene/names.h"
 #include "util/image_io.h"
@@ -50,6 +52,8 @@ void print_json(const RenderOptions& o, const std::string& device, const vkscan:
   j["edges"] = r.edges;
   j["line_segments"] = r.line_segments;
   j["pixels_covered"] = r.pixels_covered;
+  j["shadow_maps"] = r.shadow_maps;
+  j["shadow_maps_kept"] = r.shadow_maps_kept;
   j["pipelines"] = job.pipelines.created;
   j["pipelines_from_cache"] = job.pipelines.from_cache;
   j["ms"]["load"] = job.load_ms;
@@ -79,6 +83,9 @@ void print_stats(const RenderOptions& o, const std::string& device, const vkscan
   if (r.lines)
     std::printf("edges drawn       %llu (%llu segments after clipping)\n", count(r.edges), count(r.line_segments));
   std::printf("pixels covered    %llu\n", count(r.pixels_covered));
+  if (r.shadow_maps != 0)
+    std::printf("shadow maps       %llu (%s)\n", count(r.shadow_maps),
+                r.shadow_maps_kept ? "kept from the frame before" : "rendered");
   std::printf("time load         %.3f ms\n", job.load_ms);
   std::printf("time device       %.3f ms\n", job.device_ms);
   std::printf("time pipelines    %.3f ms (%u created, %u of them specialized by an earlier run)\n", job.pipelines.ms,
@@ -283,17 +290,17 @@ vkscan::Previous previous_frame(const RenderOptions& o, const Frames& f, vkscan:
   return previous;
 }
 
-void write_frame(const RenderOptions& o, const vkscan::Images& images, int k) {
+// Writes frame k's files; returns its PNG for standard output with -o -.
+std::vector<unsigned char> write_frame(const RenderOptions& o, const vkscan::Images& images, int k) {
   for (auto& [name, path] : o.aovs)  // every name checked before any file is written
     if (name.rfind("shadow", 0) == 0) shadow_light(name, path, images.shadow_maps);
-  if (o.output == "-") {
-    const std::vector<unsigned char> png = encode_png(images.width, images.height, images.color.data());
-    if (std::fwrite(png.data(), 1, png.size(), stdout) != png.size() || std::fflush(stdout) != 0)
-      throw std::runtime_error("-o -: cannot write to standard output");
-  } else {
+  std::vector<unsigned char> stream;
+  if (o.output == "-")
+    stream = encode_png(images.width, images.height, images.color.data());
+  else
     write_image(frame_name("-o", o.output, k), images);
-  }
   for (auto& [name, path] : o.aovs) write_aov(name, frame_name("--aov " + name + "=", path, k), images);
+  return stream;
 }
 
 int run_render(const RenderOptions& o) {
@@ -319,18 +326,24 @@ int run_render(const RenderOptions& o) {
   const vkscan::Settings settings = settings_of(o);
   const int count = frames.range[1] - frames.range[0];
   const bool progress = count > 1 && ::isatty(2);
+  // Frame k's files are encoded and written while frame k + 1 renders.
+  FrameWriter writer(std::max(2u, std::thread::hardware_concurrency()));
   for (int k = frames.range[0]; k < frames.range[1]; ++k) {
     const vkscan::Previous previous = (aovs & vkscan::kMotion)
                                           ? previous_frame(o, frames, scene, first, k, width, height)
                                           : vkscan::Previous{camera_of(o), {}};
     const vkscan::Camera camera = frame_camera(o, frames, scene, first, k);
-    const vkscan::Images images = renderer->render(scene, camera, aovs, settings, &previous);
-    write_frame(o, images, k);
-    job.pipelines = renderer->pipeline_stats();
-    job.wall_ms = ms_since(start);
-    if (o.stats) print_stats(o, renderer->device_name(), images, job);
+    auto images = std::make_shared<const vkscan::Images>(renderer->render(scene, camera, aovs, settings, &previous));
+    writer.add([&o, images, k] { return write_frame(o, *images, k); });
+    if (o.stats) {  // the wall time with the frame's files written
+      writer.finish();
+      job.pipelines = renderer->pipeline_stats();
+      job.wall_ms = ms_since(start);
+      print_stats(o, renderer->device_name(), *images, job);
+    }
     if (progress) std::fprintf(stderr, "\rvkscan: frame %d (%d of %d)", k, k - frames.range[0] + 1, count);
   }
+  writer.finish();
   if (progress) std::fprintf(stderr, "\n");
   if (renderer->validation_messages() > 0) {
     std::fprintf(stderr, "vkscan: error: %llu validation message(s)\n",

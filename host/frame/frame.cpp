@@ -102,7 +102,7 @@ Frame build_frame(const std::vector<Mesh>& meshes, const FrameSettings& s, Frame
   count_records(f);
   attach_textures(s, f);
   const auto t0 = Clock::now();
-  add_shadow_maps(meshes, s.shadows, f);
+  add_shadow_maps(meshes, s.shadows, f, s.keep_shadow_maps);
   f.stats.host.push_back({"shadows", ms_since(t0)});
   return f;
 }

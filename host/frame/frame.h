@@ -52,6 +52,10 @@ struct FrameSettings {
   glm::vec3 line_color{1.0f};  // linear RGB
   int line_width = 1;          // pixels across (1 is exact)
   ShadowSettings shadows;
+  // The shadow maps of the frame before hold for this one (the same lights,
+  // settings and geometry where it was): their records are made again, their
+  // depth frames are not built, and the GPU path keeps their texels.
+  bool keep_shadow_maps = false;
   std::shared_ptr<const TextureSet> textures;  // what the materials' texture indices point at
   int max_anisotropy = 1;                      // 1: trilinear filtering; more: anisotropic probes
 
@@ -122,7 +126,8 @@ struct Frame {
   // Shadow maps (textbook 18.3): one raster-only frame each, their texels one
   // buffer of z-buffer keys in map order.
   std::vector<ShadowMap> shadow_maps;
-  std::vector<Frame> shadow_frames;
+  std::vector<Frame> shadow_frames;  // none where the maps are kept
+  bool shadow_maps_kept = false;     // FrameSettings::keep_shadow_maps
   // Textures (textbook 18.4): their records and the texel buffer they index.
   std::vector<TextureInfo> textures;
   std::shared_ptr<const std::vector<uint32_t>> texels;

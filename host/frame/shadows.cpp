@@ -15,7 +15,7 @@ glm::vec3 perpendicular(glm::vec3 d) {
 
 }  // namespace
 
-void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, Frame& f) {
+void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, Frame& f, bool keep) {
   auto wanted = [&](const Light& l) { return l.shadow_maps != 0 && s.enabled && l.type != LIGHT_AMBIENT; };
   if (std::none_of(f.lights.begin(), f.lights.end(), wanted)) {  // the scene's box is not needed
     for (Light& l : f.lights) l.shadow_map = 0, l.shadow_maps = 0;
@@ -37,6 +37,7 @@ void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, F
       if (wanted(l)) bytes += uint64_t(l.type == LIGHT_POINT ? 6 : 1) * uint64_t(side(l, shift)) * side(l, shift) * 8;
     if (bytes <= kShadowBufferBytes || (s.resolution >> shift) <= 16) break;
   }
+  f.shadow_maps_kept = keep;
   uint32_t offset = 0;
   for (Light& l : f.lights) {
     const bool casts = wanted(l);
@@ -93,7 +94,7 @@ void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, F
       map.offset = offset;
       offset += uint32_t(size) * uint32_t(size);
       f.shadow_maps.push_back(map);
-      f.shadow_frames.push_back(build_depth_frame(meshes, view));
+      if (!keep) f.shadow_frames.push_back(build_depth_frame(meshes, view));
     }
   }
 }

@@ -12,6 +12,7 @@ constexpr uint64_t kShadowBufferBytes = 128ull << 20;
 
 // Fills frame.shadow_maps and frame.shadow_frames for the lights whose
 // shadow_maps field asks for shadows (1), and points each light at its maps.
-void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, Frame& frame);
+// `keep`: the maps of the frame before hold; no shadow frame is built.
+void add_shadow_maps(const std::vector<Mesh>& meshes, const ShadowSettings& s, Frame& frame, bool keep = false);
 
 }  // namespace vks

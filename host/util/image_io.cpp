@@ -9,9 +9,7 @@
 #include <system_error>
 #include <unistd.h>
 
-// stb's implementations live here, once: the writer, and the reader diff and texture use.
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb/stb_image_write.h>
+// stb's reader lives here, once (diff and the textures use it; util/png.cpp writes PNGs).
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_FAILURE_USERMSG
 // The formats vkscan reads (textures, `vkscan diff`), and no other: stb's
@@ -52,32 +50,13 @@ void write_png(const std::string& path, int width, int height, const std::vector
   write_png(path, width, height, rgba8.data());
 }
 
-namespace {
-std::vector<unsigned char> rgb_of(int width, int height, const uint32_t* rgba8) {
-  std::vector<unsigned char> rgb(size_t(width) * height * 3);
-  for (size_t p = 0; p < size_t(width) * height; ++p)
-    for (int c = 0; c < 3; ++c) rgb[p * 3 + c] = (rgba8[p] >> (8 * c)) & 0xFF;
-  return rgb;
-}
-}  // namespace
-
 void write_png(const std::string& path, int width, int height, const uint32_t* rgba8) {
-  const std::vector<unsigned char> rgb = rgb_of(width, height, rgba8);
+  const std::vector<unsigned char> png = encode_png(width, height, rgba8);
   write_atomically(path, [&](const std::string& temp) {
-    return stbi_write_png(temp.c_str(), width, height, 3, rgb.data(), width * 3) != 0;
+    std::ofstream out(temp, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    return bool(out.flush());
   });
-}
-
-std::vector<unsigned char> encode_png(int width, int height, const uint32_t* rgba8) {
-  const std::vector<unsigned char> rgb = rgb_of(width, height, rgba8);
-  std::vector<unsigned char> out;
-  auto append = [](void* to, void* data, int size) {
-    auto* v = static_cast<std::vector<unsigned char>*>(to);
-    v->insert(v->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
-  };
-  if (!stbi_write_png_to_func(append, &out, width, height, 3, rgb.data(), width * 3))
-    throw std::runtime_error("cannot encode a PNG");
-  return out;
 }
 
 void write_pfm(const std::string& path, int width, int height, int channels, const std::vector<float>& pixels) {

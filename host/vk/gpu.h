@@ -82,6 +82,10 @@ class GpuRenderer {
   // goes back to this renderer's pool when the last copy of the pointer goes.
   std::shared_ptr<const uint32_t> release_image(Prepared& prepared);
   std::vector<uint64_t> read_shadow_maps(Prepared& prepared);  // every map's z-buffer keys
+  // Keeps the frame's shadow maps for a later frame that keeps them
+  // (Frame::shadow_maps_kept: the frame after must be prepared after this
+  // call); returns whether there are any. A frame without maps lets go of them.
+  bool keep_shadow_maps(Prepared& prepared);
   // Device memory the prepared frame keeps per pixel (z-buffer, color, image, AOVs, lines, run list).
   double bytes_per_pixel(const Prepared& prepared) const;
   // The most bytes one per-pixel buffer may take before the image is split
@@ -119,6 +123,7 @@ class GpuRenderer {
   std::unique_ptr<Kernels> k_;
   // The buffers of frames this renderer prepared and that are gone, for the next (vk/buffer.h).
   std::shared_ptr<struct BufferPool> pool_;
+  std::shared_ptr<struct Buffer> kept_shadow_texels_;  // keep_shadow_maps(); back to the pool when replaced
 };
 
 // The benchmark baseline: the frame's triangles (all of them, culled and

@@ -90,7 +90,7 @@ void record_clear(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, B
   vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE, pack_srgb8(tone_map(f.background, f.exposure, f.tonemap)));
   if (b.first) {
     vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
-    vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
+    if (!f.shadow_maps_kept) vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
   }
   barrier(cmd);
   stamp(cmd, p.queries, 1);
@@ -228,7 +228,7 @@ std::vector<StageTime> GpuRenderer::run_tiles(Prepared& p) {
     vkCmdResetQueryPool(cmd, p.queries, 0, Prepared::kStamps);
     stamp(cmd, p.queries, 0);
     vkCmdFillBuffer(cmd, p.counters->buffer, 0, VK_WHOLE_SIZE, 0);
-    vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
+    if (!f.shadow_maps_kept) vkCmdFillBuffer(cmd, p.shadow_texels->buffer, 0, VK_WHOLE_SIZE, 0);
     if (f.tiles_in_group[0] != 0) {  // a fill is several times faster than a kernel's stores
       if (p.keep_zbuf) vkCmdFillBuffer(cmd, p.zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
       vkCmdFillBuffer(cmd, p.image->buffer, 0, VK_WHOLE_SIZE,

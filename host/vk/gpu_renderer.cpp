@@ -149,8 +149,9 @@ void add_pixel_buffers(Context& ctx, Prepared& p, bool color) {
   p.lbuf = &b.add(p.wire ? px * sizeof(uint32_t) : 0);
 }
 
-// The shadow maps' frames and texels, and the textures.
-void add_map_buffers(Context& ctx, Prepared& p) {
+// The shadow maps' frames and texels (`kept`: those of a frame before, where
+// this frame keeps them), and the textures.
+void add_map_buffers(Context& ctx, Prepared& p, Buffer* kept) {
   const Frame& f = p.f;
   BufferSet& b = p.buffers;
   uint64_t texels = 0;
@@ -166,7 +167,14 @@ void add_map_buffers(Context& ctx, Prepared& p) {
     upload(ctx, *p.shadow_tile_tris.back(), sf.tile_tris);
   }
   p.shadow_maps = &b.add(f.shadow_maps.size() * sizeof(ShadowMap));
-  p.shadow_texels = &b.add(texels * sizeof(uint64_t), 0, "the shadow maps");
+  if (f.shadow_maps_kept) {
+    for (const ShadowMap& m : f.shadow_maps) texels += uint64_t(m.size) * m.size;
+    if (!kept || kept->size != std::max<uint64_t>(texels * sizeof(uint64_t), 16))
+      throw std::logic_error("a frame keeps shadow maps that the renderer does not hold");
+    p.shadow_texels = kept;
+  } else {
+    p.shadow_texels = &b.add(texels * sizeof(uint64_t), 0, "the shadow maps");
+  }
   upload(ctx, *p.shadow_maps, f.shadow_maps);
   p.textures = &b.add(f.textures.size() * sizeof(TextureInfo));
   p.texels = &b.add(f.texels ? f.texels->size() * sizeof(uint32_t) : 0, 0, "the texture texels");
@@ -243,7 +251,7 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   select_kernels(*p, lights.groups);
   add_triangle_buffers(ctx, *p);
   add_pixel_buffers(ctx, *p, color);
-  add_map_buffers(ctx, *p);
+  add_map_buffers(ctx, *p, kept_shadow_texels_.get());
   upload_records(ctx, *p, lights);
   pool_->trim();  // what the earlier frames left and this one did not take
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -309,6 +317,21 @@ std::shared_ptr<const uint32_t> GpuRenderer::release_image(Prepared& p) {
   };
   std::shared_ptr<Held> held(new Held{pool_, p.buffers.release(*p.image)});
   return std::shared_ptr<const uint32_t>(held, static_cast<const uint32_t*>(held->buffer.mapped));
+}
+
+bool GpuRenderer::keep_shadow_maps(Prepared& p) {
+  if (p.f.shadow_maps.empty()) {
+    kept_shadow_texels_.reset();
+    return false;
+  }
+  if (p.f.shadow_maps_kept) return true;
+  std::shared_ptr<BufferPool> pool = pool_;
+  kept_shadow_texels_ = std::shared_ptr<Buffer>(new Buffer(p.buffers.release(*p.shadow_texels)), [pool](Buffer* b) {
+    pool->give(*b);
+    delete b;
+  });
+  p.shadow_texels = kept_shadow_texels_.get();  // the prepared frame still reads it
+  return true;
 }
 
 std::vector<uint64_t> GpuRenderer::read_shadow_maps(Prepared& p) {

@@ -185,7 +185,11 @@ struct FrameReport {
   uint64_t triangles_in = 0, culled_box = 0, culled_backface = 0, culled_outside = 0, clipped = 0, pieces = 0,
            rasterized = 0, raster_jobs = 0, tiles = 0, tiles_shaded = 0, tile_entries = 0, tiles_preloaded = 0,
            edges = 0, line_segments = 0, pixels_covered = 0;
-  bool lines = false;                                              // the frame drew wireframe lines
+  bool lines = false;        // the frame drew wireframe lines
+  uint64_t shadow_maps = 0;  // the lights' shadow maps the frame reads
+  // Kept from the frame before, not rendered again: the same lights, shadow
+  // settings, objects and transforms (a camera that moves alone).
+  bool shadow_maps_kept = false;
   std::vector<std::pair<std::string, double>> host_ms, device_ms;  // stage name, milliseconds
 };
 
