@@ -47,7 +47,8 @@ def main():
             if not filecmp.cmp(os.path.join(tmp, "s_" + name), os.path.join(tmp, "p_" + name), shallow=False):
                 sys.exit(f"frame {k}: the sequence's file differs from the single process's")
     seq, procs, one = statistics.median(sequence), statistics.median(processes), statistics.median(frame)
-    print(f"{scene} {bench['width']}x{bench['height']}, {n} frames, {rounds} rounds, {bench['device']}")
+    print(f"{scene} {bench['width']}x{bench['height']}, {n} frames, {rounds} rounds, {bench['device']}:")
+    print()
     print(f"| sequence s | {n} processes s | {n} x bench frame s (compute + host + PNG) | "
           f"sequence / frames | processes / sequence |")
     print("| --- | --- | --- | --- | --- |")

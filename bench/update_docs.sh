@@ -5,8 +5,9 @@
 # radiosity timing and time to the first image (bench/startup.py; alone with
 # --startup-only). Each goes between its <!-- NAME:begin --> and
 # <!-- NAME:end --> markers.
-# The Python module's frames (bench/python_frames.py) too, alone with --python-only.
-# Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only | --python-only]
+# The Python module's frames (bench/python_frames.py) too, alone with --python-only,
+# and the sequences (bench/sequence.py), alone with --sequence-only.
+# Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only | --python-only | --sequence-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -45,6 +46,20 @@ python_frames() {
 }
 [ "${2:-}" = --python-only ] && { python_frames; exit 0; }
 
+sequences() {
+  local table
+  table=$(mktemp)
+  {
+    echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); $(date -u +%Y-%m-%d)"
+    echo
+    /usr/bin/python3 bench/sequence.py "$build" scenes/bench/bunny.json 48 3
+    echo
+    /usr/bin/python3 bench/sequence.py "$build" scenes/bench/bunny_shadows_texture.json 48 3
+  } > "$table"
+  replace docs/performance.md sequence "$table"
+}
+[ "${2:-}" = --sequence-only ] && { sequences; exit 0; }
+
 options=$(mktemp)
 {
   echo "## Options"
@@ -78,3 +93,4 @@ figures=$(mktemp)
 replace docs/performance.md bench "$figures"
 startup
 python_frames
+sequences
