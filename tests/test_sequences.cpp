@@ -186,6 +186,23 @@ TEST_F(Cli, StreamEncodesWithFfmpeg) {
   EXPECT_EQ(frames.output, "96,64,6\n");
 }
 
+// A sequence uploads its textures once (and keeps its shadow maps where
+// they hold): each frame still equals the same frame from a process of its own.
+TEST_F(Cli, KeptTexturesAndShadowMapsGiveEachFrameAsAProcessOfItsOwn) {
+  for (const char* scene : {"textured.json", "bump.json", "spot.json"}) {
+    SCOPED_TRACE(scene);
+    const std::string args =
+        "render " + std::string(VKSCAN_SCENES) + "/" + scene + " --width 96 --height 64 --turntable 6 ";
+    ASSERT_EQ(run(args + "--frames 0:3 -o " + (dir / "s{frame}.png").string()).code, 0);
+    for (int k = 0; k < 3; ++k) {
+      const std::string frames = std::to_string(k) + ":" + std::to_string(k + 1);
+      ASSERT_EQ(run(args + "--frames " + frames + " -o " + (dir / "p{frame}.png").string()).code, 0);
+      const std::string name = std::to_string(k) + ".png";
+      EXPECT_EQ(bytes_of(dir / ("s" + name)), bytes_of(dir / ("p" + name))) << "frame " << k;
+    }
+  }
+}
+
 // The shadow maps depend on the lights, the geometry and its transforms, not
 // on the camera: a turntable renders them for its first frame only (and its
 // frames still equal single renders, above); an animated object renders

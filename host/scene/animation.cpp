@@ -85,8 +85,9 @@ void place_on_nodes(Scene& s, const std::vector<glm::mat4>& world) {
 void apply_light_track(Light& l, TrackTarget target, const std::vector<double>& v) {
   if (target == TrackTarget::light_position) l.px = float(v[0]), l.py = float(v[1]), l.pz = float(v[2]);
   if (target == TrackTarget::light_intensity) l.r = float(v[0]), l.g = float(v[1]), l.b = float(v[2]);
-  if (target == TrackTarget::light_direction) {
-    const glm::vec3 d = glm::normalize(vec3(v));  // between two unit keys the lerp is shorter
+  if (target == TrackTarget::light_direction && glm::length(vec3(v)) > 0) {
+    // Between two unit keys the lerp is shorter (and between opposite ones 0 halfway: the light keeps its own).
+    const glm::vec3 d = glm::normalize(vec3(v));
     l.dx = d.x, l.dy = d.y, l.dz = d.z;
   }
 }
@@ -136,7 +137,9 @@ std::vector<double> sample(const Keyframes& k, double t) {
 
 std::array<int, 2> frame_range(const Animation& a, double fps) {
   if (a.frames) return *a.frames;
-  return {0, int(std::floor((a.end - a.start) * fps + 1e-9)) + 1};
+  // At most 2^24 frames (as a scene file's range), whatever the keys' times.
+  const double last = std::floor(std::min((a.end - a.start) * fps + 1e-9, double(1 << 24) - 1));
+  return {0, int(last) + 1};
 }
 
 double frame_time(const Animation& a, double fps, int frame) { return a.start + double(frame) / fps; }

@@ -123,7 +123,7 @@ class GpuRenderer {
   std::unique_ptr<Kernels> k_;
   // The buffers of frames this renderer prepared and that are gone, for the next (vk/buffer.h).
   std::shared_ptr<struct BufferPool> pool_;
-  std::shared_ptr<struct Buffer> kept_shadow_texels_;  // keep_shadow_maps(); back to the pool when replaced
+  std::unique_ptr<struct KeptBuffers> kept_;  // from frame to frame (vk/gpu_prepared.h)
 };
 
 // The benchmark baseline: the frame's triangles (all of them, culled and

@@ -2,6 +2,7 @@
 // reading back a frame) and gpu_frame.cpp (recording a frame's commands).
 #pragma once
 #include <map>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,16 @@ namespace vks {
 
 struct GpuRenderer::Kernels {
   std::map<KernelKey, Kernel> made;  // when a frame first needs them
+};
+
+// Buffers a renderer keeps from frame to frame, each back to its pool when
+// replaced: the last shadow maps kept (GpuRenderer::keep_shadow_maps), and
+// the texture texels of the last frame with textures, uploaded once for
+// every frame of the same texels (a scene's TextureSet only ever grows).
+struct KeptBuffers {
+  std::shared_ptr<Buffer> shadow_texels, texels;
+  std::shared_ptr<const std::vector<uint32_t>> texels_source;
+  size_t texels_size = 0;
 };
 
 // A frame's device buffers and timestamp queries: uploaded once, run any number of times.
@@ -45,6 +56,7 @@ struct GpuRenderer::Prepared {
       *tile_entries, *tile_tris, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures,
       *texels;
   std::vector<Buffer*> shadow_tris, shadow_jobs, shadow_tiles, shadow_tile_tris;  // per shadow frame
+  std::vector<std::shared_ptr<Buffer>> held;  // the renderer's kept buffers this frame reads
   uint32_t tiles_per_subgroup = 1;  // on the tile path (GpuRenderer::set_shade_passes)
   static constexpr uint32_t kStamps = kMaxStages + 1;
   VkQueryPool queries = VK_NULL_HANDLE;

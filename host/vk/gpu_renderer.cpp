@@ -62,7 +62,8 @@ GpuRenderer::GpuRenderer(Gpu& gpu)
     : gpu_(gpu),
       shade_passes_(gpu.context().props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? SHADE_PASSES_CPU : 1u),
       k_(std::make_unique<Kernels>()),
-      pool_(std::make_shared<BufferPool>(gpu.context())) {}
+      pool_(std::make_shared<BufferPool>(gpu.context())),
+      kept_(std::make_unique<KeptBuffers>()) {}
 
 GpuRenderer::~GpuRenderer() {
   for (auto& [key, k] : k_->made) destroy_kernel(gpu_.context(), k);
@@ -149,9 +150,35 @@ void add_pixel_buffers(Context& ctx, Prepared& p, bool color) {
   p.lbuf = &b.add(p.wire ? px * sizeof(uint32_t) : 0);
 }
 
-// The shadow maps' frames and texels (`kept`: those of a frame before, where
-// this frame keeps them), and the textures.
-void add_map_buffers(Context& ctx, Prepared& p, Buffer* kept) {
+// A buffer of the pool's that goes back to it when the last holder lets go.
+std::shared_ptr<Buffer> held_buffer(std::shared_ptr<BufferPool> pool, Buffer b) {
+  return std::shared_ptr<Buffer>(new Buffer(b), [pool](Buffer* held) {
+    pool->give(*held);
+    delete held;
+  });
+}
+
+// The textures, and their texels: the kept ones where the frame's are those.
+void add_texture_buffers(Context& ctx, Prepared& p, KeptBuffers& kept, const std::shared_ptr<BufferPool>& pool) {
+  const Frame& f = p.f;
+  p.textures = &p.buffers.add(f.textures.size() * sizeof(TextureInfo));
+  upload(ctx, *p.textures, f.textures);
+  if (!f.texels) {
+    p.texels = &p.buffers.add(0, 0, "the texture texels");
+    return;
+  }
+  if (kept.texels_source != f.texels || kept.texels_size != f.texels->size()) {
+    kept.texels.reset();  // back to the pool first: the new one may take its memory
+    kept.texels = held_buffer(pool, pool->take(f.texels->size() * sizeof(uint32_t), 0, "the texture texels", false));
+    upload(ctx, *kept.texels, *f.texels);
+    kept.texels_source = f.texels, kept.texels_size = f.texels->size();
+  }
+  p.texels = kept.texels.get();
+  p.held.push_back(kept.texels);
+}
+
+// The shadow maps' frames and texels (the kept ones, where this frame keeps them).
+void add_map_buffers(Context& ctx, Prepared& p, KeptBuffers& kept) {
   const Frame& f = p.f;
   BufferSet& b = p.buffers;
   uint64_t texels = 0;
@@ -169,17 +196,14 @@ void add_map_buffers(Context& ctx, Prepared& p, Buffer* kept) {
   p.shadow_maps = &b.add(f.shadow_maps.size() * sizeof(ShadowMap));
   if (f.shadow_maps_kept) {
     for (const ShadowMap& m : f.shadow_maps) texels += uint64_t(m.size) * m.size;
-    if (!kept || kept->size != std::max<uint64_t>(texels * sizeof(uint64_t), 16))
+    if (!kept.shadow_texels || kept.shadow_texels->size != std::max<uint64_t>(texels * sizeof(uint64_t), 16))
       throw std::logic_error("a frame keeps shadow maps that the renderer does not hold");
-    p.shadow_texels = kept;
+    p.shadow_texels = kept.shadow_texels.get();
+    p.held.push_back(kept.shadow_texels);
   } else {
     p.shadow_texels = &b.add(texels * sizeof(uint64_t), 0, "the shadow maps");
   }
   upload(ctx, *p.shadow_maps, f.shadow_maps);
-  p.textures = &b.add(f.textures.size() * sizeof(TextureInfo));
-  p.texels = &b.add(f.texels ? f.texels->size() * sizeof(uint32_t) : 0, 0, "the texture texels");
-  upload(ctx, *p.textures, f.textures);
-  if (f.texels) upload(ctx, *p.texels, *f.texels);
 }
 
 void upload_records(Context& ctx, Prepared& p, const GroupedLights& lights) {
@@ -251,7 +275,8 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   select_kernels(*p, lights.groups);
   add_triangle_buffers(ctx, *p);
   add_pixel_buffers(ctx, *p, color);
-  add_map_buffers(ctx, *p, kept_shadow_texels_.get());
+  add_map_buffers(ctx, *p, *kept_);
+  add_texture_buffers(ctx, *p, *kept_, pool_);
   upload_records(ctx, *p, lights);
   pool_->trim();  // what the earlier frames left and this one did not take
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -321,16 +346,13 @@ std::shared_ptr<const uint32_t> GpuRenderer::release_image(Prepared& p) {
 
 bool GpuRenderer::keep_shadow_maps(Prepared& p) {
   if (p.f.shadow_maps.empty()) {
-    kept_shadow_texels_.reset();
+    kept_->shadow_texels.reset();
     return false;
   }
   if (p.f.shadow_maps_kept) return true;
-  std::shared_ptr<BufferPool> pool = pool_;
-  kept_shadow_texels_ = std::shared_ptr<Buffer>(new Buffer(p.buffers.release(*p.shadow_texels)), [pool](Buffer* b) {
-    pool->give(*b);
-    delete b;
-  });
-  p.shadow_texels = kept_shadow_texels_.get();  // the prepared frame still reads it
+  kept_->shadow_texels = held_buffer(pool_, p.buffers.release(*p.shadow_texels));
+  p.shadow_texels = kept_->shadow_texels.get();  // the prepared frame still reads it
+  p.held.push_back(kept_->shadow_texels);
   return true;
 }
 

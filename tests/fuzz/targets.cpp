@@ -40,6 +40,16 @@ void build_small(const std::vector<Mesh>& meshes, const std::vector<MaterialDef>
   build_frame(meshes, s);
 }
 
+// Every animation posed at its start, its middle and past its end, each pose built.
+void pose_all(Scene& s) {
+  const RestPose rest = rest_pose(s);
+  for (const Animation& a : s.animations)
+    for (double t : {a.start, 0.5 * (a.start + a.end), a.end + 1.0}) {
+      pose_scene(s, rest, a, t);
+      build_small(s.meshes, s.materials);
+    }
+}
+
 template <class F>
 int guarded(F&& f) {
   try {
@@ -64,6 +74,7 @@ int scene(const uint8_t* data, size_t size) {
   return guarded([&] {
     Scene s = load_scene_json(as_file(data, size, ".json"));
     build_small(s.meshes, s.materials);
+    pose_all(s);
   });
 }
 
@@ -74,6 +85,10 @@ int gltf(const uint8_t* data, size_t size) {
     TextureSet textures;
     GltfImport g = load_gltf(as_file(data, size, binary ? ".glb" : ".gltf"), materials, textures, true);
     build_small(g.meshes, materials);
+    Scene s;  // a bare glTF file's scene, as load_scene makes it
+    s.materials = materials, s.meshes = std::move(g.meshes), s.lights = std::move(g.lights);
+    s.cameras = std::move(g.cameras), s.rig = std::move(g.rig), s.animations = std::move(g.animations);
+    pose_all(s);
   });
 }
 
