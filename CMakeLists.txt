@@ -55,7 +55,8 @@ endforeach()
 
 # The renderer as a library: scenes, frames, kernels, the Vulkan backend, the
 # CPU reference and radiosity. The command line (host/app) is built on top.
-find_library(LIBDEFLATE deflate REQUIRED)  # Debian's libdeflate-dev: the PNG writer's DEFLATE
+find_library(LIBDEFLATE deflate REQUIRED)
+find_package(glfw3 REQUIRED)  # Debian's libglfw3-dev: `vkscan view`'s window  # Debian's libdeflate-dev: the PNG writer's DEFLATE
 add_library(vkscan_core STATIC
   host/util/image_io.cpp host/util/png.cpp
   host/scene/scene.cpp host/scene/scene_json.cpp host/scene/scene_keys.cpp host/scene/scene_objects.cpp host/scene/obj.cpp
@@ -68,7 +69,7 @@ add_library(vkscan_core STATIC
   host/reference/cpu_reference.cpp
   host/kernels/shader_compiler.cpp host/kernels/variants.cpp
   host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp
-  host/vk/graphics_peer.cpp host/vk/gpu_renderer.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp
+  host/vk/graphics_peer.cpp host/vk/gpu_renderer.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp host/vk/present.cpp
   host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})
 target_include_directories(vkscan_core PUBLIC host ${CMAKE_SOURCE_DIR} PRIVATE ${SPIRV_DIR})
@@ -79,7 +80,7 @@ target_compile_definitions(vkscan_core PRIVATE VKSCAN_SHADER_DIR="${CMAKE_SOURCE
 target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
                       tinyexr::tinyexr glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
                       SPIRV-Tools-opt
-                      nlohmann_json::nlohmann_json Threads::Threads ${LIBDEFLATE})
+                      nlohmann_json::nlohmann_json Threads::Threads ${LIBDEFLATE} glfw)
 
 # The library API (include/vkscan/vkscan.h), and the frame settings every
 # command shares with it.
@@ -90,7 +91,7 @@ target_link_libraries(vkscan_api PUBLIC vkscan_core)
 # The command line, on the API: its options, the render, radiosity, bench and diff commands.
 add_library(vkscan_cli STATIC
   host/app/cli.cpp host/app/render.cpp host/app/watch.cpp host/app/bench.cpp host/app/diff.cpp
-  host/app/radiosity_run.cpp host/app/aovs.cpp host/app/sequence.cpp host/app/frame_writer.cpp)
+  host/app/radiosity_run.cpp host/app/aovs.cpp host/app/sequence.cpp host/app/frame_writer.cpp host/app/view.cpp)
 target_link_libraries(vkscan_cli PUBLIC vkscan_api CLI11::CLI11)
 
 add_executable(vkscan host/app/main.cpp)

@@ -65,7 +65,7 @@ options=$(mktemp)
   echo "## Options"
   echo
   echo "Generated from each command's \`--help\` by \`bench/update_docs.sh\`."
-  for cmd in render radiosity bench diff devices; do
+  for cmd in render view radiosity bench diff devices; do
     echo
     echo "### vkscan $cmd"
     echo

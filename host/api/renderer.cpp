@@ -241,7 +241,8 @@ Renderer::Renderer(int width, int height, const RendererOptions& options) : impl
   if (width < 1 || height < 1) throw std::invalid_argument("width, height: must be at least 1");
   impl_->width = width, impl_->height = height;
   if (!options.cpu) {
-    impl_->gpu = std::make_shared<vks::Gpu>(vks::GpuOptions{options.device, options.validation});
+    impl_->gpu = std::make_shared<vks::Gpu>(
+        vks::GpuOptions{options.device, options.validation, options.instance_extensions, options.swapchain});
     impl_->renderer = std::make_unique<vks::GpuRenderer>(*impl_->gpu);
   }
   const int limit = vks::device_limit(impl_->gpu.get());
@@ -251,6 +252,17 @@ Renderer::Renderer(int width, int height, const RendererOptions& options) : impl
                                 std::to_string(limit) + " per side (" + device_name() + ")");
 }
 Renderer::~Renderer() = default;
+
+void Renderer::resize(int width, int height) {
+  const int limit = vks::device_limit(impl_->gpu.get());
+  if (width < 1 || height < 1 || width > limit || height > limit)
+    throw std::invalid_argument("width, height: " + std::to_string(width) + " x " + std::to_string(height) +
+                                ": from 1 to " + std::to_string(limit) + " per side");
+  std::lock_guard<std::mutex> one_at_a_time(impl_->frame);
+  impl_->width = width, impl_->height = height;
+}
+
+vks::Gpu* gpu_of(Renderer& r) { return r.impl_->gpu.get(); }
 int Renderer::width() const { return impl_->width; }
 int Renderer::height() const { return impl_->height; }
 std::string Renderer::device_name() const { return impl_->gpu ? impl_->gpu->device_name() : "cpu reference"; }

@@ -225,16 +225,19 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
   app.require_subcommand(1);
   RenderOptions& o = cmd.view;
   CLI::App* render = app.add_subcommand("render", "render a scene (.json) or a mesh (.obj) to a PNG");
+  CLI::App* viewer = app.add_subcommand("view", "show a scene in a window, with an orbit camera and live edits");
   CLI::App* rad = app.add_subcommand("radiosity", "solve a scene's radiosity and render it to a PNG");
   CLI::App* bench = app.add_subcommand("bench", "time the compute path against Vulkan's graphics pipeline");
   CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices and the one vkscan picks");
   CLI::App* diff = app.add_subcommand("diff", "compare two images (.png or .pfm) for golden-image checks");
-  ViewFlags view, rview, bview;
-  RenderFlags render_flags;
+  ViewFlags view, rview, bview, wview;
+  RenderFlags render_flags, window_flags;
   RadiosityFlags rad_flags;
   BenchFlags bench_flags;
   view.add(render, o);
   render_flags.add(render, o);
+  wview.add(viewer, o);
+  window_flags.add(viewer, o);
   rview.add(rad, o);
   rad_flags.add(rad, cmd);
   bview.add(bench, o);
@@ -256,6 +259,10 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
     bview.apply(o);
     apply_choice(bench_flags.cull, kCullNames, o.cull);
     apply_choice(bench_flags.shading, kShadingNames, o.shading);
+  } else if (viewer->parsed()) {
+    cmd.kind = Command::Kind::view;
+    wview.apply(o);
+    window_flags.apply(o);
   } else if (rad->parsed()) {
     cmd.kind = Command::Kind::radiosity;
     rview.apply(o);

@@ -6,7 +6,7 @@
 namespace vks {
 
 struct Command {
-  enum class Kind { render, radiosity, bench, devices, diff } kind = Kind::render;
+  enum class Kind { render, view, radiosity, bench, devices, diff } kind = Kind::render;
   RenderOptions view;                        // the scene, outputs, camera, size, backend
   RadiosityOptions radiosity;                // with `radiosity`: what was given on the command line
   std::vector<std::string> radiosity_given;  // which radiosity flags were given

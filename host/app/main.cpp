@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "app/cli.h"
+#include "app/view.h"
 
 int main(int argc, char** argv) {
   // A frame allocates and frees the same large host buffers again and again
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
     vks::Command command;
     int exit_code = 0;
     if (!vks::parse_command_line(argc, argv, command, exit_code)) return exit_code;
+    if (command.kind == vks::Command::Kind::view) return vks::run_view(command.view);
     if (command.kind == vks::Command::Kind::radiosity) return vks::run_radiosity_command(command);
     if (command.kind == vks::Command::Kind::bench) return vks::run_bench(command);
     if (command.kind == vks::Command::Kind::devices) return vks::run_devices();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "api/frame_settings.h"
+#include "vkscan/vkscan.h"
 
 namespace vks {
 
@@ -38,6 +39,10 @@ void use_runtime_shaders(const RenderOptions& o);
 // Fails before any work if `path` could not be written as one of the allowed
 // file types (a missing folder, a wrong extension).
 void check_output(const std::string& what, const std::string& path, std::initializer_list<const char*> allowed);
+
+// The flags as the API's frame settings and camera (the scene's, part by part replaced).
+vkscan::Settings settings_of(const RenderOptions& o);
+vkscan::Camera camera_of(const RenderOptions& o);
 
 // Renders and writes every requested file; returns the process exit code.
 // Throws std::invalid_argument for bad options, std::runtime_error otherwise.

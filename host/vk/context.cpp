@@ -111,6 +111,7 @@ void create_instance(Context& ctx, const ContextOptions& options) {
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
+  for (const std::string& e : options.instance_extensions) extensions.push_back(e.c_str());
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "vkscan";
   app.apiVersion = VK_API_VERSION_1_3;
@@ -160,7 +161,7 @@ uint32_t choose_queue_family(const Context& ctx) {
 }
 
 // The device with 64-bit atomics and push descriptors (and what the peer needs, where it has it).
-void create_device(Context& ctx) {
+void create_device(Context& ctx, bool swapchain) {
   VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have13};
   vkGetPhysicalDeviceFeatures2(ctx.physical, &have);
@@ -181,11 +182,11 @@ void create_device(Context& ctx) {
   qci.queueFamilyIndex = ctx.queue_family;
   qci.queueCount = 1;
   qci.pQueuePriorities = &priority;
-  const char* device_ext[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+  const char* device_ext[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME, VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &enable};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
-  dci.enabledExtensionCount = 1;
+  dci.enabledExtensionCount = swapchain ? 2 : 1;
   dci.ppEnabledExtensionNames = device_ext;
   VK_CHECK(vkCreateDevice(ctx.physical, &dci, nullptr, &ctx.device));
   vkGetDeviceQueue(ctx.device, ctx.queue_family, 0, &ctx.queue);
@@ -207,7 +208,7 @@ void create_context(Context& ctx, const ContextOptions& options) {
   ctx.max_allocation = m3.maxMemoryAllocationSize;
 
   ctx.queue_family = choose_queue_family(ctx);
-  create_device(ctx);
+  create_device(ctx, options.swapchain);
   VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pci.queueFamilyIndex = ctx.queue_family;

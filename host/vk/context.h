@@ -12,6 +12,9 @@ namespace vks {
 struct ContextOptions {
   int device = -1;          // index into vkEnumeratePhysicalDevices, -1: best
   bool validation = false;  // VK_LAYER_KHRONOS_validation with sync checks
+  // For a window: the window system's instance extensions, and VK_KHR_swapchain.
+  std::vector<std::string> instance_extensions;
+  bool swapchain = false;
 };
 
 struct Context {

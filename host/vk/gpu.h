@@ -17,6 +17,9 @@ struct Context;
 struct GpuOptions {
   int device = -1;          // --device N; -1 picks discrete > integrated > virtual > cpu
   bool validation = false;  // enable VK_LAYER_KHRONOS_validation and count its messages
+  // For a window (vk/present.h): its instance extensions, and VK_KHR_swapchain.
+  std::vector<std::string> instance_extensions;
+  bool swapchain = false;
 };
 
 // What `vkscan devices` prints about each Vulkan device.

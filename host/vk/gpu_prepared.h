@@ -57,7 +57,7 @@ struct GpuRenderer::Prepared {
       *texels;
   std::vector<Buffer*> shadow_tris, shadow_jobs, shadow_tiles, shadow_tile_tris;  // per shadow frame
   std::vector<std::shared_ptr<Buffer>> held;  // the renderer's kept buffers this frame reads
-  uint32_t tiles_per_subgroup = 1;  // on the tile path (GpuRenderer::set_shade_passes)
+  uint32_t tiles_per_subgroup = 1;            // on the tile path (GpuRenderer::set_shade_passes)
   static constexpr uint32_t kStamps = kMaxStages + 1;
   VkQueryPool queries = VK_NULL_HANDLE;
   Prepared(Context& c, const Frame& frame, bool a, bool col, std::shared_ptr<BufferPool> pool)

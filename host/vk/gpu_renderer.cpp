@@ -15,7 +15,7 @@ namespace vks {
 
 Gpu::Gpu(const GpuOptions& options) : ctx_(std::make_unique<Context>()) {
   try {
-    create_context(*ctx_, {options.device, options.validation});
+    create_context(*ctx_, {options.device, options.validation, options.instance_extensions, options.swapchain});
   } catch (...) {
     destroy_context(*ctx_);
     throw;

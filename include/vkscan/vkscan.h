@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+namespace vks {
+class Gpu;
+}
+
 namespace vkscan {
 
 using Vec3 = std::array<double, 3>;
@@ -261,6 +265,10 @@ struct RendererOptions {
   int device = -1;          // an index of `vkscan devices`, -1 picks as the CLI does
   bool cpu = false;         // the scalar CPU reference instead of a Vulkan device
   bool validation = false;  // Vulkan's validation layer on (validation_messages() counts)
+  // For presenting to a window (`vkscan view`): the window system's Vulkan
+  // instance extensions (GLFW's), and the device's swapchain.
+  std::vector<std::string> instance_extensions;
+  bool swapchain = false;
 };
 
 class Renderer {
@@ -273,6 +281,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
   int width() const;
   int height() const;
+  // Frames from now on at this size (a window's, resized); kernels stay.
+  void resize(int width, int height);
   std::string device_name() const;
   // Renders one frame (calls from several threads take turns). Kernels are made on the first frame that needs them
   // and reused (a second frame of the same kind creates no pipeline), and the
@@ -293,6 +303,7 @@ class Renderer {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  friend vks::Gpu* gpu_of(Renderer& renderer);  // host/api/renderer_access.h, for a window
 };
 
 }  // namespace vkscan
