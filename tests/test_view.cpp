@@ -165,11 +165,43 @@ TEST_F(View, TheWindowShowsWhatRenderWritesAfterKeysResizeAndEdits) {
   view_pid = -1;
 }
 
+// Progressive refinement live: the title counts the shots and the unshot
+// power; the converged solution then opens to orbit around, and q quits.
+TEST_F(View, RadiosityShowsTheRefinementThenTheSolution) {
+  const std::string cmd =
+      "(cd " + dir.string() + " && DISPLAY=" + display + " " + VKSCAN_EXE + " radiosity " + VKSCAN_SCENES +
+      "/cornell.json --view --width 96 --height 96 --hemicube 32 " +
+      "--max-patch-area 2000 --progress-every 1 -o rad.png > view.out 2> view.err; echo $? > status)" +
+      " > /dev/null 2>&1 & echo $!";
+  view_pid = std::stoi(run_shell(cmd).output);
+  std::string progress, solution;
+  for (int i = 0; i < 600 && solution.empty(); ++i) {
+    const std::string titles = x("xdotool search --name '^vkscan - cornell.json' getwindowname %@");
+    if (titles.find("shots, unshot") != std::string::npos) progress = titles;
+    if (titles.find("cornell.json - 96x96 - ") != std::string::npos) solution = titles;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_NE(progress.find("vkscan - cornell.json - radiosity - "), std::string::npos) << progress;
+  ASSERT_FALSE(solution.empty()) << read("view.err");
+  EXPECT_TRUE(fs::exists(dir / "rad.png"));
+  window = x("xdotool search --name '^vkscan - cornell.json - 96x96'");
+  window = window.substr(0, window.find('\n'));
+  key("q");
+  for (int i = 0; i < 100 && !fs::exists(dir / "status"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(read("status"), "0\n") << read("view.err");
+  view_pid = -1;
+}
+
 TEST_F(Cli, ViewWithoutADisplayExitsWithStatusTwo) {
   Outcome r = run_shell(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + VKSCAN_EXE + " view " + VKSCAN_SCENES +
                         "/showcase.json");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("vkscan view needs a display"), std::string::npos) << r.output;
+  Outcome rad = run_shell(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + VKSCAN_EXE + " radiosity " +
+                          VKSCAN_SCENES + "/cornell.json --view -o " + (dir / "r.png").string());
+  EXPECT_EQ(rad.code, 2);
+  EXPECT_NE(rad.output.find("--view needs a display"), std::string::npos) << rad.output;
   Outcome flags = run(std::string("view ") + VKSCAN_SCENES + "/showcase.json --turntable 4");
   EXPECT_NE(flags.code, 0);
   EXPECT_NE(flags.output.find("--turntable: not for vkscan view"), std::string::npos) << flags.output;

@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli.h"
+#include "app/radiosity_view.h"
+#include "app/view.h"
 #include "reference/cpu_reference.h"
 #include "util/image_io.h"
 #include "radiosity/radiosity.h"
@@ -110,12 +112,23 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   std::fprintf(stderr, "vkscan: %zu patches, hemicube N = %d, %d x %d per patch\n", patches.patches.size(), o.hemicube,
                o.hemicube_points, o.hemicube_points);
 
+  std::unique_ptr<ProgressWindow> window;
+  if (o.view) window = std::make_unique<ProgressWindow>(o.frame.width, o.frame.height, o.scene);
   std::unique_ptr<Gpu> gpu_device;
   std::unique_ptr<GpuRenderer> gpu;
   if (o.gpu) {
-    gpu_device = std::make_unique<Gpu>(GpuOptions{o.device, o.validation});
+    GpuOptions go{o.device, o.validation};
+    if (window) go.instance_extensions = window->instance_extensions(), go.swapchain = true;
+    gpu_device = std::make_unique<Gpu>(go);
     gpu = std::make_unique<GpuRenderer>(*gpu_device);
+    if (window) window->attach(*gpu_device);
   }
+  struct Detach {  // the window's swapchain goes before the device
+    ProgressWindow* w;
+    ~Detach() {
+      if (w) w->detach();
+    }
+  } detach{window.get()};
   const bool tty = ::isatty(2);
   std::vector<glm::dvec3> B;
   uint64_t shots = 0;
@@ -143,6 +156,12 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
       } else if (s.shots % 500 == 0) {
         std::fprintf(stderr, "vkscan: %llu shots, unshot %.3f%%, %.0f shots/s\n", (unsigned long long)s.shots,
                      100 * frac, s.shots / std::max(secs, 1e-9));
+      }
+      if (window && (s.shots == 1 || s.shots % uint64_t(o.progress_every) == 0)) {
+        char status[96];
+        std::snprintf(status, sizeof status, "%llu shots, unshot %.3f%%", (unsigned long long)s.shots, 100 * frac);
+        const Mesh m = display_mesh(patches, displayed(patches, s, o.ambient));
+        if (!window->show(gpu->render(build_frame({m}, o.frame)), status)) interrupted = 1;
       }
       if (!o.progress_dir.empty() && s.shots % uint64_t(o.progress_every) == 0) {
         char name[64];
@@ -180,7 +199,32 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
                  (unsigned long long)gpu_device->validation_messages());
     return 3;
   }
-  return 0;
+  if (!window) return 0;
+  // The converged solution to orbit around: saved as a scene, opened by `vkscan view`.
+  // (In a folder of its own, under the scene's name, which the title shows.)
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("vkscan_radiosity_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string solution = (folder / std::filesystem::path(o.scene).filename()).replace_extension(".json").string();
+  save_solution(solution, mesh, o);
+  window->detach();
+  window.reset();
+  detach.w = nullptr;
+  gpu.reset();
+  gpu_device.reset();
+  RenderOptions view;
+  view.scene = solution;
+  view.width = o.frame.width, view.height = o.frame.height;
+  view.device = o.device, view.validation = o.validation;
+  int code = 0;
+  try {
+    code = run_view(view);
+  } catch (...) {
+    std::filesystem::remove_all(folder);
+    throw;
+  }
+  std::filesystem::remove_all(folder);
+  return code;
 }
 
 int run_radiosity_command(const Command& c) {
@@ -208,6 +252,7 @@ int run_radiosity_command(const Command& c) {
   o.gpu = v.backend == Backend::gpu;
   o.device = v.device;
   o.validation = v.validation;
+  if (o.view && !o.gpu) throw std::invalid_argument("--view: the window shows the GPU path (not --backend cpu)");
   use_runtime_shaders(v);
   return run_radiosity(o, scene);
 }

@@ -23,6 +23,7 @@ struct RadiosityOptions {
   bool gpu = true;
   int device = -1;
   bool validation = false;
+  bool view = false;    // --view: the refinement live in a window, then the solution in `vkscan view`
   FrameSettings frame;  // camera, size, background of the displayed image
 };
 
