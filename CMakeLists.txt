@@ -56,12 +56,13 @@ endforeach()
 # The renderer as a library: scenes, frames, kernels, the Vulkan backend, the
 # CPU reference and radiosity. The command line (host/app) is built on top.
 find_library(LIBDEFLATE deflate REQUIRED)
-find_package(glfw3 REQUIRED)  # Debian's libglfw3-dev: `vkscan view`'s window  # Debian's libdeflate-dev: the PNG writer's DEFLATE
+find_package(glfw3 REQUIRED)  # Debian's libglfw3-dev: `vkscan view`'s window
+find_package(assimp REQUIRED)  # Debian's libassimp-dev: the mesh formats besides OBJ and glTF  # Debian's libdeflate-dev: the PNG writer's DEFLATE
 add_library(vkscan_core STATIC
   host/util/image_io.cpp host/util/png.cpp
   host/scene/scene.cpp host/scene/scene_json.cpp host/scene/scene_keys.cpp host/scene/scene_objects.cpp host/scene/obj.cpp
   host/scene/animation.cpp host/scene/scene_animation.cpp
-  host/scene/gltf.cpp host/scene/gltf_accessors.cpp host/scene/gltf_animation.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
+  host/scene/gltf.cpp host/scene/gltf_accessors.cpp host/scene/gltf_animation.cpp host/scene/assimp.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
   host/frame/frame.cpp host/frame/frame_stages.cpp host/frame/camera.cpp host/frame/clip.cpp host/frame/setup.cpp host/frame/tiles.cpp
   host/frame/bands.cpp host/frame/plan.cpp host/frame/wireframe.cpp host/frame/shadows.cpp host/frame/shade_constants.cpp
   host/frame/motion.cpp
@@ -80,7 +81,7 @@ target_compile_definitions(vkscan_core PRIVATE VKSCAN_SHADER_DIR="${CMAKE_SOURCE
 target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
                       tinyexr::tinyexr glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
                       SPIRV-Tools-opt
-                      nlohmann_json::nlohmann_json Threads::Threads ${LIBDEFLATE} glfw)
+                      nlohmann_json::nlohmann_json Threads::Threads ${LIBDEFLATE} glfw assimp::assimp)
 
 # The library API (include/vkscan/vkscan.h), and the frame settings every
 # command shares with it.

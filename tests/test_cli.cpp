@@ -154,7 +154,8 @@ TEST_F(Cli, BadMeshFilesNameTheFileAndLine) {
                "short.obj:5: a face needs at least 3 vertices");
   expect_error(write("short_v.obj", "v 0 0\n"), "short_v.obj:1: 'v' needs 3 numbers");
   expect_error(write("empty.obj", "# nothing\n"), "empty.obj: nothing to draw (no faces, lines or points)");
-  expect_error(write("scene.fbx", "{}"), "unsupported scene type");
+  expect_error(write("scene.xyz", "{}"), "unsupported scene type");
+  expect_error(write("scene.fbx", "{}"), "scene.fbx: FBX-Parser");  // Assimp's own message, naming the file
 }
 
 TEST_F(Cli, BadFlagsNameTheFlag) {

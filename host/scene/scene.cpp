@@ -23,10 +23,20 @@ Scene load_scene(const std::string& path) {
     for (NodeRig::Attached& l : s.rig.lights) l.index += s.headlight ? 0 : 1;  // after the ambient light
     return s;
   }
+  if (ext != ".obj" && assimp_reads(ext)) {
+    GltfImport g = load_assimp(path, s.materials, *s.textures);
+    s.meshes = std::move(g.meshes);
+    s.cameras = std::move(g.cameras);
+    s.headlight = g.lights.empty();
+    if (!s.headlight) s.lights.push_back(Light{LIGHT_AMBIENT, 0.1f, 0.1f, 0.1f});
+    s.lights.insert(s.lights.end(), g.lights.begin(), g.lights.end());
+    return s;
+  }
   if (ext != ".obj")
-    throw std::invalid_argument(path +
-                                ": unsupported scene type (vkscan reads .json scenes, .obj meshes and "
-                                "glTF .gltf/.glb files)");
+    throw std::invalid_argument(
+        path +
+        ": unsupported scene type (vkscan reads .json scenes, .obj meshes, "
+        "glTF .gltf/.glb files and what Assimp reads: .ply, .stl, .off, .dae, .3ds, .fbx, ...)");
   s.meshes.push_back(load_obj(path, s.materials, 0, 40.0f, s.textures.get()));
   s.headlight = true;
   return s;

@@ -98,6 +98,15 @@ struct GltfImport {
 GltfImport load_gltf(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures,
                      bool animated = false);
 
+// Any other mesh format Debian's Assimp reads (PLY, STL, OFF, Collada, 3DS,
+// FBX, ...): the node tree flattened into one mesh (meshes, lights and
+// cameras), faces in the file's order and polygons fanned as OBJ's are;
+// normals the file's, else computed with `crease_degrees` (docs/rendering.md).
+GltfImport load_assimp(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures,
+                       float crease_degrees = 40.0f);
+// Whether Assimp reads files with this extension (".ply").
+bool assimp_reads(const std::string& extension);
+
 // One material or light as the scene format writes it (docs/scene-format.md),
 // from JSON text; errors name `what` and the JSON path. A material's texture
 // files are read relative to the working folder, into scene.textures.

@@ -167,6 +167,8 @@ Mesh read_object(Obj o, Scene& s, const std::filesystem::path& folder) {
     try {
       if (file.extension() == ".gltf" || file.extension() == ".glb")  // geometry and materials only
         m = std::move(load_gltf(file.string(), s.materials, *s.textures).meshes.front());
+      else if (file.extension() != ".obj" && assimp_reads(file.extension().string()))
+        m = std::move(load_assimp(file.string(), s.materials, *s.textures, crease).meshes.front());
       else
         m = load_obj(file.string(), s.materials, material.value_or(0), crease, s.textures.get());
     } catch (const std::exception& e) {
