@@ -92,7 +92,7 @@ target_link_libraries(vkscan_api PUBLIC vkscan_core)
 # The command line, on the API: its options, the render, radiosity, bench and diff commands.
 add_library(vkscan_cli STATIC
   host/app/cli.cpp host/app/render.cpp host/app/watch.cpp host/app/bench.cpp host/app/diff.cpp
-  host/app/radiosity_run.cpp host/app/aovs.cpp host/app/sequence.cpp host/app/frame_writer.cpp host/app/view.cpp host/app/radiosity_view.cpp)
+  host/app/radiosity_run.cpp host/app/aovs.cpp host/app/sequence.cpp host/app/frame_writer.cpp host/app/view.cpp host/app/radiosity_view.cpp host/app/radiosity_gltf.cpp)
 target_link_libraries(vkscan_cli PUBLIC vkscan_api CLI11::CLI11)
 
 add_executable(vkscan host/app/main.cpp)

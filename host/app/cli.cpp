@@ -192,6 +192,8 @@ struct RadiosityFlags {
         ->check(CLI::PositiveNumber);
     app->add_option("--export-patches", r.export_patches, "write one CSV row per patch");
     app->add_option("--save", r.save, "write the solution as a scene file (.json) to render again");
+    app->add_option("--save-gltf", r.save_gltf,
+                    "write the solution as glTF (.glb or .gltf): vertex radiosities as COLOR_0, unlit");
     app->add_flag("--view", r.view, "show the refinement live in a window, then the solution to orbit around");
   }
 };

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli.h"
+#include "app/radiosity_gltf.h"
 #include "app/radiosity_view.h"
 #include "app/view.h"
 #include "reference/cpu_reference.h"
@@ -192,6 +193,12 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   render_to(o.output, mesh, o, gpu.get());
   if (!o.export_patches.empty()) write_patches_csv(o.export_patches, patches, B);
   if (!o.save.empty()) save_solution(o.save, mesh, o);
+  if (!o.save_gltf.empty()) {
+    // The displayed radiosity, after the exposure (save_gltf clamps it to glTF's [0, 1]).
+    Mesh shown = mesh;
+    for (glm::vec3& c : shown.colors) c *= o.frame.exposure;
+    save_gltf(o.save_gltf, shown, o.frame.camera, double(o.frame.width) / double(o.frame.height));
+  }
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
   std::fprintf(stderr, "vkscan: radiosity done in %.2f s\n", secs);
   if (gpu_device && gpu_device->validation_messages() > 0) {
@@ -234,6 +241,7 @@ int run_radiosity_command(const Command& c) {
   check_output("-o", o.output, {".png"});
   if (!o.export_patches.empty()) check_output("--export-patches", o.export_patches, {".csv"});
   if (!o.save.empty()) check_output("--save", o.save, {".json"});
+  if (!o.save_gltf.empty()) check_output("--save-gltf", o.save_gltf, {".glb", ".gltf"});
   if (!o.progress_dir.empty() && !std::filesystem::is_directory(o.progress_dir))
     throw std::invalid_argument("--progress " + o.progress_dir + ": not a folder");
   Scene scene = load_scene(v.scene);

@@ -20,6 +20,7 @@ struct RadiosityOptions {
   int progress_every = 10;
   std::string export_patches;  // CSV, one row per patch
   std::string save;            // the solution as a scene file
+  std::string save_gltf;       // the solution as glTF (COLOR_0, KHR_materials_unlit)
   bool gpu = true;
   int device = -1;
   bool validation = false;

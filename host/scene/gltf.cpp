@@ -136,7 +136,11 @@ class GltfLoader {
   uint32_t first_material_, fallback_;  // the file's materials, and glTF's default after them
   bool used_fallback_ = false;
   const bool rigged_;
-  std::vector<bool> any_uv_;   // per mesh
+  std::vector<bool> any_uv_;  // per mesh
+  // Per mesh: whether every triangle is unlit (KHR_materials_unlit) with
+  // COLOR_0, shown as given vertex colors (a baked solution: radiosity).
+  std::vector<bool> all_unlit_colored_;
+  std::vector<float> colors_;  // the primitive's unlit COLOR_0, RGB per vertex, or empty
   std::vector<int> on_path_;   // the nodes from a root to the one visited
   std::vector<int> rig_node_;  // per file node: its index in out_.rig, or -1
   GltfImport out_;
@@ -154,7 +158,7 @@ GltfLoader::GltfLoader(const std::string& path, const tinygltf::Model& model, st
     materials.push_back(
         phong_from_pbr(g, base_color_texture(path, model, g.pbrMetallicRoughness.baseColorTexture.index, textures)));
   fallback_ = uint32_t(materials.size());
-  if (!rigged_) out_.meshes.emplace_back().name = path, any_uv_.push_back(false);
+  if (!rigged_) out_.meshes.emplace_back().name = path, any_uv_.push_back(false), all_unlit_colored_.push_back(true);
 }
 
 GltfImport GltfLoader::load() {
@@ -166,6 +170,8 @@ GltfImport GltfLoader::load() {
   }
   for (size_t i = 0; i < out_.meshes.size(); ++i)
     if (!any_uv_[i]) out_.meshes[i].uvs.clear();
+  for (size_t i = 0; i < out_.meshes.size(); ++i)
+    if (!all_unlit_colored_[i] || out_.meshes[i].triangles.empty()) out_.meshes[i].colors.clear();
   bool empty = true;
   for (const Mesh& m : out_.meshes) empty &= m.triangles.empty() && m.lines.empty();
   if (empty) throw std::runtime_error(r_.path + ": nothing to draw");
@@ -212,6 +218,7 @@ void GltfLoader::visit(int index, int parent_node, const glm::mat4& parent) {
       out_.meshes.emplace_back().name = node.name.empty() ? r_.path + at : node.name;
       out_.meshes.back().model = world;
       any_uv_.push_back(false);
+      all_unlit_colored_.push_back(true);
       out_.rig.objects.push_back({here, out_.meshes.size() - 1});
     }
     for (size_t p = 0; p < model_.meshes[size_t(node.mesh)].primitives.size(); ++p) add_primitive(node.mesh, p, world);
@@ -299,6 +306,17 @@ void GltfLoader::add_primitive(int mesh_index, size_t primitive, const glm::mat4
     for (size_t i = 0; i < count; ++i) idx.push_back(uint32_t(i));
   }
   const bool known = p.material >= 0 && size_t(p.material) < model_.materials.size();
+  colors_.clear();
+  if (known && model_.materials[size_t(p.material)].extensions.count("KHR_materials_unlit") &&
+      p.attributes.count("COLOR_0")) {
+    const int accessor = p.attributes.at("COLOR_0");
+    const bool rgba = accessor >= 0 && size_t(accessor) < model_.accessors.size() &&
+                      model_.accessors[size_t(accessor)].type == TINYGLTF_TYPE_VEC4;
+    const std::vector<float> c = attribute("COLOR_0", rgba ? 4 : 3);
+    if (c.size() / (rgba ? 4 : 3) != count) r_.fail(at, "attributes of different lengths");
+    for (size_t i = 0; i < count; ++i)
+      colors_.insert(colors_.end(), c.begin() + long(i * (rgba ? 4 : 3)), c.begin() + long(i * (rgba ? 4 : 3) + 3));
+  }
   const uint32_t material = known ? first_material_ + uint32_t(p.material) : fallback_;
   used_fallback_ |= !known;
   if (p.mode <= TINYGLTF_MODE_LINE_STRIP)
@@ -317,6 +335,7 @@ void GltfLoader::add_lines(int mode, const std::vector<glm::vec3>& placed, const
     mesh.positions.push_back(p);
     mesh.normals.push_back(glm::vec3(0.0f));
     mesh.uvs.push_back(glm::vec2(0.0f));
+    mesh.colors.push_back(glm::vec3(0.0f));
   }
   auto line = [&](size_t a, size_t b) {
     mesh.lines.push_back(glm::uvec2(base + idx[a], base + idx[b]));
@@ -348,6 +367,7 @@ void GltfLoader::add_triangles(int mode, const std::vector<glm::vec3>& placed, c
       tris.push_back({idx[k], idx[k + 1], idx[k + 2]});
   }
   any_uv_.back() = any_uv_.back() || !uv.empty();
+  all_unlit_colored_.back() = all_unlit_colored_.back() && !colors_.empty();
   // Rigged, the frame applies the model's normal matrix.
   const glm::mat3 normal_matrix = rigged_ ? glm::mat3(1.0f) : glm::inverse(glm::transpose(glm::mat3(world)));
   const bool flip = glm::determinant(glm::mat3(world)) < 0;  // mirrored: keep the front faces counter-clockwise
@@ -358,6 +378,8 @@ void GltfLoader::add_triangles(int mode, const std::vector<glm::vec3>& placed, c
     glm::vec3 n = flat ? face : glm::normalize(normal_matrix * glm::vec3(nor[3 * i], nor[3 * i + 1], nor[3 * i + 2]));
     mesh.normals.push_back(std::isfinite(n.x) ? n : glm::vec3(0.0f));
     mesh.uvs.push_back(uv.empty() ? glm::vec2(0.0f) : glm::vec2(uv[2 * i], uv[2 * i + 1]));
+    mesh.colors.push_back(colors_.empty() ? glm::vec3(0.0f)
+                                          : glm::vec3(colors_[3 * i], colors_[3 * i + 1], colors_[3 * i + 2]));
   };
   if (!flat)
     for (uint32_t i = 0; i < placed.size(); ++i) vertex(i, {});
