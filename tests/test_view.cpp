@@ -165,6 +165,28 @@ TEST_F(View, TheWindowShowsWhatRenderWritesAfterKeysResizeAndEdits) {
   view_pid = -1;
 }
 
+// A left drag orbits (the window no longer shows the scene's camera), a
+// wheel step dollies, R brings the scene's camera back.
+TEST_F(View, TheMouseMovesTheCameraAndRResetsIt) {
+  const std::string scene = std::string(VKSCAN_SCENES) + "/showcase.json --width 160 --height 120";
+  start(scene);
+  expect_shows(scene);
+  const Rgb before = parse_xwd(x("xwd -silent -id " + window));
+  x("xdotool mousemove --window " + window + " 60 60 mousedown 1 mousemove --window " + window +
+    " 100 70 mouseup 1 click 4");
+  Rgb after;
+  for (int i = 0; i < 50 && (after = parse_xwd(x("xwd -silent -id " + window))).pixels == before.pixels; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_NE(after.pixels, before.pixels) << "the drag did not move the camera";
+  key("r");
+  expect_shows(scene);
+  key("Escape");
+  for (int i = 0; i < 100 && !fs::exists(dir / "status"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(read("status"), "0\n") << read("view.err");
+  view_pid = -1;
+}
+
 // Progressive refinement live: the title counts the shots and the unshot
 // power; the converged solution then opens to orbit around, and q quits.
 TEST_F(View, RadiosityShowsTheRefinementThenTheSolution) {
