@@ -97,6 +97,13 @@ class View : public Cli {
     return std::string(std::istreambuf_iterator<char>(in), {});
   }
   void key(const std::string& k) { x("xdotool key --window " + window + " " + k); }
+  // The window's process ends (after q or Esc) with status 0.
+  void expect_exit_0() {
+    for (int i = 0; i < 100 && !fs::exists(dir / "status"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_EQ(read("status"), "0\n") << read("view.err");
+    view_pid = -1;
+  }
   // Waits until the window shows `png` (rendered by `vkscan render ARGS`), up to 20 s.
   void expect_shows(const std::string& args) {
     const std::string png = (dir / "expected.png").string();
@@ -159,10 +166,7 @@ TEST_F(View, TheWindowShowsWhatRenderWritesAfterKeysResizeAndEdits) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_TRUE(read("vkscan_0001.png") == read("expected.png")) << "the screenshot is not the render's PNG";
   key("q");
-  for (int i = 0; i < 100 && !fs::exists(dir / "status"); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(read("status"), "0\n") << read("view.err");
-  view_pid = -1;
+  expect_exit_0();
 }
 
 // A left drag orbits (the window no longer shows the scene's camera), a
@@ -181,10 +185,7 @@ TEST_F(View, TheMouseMovesTheCameraAndRResetsIt) {
   key("r");
   expect_shows(scene);
   key("Escape");
-  for (int i = 0; i < 100 && !fs::exists(dir / "status"); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(read("status"), "0\n") << read("view.err");
-  view_pid = -1;
+  expect_exit_0();
 }
 
 // Progressive refinement live: the title counts the shots and the unshot
@@ -209,10 +210,7 @@ TEST_F(View, RadiosityShowsTheRefinementThenTheSolution) {
   window = x("xdotool search --name '^vkscan - cornell.json - 96x96'");
   window = window.substr(0, window.find('\n'));
   key("q");
-  for (int i = 0; i < 100 && !fs::exists(dir / "status"); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(read("status"), "0\n") << read("view.err");
-  view_pid = -1;
+  expect_exit_0();
 }
 
 TEST_F(Cli, ViewWithoutADisplayExitsWithStatusTwo) {

@@ -1,6 +1,8 @@
 // `vkscan render`: load -> frame -> backend -> outputs, as the command line asks.
 #pragma once
 #include <array>
+#include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -47,6 +49,11 @@ vkscan::Camera camera_of(const RenderOptions& o);
 // Renders and writes every requested file; returns the process exit code.
 // Throws std::invalid_argument for bad options, std::runtime_error otherwise.
 int run_render(const RenderOptions& o);
+
+// The modification times of the scene file and of every file under the
+// --shaders folder: what --watch and the window poll.
+std::map<std::string, std::filesystem::file_time_type> file_stamps(const std::string& scene,
+                                                                   const std::string& shaders);
 
 // run_render again whenever the scene or a --shaders file changes; never returns.
 int watch_render(const RenderOptions& o);

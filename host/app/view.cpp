@@ -80,17 +80,7 @@ struct Viewer {
 };
 
 std::map<std::string, fs::file_time_type> file_stamps(const Viewer& v) {
-  std::map<std::string, fs::file_time_type> out;
-  std::error_code ec;
-  auto stamp = [&](const fs::path& p) {
-    auto t = fs::last_write_time(p, ec);
-    if (!ec) out[p.string()] = t;
-  };
-  stamp(v.scene_path);
-  if (!v.o.shaders.empty() && fs::is_directory(v.o.shaders, ec))
-    for (auto& e : fs::recursive_directory_iterator(v.o.shaders, ec))
-      if (e.is_regular_file(ec)) stamp(e.path());
-  return out;
+  return vks::file_stamps(v.scene_path, v.o.shaders);
 }
 
 // The frame's camera: the scene's (and the flags') until something moved

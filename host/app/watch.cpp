@@ -12,22 +12,23 @@
 namespace fs = std::filesystem;
 
 namespace vks {
-namespace {
 
-std::map<std::string, fs::file_time_type> stamps(const RenderOptions& o) {
+std::map<std::string, fs::file_time_type> file_stamps(const std::string& scene, const std::string& shaders) {
   std::map<std::string, fs::file_time_type> out;
   std::error_code ec;
   auto add = [&](const fs::path& p) {
     auto t = fs::last_write_time(p, ec);
     if (!ec) out[p.string()] = t;
   };
-  add(o.scene);
-  if (!o.shaders.empty() && fs::is_directory(o.shaders, ec))
-    for (auto& e : fs::recursive_directory_iterator(o.shaders, ec))
+  add(scene);
+  if (!shaders.empty() && fs::is_directory(shaders, ec))
+    for (auto& e : fs::recursive_directory_iterator(shaders, ec))
       if (e.is_regular_file(ec)) add(e.path());
   return out;
 }
 
+namespace {
+std::map<std::string, fs::file_time_type> stamps(const RenderOptions& o) { return file_stamps(o.scene, o.shaders); }
 }  // namespace
 
 int watch_render(const RenderOptions& o) {
