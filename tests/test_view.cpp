@@ -67,12 +67,18 @@ class View : public Cli {
   void SetUp() override {
     if (!have("Xvfb") || !have("xdotool") || !have("xwd")) GTEST_SKIP() << "needs xvfb, xdotool and x11-apps";
     Cli::SetUp();
-    display = ":";  // (not ":" + ...: GCC 12's -Wrestrict false positive)
-    display += std::to_string(100 + ::getpid() % 400);
+    // Xvfb picks a free display itself and says which (-displayfd).
+    const std::string file = (dir / "display").string();
     xvfb = std::stoi(
-        run_shell("Xvfb " + display + " -screen 0 640x480x24 -nolisten tcp > /dev/null 2>&1 & echo $!").output);
-    for (int i = 0; i < 100 && !fs::exists("/tmp/.X11-unix/X" + display.substr(1)); ++i)
+        run_shell("Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> '" + file + "' > /dev/null 2>&1 & echo $!")
+            .output);
+    for (int i = 0; i < 200 && display.empty(); ++i) {
+      std::ifstream in(file);
+      std::string number;
+      if (std::getline(in, number) && !number.empty()) display = std::string(":").append(number);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    ASSERT_FALSE(display.empty()) << "Xvfb did not start";
   }
   void TearDown() override {
     if (view_pid > 0) ::kill(view_pid, SIGKILL);
