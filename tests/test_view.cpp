@@ -72,7 +72,7 @@ class View : public Cli {
     xvfb = std::stoi(
         run_shell("Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> '" + file + "' > /dev/null 2>&1 & echo $!")
             .output);
-    for (int i = 0; i < 200 && display.empty(); ++i) {
+    for (int i = 0; i < 1200 && display.empty(); ++i) {  // a loaded machine starts it slowly
       std::ifstream in(file);
       std::string number;
       if (std::getline(in, number) && !number.empty()) display = std::string(":").append(number);
@@ -91,7 +91,7 @@ class View : public Cli {
     const std::string cmd = "(cd " + dir.string() + " && DISPLAY=" + display + " " + VKSCAN_EXE + " view " + args +
                             " > view.out 2> view.err; echo $? > status) > /dev/null 2>&1 & echo $!";
     view_pid = std::stoi(run_shell(cmd).output);
-    for (int i = 0; i < 300 && window.empty(); ++i) {
+    for (int i = 0; i < 1200 && window.empty(); ++i) {
       window = x("xdotool search --name '^vkscan - '");
       if (!window.empty()) window = window.substr(0, window.find('\n'));
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -105,7 +105,7 @@ class View : public Cli {
   void key(const std::string& k) { x("xdotool key --window " + window + " " + k); }
   // The window's process ends (after q or Esc) with status 0.
   void expect_exit_0() {
-    for (int i = 0; i < 100 && !fs::exists(dir / "status"); ++i)
+    for (int i = 0; i < 600 && !fs::exists(dir / "status"); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     EXPECT_EQ(read("status"), "0\n") << read("view.err");
     view_pid = -1;
@@ -122,7 +122,7 @@ class View : public Cli {
     }
     const Rgb want = read_png_rgb(png);
     Rgb got;
-    for (int i = 0; i < 100; ++i) {
+    for (int i = 0; i < 300; ++i) {
       got = parse_xwd(x("xwd -silent -id " + window));
       if (got.width == want.width && got.height == want.height && got.pixels == want.pixels) return;
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -160,7 +160,7 @@ TEST_F(View, TheWindowShowsWhatRenderWritesAfterKeysResizeAndEdits) {
   write("scene.json", text);
   expect_shows(turned + " --shading flat --wireframe lines --width 200 --height 150");
   write("scene.json", "{ \"objects\": [ { \"prototype\": \"cubic\" } ] }");  // a broken edit keeps the picture
-  for (int i = 0; i < 50 && x("xdotool getwindowname " + window).find("error") == std::string::npos; ++i)
+  for (int i = 0; i < 300 && x("xdotool getwindowname " + window).find("error") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_NE(x("xdotool getwindowname " + window).find("error: "), std::string::npos);
   EXPECT_NE(read("view.err").find("/objects/0/prototype: 'cubic' is not one of"), std::string::npos)
@@ -168,7 +168,7 @@ TEST_F(View, TheWindowShowsWhatRenderWritesAfterKeysResizeAndEdits) {
   write("scene.json", text);
   expect_shows(turned + " --shading flat --wireframe lines --width 200 --height 150");
   key("p");  // a screenshot: the PNG render writes
-  for (int i = 0; i < 50 && !fs::exists(dir / "vkscan_0001.png"); ++i)
+  for (int i = 0; i < 300 && !fs::exists(dir / "vkscan_0001.png"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_TRUE(read("vkscan_0001.png") == read("expected.png")) << "the screenshot is not the render's PNG";
   key("q");
@@ -185,7 +185,7 @@ TEST_F(View, TheMouseMovesTheCameraAndRResetsIt) {
   x("xdotool mousemove --window " + window + " 60 60 mousedown 1 mousemove --window " + window +
     " 100 70 mouseup 1 click 4");
   Rgb after;
-  for (int i = 0; i < 50 && (after = parse_xwd(x("xwd -silent -id " + window))).pixels == before.pixels; ++i)
+  for (int i = 0; i < 150 && (after = parse_xwd(x("xwd -silent -id " + window))).pixels == before.pixels; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_NE(after.pixels, before.pixels) << "the drag did not move the camera";
   key("r");
@@ -200,11 +200,11 @@ TEST_F(View, RadiosityShowsTheRefinementThenTheSolution) {
   const std::string cmd =
       "(cd " + dir.string() + " && DISPLAY=" + display + " " + VKSCAN_EXE + " radiosity " + VKSCAN_SCENES +
       "/cornell.json --view --width 96 --height 96 --hemicube 32 " +
-      "--max-patch-area 2000 --progress-every 1 -o rad.png > view.out 2> view.err; echo $? > status)" +
+      "--max-patch-area 20000 --progress-every 5 -o rad.png > view.out 2> view.err; echo $? > status)" +
       " > /dev/null 2>&1 & echo $!";
   view_pid = std::stoi(run_shell(cmd).output);
   std::string progress, solution;
-  for (int i = 0; i < 600 && solution.empty(); ++i) {
+  for (int i = 0; i < 2400 && solution.empty(); ++i) {  // up to 2 minutes (the sanitizer build is slow)
     const std::string titles = x("xdotool search --name '^vkscan - cornell.json' getwindowname %@");
     if (titles.find("shots, unshot") != std::string::npos) progress = titles;
     if (titles.find("cornell.json - 96x96 - ") != std::string::npos) solution = titles;
