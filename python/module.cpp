@@ -105,14 +105,15 @@ vkscan::Settings settings_of(const py::dict& kw) {
     }
   };
   text("shading", s.shading), text("cull", s.cull), text("wireframe", s.wireframe), text("tonemap", s.tonemap);
-  text("texture_filter", s.texture_filter);
+  text("texture_filter", s.texture_filter), text("point_shape", s.point_shape);
   auto given = [&](const char* key) { return kw.contains(key) && !kw[key].is_none(); };
   try {
     if (given("exposure")) s.exposure = kw["exposure"].cast<double>();
     if (given("shadows")) s.shadows = kw["shadows"].cast<bool>();
     if (given("line_width")) s.line_width = kw["line_width"].cast<int>();
+    if (given("point_size")) s.point_size = kw["point_size"].cast<int>();
   } catch (const py::cast_error&) {
-    throw py::value_error("exposure, shadows, line_width: expected a number, a bool and an integer");
+    throw py::value_error("exposure, shadows, line_width, point_size: expected a number, a bool and integers");
   }
   if (given("line_color")) s.line_color = vec3_of(kw["line_color"], "line_color");
   return s;

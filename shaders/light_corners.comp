@@ -32,9 +32,10 @@ void main() {
   for (int i = 0; i < 3; ++i) {
     vec3 p = vertex_position(v[i]);
     vec3 a = direction_to_eye(eye, p);
-    vec3 n = facing_normal(m, vertex_normal(v[i], face), a);
+    Material mi = tri.vertex_od != 0u ? with_vertex_od(m, vertex_od(v[i])) : m;  // vertex colors
+    vec3 n = facing_normal(mi, vertex_normal(v[i], face), a);
     vec3 c;
-    SUM_LIGHTS(c, LIGHT_SSBO, kLightGroups, m, p, n, a);
+    SUM_LIGHTS(c, LIGHT_SSBO, kLightGroups, mi, p, n, a);
     out_c.c[3 * i] = c.x;
     out_c.c[3 * i + 1] = c.y;
     out_c.c[3 * i + 2] = c.z;

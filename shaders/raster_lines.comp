@@ -38,7 +38,7 @@ void main() {
       if (pc.hidden != 0u) {
         uint64_t solid = zbuf[p];
         uint id = key_id(solid);
-        uint face = id != 0u ? tri_faces[id - 1u] : 0u;
+        uint face = id != 0u && id < pc.point_id_base ? tri_faces[id - 1u] : 0u;
         if (!line_visible(z, solid, face, edges[s.edge])) continue;
       }
       atomicMax(lbuf[p], s.value);

@@ -27,6 +27,7 @@ layout(binding = TILES_BINDING_RASTER_TRIS) uniform usamplerBuffer raster_tri_te
 layout(std430, binding = TILES_BINDING_COUNTERS) buffer Counters { uint covered; };
 layout(push_constant) uniform Push { TilesPush push; };
 ShadePush pc;  // = push.shade, read at the top of main() (bridge.h: PUSH_ONCE)
+#define SHADE_KERNEL_NO_POINTS
 #include "shared/shade_kernel.h"
 layout(constant_id = 9) const uint kListed = TILE_LISTED_SEVERAL;
 const bool kPreloaded = kListed != 0u && kListed <= TILE_PRELOAD_MAX;

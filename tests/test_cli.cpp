@@ -153,7 +153,7 @@ TEST_F(Cli, BadMeshFilesNameTheFileAndLine) {
   expect_error(write("short.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n"),
                "short.obj:5: a face needs at least 3 vertices");
   expect_error(write("short_v.obj", "v 0 0\n"), "short_v.obj:1: 'v' needs 3 numbers");
-  expect_error(write("empty.obj", "# nothing\n"), "empty.obj: nothing to draw (no faces, lines or points)");
+  expect_error(write("empty.obj", "# nothing\n"), "empty.obj: nothing to draw (no vertices)");
   expect_error(write("scene.xyz", "{}"), "unsupported scene type");
   expect_error(write("scene.fbx", "{}"), "scene.fbx: FBX-Parser");  // Assimp's own message, naming the file
 }
@@ -370,7 +370,7 @@ TEST_F(Cli, DumpSpirvWritesEveryModule) {
     EXPECT_EQ(magic, 0x07230203u) << e.path();
     ++modules;
   }
-  EXPECT_EQ(modules, 12);
+  EXPECT_EQ(modules, 15);
   fs::remove(out);
   expect_error(obj + " --dump-spirv " + (dir / "nowhere").string(), "--dump-spirv");
 }

@@ -5,6 +5,9 @@
 // files get one message naming the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -134,17 +137,29 @@ TEST_F(Formats, RealFilesOfEachFormatRenderWithTheDefaultCamera) {
 }
 
 TEST_F(Formats, APlyOfVerticesAloneIsAPointCloud) {
+  // Four points with byte colors (white, magenta, yellow, cyan) and no faces:
+  // each a 3 x 3 square in exactly its color (sRGB bytes in, the same bytes out).
   const std::string png = (dir / "points.png").string();
-  Outcome r = run(std::string("render " MODELS "PLY/points.ply --width 64 --height 48 -o ") + png);
+  Outcome r = run(std::string("render " MODELS "PLY/points.ply --width 64 --height 48 --point-size 3 -o ") + png);
   ASSERT_EQ(r.code, 0) << r.output;
   int w = 0, h = 0, c = 0;
   unsigned char* px = stbi_load(png.c_str(), &w, &h, &c, 3);
   ASSERT_TRUE(px);
-  int lit = 0;
-  for (int i = 0; i < w * h; ++i) lit += std::memcmp(px + 3 * i, px, 3) != 0;  // not the corner's background
+  const unsigned char colors[4][3] = {{255, 255, 255}, {255, 0, 255}, {255, 255, 0}, {0, 255, 255}};
+  int lit = 0, seen = 0;
+  for (int i = 0; i < w * h; ++i) {
+    if (std::memcmp(px + 3 * i, px, 3) == 0) continue;  // the corner's background
+    ++lit;
+    for (int k = 0; k < 4; ++k)
+      if (std::memcmp(px + 3 * i, colors[k], 3) == 0) seen |= 1 << k;
+    EXPECT_TRUE(std::any_of(std::begin(colors), std::end(colors),
+                            [&](const unsigned char* k) { return std::memcmp(px + 3 * i, k, 3) == 0; }))
+        << "pixel " << i;
+  }
   stbi_image_free(px);
-  EXPECT_GE(lit, 3);
-  EXPECT_LE(lit, 4);  // four points, one pixel each (two may share one)
+  EXPECT_GE(std::popcount(unsigned(seen)), 3) << "the points' colors (the default camera puts two on one spot)";
+  EXPECT_GE(lit, 3 * 9);  // two of the four may overlap
+  EXPECT_LE(lit, 4 * 9);
 }
 
 TEST_F(Formats, BrokenFilesGetOneMessageNamingTheFile) {

@@ -14,7 +14,7 @@ namespace {
 
 TEST(FuzzCorpus, EveryInputLoadsOrIsRefused) {
   int inputs = 0;
-  for (const char* target : {"obj", "scene", "gltf", "image"}) {
+  for (const char* target : {"obj", "scene", "gltf", "image", "assimp"}) {
     const std::filesystem::path dir = std::filesystem::path(VKSCAN_FUZZ_CORPUS) / target;
     ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
     for (auto& e : std::filesystem::directory_iterator(dir)) {

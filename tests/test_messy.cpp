@@ -77,15 +77,17 @@ TEST_F(Messy, ObjLinesPointsAndWindowsPaths) {
   EXPECT_EQ(r.output.find("\"line_segments\":0"), std::string::npos) << r.output;
   r = render(OBJS "testpoints.obj", out, "--stats --json");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(r.output.find("\"line_segments\":0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"points_in\":24,\"points_drawn\":24"), std::string::npos) << r.output;
   r = render(OBJS "spider.obj", out);  // map_Kd .\wal67ar_small.jpg
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output.find("warning: map_Kd"), std::string::npos) << r.output;
   r = render(OBJS "number_formats.obj", out);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("number_formats.obj:11: '3.1+e2' is not a number"), std::string::npos) << r.output;
-  r = render(OBJS "point_cloud.obj", out);
-  EXPECT_NE(r.output.find("nothing to draw (no faces, lines or points)"), std::string::npos) << r.output;
+  // Vertices and no elements: a point cloud, every vertex a point.
+  r = render(OBJS "point_cloud.obj", out, "--stats --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("\"points_in\":0"), std::string::npos) << r.output;
   fs::remove(out);
   expect_error(write("empty.obj", ""), "empty.obj: nothing to draw");
   expect_error(write("short.obj", "v 0 0 0\nv 1 0 0\nl 1\n"), "short.obj:3: a line needs at least 2 vertices");

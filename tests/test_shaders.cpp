@@ -143,7 +143,7 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
   std::ofstream(kernels / "shade.comp") << text;
   Outcome r = render("", out);
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("push constants of 96 bytes do not match the host's 80 bytes for shade.comp"),
+  EXPECT_NE(r.output.find("push constants of 112 bytes do not match the host's 96 bytes for shade.comp"),
             std::string::npos)
       << r.output;
 
@@ -154,7 +154,7 @@ TEST_F(Shaders, AMismatchedInterfaceIsRefused) {
   std::ofstream(kernels / "shade.comp") << text;
   r = render("", out);
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("buffer 'Extra' at binding 20 does not match the host, which binds 15 buffers"),
+  EXPECT_NE(r.output.find("buffer 'Extra' at binding 20 does not match the host, which binds 16 buffers"),
             std::string::npos)
       << r.output;
 

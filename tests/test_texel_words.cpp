@@ -56,8 +56,8 @@ void expect_decoded(Decode decode, uint per_texel, std::vector<size_t> pads = {}
 }
 
 TEST(TexelWords, EachShadingStructComesBackFieldByField) {
-  expect_decoded<TriShade>(tri_shade_at, 4, {offsetof(TriShade, pad0), offsetof(TriShade, pad1)});
-  expect_decoded<Vertex>(vertex_at, 4, {offsetof(Vertex, pad)});
+  expect_decoded<TriShade>(tri_shade_at, 4, {offsetof(TriShade, pad0)});
+  expect_decoded<Vertex>(vertex_at, 4, {offsetof(Vertex, pad0), offsetof(Vertex, pad1)});
   expect_decoded<Material>(material_at, 4, {offsetof(Material, pad0), offsetof(Material, pad1)});
   expect_decoded<Light>(light_at, 4);
   expect_decoded<Corners>(corners_at, 4,

@@ -116,6 +116,8 @@ FrameSettings frame_settings(const FrameOverrides& o, const Scene& scene, const 
   if (o.shadows) settings.shadows.enabled = *o.shadows;
   settings.line_color = o.line_color.value_or(scene.line_color);
   settings.line_width = o.line_width.value_or(scene.line_width);
+  settings.point_size = o.point_size.value_or(scene.point_size);
+  settings.point_shape = o.point_shape.value_or(scene.point_shape);
   settings.camera =
       resolve_camera(o.camera_name.empty() ? scene.camera : named_camera(scene, o.camera_name), o.camera, bounds,
                      double(settings.width) / double(settings.height), scene.framing ? &*scene.framing : nullptr);

@@ -27,6 +27,8 @@ struct FrameOverrides {
   std::optional<int> max_anisotropy;  // the texture filter
   std::optional<glm::vec3> line_color;
   std::optional<int> line_width;
+  std::optional<int> point_size;
+  std::optional<uint> point_shape;  // POINT_*
 };
 
 // Throws std::invalid_argument for a width or height given and not positive.

@@ -48,6 +48,10 @@ vks::FrameOverrides overrides(const Settings& s, const Camera& c, int width, int
   if (s.line_width && (*s.line_width < 1 || *s.line_width > 64))
     throw std::invalid_argument("line_width: from 1 to 64 pixels");
   o.line_width = s.line_width;
+  if (s.point_size && (*s.point_size < 1 || *s.point_size > 64))
+    throw std::invalid_argument("point_size: from 1 to 64 pixels");
+  o.point_size = s.point_size;
+  o.point_shape = choice(s.point_shape, vks::kPointShapeNames, "point_shape");
   if (!c.from_scene) return o;
   o.camera_name = c.scene_camera;
   const Camera::Parts& p = c.parts;
@@ -102,6 +106,7 @@ FrameReport report_of(const vks::Frame& f, const vks::FrameImages& im) {
   r.culled_outside = st.culled_outside, r.clipped = st.clipped, r.pieces = st.pieces, r.rasterized = st.rasterized;
   r.raster_jobs = st.jobs, r.tiles = st.tiles, r.tiles_shaded = st.tiles_shaded, r.tile_entries = st.tile_entries;
   r.tiles_preloaded = st.tiles_preloaded, r.edges = st.edges, r.line_segments = st.line_segments;
+  r.points_in = st.points_in, r.points_drawn = st.points_drawn;
   r.pixels_covered = im.covered;
   r.lines = f.wireframe != vks::Wireframe::off;
   r.shadow_maps = f.shadow_maps.size(), r.shadow_maps_kept = f.shadow_maps_kept;

@@ -126,6 +126,7 @@ void Scene::set_transform(int index, const Mat4& transform) {
 void Scene::remove(int index) {
   vks::Mesh& m = object(impl_->scene, index, "remove");
   m.triangles.clear(), m.tri_faces.clear(), m.tri_materials.clear(), m.lines.clear(), m.line_materials.clear();
+  m.points.clear();
   m.face_count = 0;  // its vertices stay, and with them the scene's box
   impl_->geometry = Impl::next_geometry();
 }

@@ -90,9 +90,19 @@ double image_match(const std::vector<uint32_t>& a, const std::vector<uint32_t>& 
   return double(same) / double(a.size());
 }
 
-void time_baseline(const Command& c, Gpu& gpu, const Frame& frame, const FrameImages& ours, BenchResult& r) {
+void time_baseline(const Command& c, Gpu& gpu, const Scene& scene, const Frame& frame, const FrameImages& ours,
+                   BenchResult& r) {
   const int frames = c.bench_frames;
-  if (c.bench_baseline == "graphics") {
+  if (c.bench_baseline == "graphics" && frame.shade.empty() && !frame.point_colors.empty()) {  // a point cloud
+    if (frame.point_shape != POINT_SQUARE)
+      std::fprintf(stderr, "vkscan: warning: the graphics baseline draws square points\n");
+    PointsBaseline g(gpu, frame, scene.meshes);
+    for (int i = 0; i < 2; ++i) g.run();
+    r.baseline = time_frames("graphics", frames, [&] { g.run(); });
+    r.match = image_match(g.image(), ours.rgba8);
+  } else if (c.bench_baseline == "graphics") {
+    if (!frame.point_colors.empty())
+      std::fprintf(stderr, "vkscan: warning: the graphics baseline draws no points beside triangles\n");
     const bool maps = map_features(frame) != 0;
     if (maps || !frame.shadow_maps.empty())
       std::fprintf(stderr,
@@ -117,6 +127,7 @@ void print_json(const Command& c, const FrameSettings& settings, const Frame& fr
   j["width"] = settings.width;
   j["height"] = settings.height;
   j["triangles"] = frame.stats.triangles_in;
+  j["points"] = frame.stats.points_in;
   j["frames"] = c.bench_frames;
   j["compute_ms"] = to_json(cs);
   j["baseline"] = c.bench_baseline;
@@ -139,8 +150,8 @@ void print_json(const Command& c, const FrameSettings& settings, const Frame& fr
 
 void print_text(const Command& c, const FrameSettings& settings, const Frame& frame, Gpu& gpu, const BenchResult& r) {
   const Stats cs = stats_of(r.compute), bs = stats_of(r.baseline), hs = stats_of(r.host_total);
-  std::printf("scene        %s (%d x %d, %llu triangles)\n", c.view.scene.c_str(), settings.width, settings.height,
-              (unsigned long long)frame.stats.triangles_in);
+  std::printf("scene        %s (%d x %d, %llu triangles, %llu points)\n", c.view.scene.c_str(), settings.width,
+              settings.height, (unsigned long long)frame.stats.triangles_in, (unsigned long long)frame.stats.points_in);
   std::printf("device       %s (%s)\n", gpu.device_name().c_str(), gpu.driver().c_str());
   std::printf("compute      median %.3f ms (min %.3f, max %.3f) over %d frames\n", cs.median, cs.min, cs.max,
               c.bench_frames);
@@ -182,7 +193,7 @@ int run_bench(const Command& c) {
   r.bytes_per_pixel = renderer.bytes_per_pixel(*prepared);
   r.png = time_frames("png", std::min(c.bench_frames, 5),
                       [&] { encode_png(frame.width, frame.height, ours.rgba8.data()); });
-  time_baseline(c, gpu, frame, ours, r);
+  time_baseline(c, gpu, scene, frame, ours, r);
   if (c.bench_json)
     print_json(c, settings, frame, gpu, r);
   else

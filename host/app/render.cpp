@@ -51,6 +51,8 @@ void print_json(const RenderOptions& o, const std::string& device, const vkscan:
   j["tiles_preloaded"] = r.tiles_preloaded;
   j["edges"] = r.edges;
   j["line_segments"] = r.line_segments;
+  j["points_in"] = r.points_in;
+  j["points_drawn"] = r.points_drawn;
   j["pixels_covered"] = r.pixels_covered;
   j["shadow_maps"] = r.shadow_maps;
   j["shadow_maps_kept"] = r.shadow_maps_kept;
@@ -82,6 +84,8 @@ void print_stats(const RenderOptions& o, const std::string& device, const vkscan
                 TILE_PRELOAD_MAX);
   if (r.lines)
     std::printf("edges drawn       %llu (%llu segments after clipping)\n", count(r.edges), count(r.line_segments));
+  if (r.points_in != 0)
+    std::printf("points            %llu (%llu inside the view)\n", count(r.points_in), count(r.points_drawn));
   std::printf("pixels covered    %llu\n", count(r.pixels_covered));
   if (r.shadow_maps != 0)
     std::printf("shadow maps       %llu (%s)\n", count(r.shadow_maps),
@@ -159,6 +163,8 @@ vkscan::Settings settings_of(const RenderOptions& o) {
   s.shadows = o.shadows;
   if (o.line_color) s.line_color = vkscan::Vec3{o.line_color->x, o.line_color->y, o.line_color->z};
   s.line_width = o.line_width;
+  s.point_size = o.point_size;
+  s.point_shape = named(o.point_shape, kPointShapeNames);
   return s;
 }
 

@@ -39,7 +39,7 @@ void run_geometry(const std::vector<Mesh>& meshes, const FrameView& view, bool r
 // them where it is rasterized after all).
 void bin_triangles(Frame& f, Frame& reuse) {
   const auto t0 = Clock::now();
-  if (f.segs.empty()) {
+  if (f.segs.empty() && f.points.empty()) {                                      // points and lines are rasterized
     f.tiles = std::move(reuse.tiles), f.tile_tris = std::move(reuse.tile_tris);  // resized, as the records
     tile_frame(f, kTileMeanListMax);
   }
@@ -58,6 +58,7 @@ void count_records(Frame& f) {
   st.tiles_preloaded = st.tiles_shaded - f.tiles_in_group[TILE_LISTED_SEVERAL];
   st.edges = f.edges.size();
   st.line_segments = f.segs.size();
+  st.points_in = f.point_colors.size(), st.points_drawn = f.points.size();
 }
 
 // The texture records the materials index, which the kernels must never read past.
@@ -84,6 +85,8 @@ void copy_settings(const FrameSettings& s, Frame& f) {
   f.wireframe = s.wireframe;
   f.line_color = s.line_color;
   f.line_width = s.line_width;
+  f.point_size = s.point_size;
+  f.point_shape = s.point_shape;
 }
 
 }  // namespace
@@ -125,13 +128,18 @@ std::vector<uint32_t> object_first_ids(const std::vector<Mesh>& meshes) {
   std::vector<uint32_t> first;
   uint32_t id = 1;
   for (const Mesh& m : meshes) first.push_back(id), id += uint32_t(m.triangles.size());
-  first.push_back(id);  // one past the last mesh's
+  first.push_back(id);  // one past the last mesh's triangles: the first point's
+  for (const Mesh& m : meshes) first.push_back(id), id += uint32_t(m.points.size());
+  first.push_back(id);
   return first;
 }
 
 uint32_t object_of(const std::vector<uint32_t>& first_ids, uint32_t id) {
-  if (id == 0 || first_ids.empty() || id >= first_ids.back()) return 0;
-  return uint32_t(std::upper_bound(first_ids.begin(), first_ids.end(), id) - first_ids.begin());
+  if (id == 0 || first_ids.size() < 2 || id >= first_ids.back()) return 0;
+  const size_t meshes = first_ids.size() / 2 - 1;
+  // The triangles' part of the table, or the points'.
+  const auto part = first_ids.begin() + (id < first_ids[meshes] ? 0 : long(meshes) + 1);
+  return uint32_t(std::upper_bound(part, part + long(meshes) + 1, id) - part);
 }
 
 }  // namespace vks

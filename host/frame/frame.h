@@ -15,6 +15,7 @@
 #include "scene/mesh.h"
 #include "scene/texture.h"
 #include "shaders/shared/lines.h"
+#include "shaders/shared/points.h"
 #include "shaders/shared/raster.h"
 #include "shaders/shared/shade.h"
 #include "shaders/shared/shadow.h"
@@ -51,6 +52,8 @@ struct FrameSettings {
   Wireframe wireframe = Wireframe::off;
   glm::vec3 line_color{1.0f};  // linear RGB
   int line_width = 1;          // pixels across (1 is exact)
+  int point_size = 1;          // point primitives' pixels across
+  uint point_shape = POINT_SQUARE;
   ShadowSettings shadows;
   // The shadow maps of the frame before hold for this one (the same lights,
   // settings and geometry where it was): their records are made again, their
@@ -87,6 +90,8 @@ struct FrameStats {
   uint64_t tiles_preloaded = 0;  // tiles listing 1 to TILE_PRELOAD_MAX triangles
   uint64_t edges = 0;            // edges drawn (wireframe)
   uint64_t line_segments = 0;    // after clipping
+  uint64_t points_in = 0;        // point primitives
+  uint64_t points_drawn = 0;     // of them, inside the view volume
   std::vector<StageTime> host;   // host stage times
 };
 
@@ -110,6 +115,7 @@ struct Frame {
   std::vector<Light> lights;
   bool needs_corners = false;  // some triangle is shaded flat or Gouraud
   bool highlights = false;     // some lit triangle's material has ks != 0 (lighting.h: lit_term)
+  bool vertex_od = false;      // some lit triangle takes its vertices' Od (vertex colors)
   // Corner colors given by the host (SHADING_GIVEN: radiosity), else empty.
   std::vector<Corners> given_corners;
   float exposure = 1.0f;
@@ -123,6 +129,14 @@ struct Frame {
   std::vector<uint> tri_faces;
   glm::vec3 line_color{1.0f};
   int line_width = 1;
+  // Point primitives (shaders/shared/points.h): the splats of those inside
+  // the view volume, and every point's color, indexed by id - point_id_base
+  // (the ids after every triangle's: 1 + the frame's triangle count).
+  std::vector<PointSplat> points;
+  std::vector<PointColor> point_colors;
+  uint point_id_base = 1;
+  int point_size = 1;
+  uint point_shape = POINT_SQUARE;
   // Shadow maps (textbook 18.3): one raster-only frame each, their texels one
   // buffer of z-buffer keys in map order.
   std::vector<ShadowMap> shadow_maps;
@@ -177,8 +191,9 @@ uint map_features(const Frame& frame);
 // Whether some triangle takes its color from corners: lit ones (flat, Gouraud)
 // or given ones (radiosity).
 // Instance segmentation: the first triangle id of each mesh, in scene order
-// (ids count every mesh's triangles one after another, from 1), and the
-// object a triangle id shows: 1 + its mesh's index, 0 for the background.
+// (ids count every mesh's triangles one after another, from 1), one past the
+// last, then the same for the points (their ids follow the triangles'); and
+// the object an id shows: 1 + its mesh's index, 0 for the background.
 std::vector<uint32_t> object_first_ids(const std::vector<Mesh>& meshes);
 uint32_t object_of(const std::vector<uint32_t>& first_ids, uint32_t id);
 

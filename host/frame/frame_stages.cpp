@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "frame/clip.h"
+#include "frame/points.h"
 #include "frame/setup.h"
 #include "frame/wireframe.h"
 #include "util/parallel.h"
@@ -33,12 +34,12 @@ uint shading_code(std::optional<Shading> shading) {
 // triangles that survive culling (half of a closed mesh's never reach a
 // pixel). Written field by field in place: a record built aside and copied in
 // stalls on store forwarding.
-void set_record(TriShade& r, glm::uvec3 tri, uint vertex_offset, uint material, uint shading) {
+void set_record(TriShade& r, glm::uvec3 tri, uint vertex_offset, uint material, uint shading, uint vertex_od) {
   r.v0 = vertex_offset + tri.x, r.v1 = vertex_offset + tri.y, r.v2 = vertex_offset + tri.z;
   r.material = material;
   r.shading = shading;
   r.e0x = r.e0y = r.e0z = r.e1x = r.e1y = r.e1z = r.e2x = r.e2y = r.e2z = 0.0f;
-  r.pad0 = r.pad1 = 0;
+  r.vertex_od = vertex_od, r.pad0 = 0;
 }
 
 void set_planes(TriShade& r, const glm::dvec4* clip, glm::uvec3 tri) {
@@ -116,20 +117,24 @@ FrameBuilder::FrameBuilder(const std::vector<Mesh>& meshes, const FrameView& vie
 void FrameBuilder::classify_objects() {
   const auto t0 = Clock::now();
   where_.resize(meshes_.size());
-  size_t triangles = 0, visible_vertices = 0;
+  size_t triangles = 0, points = 0, visible_vertices = 0, shaded_vertices = 0;
   for (size_t m = 0; m < meshes_.size(); ++m) {
     const Mesh& mesh = meshes_[m];
     where_[m] = classify_box(bounds_of(mesh.positions), view_.clip_from_world * glm::dmat4(mesh.model));
-    triangles += mesh.triangles.size();
-    if (where_[m] != BoxClass::outside) visible_vertices += mesh.positions.size();
+    triangles += mesh.triangles.size(), points += mesh.points.size();
+    if (where_[m] == BoxClass::outside) continue;
+    visible_vertices += mesh.positions.size();
+    if (!mesh.triangles.empty()) shaded_vertices += mesh.positions.size();  // a point cloud's are never read
   }
   // The records keep their size from frame to frame (Frame reuse), so
   // resizing them writes nothing: every element is written once below.
   if (records_) {
-    f_.vertices.resize(visible_vertices), f_.shade.resize(triangles), f_.tri_faces.resize(triangles);
+    f_.vertices.resize(shaded_vertices), f_.shade.resize(triangles), f_.tri_faces.resize(triangles);
+    f_.point_colors.resize(points);
   } else {
     f_.vertices.clear(), f_.shade.clear(), f_.tri_faces.clear();
   }
+  f_.point_id_base = point_id_ = uint(1 + triangles);
   // Not zero-filled (a vector's resize would be 3% of the host frame): each
   // visible object's vertex pass writes its part.
   clip_ = std::make_unique_for_overwrite<glm::dvec4[]>(visible_vertices);
@@ -146,6 +151,7 @@ void FrameBuilder::add_mesh(size_t m, const PassOptions& options) {
     if (records_) {
       std::fill_n(f_.shade.begin() + shade_base, mesh.triangles.size(), TriShade{});
       std::fill_n(f_.tri_faces.begin() + shade_base, mesh.triangles.size(), 0u);
+      std::fill_n(f_.point_colors.begin() + (point_id_ - f_.point_id_base), mesh.points.size(), PointColor{});
     }
   } else {
     const auto t0 = Clock::now();
@@ -157,14 +163,16 @@ void FrameBuilder::add_mesh(size_t m, const PassOptions& options) {
     if (options.wireframe != Wireframe::off)
       add_edges(mesh, v.world, v.normals, v.clip, pass.cull, view_.eye_npc, first_face_, f_);
     if (!mesh.lines.empty() && records_) add_line_primitives(mesh, v.clip, f_);
+    if (!mesh.points.empty() && records_) add_points(mesh, v.clip, point_id_, f_);
     const auto t1 = Clock::now();
     transform_ms_ += std::chrono::duration<double, std::milli>(t1 - t0).count();
     join_blocks(triangle_pass(m, v, options, pass));
-    if (records_) vertex_offset_ += uint(mesh.positions.size());
+    if (records_ && !mesh.triangles.empty()) vertex_offset_ += uint(mesh.positions.size());
     cull_ms_ += ms_since(t1);
   }
   first_face_ += faces;
   id_ += uint(mesh.triangles.size());
+  point_id_ += uint(mesh.points.size());
 }
 
 // MC -> WC -> clip space per vertex, with the vertex records of a camera frame.
@@ -174,8 +182,9 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
   const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
   // Kept past this pass only where read: the WC positions by the plane
   // back-face test and the edges, the normals by the edges.
-  const bool vertex_facing = has_normals && records_, edges = options.wireframe != Wireframe::off;
-  out.world.resize(edges || !vertex_facing ? mesh.positions.size() : 0);
+  const bool shaded = records_ && !mesh.triangles.empty();  // vertex records: for triangles only
+  const bool vertex_facing = has_normals && shaded, edges = options.wireframe != Wireframe::off;
+  out.world.resize(edges || (!vertex_facing && !mesh.triangles.empty()) ? mesh.positions.size() : 0);
   out.normals.resize(edges && vertex_facing ? mesh.positions.size() : 0);
   out.facing.resize(vertex_facing ? mesh.positions.size() : 0);
   out.clip = std::span<glm::dvec4>(clip_.get() + clip_used_, mesh.positions.size());
@@ -190,11 +199,12 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
     const glm::vec3* const positions = mesh.positions.data();
     const glm::vec3* const normals = has_normals ? mesh.normals.data() : nullptr;
     const glm::vec2* const uvs = mesh.uvs.empty() ? nullptr : mesh.uvs.data();
+    const glm::vec3* const ods = mesh.vertex_od.empty() ? nullptr : mesh.vertex_od.data();
     glm::dvec3* const world_out = out.world.empty() ? nullptr : out.world.data();
     glm::dvec3* const normal_out = out.normals.empty() ? nullptr : out.normals.data();
     uint8_t* const facing_out = out.facing.empty() ? nullptr : out.facing.data();
     glm::dvec4* const clip_out = out.clip.data();
-    Vertex* const vertices = records_ ? f_.vertices.data() + vertex_offset_ : nullptr;
+    Vertex* const vertices = shaded ? f_.vertices.data() + vertex_offset_ : nullptr;
     for (size_t i = begin; i < end; ++i) {
       const glm::vec3 mc = positions[i];
       const glm::dvec3 w(to_world * glm::dvec4(glm::dvec3(mc), 1.0));
@@ -210,8 +220,9 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
         facing_out[i] = backface_e(n, w, eye) >= 0;
       }
       const glm::vec2 uv = uvs ? uvs[i] : glm::vec2(0.0f);
-      vertices[i] = {float(w.x), float(w.y), float(w.z), float(n.x), float(n.y), float(n.z),
-                     uv.x,       uv.y,       mc.x,       mc.y,       mc.z,       0.0f};
+      const glm::vec3 od = ods ? ods[i] : glm::vec3(0.0f);
+      vertices[i] = {float(w.x), float(w.y), float(w.z), float(n.x), float(n.y), float(n.z), uv.x, uv.y,
+                     mc.x,       mc.y,       mc.z,       od.x,       od.y,       od.z,       0.0f, 0.0f};
     }
   });
 }
@@ -221,6 +232,7 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
 // material has a highlight.
 void FrameBuilder::add_mesh_shading(const Mesh& mesh, const MeshPass& pass) {
   f_.needs_corners |= !pass.given && pass.shading != Shading::phong;
+  f_.vertex_od |= !pass.given && !mesh.triangles.empty() && !mesh.vertex_od.empty();
   if (pass.given) {
     f_.given_corners.resize(pass.shade_base);
     for (const glm::uvec3& t : mesh.triangles) {
@@ -260,7 +272,8 @@ size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOp
     const uint32_t* const materials_of = mesh.tri_materials.empty() ? nullptr : mesh.tri_materials.data();
     const uint mesh_material = mesh.material, face_base = first_face_, id_base = id_, vertex_base = vertex_offset_;
     const uint clip_at = clip_base,
-               record_shading = shading_code(pass.given ? std::nullopt : std::optional(pass.shading));
+               record_shading = shading_code(pass.given ? std::nullopt : std::optional(pass.shading)),
+               vertex_od = !pass.given && !mesh.vertex_od.empty();
     const int width = view_.width, height = view_.height;
     const glm::dvec3* const world_at = v.world.data();
     const uint8_t* const faces_eye = v.facing.empty() ? nullptr : v.facing.data();
@@ -284,7 +297,7 @@ size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOp
       const Verdict verdict_k = solid ? verdict(tri) : kOutside;
       if (shade) {
         TriShade& r = shade[k];
-        set_record(r, tri, vertex_base, materials_of ? materials_of[k] : mesh_material, record_shading);
+        set_record(r, tri, vertex_base, materials_of ? materials_of[k] : mesh_material, record_shading, vertex_od);
         if (verdict_k == kDirect || verdict_k == kClip) set_planes(r, corner, tri);
         face_ids[k] = face_base + (faces_of ? faces_of[k] : uint(k));
       }

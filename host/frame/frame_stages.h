@@ -93,7 +93,7 @@ class FrameBuilder {
   std::vector<BoxClass> where_;
   std::unique_ptr<glm::dvec4[]> clip_;  // every visible object's clip-space vertices, one after another
   size_t clip_used_ = 0, tris_used_ = 0;
-  uint id_ = 1, first_face_ = 1, vertex_offset_ = 0;
+  uint id_ = 1, first_face_ = 1, vertex_offset_ = 0, point_id_ = 1;
   std::vector<TriangleBlock> blocks_;
   std::vector<ClipCandidate> to_clip_;
   double transform_ms_ = 0, cull_ms_ = 0, clip_ms_ = 0;

@@ -22,7 +22,8 @@ std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint
   const bool phong =
       std::any_of(f.shade.begin(), f.shade.end(), [](const TriShade& t) { return t.shading == SHADING_PHONG; });
   const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | map_features(f) |
-                        (phong ? SHADE_FEATURE_PHONG : 0u) | (has_corners(f) ? SHADE_FEATURE_CORNERS : 0u);
+                        (phong ? SHADE_FEATURE_PHONG : 0u) | (has_corners(f) ? SHADE_FEATURE_CORNERS : 0u) |
+                        (f.vertex_od ? SHADE_FEATURE_VERTEX_OD : 0u) | (f.points.empty() ? 0u : SHADE_FEATURE_POINTS);
   const uint pcf = f.shadow_maps.empty() ? 0u : f.shadow_maps[0].pcf;  // one for all maps (shadow.h)
   for (const ShadowMap& m : f.shadow_maps)
     if (m.pcf != pcf) throw std::logic_error("shadow maps of one frame with different pcf radii");

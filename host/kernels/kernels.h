@@ -7,6 +7,7 @@
 
 #include "shaders/shared/hemicube.h"
 #include "shaders/shared/lines.h"
+#include "shaders/shared/points.h"
 #include "shaders/shared/raster.h"
 #include "shaders/shared/shade.h"
 #include "shaders/shared/tiles.h"
@@ -35,6 +36,7 @@ enum KernelId {
   kShade,
   kTiles,
   kShadowTiles,
+  kRasterPoints,
   kKernelCount
 };
 
@@ -48,6 +50,7 @@ inline constexpr KernelSpec kKernels[kKernelCount] = {
     {"tiles.comp", TILES_BINDING_COUNT, TILES_TEXEL_BINDINGS, sizeof(TilesPush), SHADE_GROUP_SIZE},
     {"shadow_tiles.comp", SHADOW_TILES_BINDING_COUNT, SHADOW_TILES_TEXEL_BINDINGS, sizeof(ShadowTilesPush),
      SHADE_GROUP_SIZE},
+    {"raster_points.comp", POINTS_BINDING_COUNT, 0, sizeof(PointsPush), POINTS_GROUP_SIZE},
 };
 
 }  // namespace vks

@@ -46,7 +46,8 @@ std::vector<uint32_t> raster_lines(const Frame& f, const std::vector<uint64_t>& 
         size_t p = size_t(py) * f.width + px;
         if (hidden) {
           uint id = key_id(zbuf[p]);
-          if (!line_visible(z, zbuf[p], id ? f.tri_faces[id - 1] : 0u, f.edges[s.edge])) continue;
+          const uint face = id != 0 && id < f.point_id_base ? f.tri_faces[id - 1] : 0u;
+          if (!line_visible(z, zbuf[p], face, f.edges[s.edge])) continue;
         }
         lbuf[p] = std::max(lbuf[p], s.value);
       }
@@ -71,9 +72,10 @@ static std::vector<Corners> light_corners(const Frame& f, const GroupedLights& l
     for (int i = 0; i < 3; ++i) {
       glm::vec3 p = vertex_position(v[i]);
       glm::vec3 a = direction_to_eye(f.eye, p);
-      glm::vec3 n = facing_normal(m, vertex_normal(v[i], face), a);
+      const Material mi = tri.vertex_od != 0 ? with_vertex_od(m, vertex_od(v[i])) : m;
+      glm::vec3 n = facing_normal(mi, vertex_normal(v[i], face), a);
       glm::vec3 c;
-      SUM_LIGHTS(c, light_of, lights.groups, m, p, n, a);
+      SUM_LIGHTS(c, light_of, lights.groups, mi, p, n, a);
       for (int k = 0; k < 3; ++k) corners[t].c[3 * i + k] = c[k];
     }
   }
@@ -137,7 +139,11 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
     out.covered += id != 0;
     glm::vec3 c = f.background;
     const bool show_solid = f.wireframe == Wireframe::off || f.wireframe == Wireframe::overlay;
-    if (id != 0 && show_solid) {
+    if (!f.points.empty() && id >= f.point_id_base) {  // a point: its color, unlit
+      const PointColor& pc = f.point_colors[id - f.point_id_base];
+      c = glm::vec3(pc.r, pc.g, pc.b);
+      if (aovs) out.aovs[p] = AovTexel{0.0f, 0.0f, 0.0f, c.x, c.y, c.z};
+    } else if (id != 0 && show_solid) {
       const TriShade& t = f.shade[id - 1];
       glm::vec2 ndc = pixel_ndc(int(p % f.width), int(p / f.width), f.width, f.height);
       glm::vec3 w = perspective_barycentrics(t, ndc);
@@ -149,12 +155,14 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
         barycentric_steps(t, ndc, uint(f.width), uint(f.height), dw_dx, dw_dy);
         apply_maps(m, s.n, v0, v1, v2, w, dw_dx, dw_dy, textures, texels);
       }
+      const glm::vec3 modulation = corner_modulation(m);  // lit corners took their vertices' colors already
+      if (t.vertex_od != 0) m = with_vertex_od(m, vertex_od(v0) * w.x + vertex_od(v1) * w.y + vertex_od(v2) * w.z);
       glm::vec3 a = direction_to_eye(f.eye, s.p);
       glm::vec3 nf = facing_normal(m, s.n, a);
       if (t.shading == SHADING_PHONG) {
         SUM_LIGHTS_VIS(c, light_of, lights.groups, m, s.p, nf, a, visibility);
       } else {
-        c = corner_shading(t.shading, corners[id - 1], w) * corner_modulation(m);
+        c = corner_shading(t.shading, corners[id - 1], w) * modulation;
       }
       if (aovs) out.aovs[p] = AovTexel{nf.x, nf.y, nf.z, m.odr, m.odg, m.odb};
     }
@@ -178,6 +186,16 @@ std::vector<uint64_t> rasterize(const Frame& f) {
     uint64_t& z = zbuf[size_t(y) * f.width + x];
     z = std::max(z, depth_key(depth_at(t, x, y), t.id));
   });
+  // raster_points.comp, one point at a time.
+  for (const PointSplat& s : f.points)
+    for (int j = 0; j < f.point_size; ++j)
+      for (int i = 0; i < f.point_size; ++i) {
+        const int x = s.x0 + i, y = s.y0 + j;
+        if (x < 0 || y < 0 || x >= f.width || y >= f.height || !point_covers(i, j, f.point_size, f.point_shape))
+          continue;
+        uint64_t& z = zbuf[size_t(y) * f.width + x];
+        z = std::max(z, depth_key(s.z, s.id));
+      }
   return zbuf;
 }
 

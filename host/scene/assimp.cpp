@@ -4,9 +4,10 @@
 // winding flipped), Assimp's meshes in node order and each mesh's faces in
 // the file's order, so that triangle ids follow the file. Polygons become the
 // textbook's fans (Assimp's triangulation fans them in place); points and
-// lines become the mesh's line primitives (a file of vertices alone is a
-// point cloud). Materials map onto the Phong model as MTL's do; lights and
-// cameras where the format has them.
+// lines become the mesh's point and line primitives (a file of vertices alone
+// is a point cloud). Materials map onto the Phong model as MTL's do; vertex
+// colors (PLY's bytes, most often) are display values, taken from sRGB to
+// linear as an 8-bit image's are; lights and cameras where the format has them.
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -16,6 +17,8 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -71,14 +74,15 @@ MaterialDef phong_of(const aiMaterial& a, const std::filesystem::path& folder, T
 
 class AssimpLoader {
  public:
-  AssimpLoader(const aiScene& s, std::vector<uint32_t> materials) : scene_(s), materials_(std::move(materials)) {}
+  AssimpLoader(const aiScene& s, std::vector<uint32_t> materials, const std::vector<MaterialDef>& defs)
+      : scene_(s), materials_(std::move(materials)), defs_(defs) {}
   void visit(const aiNode& node, const glm::mat4& parent) {
     const glm::mat4 world = parent * to_glm(node.mTransformation);
     for (unsigned i = 0; i < node.mNumMeshes; ++i) add(*scene_.mMeshes[node.mMeshes[i]], world);
     for (unsigned i = 0; i < node.mNumChildren; ++i) visit(*node.mChildren[i], world);
   }
   Mesh out;
-  bool any_normals = false, all_normals = true, any_uv = false;
+  bool any_normals = false, all_normals = true, any_uv = false, any_colors = false;
 
  private:
   void add(const aiMesh& a, const glm::mat4& world) {
@@ -97,17 +101,19 @@ class AssimpLoader {
       // Texture coordinates: t = 1 - v, as for OBJ.
       out.uvs.push_back(a.mTextureCoords[0] ? glm::vec2(a.mTextureCoords[0][v].x, 1 - a.mTextureCoords[0][v].y)
                                             : glm::vec2(0.0f));
+      out.vertex_od.push_back(a.mColors[0] ? vertex_color(a.mColors[0][v]) : neutral_od(material));
     }
+    any_colors |= a.mColors[0] != nullptr;
     any_normals |= a.mNormals != nullptr && a.mNumFaces > 0;
     all_normals &= a.mNormals != nullptr || a.mNumFaces == 0;
     any_uv |= a.mTextureCoords[0] != nullptr;
     if (a.mNumFaces == 0)  // a point cloud: every vertex a point
-      for (unsigned v = 0; v < a.mNumVertices; ++v) add_line(base + v, base + v, material);
+      for (unsigned v = 0; v < a.mNumVertices; ++v) out.points.push_back(base + v);
     for (unsigned f = 0; f < a.mNumFaces; ++f) {
       const aiFace& face = a.mFaces[f];
       for (unsigned k = 0; k < face.mNumIndices; ++k)
         if (face.mIndices[k] >= a.mNumVertices) throw std::runtime_error("a face names a vertex past the mesh's");
-      if (face.mNumIndices == 1) add_line(base + face.mIndices[0], base + face.mIndices[0], material);
+      if (face.mNumIndices == 1) out.points.push_back(base + face.mIndices[0]);
       if (face.mNumIndices == 2) add_line(base + face.mIndices[0], base + face.mIndices[1], material);
       if (face.mNumIndices < 3) continue;
       std::vector<unsigned> polygon;
@@ -121,8 +127,20 @@ class AssimpLoader {
     out.lines.push_back({a, b});
     out.line_materials.push_back(material);
   }
+  static glm::vec3 vertex_color(const aiColor4D& c) {
+    if (!std::isfinite(c.r + c.g + c.b)) throw std::runtime_error("a vertex color is not finite");
+    auto linear = [](float v) { return srgb_to_linear(std::clamp(v, 0.0f, 1.0f)); };
+    return {linear(c.r), linear(c.g), linear(c.b)};
+  }
+  // What a vertex without a color takes in a mesh with some: its material's
+  // own color (white under a texture, which multiplies it).
+  glm::vec3 neutral_od(uint32_t material) const {
+    const Material& m = defs_[material].m;
+    return m.texture != 0 ? glm::vec3(1.0f) : glm::vec3(m.odr, m.odg, m.odb);
+  }
   const aiScene& scene_;
   std::vector<uint32_t> materials_;  // per Assimp material, the scene's
+  const std::vector<MaterialDef>& defs_;
 };
 
 Light light_of(const aiLight& l, const glm::mat4& world) {
@@ -154,6 +172,47 @@ bool node_world(const aiNode& node, const glm::mat4& parent, const aiString& nam
   return false;
 }
 
+// A PLY header as the format defines it, line by line up to end_header:
+// Assimp 5.2's reader walks on past a malformed one into memory it does not
+// own (fuzz_assimp found it), so vkscan refuses such a file first, naming
+// the line.
+void check_ply_header(const std::string& path) {
+  static const std::set<std::string> types = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                              "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                              "int32", "uint32", "float32", "float64"};
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int number = 1; number <= 4096 && std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    auto fail = [&](const std::string& why) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " + why);
+    };
+    std::istringstream words(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+    if (number == 1) {
+      if (line != "ply") fail("not a PLY file (its first line is not 'ply')");
+      continue;
+    }
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    for (char c : line)
+      if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126)
+        fail("a PLY header line that is not text");
+    const bool count = w.size() == 3 && std::all_of(w[2].begin(), w[2].end(),
+                                                    [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    if (w[0] == "end_header") return;
+    // Other lines (a comment that runs on over lines, as Blender writes one) are text and pass.
+    if (w[0] != "format" && w[0] != "element" && w[0] != "property") continue;
+    if (w[0] == "format" && w.size() == 3 &&
+        (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian"))
+      continue;
+    if (w[0] == "element" && count) continue;
+    if (w[0] == "property" && w.size() == 3 && types.count(w[1])) continue;
+    if (w[0] == "property" && w.size() == 5 && w[1] == "list" && types.count(w[2]) && types.count(w[3])) continue;
+    fail("a malformed PLY header line '" + line + "'");
+  }
+  throw std::runtime_error(path + ": its PLY header has no end_header");
+}
+
 // Counts in an OFF or PLY header that the file cannot hold (every element
 // takes a byte or more): Assimp would allocate them before reading on, and
 // a few bytes could claim terabytes.
@@ -161,6 +220,7 @@ void check_counts(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   std::string lower;
   for (char c : ext) lower += char(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == ".ply") check_ply_header(path);
   if (lower != ".off" && lower != ".ply") return;
   std::ifstream in(path, std::ios::binary);
   const double size = double(std::filesystem::file_size(path));
@@ -227,7 +287,7 @@ GltfImport load_assimp(const std::string& path, std::vector<MaterialDef>& materi
     index_of.push_back(uint32_t(materials.size()));
     materials.push_back(phong_of(*s->mMaterials[i], folder, textures));
   }
-  AssimpLoader loader(*s, index_of);
+  AssimpLoader loader(*s, index_of, materials);
   try {
     loader.visit(*s->mRootNode, glm::mat4(1.0f));
   } catch (const std::runtime_error& e) {
@@ -236,8 +296,9 @@ GltfImport load_assimp(const std::string& path, std::vector<MaterialDef>& materi
   GltfImport g;
   Mesh& m = loader.out;
   m.name = path;
-  if (m.triangles.empty() && m.lines.empty()) throw std::runtime_error(path + ": nothing to draw");
+  if (m.triangles.empty() && m.lines.empty() && m.points.empty()) throw std::runtime_error(path + ": nothing to draw");
   if (!loader.any_uv) m.uvs.clear();
+  if (!loader.any_colors) m.vertex_od.clear();
   if (!loader.all_normals) {  // a mesh without them: every normal computed, as an OBJ's without them
     m.normals.clear();
     if (!m.triangles.empty()) compute_normals(m, crease_degrees);

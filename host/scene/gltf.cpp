@@ -141,6 +141,14 @@ class GltfLoader {
   // COLOR_0, shown as given vertex colors (a baked solution: radiosity).
   std::vector<bool> all_unlit_colored_;
   std::vector<float> colors_;  // the primitive's unlit COLOR_0, RGB per vertex, or empty
+  // Vertex colors: per mesh whether any primitive has them (or draws points),
+  // and the primitive's Od per vertex (its lit COLOR_0 times the base color
+  // factor), or empty: the vertices take `neutral_od_`, what leaves the
+  // material's own color (white under a texture, else its Od).
+  std::vector<bool> any_od_;
+  std::vector<glm::vec3> od_;
+  glm::vec3 neutral_od_{1.0f};
+  glm::vec3 od_of(uint32_t i) const { return od_.empty() ? neutral_od_ : od_[i]; }
   std::vector<int> on_path_;   // the nodes from a root to the one visited
   std::vector<int> rig_node_;  // per file node: its index in out_.rig, or -1
   GltfImport out_;
@@ -158,7 +166,9 @@ GltfLoader::GltfLoader(const std::string& path, const tinygltf::Model& model, st
     materials.push_back(
         phong_from_pbr(g, base_color_texture(path, model, g.pbrMetallicRoughness.baseColorTexture.index, textures)));
   fallback_ = uint32_t(materials.size());
-  if (!rigged_) out_.meshes.emplace_back().name = path, any_uv_.push_back(false), all_unlit_colored_.push_back(true);
+  if (!rigged_)
+    out_.meshes.emplace_back().name = path, any_uv_.push_back(false), all_unlit_colored_.push_back(true),
+    any_od_.push_back(false);
 }
 
 GltfImport GltfLoader::load() {
@@ -172,8 +182,10 @@ GltfImport GltfLoader::load() {
     if (!any_uv_[i]) out_.meshes[i].uvs.clear();
   for (size_t i = 0; i < out_.meshes.size(); ++i)
     if (!all_unlit_colored_[i] || out_.meshes[i].triangles.empty()) out_.meshes[i].colors.clear();
+  for (size_t i = 0; i < out_.meshes.size(); ++i)
+    if (!any_od_[i]) out_.meshes[i].vertex_od.clear();
   bool empty = true;
-  for (const Mesh& m : out_.meshes) empty &= m.triangles.empty() && m.lines.empty();
+  for (const Mesh& m : out_.meshes) empty &= m.triangles.empty() && m.lines.empty() && m.points.empty();
   if (empty) throw std::runtime_error(r_.path + ": nothing to draw");
   if (rigged_) out_.animations = gltf_animations(r_, rig_node_);
   return std::move(out_);
@@ -219,6 +231,7 @@ void GltfLoader::visit(int index, int parent_node, const glm::mat4& parent) {
       out_.meshes.back().model = world;
       any_uv_.push_back(false);
       all_unlit_colored_.push_back(true);
+      any_od_.push_back(false);
       out_.rig.objects.push_back({here, out_.meshes.size() - 1});
     }
     for (size_t p = 0; p < model_.meshes[size_t(node.mesh)].primitives.size(); ++p) add_primitive(node.mesh, p, world);
@@ -306,36 +319,47 @@ void GltfLoader::add_primitive(int mesh_index, size_t primitive, const glm::mat4
     for (size_t i = 0; i < count; ++i) idx.push_back(uint32_t(i));
   }
   const bool known = p.material >= 0 && size_t(p.material) < model_.materials.size();
-  colors_.clear();
-  if (known && model_.materials[size_t(p.material)].extensions.count("KHR_materials_unlit") &&
-      p.attributes.count("COLOR_0")) {
+  std::vector<float> color0;  // RGB per vertex (linear, as glTF's colors are), or empty
+  if (p.attributes.count("COLOR_0")) {
     const int accessor = p.attributes.at("COLOR_0");
     const bool rgba = accessor >= 0 && size_t(accessor) < model_.accessors.size() &&
                       model_.accessors[size_t(accessor)].type == TINYGLTF_TYPE_VEC4;
     const std::vector<float> c = attribute("COLOR_0", rgba ? 4 : 3);
     if (c.size() / (rgba ? 4 : 3) != count) r_.fail(at, "attributes of different lengths");
     for (size_t i = 0; i < count; ++i)
-      colors_.insert(colors_.end(), c.begin() + long(i * (rgba ? 4 : 3)), c.begin() + long(i * (rgba ? 4 : 3) + 3));
+      color0.insert(color0.end(), c.begin() + long(i * (rgba ? 4 : 3)), c.begin() + long(i * (rgba ? 4 : 3) + 3));
   }
+  const bool unlit = known && model_.materials[size_t(p.material)].extensions.count("KHR_materials_unlit");
+  colors_ = unlit ? color0 : std::vector<float>();
   const uint32_t material = known ? first_material_ + uint32_t(p.material) : fallback_;
   used_fallback_ |= !known;
+  // glTF's base color is the factor times COLOR_0 (times the texture, which
+  // the renderer multiplies in): the vertices' Od.
+  const Material& m = known ? materials_[material].m : FrameSettings::default_material();
+  const glm::vec3 factor = known ? glm::vec3(m.odr, m.odg, m.odb) : glm::vec3(1.0f);
+  neutral_od_ = known && m.texture != 0 ? glm::vec3(1.0f) : factor;
+  od_.clear();
+  if (!unlit)
+    for (size_t i = 0; i < color0.size() / 3; ++i)
+      od_.push_back(factor * glm::vec3(color0[3 * i], color0[3 * i + 1], color0[3 * i + 2]));
+  any_od_.back() = any_od_.back() || !od_.empty() || p.mode == TINYGLTF_MODE_POINTS;
   if (p.mode <= TINYGLTF_MODE_LINE_STRIP)
     add_lines(p.mode, placed, idx, material);
   else
     add_triangles(p.mode, placed, idx, nor, uv, world, material);
 }
 
-// Points, lines, line loops and strips: the mesh's line primitives (a point
-// is a line from a vertex to itself).
+// Points, lines, line loops and strips: the mesh's point and line primitives.
 void GltfLoader::add_lines(int mode, const std::vector<glm::vec3>& placed, const std::vector<uint32_t>& idx,
                            uint32_t material) {
   Mesh& mesh = this->mesh();
   const uint32_t base = uint32_t(mesh.positions.size());
-  for (const glm::vec3& p : placed) {
-    mesh.positions.push_back(p);
+  for (uint32_t i = 0; i < placed.size(); ++i) {
+    mesh.positions.push_back(placed[i]);
     mesh.normals.push_back(glm::vec3(0.0f));
     mesh.uvs.push_back(glm::vec2(0.0f));
     mesh.colors.push_back(glm::vec3(0.0f));
+    mesh.vertex_od.push_back(od_of(i));
   }
   auto line = [&](size_t a, size_t b) {
     mesh.lines.push_back(glm::uvec2(base + idx[a], base + idx[b]));
@@ -343,7 +367,7 @@ void GltfLoader::add_lines(int mode, const std::vector<glm::vec3>& placed, const
   };
   const size_t n = idx.size();
   if (mode == TINYGLTF_MODE_POINTS)
-    for (size_t k = 0; k < n; ++k) line(k, k);
+    for (size_t k = 0; k < n; ++k) mesh.points.push_back(base + idx[k]);
   if (mode == TINYGLTF_MODE_LINE)
     for (size_t k = 0; k + 1 < n; k += 2) line(k, k + 1);
   if (mode == TINYGLTF_MODE_LINE_STRIP || mode == TINYGLTF_MODE_LINE_LOOP)
@@ -380,6 +404,7 @@ void GltfLoader::add_triangles(int mode, const std::vector<glm::vec3>& placed, c
     mesh.uvs.push_back(uv.empty() ? glm::vec2(0.0f) : glm::vec2(uv[2 * i], uv[2 * i + 1]));
     mesh.colors.push_back(colors_.empty() ? glm::vec3(0.0f)
                                           : glm::vec3(colors_[3 * i], colors_[3 * i + 1], colors_[3 * i + 2]));
+    mesh.vertex_od.push_back(od_of(i));
   };
   if (!flat)
     for (uint32_t i = 0; i < placed.size(); ++i) vertex(i, {});

@@ -16,7 +16,10 @@ struct Mesh {
   std::vector<glm::vec3> positions;  // MC
   std::vector<glm::vec3> normals;    // MC unit vertex normals, or empty: face normals
   std::vector<glm::vec3> colors;     // displayed vertex colors (radiosity), or empty: lit
-  std::vector<glm::vec2> uvs;        // texture coordinates (s, t), t = 0 at an image's top, or empty
+  // Vertex colors: each vertex's own diffuse color Od (linear), lit like the
+  // material's and in its place (times its texture, if it has one), or empty.
+  std::vector<glm::vec3> vertex_od;
+  std::vector<glm::vec2> uvs;  // texture coordinates (s, t), t = 0 at an image's top, or empty
   // Triangles in scene order: a polygon with k vertices becomes the k - 2
   // triangles (v0, vi, vi+1) in place, so triangle ids follow the file.
   std::vector<glm::uvec3> triangles;
@@ -30,9 +33,12 @@ struct Mesh {
   // itself, drawn one pixel wide in their material's Od.
   std::vector<glm::uvec2> lines;
   std::vector<uint32_t> line_materials;  // per line, or empty: `material`
-  glm::mat4 model{1.0f};                 // MC -> WC
-  bool cull = true;                      // back-face culling for this object (off: two-sided)
-  std::optional<Shading> shading;        // this object's shading mode, else the scene's
+  // Point primitives: vertices drawn as points (frame/points.h), in their
+  // vertex color or else the material's Od, unlit.
+  std::vector<uint32_t> points;
+  glm::mat4 model{1.0f};           // MC -> WC
+  bool cull = true;                // back-face culling for this object (off: two-sided)
+  std::optional<Shading> shading;  // this object's shading mode, else the scene's
 };
 
 // Appends a polygon as k - 2 triangles, recording its face: a convex one as the

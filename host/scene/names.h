@@ -29,6 +29,7 @@ inline constexpr Named<Wireframe> kWireframeNames[] = {{"off", Wireframe::off},
                                                        {"overlay", Wireframe::overlay}};
 inline constexpr Named<Projection> kProjectionNames[] = {{"perspective", Projection::perspective},
                                                          {"parallel", Projection::parallel}};
+inline constexpr Named<uint> kPointShapeNames[] = {{"square", POINT_SQUARE}, {"disc", POINT_DISC}};
 inline constexpr Named<uint> kTonemapNames[] = {{"clamp", TONEMAP_CLAMP}, {"reinhard", TONEMAP_REINHARD}};
 // Texture filtering as the most trilinear probes per lookup.
 inline constexpr Named<int> kTextureFilterNames[] = {{"trilinear", 1}, {"anisotropic", 8}};

@@ -94,8 +94,13 @@ void compute_normals(Mesh& m, float crease_degrees) {
     for (unsigned v : {tri.x, tri.y, tri.z}) around[v].push_back(uint32_t(t));
   }
   const double cos_crease = std::cos(glm::radians(double(crease_degrees)));
-  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec3> positions, normals, ods;
   std::vector<glm::vec2> uvs;
+  auto copy = [&](unsigned v, glm::vec3 n) {  // vertex v of the old arrays as a new vertex
+    positions.push_back(m.positions[v]), normals.push_back(n);
+    if (!m.uvs.empty()) uvs.push_back(m.uvs[v]);
+    if (!m.vertex_od.empty()) ods.push_back(m.vertex_od[v]);
+  };
   std::map<std::tuple<unsigned, float, float, float>, unsigned> shared;
   for (size_t t = 0; t < nt; ++t) {
     glm::dvec3 own = area_normal[t];
@@ -113,26 +118,22 @@ void compute_normals(Mesh& m, float crease_degrees) {
       glm::vec3 n = len > 0 ? glm::vec3(sum / len) : glm::vec3(0.0f);  // zero: the face normal is used
       auto key = std::make_tuple(v, n.x, n.y, n.z);
       auto [it, fresh] = shared.try_emplace(key, unsigned(positions.size()));
-      if (fresh) {
-        positions.push_back(m.positions[v]), normals.push_back(n);
-        if (!m.uvs.empty()) uvs.push_back(m.uvs[v]);
-      }
+      if (fresh) copy(v, n);
       m.triangles[t][k] = it->second;
     }
   }
   std::map<unsigned, unsigned> line_vertex;  // line and point vertices keep no normal
-  for (glm::uvec2& l : m.lines)
-    for (int k = 0; k < 2; ++k) {
-      auto [it, fresh] = line_vertex.try_emplace(l[k], unsigned(positions.size()));
-      if (fresh) {
-        positions.push_back(m.positions[l[k]]), normals.push_back(glm::vec3(0.0f));
-        if (!m.uvs.empty()) uvs.push_back(m.uvs[l[k]]);
-      }
-      l[k] = it->second;
-    }
+  auto carry = [&](uint32_t& v) {
+    auto [it, fresh] = line_vertex.try_emplace(v, unsigned(positions.size()));
+    if (fresh) copy(v, glm::vec3(0.0f));
+    v = it->second;
+  };
+  for (glm::uvec2& l : m.lines) carry(l.x), carry(l.y);
+  for (uint32_t& p : m.points) carry(p);
   m.positions = std::move(positions);
   m.normals = std::move(normals);
   if (!m.uvs.empty()) m.uvs = std::move(uvs);
+  if (!m.vertex_od.empty()) m.vertex_od = std::move(ods);
 }
 
 }  // namespace vks

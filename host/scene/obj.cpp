@@ -17,6 +17,7 @@
 #include <tiny_obj_loader.h>
 
 #include "scene/scene.h"
+#include "scene/texture.h"
 
 namespace vks {
 namespace {
@@ -57,9 +58,11 @@ bool parse_index(std::string_view tok, long& v) {
 // Resolves a 1-based (or negative, relative) OBJ index against `count` elements.
 long resolve(long index, size_t count) { return index > 0 ? index - 1 : long(count) + index; }
 
-// Checks every statement vkscan reads (v, vt, vn, f, l, p); others pass untouched.
-void check_obj(const std::string& path, std::istream& in) {
+// Checks every statement vkscan reads (v, vt, vn, f, l, p); others pass
+// untouched. Returns whether some vertex has a color (`v x y z r g b`).
+bool check_obj(const std::string& path, std::istream& in) {
   size_t counts[3] = {0, 0, 0};  // v, vt, vn
+  bool colors = false;
   std::string line;
   for (size_t number = 1; std::getline(in, line); ++number) {
     auto fail = [&](const std::string& why) { throw ObjError(path + ":" + std::to_string(number) + ": " + why); };
@@ -75,6 +78,7 @@ void check_obj(const std::string& path, std::istream& in) {
         if (!std::isfinite(v)) fail("non-finite coordinate '" + std::string(tok[i]) + "'");
       }
       counts[tok[0] == "v" ? 0 : tok[0] == "vt" ? 1 : 2]++;
+      colors |= tok[0] == "v" && tok.size() >= 7;
     } else if (tok[0] == "f" || tok[0] == "l" || tok[0] == "p") {
       const size_t need = tok[0] == "f" ? 3 : tok[0] == "l" ? 2 : 1;
       const char* what = tok[0] == "f" ? "a face" : tok[0] == "l" ? "a line" : "a point element";
@@ -100,6 +104,7 @@ void check_obj(const std::string& path, std::istream& in) {
       }
     }
   }
+  return colors;
 }
 
 // The file as UTF-8: a UTF-16 file (by its byte order mark) converted, a
@@ -177,7 +182,7 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
   std::stringstream raw;
   raw << file.rdbuf();
   std::stringstream text(utf8_of(raw.str()));
-  check_obj(path, text);
+  const bool file_colors = check_obj(path, text);
   text.clear();
   text.seekg(0);
 
@@ -216,6 +221,10 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
     if (fresh) {
       const float* v = &attrib.vertices[3 * size_t(idx.vertex_index)];
       mesh.positions.push_back({v[0], v[1], v[2]});
+      if (file_colors) {  // display values, as a scan's bytes (tinyobj gives white where a vertex has none)
+        const float* c = &attrib.colors[3 * size_t(idx.vertex_index)];
+        mesh.vertex_od.push_back({srgb_to_linear(c[0]), srgb_to_linear(c[1]), srgb_to_linear(c[2])});
+      }
       if (file_normals) {
         glm::vec3 nn(0.0f);
         if (normal >= 0)
@@ -232,14 +241,14 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
     return it->second;
   };
   for (auto& shape : shapes) {
-    // Line and point elements become the mesh's line primitives (a point: a vertex paired with itself).
+    // Line and point elements become the mesh's line and point primitives.
     size_t li = 0;
     for (int n : shape.lines.num_line_vertices) {
       for (int k = 0; k + 1 < n; ++k)
         mesh.lines.push_back({vertex(shape.lines.indices[li + k]), vertex(shape.lines.indices[li + k + 1])});
       li += size_t(n);
     }
-    for (const tinyobj::index_t& idx : shape.points.indices) mesh.lines.push_back(glm::uvec2(vertex(idx)));
+    for (const tinyobj::index_t& idx : shape.points.indices) mesh.points.push_back(vertex(idx));
     size_t at = 0;
     for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       const unsigned n = shape.mesh.num_face_vertices[f];
@@ -252,9 +261,12 @@ Mesh load_obj(const std::string& path, std::vector<MaterialDef>& materials, uint
       add_polygon(mesh, polygon);
     }
   }
-  if (mesh.triangles.empty() && mesh.lines.empty())
-    throw std::runtime_error(path + ": nothing to draw (no faces, lines or points)");
-  if (!file_normals) compute_normals(mesh, crease_degrees);
+  if (mesh.triangles.empty() && mesh.lines.empty() && mesh.points.empty()) {  // a point cloud: every vertex a point
+    for (size_t i = 0; i < attrib.vertices.size() / 3; ++i) mesh.points.push_back(vertex({int(i), -1, -1}));
+  }
+  if (mesh.points.empty() && mesh.triangles.empty() && mesh.lines.empty())
+    throw std::runtime_error(path + ": nothing to draw (no vertices)");
+  if (!file_normals && !mesh.triangles.empty()) compute_normals(mesh, crease_degrees);  // points need none
   return mesh;
 }
 

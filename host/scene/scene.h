@@ -50,6 +50,8 @@ struct Scene {
   Wireframe wireframe = Wireframe::off;
   glm::vec3 line_color{1.0f};
   int line_width = 1;
+  int point_size = 1;  // point primitives' pixels across
+  uint point_shape = POINT_SQUARE;
   uint tonemap = TONEMAP_CLAMP;
   std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
   std::vector<Light> lights;

@@ -51,6 +51,9 @@ void read_render(Obj o, Scene& s) {
   s.line_color = o.color("line_color", s.line_color);
   if (o.has("line_width")) s.line_width = o.integer(o.at("line_width"), o.sub("line_width"), 1);
   if (s.line_width > 64) o.fail(o.sub("line_width"), "at most 64 pixels");
+  if (o.has("point_size")) s.point_size = o.integer(o.at("point_size"), o.sub("point_size"), 1);
+  if (s.point_size > 64) o.fail(o.sub("point_size"), "at most 64 pixels");
+  if (o.has("point_shape")) s.point_shape = o.choice("point_shape", kPointShapeNames);
   if (o.has("cull")) s.cull = o.choice("cull", kCullNames);
   s.exposure = o.number("exposure", 0, -50, 50);
   if (o.has("texture_filter")) s.max_anisotropy = o.choice("texture_filter", kTextureFilterNames);

@@ -175,7 +175,8 @@ void create_device(Context& ctx, bool swapchain) {
   f12.shaderBufferInt64Atomics = VK_TRUE;
   VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
   enable.features.shaderInt64 = VK_TRUE;
-  enable.features.geometryShader = ctx.has_peer_features;  // gl_PrimitiveID in the peer
+  enable.features.geometryShader = ctx.has_peer_features;   // gl_PrimitiveID in the peer
+  enable.features.largePoints = have.features.largePoints;  // the points' baseline, wider than a pixel
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

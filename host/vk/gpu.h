@@ -145,6 +145,23 @@ class GraphicsBaseline {
   std::unique_ptr<State> s_;
 };
 
+// The benchmark baseline of a point cloud: every point of `meshes` (the
+// frame's, clipped by the hardware) drawn by the graphics pipeline as a
+// POINT_LIST of squares of the frame's point size, in the frame's point
+// colors, with the hardware depth test.
+class PointsBaseline {
+ public:
+  PointsBaseline(Gpu& gpu, const Frame& frame, const std::vector<Mesh>& meshes);
+  ~PointsBaseline();
+  void run();                     // one frame: clear, draw
+  std::vector<uint32_t> image();  // one more frame, read back as RGBA8 (sRGB)
+
+ private:
+  void draw(bool copy_out);
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
 // The peer rasterizer no one here wrote: the same clip-space triangles drawn by
 // the Vulkan graphics pipeline (hardware depth test, GREATER, cleared to 0),
 // returning per pixel the id (1 + index in `clip`, 0 = background) and depth.

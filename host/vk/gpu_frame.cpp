@@ -69,10 +69,30 @@ void record_corners(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p)
 }
 
 ShadePush shade_push(const Frame& f, const GpuRenderer::Prepared::Pass& pass, int row0, int rows) {
-  return {uint(f.width),  uint(f.height), f.eye.x,        f.eye.y,        f.eye.z,
-          f.eye.w,        f.background.r, f.background.g, f.background.b, f.exposure,
-          f.line_color.r, f.line_color.g, f.line_color.b, f.tonemap,      uint(row0),
-          uint(rows),     pass.id_begin,  pass.id_end,    pass.tri_base,  pass.vertex_base};
+  return {uint(f.width),
+          uint(f.height),
+          f.eye.x,
+          f.eye.y,
+          f.eye.z,
+          f.eye.w,
+          f.background.r,
+          f.background.g,
+          f.background.b,
+          f.exposure,
+          f.line_color.r,
+          f.line_color.g,
+          f.line_color.b,
+          f.tonemap,
+          uint(row0),
+          uint(rows),
+          pass.id_begin,
+          pass.id_end,
+          pass.tri_base,
+          pass.vertex_base,
+          f.point_id_base,
+          0,
+          0,
+          0};
 }
 
 // A band's rows of the frame: where its per-pixel buffers start.
@@ -111,17 +131,25 @@ void record_raster(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, 
 void record_lines_and_corners(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, BandRows b) {
   const Frame& f = p.f;
   stamp(cmd, p.queries, 2);
+  if (p.points_kernel) {  // into the z-buffer, before the lines test against it
+    dispatch(
+        ctx, cmd, *p.points_kernel, {{POINTS_BINDING_SPLATS, p.points}, {POINTS_BINDING_ZBUF, p.zbuf}},
+        PointsPush{uint(f.points.size()), uint(f.width), f.point_size, f.point_shape, uint(b.row0), uint(b.rows), 0, 0},
+        f.points.size());
+    barrier(cmd);
+  }
   if (p.wire)
-    dispatch(ctx, cmd, *p.lines_kernel,
-             {{LINES_BINDING_SEGS, p.segs},
-              {LINES_BINDING_JOBS, p.line_jobs},
-              {LINES_BINDING_ZBUF, p.zbuf},
-              {LINES_BINDING_TRI_FACES, p.tri_faces},
-              {LINES_BINDING_EDGES, p.edges},
-              {LINES_BINDING_LBUF, p.lbuf}},
-             LinePush{uint(f.width), uint(f.height), uint(f.line_jobs.size()),
-                      f.wireframe == Wireframe::lines ? 0u : 1u, f.line_width, uint(b.row0), uint(b.rows), 0},
-             f.line_jobs.size());
+    dispatch(
+        ctx, cmd, *p.lines_kernel,
+        {{LINES_BINDING_SEGS, p.segs},
+         {LINES_BINDING_JOBS, p.line_jobs},
+         {LINES_BINDING_ZBUF, p.zbuf},
+         {LINES_BINDING_TRI_FACES, p.tri_faces},
+         {LINES_BINDING_EDGES, p.edges},
+         {LINES_BINDING_LBUF, p.lbuf}},
+        LinePush{uint(f.width), uint(f.height), uint(f.line_jobs.size()), f.wireframe == Wireframe::lines ? 0u : 1u,
+                 f.line_width, uint(b.row0), uint(b.rows), f.point_id_base},
+        f.line_jobs.size());
   stamp(cmd, p.queries, 3);
   if (b.first) record_corners(ctx, cmd, p);
   barrier(cmd);
@@ -170,6 +198,7 @@ void record_shade(Context& ctx, VkCommandBuffer cmd, GpuRenderer::Prepared& p, c
   std::vector<Bound> bindings = shading_inputs(p, pass);
   bindings.push_back({SHADE_BINDING_RUNS, p.runs});
   bindings.push_back({SHADE_BINDING_LBUF, p.lbuf});
+  bindings.push_back({SHADE_BINDING_POINT_COLORS, p.point_colors});  // tiles.comp binds its triangles there
   dispatch_indirect(ctx, cmd, *p.shade_kernel, bindings, shade_push(p.f, pass, b.row0, b.rows), *p.runs);
   barrier(cmd);
 }

@@ -36,7 +36,7 @@ struct GpuRenderer::Prepared {
   uint outputs;           // SHADE_WRITE_* and SHADE_SHOW_* bits
   // This frame's kernels (null: the frame does not dispatch it).
   const Kernel *raster_kernel = nullptr, *lines_kernel = nullptr, *corners_kernel = nullptr, *classify_kernel = nullptr,
-               *shadow_tiles_kernel = nullptr, *shade_kernel = nullptr;
+               *shadow_tiles_kernel = nullptr, *shade_kernel = nullptr, *points_kernel = nullptr;
   // The tile path's kernel per group of tiles (tiles.h: tile_group), those the frame has.
   std::array<const Kernel*, TILE_GROUPS> tile_kernels{};
   uint64_t pixels;
@@ -54,7 +54,7 @@ struct GpuRenderer::Prepared {
   BufferSet buffers;
   Buffer *tris, *shade, *vertices, *materials, *lights, *corners, *zbuf, *color, *aov, *image, *counters, *runs,
       *tile_entries, *tile_tris, *segs, *line_jobs, *edges, *tri_faces, *lbuf, *shadow_maps, *shadow_texels, *textures,
-      *texels;
+      *texels, *points, *point_colors;
   std::vector<Buffer*> shadow_tris, shadow_jobs, shadow_tiles, shadow_tile_tris;  // per shadow frame
   std::vector<std::shared_ptr<Buffer>> held;  // the renderer's kept buffers this frame reads
   uint32_t tiles_per_subgroup = 1;            // on the tile path (GpuRenderer::set_shade_passes)

@@ -117,7 +117,8 @@ void add_triangle_buffers(Context& ctx, Prepared& p) {
                                                       window(p.corners, c.first, c.end, sizeof(Corners)),
                                                       c.end - c.first,
                                                       c.first == 0 ? 0 : c.first + 1,
-                                                      c.end + 1,
+                                                      // the last chunk's pass shades the points too
+                                                      c.end == f.shade.size() ? UINT32_MAX : c.end + 1,
                                                       c.first,
                                                       c.vertex_base,
                                                       {}});
@@ -148,6 +149,9 @@ void add_pixel_buffers(Context& ctx, Prepared& p, bool color) {
   p.edges = &b.add(f.edges.size() * sizeof(EdgeFaces));
   p.tri_faces = &b.add(p.wire ? f.tri_faces.size() * sizeof(uint) : 0);
   p.lbuf = &b.add(p.wire ? px * sizeof(uint32_t) : 0);
+  p.points = &b.add(f.points.size() * sizeof(PointSplat), 0, "the points");
+  p.point_colors = &b.add(f.points.empty() ? 0 : f.point_colors.size() * sizeof(PointColor), 0, "the points' colors");
+  if (!f.points.empty()) upload(ctx, *p.points, f.points), upload(ctx, *p.point_colors, f.point_colors);
 }
 
 // A buffer of the pool's that goes back to it when the last holder lets go.
@@ -239,6 +243,7 @@ void GpuRenderer::select_kernels(Prepared& p, const LightGroups& groups) {
   if (std::any_of(f.shadow_frames.begin(), f.shadow_frames.end(), shadow_tiled))
     want(&p.shadow_tiles_kernel, kShadowTiles, {});
   if (!p.plan.tiled() && p.wire) want(&p.lines_kernel, kRasterLines, {});
+  if (!f.points.empty()) want(&p.points_kernel, kRasterPoints, {});  // never on the tile path (frame.cpp)
   if (f.needs_corners) want(&p.corners_kernel, kLightCorners, light_group_constants(groups));  // as shade.comp's
   std::vector<uint32_t> constants = shade_constants(f, groups, p.outputs, shade_passes_);
   if (p.plan.tiled()) {

@@ -117,7 +117,7 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   vin.vertexAttributeDescriptionCount = uint32_t(d.attributes.size());
   vin.pVertexAttributeDescriptions = d.attributes.data();
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  ia.topology = d.topology;
   VkViewport viewport{0, 0, float(target.width), float(target.height), 0, 1};
   VkRect2D scissor{{0, 0}, {uint32_t(target.width), uint32_t(target.height)}};
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};

@@ -31,6 +31,7 @@ struct GraphicsPipelineDesc {
   std::span<const uint32_t> vert, frag;
   uint32_t vertex_stride = 0;
   std::vector<VkVertexInputAttributeDescription> attributes;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   bool cull_back = true;                 // counter-clockwise front faces, as vkscan's
   uint32_t storage_buffers = 0;          // bindings 0.. for the fragment stage (push descriptors)
   uint64_t texel_bindings = 0;           // those of them that are texel buffers (TEXEL_BINDING, kernels.h)

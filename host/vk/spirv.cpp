@@ -12,6 +12,9 @@ const uint32_t raster_words[] = {
 const uint32_t raster_lines_words[] = {
 #include "raster_lines.comp.inc"
 };
+const uint32_t raster_points_words[] = {
+#include "raster_points.comp.inc"
+};
 const uint32_t hemicube_sum_words[] = {
 #include "hemicube_sum.comp.inc"
 };
@@ -36,6 +39,12 @@ const uint32_t baseline_vert_words[] = {
 const uint32_t baseline_frag_words[] = {
 #include "baseline.frag.inc"
 };
+const uint32_t points_baseline_vert_words[] = {
+#include "points_baseline.vert.inc"
+};
+const uint32_t points_baseline_frag_words[] = {
+#include "points_baseline.frag.inc"
+};
 const uint32_t peer_vert_words[] = {
 #include "peer.vert.inc"
 };
@@ -59,6 +68,7 @@ std::span<const uint32_t> compute(const std::string& file) {
 
 std::span<const uint32_t> raster() { return raster_words; }
 std::span<const uint32_t> raster_lines() { return raster_lines_words; }
+std::span<const uint32_t> raster_points() { return raster_points_words; }
 std::span<const uint32_t> hemicube_sum() { return hemicube_sum_words; }
 std::span<const uint32_t> light_corners() { return light_corners_words; }
 std::span<const uint32_t> classify() { return classify_words; }
@@ -67,11 +77,14 @@ std::span<const uint32_t> tiles() { return tiles_words; }
 std::span<const uint32_t> shadow_tiles() { return shadow_tiles_words; }
 std::span<const uint32_t> baseline_vert() { return baseline_vert_words; }
 std::span<const uint32_t> baseline_frag() { return baseline_frag_words; }
+std::span<const uint32_t> points_baseline_vert() { return points_baseline_vert_words; }
+std::span<const uint32_t> points_baseline_frag() { return points_baseline_frag_words; }
 std::span<const uint32_t> peer_vert() { return peer_vert_words; }
 std::span<const uint32_t> peer_frag() { return peer_frag_words; }
 std::vector<std::pair<std::string, std::span<const uint32_t>>> all() {
   return {{"raster.comp.spv", raster()},
           {"raster_lines.comp.spv", raster_lines()},
+          {"raster_points.comp.spv", raster_points()},
           {"light_corners.comp.spv", light_corners()},
           {"hemicube_sum.comp.spv", hemicube_sum()},
           {"classify.comp.spv", classify()},
@@ -81,6 +94,8 @@ std::vector<std::pair<std::string, std::span<const uint32_t>>> all() {
           {"peer.vert.spv", peer_vert()},
           {"peer.frag.spv", peer_frag()},
           {"baseline.vert.spv", baseline_vert()},
-          {"baseline.frag.spv", baseline_frag()}};
+          {"baseline.frag.spv", baseline_frag()},
+          {"points_baseline.vert.spv", points_baseline_vert()},
+          {"points_baseline.frag.spv", points_baseline_frag()}};
 }
 }  // namespace vks::spirv

@@ -18,6 +18,7 @@ void use_runtime(const std::string& file, std::vector<uint32_t> words);
 std::vector<std::pair<std::string, std::span<const uint32_t>>> all();
 std::span<const uint32_t> raster();
 std::span<const uint32_t> raster_lines();
+std::span<const uint32_t> raster_points();
 std::span<const uint32_t> light_corners();
 std::span<const uint32_t> hemicube_sum();
 std::span<const uint32_t> classify();
@@ -27,5 +28,7 @@ std::span<const uint32_t> shadow_tiles();
 std::span<const uint32_t> peer_vert();
 std::span<const uint32_t> baseline_vert();
 std::span<const uint32_t> baseline_frag();
+std::span<const uint32_t> points_baseline_vert();
+std::span<const uint32_t> points_baseline_frag();
 std::span<const uint32_t> peer_frag();
 }  // namespace vks::spirv

@@ -158,6 +158,8 @@ struct Settings {
   std::optional<bool> shadows;                // the lights' shadow maps on or off
   std::optional<Vec3> line_color;             // the wireframe's, linear RGB
   std::optional<int> line_width;              // the wireframe's, in pixels
+  std::optional<int> point_size;              // point primitives' pixels across (1 to 64)
+  std::optional<std::string> point_shape;     // square or disc
 };
 
 // What render() returns; each field is filled when its AOV was asked for.
@@ -188,7 +190,7 @@ struct ShadowMaps {
 struct FrameReport {
   uint64_t triangles_in = 0, culled_box = 0, culled_backface = 0, culled_outside = 0, clipped = 0, pieces = 0,
            rasterized = 0, raster_jobs = 0, tiles = 0, tiles_shaded = 0, tile_entries = 0, tiles_preloaded = 0,
-           edges = 0, line_segments = 0, pixels_covered = 0;
+           edges = 0, line_segments = 0, points_in = 0, points_drawn = 0, pixels_covered = 0;
   bool lines = false;        // the frame drew wireframe lines
   uint64_t shadow_maps = 0;  // the lights' shadow maps the frame reads
   // Kept from the frame before, not rendered again: the same lights, shadow

@@ -61,7 +61,7 @@ def _frame_time(self, animation, frame, fps=None):
 
 def _render(self, scene, camera, aovs=("color",), *, shading=None, cull=None, wireframe=None, tonemap=None,
             texture_filter=None, exposure=None, shadows=None, line_color=None, line_width=None,
-            previous_camera=None, previous_transforms=None):
+            point_size=None, point_shape=None, previous_camera=None, previous_transforms=None):
     """A dict of NumPy arrays, one per AOV name, rows top to bottom.
 
     The keyword settings replace the scene file's render settings for this
@@ -69,7 +69,8 @@ def _render(self, scene, camera, aovs=("color",), *, shading=None, cull=None, wi
     names: shading "flat", "gouraud" or "phong"; cull "back" or "none";
     wireframe "off", "lines", "hidden" or "overlay"; tonemap "clamp" or
     "reinhard"; texture_filter "trilinear" or "anisotropic"; exposure in
-    stops; shadows True or False; line_color (r, g, b); line_width in pixels.
+    stops; shadows True or False; line_color (r, g, b); line_width in pixels;
+    point_size in pixels and point_shape "square" or "disc" for point primitives.
 
     The "motion" AOV, float32 (H, W, 2), holds each pixel's displacement (x
     right, y down, in pixels) to where its surface point was in the frame
@@ -80,7 +81,8 @@ def _render(self, scene, camera, aovs=("color",), *, shading=None, cull=None, wi
     if isinstance(aovs, str):
         aovs = (aovs,)
     settings = dict(shading=shading, cull=cull, wireframe=wireframe, tonemap=tonemap, texture_filter=texture_filter,
-                    exposure=exposure, shadows=shadows, line_color=line_color, line_width=line_width)
+                    exposure=exposure, shadows=shadows, line_color=line_color, line_width=line_width,
+                    point_size=point_size, point_shape=point_shape)
     return self._render(scene, camera, list(aovs), settings, previous_camera, previous_transforms)
 
 

@@ -24,4 +24,15 @@ struct BaselinePush {
 };
 SHARED_STRUCT(BaselinePush, 96);
 
+// The points' baseline (POINT_LIST): the same points as raster_points.comp
+// draws, squares of `size` pixels, in their colors.
+struct PointsBaselinePush {
+  mat4 clip_from_world;
+  float size;
+  float exposure;
+  uint tonemap;
+  uint pad0;
+};
+SHARED_STRUCT(PointsBaselinePush, 80);
+
 #endif

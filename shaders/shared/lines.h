@@ -58,10 +58,10 @@ SHARED_STRUCT(LineJob, 12);
 struct LinePush {
   uint width, height;
   uint job_count;
-  uint hidden;      // 1: test against the solid z-buffer
-  int line_width;   // pixels across the line (1 exact)
-  uint row0, rows;  // the band of rows the z-buffer and line buffer hold
-  uint pad0;
+  uint hidden;         // 1: test against the solid z-buffer
+  int line_width;      // pixels across the line (1 exact)
+  uint row0, rows;     // the band of rows the z-buffer and line buffer hold
+  uint point_id_base;  // ids from it on are points (points.h), which have no face
 };
 SHARED_STRUCT(LinePush, 32);
 

@@ -7,6 +7,7 @@
 #include "bridge.h"
 #include "lighting.h"
 #include "lines.h"
+#include "points.h"
 #include "raster.h"
 #include "shadow.h"
 #include "texture.h"
@@ -38,7 +39,8 @@
 #define SHADE_BINDING_SHADOW_TEXELS 12
 #define SHADE_BINDING_TEXTURES 13
 #define SHADE_BINDING_TEXELS 14
-#define SHADE_BINDING_COUNT 15
+#define SHADE_BINDING_POINT_COLORS 15
+#define SHADE_BINDING_COUNT 16
 // The bindings shade.comp reads as texel buffers (host/kernels/kernels.h, shade_words.h).
 #define SHADE_TEXEL_BINDINGS                                                                  \
   (TEXEL_BINDING(SHADE_BINDING_ZBUF, 2) | TEXEL_BINDING(SHADE_BINDING_TRIS, 4) |              \
@@ -46,7 +48,7 @@
    TEXEL_BINDING(SHADE_BINDING_LIGHTS, 4) | TEXEL_BINDING(SHADE_BINDING_CORNERS, 4) |         \
    TEXEL_BINDING(SHADE_BINDING_LBUF, 1) | TEXEL_BINDING(SHADE_BINDING_SHADOW_MAPS, 4) |       \
    TEXEL_BINDING(SHADE_BINDING_SHADOW_TEXELS, 2) | TEXEL_BINDING(SHADE_BINDING_TEXTURES, 4) | \
-   TEXEL_BINDING(SHADE_BINDING_TEXELS, 1))
+   TEXEL_BINDING(SHADE_BINDING_TEXELS, 1) | TEXEL_BINDING(SHADE_BINDING_POINT_COLORS, 4))
 #define SHADE_GROUP_SIZE 64
 
 // The shading pass runs only where there is something to shade: the classify
@@ -98,7 +100,9 @@
 // map it did not have (half of a textured frame's shading time).
 #define SHADE_FEATURE_TEXTURE 16u
 #define SHADE_FEATURE_BUMP 32u
-#define SHADE_FEATURE_ANISO 64u  // a texture is filtered anisotropically (max_aniso > 1)
+#define SHADE_FEATURE_ANISO 64u       // a texture is filtered anisotropically (max_aniso > 1)
+#define SHADE_FEATURE_VERTEX_OD 128u  // some triangle's vertices carry their own Od (vertex colors)
+#define SHADE_FEATURE_POINTS 0x8000u  // the frame draws point primitives (points.h)
 // Bit 8 + PROC_* for each kind of procedural texture in the frame (texture.h):
 // wood and marble each sum eight octaves of noise.
 #define SHADE_FEATURE_PROC_SHIFT 8u
@@ -109,16 +113,19 @@
 #define TONEMAP_REINHARD 1u
 
 // A vertex in WC. A zero normal means "none": the face normal is used. (s, t)
-// are its texture coordinates (t = 0 at an image's top row) and (mx, my, mz)
-// its model coordinates, where solid procedural textures are evaluated.
+// are its texture coordinates (t = 0 at an image's top row), (mx, my, mz)
+// its model coordinates, where solid procedural textures are evaluated, and
+// (odr, odg, odb) its own diffuse color (vertex colors; read only where its
+// triangle's record says so, TriShade::vertex_od).
 struct Vertex {
   float px, py, pz;
   float nx, ny, nz;
   float s, t;
   float mx, my, mz;
-  float pad;
+  float odr, odg, odb;
+  float pad0, pad1;
 };
-SHARED_STRUCT(Vertex, 48);
+SHARED_STRUCT(Vertex, 64);
 
 // Per original triangle (indexed by id - 1). With V_i the clip-space (x, y, w)
 // of vertex i, e_i are the rows of adj[V0 V1 V2], so e_i . (x_ndc, y_ndc, 1) is
@@ -131,7 +138,8 @@ struct TriShade {
   uint material;
   uint shading;  // SHADING_*
   float e0x, e0y, e0z, e1x, e1y, e1z, e2x, e2y, e2z;
-  uint pad0, pad1;  // to 4 texels of 16 bytes (shade_words.h)
+  uint vertex_od;  // 1: the vertices' Od replaces the material's (vertex colors)
+  uint pad0;       // to 4 texels of 16 bytes (shade_words.h)
 };
 SHARED_STRUCT(TriShade, 64);
 
@@ -182,8 +190,10 @@ struct ShadePush {
   // corners bound from record tri_base on, the vertices from vertex_base on.
   uint id_begin, id_end;
   uint tri_base, vertex_base;
+  uint point_id_base;  // the first point's id (Frame::point_id_base): ids from it on are points
+  uint pad0, pad1, pad2;
 };
-SHARED_STRUCT(ShadePush, 80);
+SHARED_STRUCT(ShadePush, 96);
 
 // What the classify pass needs of a band (a subset of ShadePush).
 struct ClassifyPush {
@@ -214,6 +224,7 @@ SHARED_FN vec3 perspective_barycentrics(TriShade t, vec2 ndc) {
 SHARED_FN vec3 vertex_position(Vertex v) { return vec3(v.px, v.py, v.pz); }
 SHARED_FN vec2 vertex_st(Vertex v) { return vec2(v.s, v.t); }
 SHARED_FN vec3 vertex_model(Vertex v) { return vec3(v.mx, v.my, v.mz); }
+SHARED_FN vec3 vertex_od(Vertex v) { return vec3(v.odr, v.odg, v.odb); }
 
 // The exact change of the perspective-correct barycentrics per pixel step in x
 // and y: the derivatives of u / sum(u) with u = E (x_ndc, y_ndc, 1), times the
@@ -281,6 +292,15 @@ SHARED_FN Material corner_material(Material m) {
   return m;
 }
 SHARED_FN vec3 corner_modulation(Material m) { return colored_by_map(m) ? albedo(m) : vec3(1.0f); }
+
+// A vertex color `od` in place of the material's Od: multiplied by the
+// texture's (or procedural) color where the material has one, as OpenGL's
+// GL_MODULATE and glTF's COLOR_0 times baseColorTexture do.
+SHARED_FN Material with_vertex_od(Material m, vec3 od) {
+  vec3 c = colored_by_map(m) ? albedo(m) * od : od;
+  m.odr = c.x, m.odg = c.y, m.odb = c.z;
+  return m;
+}
 
 // The exact sRGB transfer curve (IEC 61966-2-1) after clamping to [0, 1].
 SHARED_FN float linear_to_srgb(float c) {

@@ -21,6 +21,9 @@ layout(binding = SHADE_BINDING_SHADOW_MAPS) uniform usamplerBuffer shadow_map_te
 layout(binding = SHADE_BINDING_SHADOW_TEXELS) uniform usamplerBuffer shadow_texels;
 layout(binding = SHADE_BINDING_TEXTURES) uniform usamplerBuffer texture_texels;
 layout(binding = SHADE_BINDING_TEXELS) uniform usamplerBuffer texel_words;
+#ifndef SHADE_KERNEL_NO_POINTS  // tiles.comp: the tile path draws no points (frame.cpp)
+layout(binding = SHADE_BINDING_POINT_COLORS) uniform usamplerBuffer point_color_texels;
+#endif
 layout(constant_id = 0) const uint kFeatures = 0u;               // SHADE_FEATURE_*
 layout(constant_id = 1) const uint kOutputs = SHADE_SHOW_SOLID;  // SHADE_WRITE_*, SHADE_SHOW_*
 LIGHT_GROUP_CONSTANTS(2)                                         // constant_id 2-6: kLightGroups
@@ -83,6 +86,10 @@ vec3 shade_surface(uint x, uint y, ShadeInputs s, out AovTexel aov) {
     barycentric_steps(s.t, ndc, pc.width, pc.height, dw_dx, dw_dy);
     apply_maps(m, sp.n, s.v0, s.v1, s.v2, w, dw_dx, dw_dy);
   }
+  // Lit corners took their vertices' colors already; they still take the map's.
+  vec3 modulation = corner_modulation(m);
+  if ((kFeatures & SHADE_FEATURE_VERTEX_OD) != 0u && s.t.vertex_od != 0u)
+    m = with_vertex_od(m, vertex_od(s.v0) * w.x + vertex_od(s.v1) * w.y + vertex_od(s.v2) * w.z);
   vec3 a = direction_to_eye(vec4(pc.eye_x, pc.eye_y, pc.eye_z, pc.eye_w), sp.p);
   vec3 nf = facing_normal(m, sp.n, a);
   // Folded by the constants where the frame has one kind of shading only.
@@ -94,7 +101,7 @@ vec3 shade_surface(uint x, uint y, ShadeInputs s, out AovTexel aov) {
       SUM_LIGHTS(c, LIGHT_AT, kLightGroups, m, sp.p, nf, a);
     }
   } else {
-    c = corner_shading(s.t.shading, s.corners, w) * corner_modulation(m);
+    c = corner_shading(s.t.shading, s.corners, w) * modulation;
   }
   aov = AovTexel(nf.x, nf.y, nf.z, m.odr, m.odg, m.odb);
   return c;
@@ -105,7 +112,15 @@ vec3 shade_surface(uint x, uint y, ShadeInputs s, out AovTexel aov) {
 vec3 shade_visible(uint x, uint y, uint id, uint line, out AovTexel aov) {
   vec3 c = vec3(pc.bg_r, pc.bg_g, pc.bg_b);
   aov = AovTexel(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-  if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) c = shade_surface(x, y, shade_inputs(id), aov);
+#ifndef SHADE_KERNEL_NO_POINTS
+  if ((kFeatures & SHADE_FEATURE_POINTS) != 0u && id >= pc.point_id_base) {  // a point: its color, unlit
+    c = F4_(TEXEL_(point_color_texels, id - pc.point_id_base)).xyz;
+    aov = AovTexel(0.0, 0.0, 0.0, c.x, c.y, c.z);
+  } else
+#endif
+      if (id != 0u && (kOutputs & SHADE_SHOW_SOLID) != 0u) {
+    c = shade_surface(x, y, shade_inputs(id), aov);
+  }
   if (line != 0u)
     c = line == LINE_EDGE ? vec3(pc.line_r, pc.line_g, pc.line_b)
                           : albedo(material_at(material_texels, line - LINE_MATERIAL));

@@ -30,17 +30,18 @@ SHARED_FN TriShade tri_shade_at(usamplerBuffer tri_texels, uint i) {
   t.v0 = a.x, t.v1 = a.y, t.v2 = a.z, t.material = a.w;
   t.shading = b.x, t.e0x = F4_(b.y), t.e0y = F4_(b.z), t.e0z = F4_(b.w);
   t.e1x = c.x, t.e1y = c.y, t.e1z = c.z, t.e2x = c.w;
-  t.e2y = d.x, t.e2z = d.y, t.pad0 = 0u, t.pad1 = 0u;
+  t.e2y = d.x, t.e2z = d.y, t.vertex_od = floatBitsToUint(d.z), t.pad0 = 0u;
   return t;
 }
 
 SHARED_FN Vertex vertex_at(usamplerBuffer vertex_texels, uint i) {
-  vec4 a = F4_(TEXEL_(vertex_texels, 3u * i)), b = F4_(TEXEL_(vertex_texels, 3u * i + 1u)),
-       c = F4_(TEXEL_(vertex_texels, 3u * i + 2u));
+  vec4 a = F4_(TEXEL_(vertex_texels, 4u * i)), b = F4_(TEXEL_(vertex_texels, 4u * i + 1u)),
+       c = F4_(TEXEL_(vertex_texels, 4u * i + 2u)), d = F4_(TEXEL_(vertex_texels, 4u * i + 3u));
   Vertex v;
   v.px = a.x, v.py = a.y, v.pz = a.z, v.nx = a.w;
   v.ny = b.x, v.nz = b.y, v.s = b.z, v.t = b.w;
-  v.mx = c.x, v.my = c.y, v.mz = c.z, v.pad = 0.0f;
+  v.mx = c.x, v.my = c.y, v.mz = c.z, v.odr = c.w;
+  v.odg = d.x, v.odb = d.y, v.pad0 = 0.0f, v.pad1 = 0.0f;
   return v;
 }
 

@@ -28,15 +28,15 @@ SHARED_FN uint tile_group(uint listed) { return min(listed, TILE_LISTED_SEVERAL)
 #define TILES_BINDING_ZBUF SHADE_BINDING_ZBUF
 #define TILES_BINDING_ENTRIES SHADE_BINDING_RUNS
 #define TILES_BINDING_TILE_TRIS SHADE_BINDING_LBUF
-#define TILES_BINDING_RASTER_TRIS 15
+#define TILES_BINDING_RASTER_TRIS SHADE_BINDING_POINT_COLORS  // the tile path draws no points
 #define TILES_BINDING_COUNTERS 16
 #define TILES_BINDING_COUNT 17
 // The shading pass's texel bindings but the z-buffer (written here) and the
 // run list and line buffer (here the tiles and their triangle lists).
-#define TILES_TEXEL_BINDINGS                                                             \
-  ((SHADE_TEXEL_BINDINGS & ~(uint64_t(15) << (4 * SHADE_BINDING_ZBUF)) &                 \
-    ~(uint64_t(15) << (4 * SHADE_BINDING_LBUF))) |                                       \
-   TEXEL_BINDING(TILES_BINDING_ENTRIES, 4) | TEXEL_BINDING(TILES_BINDING_TILE_TRIS, 1) | \
+#define TILES_TEXEL_BINDINGS                                                                                           \
+  ((SHADE_TEXEL_BINDINGS & ~(uint64_t(15) << (4 * SHADE_BINDING_ZBUF)) & ~(uint64_t(15) << (4 * SHADE_BINDING_LBUF)) & \
+    ~(uint64_t(15) << (4 * SHADE_BINDING_POINT_COLORS))) |                                                             \
+   TEXEL_BINDING(TILES_BINDING_ENTRIES, 4) | TEXEL_BINDING(TILES_BINDING_TILE_TRIS, 1) |                               \
    TEXEL_BINDING(TILES_BINDING_RASTER_TRIS, 2))
 
 // A tile: its first pixel and its triangles, tile_tris[first, end) (indices
@@ -52,7 +52,7 @@ struct TilesPush {
   uint tile_first, tile_count;  // the entries this dispatch takes
   uint pad0, pad1;
 };
-SHARED_STRUCT(TilesPush, 96);
+SHARED_STRUCT(TilesPush, 112);
 
 // shadow_tiles.comp: pass 1 of the shadows on the tile path, a shadow map's
 // z-buffer keys found tile by tile as tiles.comp finds the view's (the host

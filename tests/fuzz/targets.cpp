@@ -92,6 +92,20 @@ int gltf(const uint8_t* data, size_t size) {
   });
 }
 
+// The formats vkscan reads through Assimp that scans and CAD parts come in
+// (PLY, OFF, STL), the extension by the file's first bytes as Assimp's own
+// detection reads them, then a frame of what loaded.
+int assimp(const uint8_t* data, size_t size) {
+  const std::string head(reinterpret_cast<const char*>(data), std::min<size_t>(size, 3));
+  const char* ext = head == "ply" ? ".ply" : head == "OFF" ? ".off" : ".stl";
+  return guarded([&] {
+    std::vector<MaterialDef> materials{{"default", FrameSettings::default_material()}};
+    TextureSet textures;
+    GltfImport g = load_assimp(as_file(data, size, ext), materials, textures, 40.0f);
+    build_small(g.meshes, materials);
+  });
+}
+
 int image(const uint8_t* data, size_t size) {
   guarded([&] { read_pfm(as_file(data, size, ".pfm")); });
   guarded([&] { read_exr(as_file(data, size, ".exr")); });
@@ -113,6 +127,7 @@ Target by_name(const std::string& name) {
   if (name == "scene") return scene;
   if (name == "gltf") return gltf;
   if (name == "image") return image;
+  if (name == "assimp") return assimp;
   throw std::invalid_argument("no fuzz target " + name);
 }
 
