@@ -6,8 +6,10 @@
 # --startup-only). Each goes between its <!-- NAME:begin --> and
 # <!-- NAME:end --> markers.
 # The Python module's frames (bench/python_frames.py) too, alone with --python-only,
-# and the sequences (bench/sequence.py), alone with --sequence-only.
-# Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only | --python-only | --sequence-only]
+# the sequences (bench/sequence.py), alone with --sequence-only, and the point
+# cloud (bench/points.py), alone with --points-only.
+# Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only | --python-only | --sequence-only |
+#                                          --points-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -60,6 +62,18 @@ sequences() {
 }
 [ "${2:-}" = --sequence-only ] && { sequences; exit 0; }
 
+points() {
+  local table
+  table=$(mktemp)
+  {
+    echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); $(date -u +%Y-%m-%d)"
+    echo
+    /usr/bin/python3 bench/points.py "$build" 1000000 20
+  } > "$table"
+  replace docs/performance.md points "$table"
+}
+[ "${2:-}" = --points-only ] && { points; exit 0; }
+
 options=$(mktemp)
 {
   echo "## Options"
@@ -94,3 +108,4 @@ replace docs/performance.md bench "$figures"
 startup
 python_frames
 sequences
+points
