@@ -105,7 +105,8 @@ class View : public Cli {
   void key(const std::string& k) { x("xdotool key --window " + window + " " + k); }
   // The window's process ends (after q or Esc) with status 0.
   void expect_exit_0() {
-    for (int i = 0; i < 600 && !fs::exists(dir / "status"); ++i)
+    // The shell creates the file before it writes the status: wait for the line.
+    for (int i = 0; i < 600 && read("status").find('\n') == std::string::npos; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     EXPECT_EQ(read("status"), "0\n") << read("view.err");
     view_pid = -1;
