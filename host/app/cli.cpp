@@ -93,17 +93,34 @@ struct ViewFlags {
   }
 };
 
+// How point primitives are drawn: `render`'s, `view`'s and `bench`'s.
+struct PointFlags {
+  int size = 1;
+  std::string shape;
+  CLI::Option* size_opt = nullptr;
+
+  void add(CLI::App* app) {
+    size_opt =
+        app->add_option("--point-size", size, "point primitives' size in pixels (default 1)")->check(CLI::Range(1, 64));
+    add_choice(app, "--point-shape", shape, kPointShapeNames, "square (default) or disc");
+  }
+  void apply(RenderOptions& o) const {
+    if (size_opt->count()) o.point_size = size;
+    apply_choice(shape, kPointShapeNames, o.point_shape);
+  }
+};
+
 // `render`'s own flags.
 struct RenderFlags {
   float exposure = 0;
   std::string cull, shading, tonemap, wireframe, shadows, texture_filter;
   std::vector<float> line_color;
-  int line_width = 1, point_size = 1;
-  std::string point_shape;
+  int line_width = 1;
+  PointFlags points;
   std::vector<std::string> aovs;
   std::string frames;
   double fps = 0;
-  CLI::Option *exposure_opt, *width_opt, *point_size_opt;
+  CLI::Option *exposure_opt, *width_opt;
 
   void add(CLI::App* app, RenderOptions& o) {
     add_choice(app, "--cull", cull, kCullNames, "back (default) or none");
@@ -118,9 +135,7 @@ struct RenderFlags {
     app->add_option("--line-color", line_color, "line color r,g,b (linear; default 1,1,1)")->delimiter(',');
     width_opt =
         app->add_option("--line-width", line_width, "line width in pixels (default 1)")->check(CLI::Range(1, 64));
-    point_size_opt = app->add_option("--point-size", point_size, "point primitives' size in pixels (default 1)")
-                         ->check(CLI::Range(1, 64));
-    add_choice(app, "--point-shape", point_shape, kPointShapeNames, "square (default) or disc");
+    points.add(app);
     app->add_option(
         "--aov", aovs,
         "extra output NAME=FILE (depth, ids, object, color, normal, albedo, motion, shadow or shadow:LIGHT; .pfm, "
@@ -156,8 +171,7 @@ struct RenderFlags {
       throw std::invalid_argument("--line-color: channels must be finite and not negative");
     o.line_color = lc;
     if (width_opt->count()) o.line_width = line_width;
-    if (point_size_opt->count()) o.point_size = point_size;
-    apply_choice(point_shape, kPointShapeNames, o.point_shape);
+    points.apply(o);
     if (!frames.empty()) o.frames = frame_range(frames);
     if (fps > 0) o.fps = fps;
     for (const std::string& a : aovs) {
@@ -206,16 +220,13 @@ struct RadiosityFlags {
 
 // `bench`'s flags beyond the view.
 struct BenchFlags {
-  std::string shading, cull, point_shape;
-  int point_size = 1;
-  CLI::Option* point_size_opt = nullptr;
+  std::string shading, cull;
+  PointFlags points;
 
   void add(CLI::App* app, Command& cmd) {
     add_choice(app, "--shading", shading, kShadingNames, name_list(kShadingNames) + ", for every object");
     add_choice(app, "--cull", cull, kCullNames, "back (default) or none");
-    point_size_opt = app->add_option("--point-size", point_size, "point primitives' size in pixels (default 1)")
-                         ->check(CLI::Range(1, 64));
-    add_choice(app, "--point-shape", point_shape, kPointShapeNames, "square (default) or disc");
+    points.add(app);
     app->add_option("--frames", cmd.bench_frames, "timed frames after the warm-up (default 20)")
         ->check(CLI::Range(1, 100000));
     app->add_option("--baseline", cmd.bench_baseline, "graphics (default), cpu or none")
@@ -273,8 +284,7 @@ bool parse_command_line(int argc, char** argv, Command& cmd, int& exit_code) {
     bview.apply(o);
     apply_choice(bench_flags.cull, kCullNames, o.cull);
     apply_choice(bench_flags.shading, kShadingNames, o.shading);
-    apply_choice(bench_flags.point_shape, kPointShapeNames, o.point_shape);
-    if (bench_flags.point_size_opt->count()) o.point_size = bench_flags.point_size;
+    bench_flags.points.apply(o);
   } else if (viewer->parsed()) {
     cmd.kind = Command::Kind::view;
     wview.apply(o);

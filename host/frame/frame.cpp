@@ -15,12 +15,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-// The records of one triangle each keep their memory from frame to frame, as
-// in a render loop.
+// The records of one triangle (or point) each keep their memory from frame to
+// frame, as in a render loop.
 void take_records(Frame& f, Frame& reuse) {
   f.vertices = std::move(reuse.vertices), f.shade = std::move(reuse.shade), f.tri_faces = std::move(reuse.tri_faces);
   f.tris = std::move(reuse.tris), f.jobs = std::move(reuse.jobs);
   f.jobs.clear();
+  f.point_colors = std::move(reuse.point_colors), f.points = std::move(reuse.points);
+  f.points.clear();
 }
 
 // The geometry stages, the same for camera and depth frames (frame_stages.h).

@@ -70,35 +70,28 @@ void GraphicsBaseline::draw(bool copy_out) {
   State& s = *s_;
   const Frame& f = s.f;
   const BaselinePush push{f.clip_from_world, f.eye.x, f.eye.y, f.eye.z, f.eye.w, f.exposure, f.tonemap, 0, 0};
-  submit_and_wait(s.ctx, [&](VkCommandBuffer cmd) {
-    VkClearColorValue clear{};
-    clear.float32[0] = f.background.r, clear.float32[1] = f.background.g, clear.float32[2] = f.background.b;
-    clear.float32[3] = 1;
-    record_pass(
-        cmd, s.target, clear,
-        [&](VkCommandBuffer c) {
-          vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
-          push_buffers(s.ctx, c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, BASELINE_TEXEL_BINDINGS,
-                       {{BASELINE_BINDING_MATERIALS, s.materials},
-                        {BASELINE_BINDING_LIGHTS, s.lights},
-                        {BASELINE_BINDING_TRI_MATERIAL, s.tri_material}},
-                       BASELINE_BINDING_COUNT, "the graphics baseline");
-          vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                             sizeof(push), &push);
-          VkDeviceSize offset = 0;
-          vkCmdBindVertexBuffers(c, 0, 1, &s.vertices->buffer, &offset);
-          vkCmdBindIndexBuffer(c, s.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
-          vkCmdDrawIndexed(c, s.index_count, 1, 0, 0, 0);
-        },
-        copy_out ? s.image : nullptr, nullptr);
-  });
+  draw_and_wait(
+      s.ctx, s.target, f.background,
+      [&](VkCommandBuffer c) {
+        vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
+        push_buffers(s.ctx, c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.layout, BASELINE_TEXEL_BINDINGS,
+                     {{BASELINE_BINDING_MATERIALS, s.materials},
+                      {BASELINE_BINDING_LIGHTS, s.lights},
+                      {BASELINE_BINDING_TRI_MATERIAL, s.tri_material}},
+                     BASELINE_BINDING_COUNT, "the graphics baseline");
+        vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
+                           &push);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(c, 0, 1, &s.vertices->buffer, &offset);
+        vkCmdBindIndexBuffer(c, s.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(c, s.index_count, 1, 0, 0, 0);
+      },
+      copy_out ? s.image : nullptr);
 }
 
 std::vector<uint32_t> GraphicsBaseline::image() {
   draw(true);
-  std::vector<uint32_t> out(size_t(s_->f.width) * s_->f.height);
-  download(s_->ctx, *s_->image, out.data(), out.size() * 4);
-  return out;
+  return read_rgba8(s_->ctx, s_->target, *s_->image);
 }
 
 }  // namespace vks

@@ -68,29 +68,22 @@ void PointsBaseline::draw(bool copy_out) {
   State& s = *s_;
   const Frame& f = s.f;
   const PointsBaselinePush push{f.clip_from_world, float(f.point_size), f.exposure, f.tonemap, 0};
-  submit_and_wait(s.ctx, [&](VkCommandBuffer cmd) {
-    VkClearColorValue clear{};
-    clear.float32[0] = f.background.r, clear.float32[1] = f.background.g, clear.float32[2] = f.background.b;
-    clear.float32[3] = 1;
-    record_pass(
-        cmd, s.target, clear,
-        [&](VkCommandBuffer c) {
-          vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
-          vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                             sizeof(push), &push);
-          VkDeviceSize offset = 0;
-          vkCmdBindVertexBuffers(c, 0, 1, &s.vertices->buffer, &offset);
-          vkCmdDraw(c, s.count, 1, 0, 0);
-        },
-        copy_out ? s.image : nullptr, nullptr);
-  });
+  draw_and_wait(
+      s.ctx, s.target, f.background,
+      [&](VkCommandBuffer c) {
+        vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipe.pipeline);
+        vkCmdPushConstants(c, s.pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
+                           &push);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(c, 0, 1, &s.vertices->buffer, &offset);
+        vkCmdDraw(c, s.count, 1, 0, 0);
+      },
+      copy_out ? s.image : nullptr);
 }
 
 std::vector<uint32_t> PointsBaseline::image() {
   draw(true);
-  std::vector<uint32_t> out(size_t(s_->f.width) * s_->f.height);
-  download(s_->ctx, *s_->image, out.data(), out.size() * 4);
-  return out;
+  return read_rgba8(s_->ctx, s_->target, *s_->image);
 }
 
 }  // namespace vks

@@ -218,4 +218,18 @@ void record_pass(VkCommandBuffer cmd, const RenderTarget& t, VkClearColorValue c
   barrier(cmd);
 }
 
+void draw_and_wait(Context& ctx, const RenderTarget& t, glm::vec3 background,
+                   const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out) {
+  VkClearColorValue clear{};
+  clear.float32[0] = background.r, clear.float32[1] = background.g, clear.float32[2] = background.b;
+  clear.float32[3] = 1;
+  submit_and_wait(ctx, [&](VkCommandBuffer cmd) { record_pass(cmd, t, clear, draw, color_out, nullptr); });
+}
+
+std::vector<uint32_t> read_rgba8(Context& ctx, const RenderTarget& t, const Buffer& color_out) {
+  std::vector<uint32_t> out(size_t(t.width) * size_t(t.height));
+  download(ctx, color_out, out.data(), out.size() * sizeof(uint32_t));
+  return out;
+}
+
 }  // namespace vks

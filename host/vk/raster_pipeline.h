@@ -7,6 +7,8 @@
 #include <vector>
 #include <vulkan/vulkan.h>
 
+#include <glm/glm.hpp>
+
 #include "vk/buffer.h"
 #include "vk/context.h"
 
@@ -53,5 +55,13 @@ void destroy_graphics_pipeline(Context& ctx, GraphicsPipeline& p);
 // depth is not stored: DONT_CARE) into buffers.
 void record_pass(VkCommandBuffer cmd, const RenderTarget& t, VkClearColorValue clear,
                  const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out, const Buffer* depth_out);
+
+// A benchmark baseline's frame: one pass over `t` cleared to `background`,
+// submitted and waited for, its color copied into `color_out` where given.
+void draw_and_wait(Context& ctx, const RenderTarget& t, glm::vec3 background,
+                   const std::function<void(VkCommandBuffer)>& draw, const Buffer* color_out);
+
+// The RGBA8 pixels of `t` that a pass copied into `color_out`.
+std::vector<uint32_t> read_rgba8(Context& ctx, const RenderTarget& t, const Buffer& color_out);
 
 }  // namespace vks
