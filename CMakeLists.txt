@@ -62,7 +62,7 @@ add_library(vkscan_core STATIC
   host/util/image_io.cpp host/util/png.cpp
   host/scene/scene.cpp host/scene/scene_json.cpp host/scene/scene_keys.cpp host/scene/scene_objects.cpp host/scene/obj.cpp
   host/scene/animation.cpp host/scene/scene_animation.cpp
-  host/scene/gltf.cpp host/scene/gltf_accessors.cpp host/scene/gltf_animation.cpp host/scene/assimp.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
+  host/scene/gltf.cpp host/scene/gltf_accessors.cpp host/scene/gltf_animation.cpp host/scene/assimp.cpp host/scene/assimp_checks.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
   host/frame/frame.cpp host/frame/frame_stages.cpp host/frame/camera.cpp host/frame/clip.cpp host/frame/setup.cpp host/frame/tiles.cpp
   host/frame/bands.cpp host/frame/plan.cpp host/frame/wireframe.cpp host/frame/shadows.cpp host/frame/shade_constants.cpp
   host/frame/motion.cpp host/frame/points.cpp

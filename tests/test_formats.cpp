@@ -168,7 +168,7 @@ TEST_F(Formats, BrokenFilesGetOneMessageNamingTheFile) {
       {"invalid/empty.off", "File is empty"},
       {"invalid/empty.3ds", "empty"},
       {"invalid/OutOfMemory.off", "its header claims 353535235364 elements, more than its 309 bytes hold"},
-      {"PLY/pond.0.ply", "vertex 714 of mesh '' is not finite"},
+      {"PLY/pond.0.ply", "the file ends before its 70051 vertex elements"},  // truncated
       {"Collada/cameras.dae", "cameras.dae: "},
   };
   for (auto [file, message] : cases) {
@@ -176,6 +176,8 @@ TEST_F(Formats, BrokenFilesGetOneMessageNamingTheFile) {
     expect_error(std::string(MODELS) + file, std::string(MODELS) + file + ": ");
     expect_error(std::string(MODELS) + file, message);
   }
+  // A malformed line: the file and the line.
+  expect_error(MODELS "OFF/invalid.off", "invalid.off:6: a face needs a vertex count k >= 1 and k vertex indices");
 }
 
 }  // namespace

@@ -17,11 +17,10 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "scene/assimp_checks.h"
 #include "scene/scene.h"
 #include "scene/texture.h"
 
@@ -172,82 +171,6 @@ bool node_world(const aiNode& node, const glm::mat4& parent, const aiString& nam
   return false;
 }
 
-// A PLY header as the format defines it, line by line up to end_header:
-// Assimp 5.2's reader walks on past a malformed one into memory it does not
-// own (fuzz_assimp found it), so vkscan refuses such a file first, naming
-// the line.
-void check_ply_header(const std::string& path) {
-  static const std::set<std::string> types = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
-                                              "float", "double", "int8",    "uint8",  "int16", "uint16",
-                                              "int32", "uint32", "float32", "float64"};
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (int number = 1; number <= 4096 && std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    auto fail = [&](const std::string& why) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": " + why);
-    };
-    std::istringstream words(line);
-    std::vector<std::string> w{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
-    if (number == 1) {
-      if (line != "ply") fail("not a PLY file (its first line is not 'ply')");
-      continue;
-    }
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
-    for (char c : line)
-      if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126)
-        fail("a PLY header line that is not text");
-    const bool count = w.size() == 3 && std::all_of(w[2].begin(), w[2].end(),
-                                                    [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
-    if (w[0] == "end_header") return;
-    // Other lines (a comment that runs on over lines, as Blender writes one) are text and pass.
-    if (w[0] != "format" && w[0] != "element" && w[0] != "property") continue;
-    if (w[0] == "format" && w.size() == 3 &&
-        (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian"))
-      continue;
-    if (w[0] == "element" && count) continue;
-    if (w[0] == "property" && w.size() == 3 && types.count(w[1])) continue;
-    if (w[0] == "property" && w.size() == 5 && w[1] == "list" && types.count(w[2]) && types.count(w[3])) continue;
-    fail("a malformed PLY header line '" + line + "'");
-  }
-  throw std::runtime_error(path + ": its PLY header has no end_header");
-}
-
-// Counts in an OFF or PLY header that the file cannot hold (every element
-// takes a byte or more): Assimp would allocate them before reading on, and
-// a few bytes could claim terabytes.
-void check_counts(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  std::string lower;
-  for (char c : ext) lower += char(std::tolower(static_cast<unsigned char>(c)));
-  if (lower == ".ply") check_ply_header(path);
-  if (lower != ".off" && lower != ".ply") return;
-  std::ifstream in(path, std::ios::binary);
-  const double size = double(std::filesystem::file_size(path));
-  std::string line;
-  double claimed = 0;
-  for (int i = 0; i < 64 && std::getline(in, line); ++i) {
-    std::istringstream words(line);
-    std::string first;
-    words >> first;
-    double n = 0;
-    if (lower == ".ply" && first == "element") {
-      std::string name;
-      words >> name >> n;
-    } else if (lower == ".off" && i <= 1 && !first.empty() && std::isdigit(static_cast<unsigned char>(first[0]))) {
-      double faces = 0;
-      n = std::atof(first.c_str());
-      words >> faces;
-      n += faces;
-    }
-    claimed += std::max(n, 0.0);
-    if (first == "end_header" || (lower == ".off" && i == 1)) break;
-  }
-  if (claimed > size)
-    throw std::runtime_error(path + ": its header claims " + std::to_string((unsigned long long)claimed) +
-                             " elements, more than its " + std::to_string((unsigned long long)size) + " bytes hold");
-}
-
 }  // namespace
 
 bool assimp_reads(const std::string& extension) {
@@ -257,7 +180,7 @@ bool assimp_reads(const std::string& extension) {
 GltfImport load_assimp(const std::string& path, std::vector<MaterialDef>& materials, TextureSet& textures,
                        float crease_degrees) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": cannot open file");
-  check_counts(path);
+  check_before_assimp(path);
   Assimp::Importer importer;
   // Lines and points stay (no SortByPType); no vertex is merged or reordered.
   // Polygons are fanned (or ear-clipped) by vkscan, as an OBJ file's, so that ids and wireframes agree;
