@@ -61,7 +61,8 @@ def main():
 
     rows = []
     for scene, size in scenes_to_time(sys.argv[3:]):
-        v_cmd = [vkscan, "render", scene, "-o", out_png]
+        # One image: an animated scene's rest pose, as the baseline draws it.
+        v_cmd = [vkscan, "render", scene, "--animation", "none", "-o", out_png]
         b_cmd = [baseline, scene, out_png]
         if size:
             v_cmd += ["--width", str(size[0]), "--height", str(size[1])]
