@@ -73,13 +73,17 @@ vkscan::Vec3 vec3_of(const py::object& v, const char* name) {
 }
 
 int add_mesh(vkscan::Scene& s, const py::object& vertices, const py::object& faces, const py::object& normals,
-             const py::object& uvs, const std::string& material, const py::object& transform) {
+             const py::object& uvs, const py::object& colors, const std::string& material,
+             const py::object& transform) {
   auto v = rows_of<float>(vertices, "vertices", 3, "fiu");
-  auto f = rows_of<uint32_t>(faces, "faces", 3, "iu");
   vkscan::MeshArrays m;
   m.positions = v.data(), m.vertex_count = size_t(v.shape(0));
-  m.faces = f.data(), m.face_count = size_t(f.shape(0));
-  py::array_t<float, py::array::c_style> n, t;
+  py::array_t<uint32_t, py::array::c_style> f;
+  if (!faces.is_none()) {  // none: a point cloud
+    f = rows_of<uint32_t>(faces, "faces", 3, "iu");
+    m.faces = f.data(), m.face_count = size_t(f.shape(0));
+  }
+  py::array_t<float, py::array::c_style> n, t, c;
   if (!normals.is_none()) {
     n = rows_of<float>(normals, "normals", 3, "fiu");
     if (n.shape(0) != v.shape(0)) throw py::value_error("normals: expected one per vertex");
@@ -89,6 +93,11 @@ int add_mesh(vkscan::Scene& s, const py::object& vertices, const py::object& fac
     t = rows_of<float>(uvs, "uvs", 2, "fiu");
     if (t.shape(0) != v.shape(0)) throw py::value_error("uvs: expected one per vertex");
     m.uvs = t.data();
+  }
+  if (!colors.is_none()) {
+    c = rows_of<float>(colors, "colors", 3, "fiu");
+    if (c.shape(0) != v.shape(0)) throw py::value_error("colors: expected one per vertex");
+    m.colors = c.data();
   }
   vkscan::Mat4 model;
   if (!transform.is_none()) model = mat4_of(transform, "transform");
@@ -208,7 +217,7 @@ PYBIND11_MODULE(_vkscan, m) {
       .def(py::init<>())
       .def_static("load", &vkscan::Scene::load, py::arg("path"))
       .def("_add_mesh", &add_mesh, py::arg("vertices"), py::arg("faces"), py::arg("normals"), py::arg("uvs"),
-           py::arg("material"), py::arg("transform"))
+           py::arg("colors"), py::arg("material"), py::arg("transform"))
       .def(
           "set_transform",
           [](vkscan::Scene& s, int i, const py::object& t) { s.set_transform(i, mat4_of(t, "matrix")); },

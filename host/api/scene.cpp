@@ -77,7 +77,6 @@ Scene Scene::load(const std::string& path) {
 
 int Scene::add_mesh(const MeshArrays& a, const std::string& material_json, const Mat4* transform) {
   if (a.vertex_count == 0 || !a.positions) throw std::invalid_argument("vertices: no vertices");
-  if (a.face_count == 0 || !a.faces) throw std::invalid_argument("faces: no faces");
   vks::Mesh m;
   m.name = "object " + std::to_string(impl_->scene.meshes.size());
   for (size_t i = 0; i < a.vertex_count; ++i) {
@@ -94,6 +93,15 @@ int Scene::add_mesh(const MeshArrays& a, const std::string& material_json, const
                                     " of " + std::to_string(a.vertex_count));
     m.triangles.push_back({f[0], f[1], f[2]});
   }
+  if (m.triangles.empty())  // a point cloud
+    for (uint32_t i = 0; i < uint32_t(a.vertex_count); ++i) m.points.push_back(i);
+  if (a.colors)
+    for (size_t i = 0; i < a.vertex_count; ++i) {
+      const glm::vec3 c(a.colors[3 * i], a.colors[3 * i + 1], a.colors[3 * i + 2]);
+      if (!(c.x >= 0 && c.y >= 0 && c.z >= 0) || !std::isfinite(c.x + c.y + c.z))
+        throw std::invalid_argument("colors: row " + std::to_string(i) + " is not three finite numbers >= 0");
+      m.vertex_od.push_back(c);
+    }
   if (a.normals) {
     for (size_t i = 0; i < a.vertex_count; ++i) {
       const glm::vec3 n(a.normals[3 * i], a.normals[3 * i + 1], a.normals[3 * i + 2]);
@@ -101,7 +109,7 @@ int Scene::add_mesh(const MeshArrays& a, const std::string& material_json, const
         throw std::invalid_argument("normals: row " + std::to_string(i) + " is not a finite, non-zero vector");
       m.normals.push_back(glm::normalize(n));
     }
-  } else {
+  } else if (!m.triangles.empty()) {
     vks::compute_normals(m, 40.0f);  // as an OBJ file without normals gets them
   }
   if (a.uvs)

@@ -73,8 +73,9 @@ struct LookAt {
 
 // A mesh given as arrays (row-major, float32 / uint32 as NumPy holds them):
 // vertex_count x 3 positions, face_count x 3 vertex indices (counter-clockwise
-// seen from the front), optional per-vertex normals (x 3) and texture
-// coordinates (x 2). Read during add_mesh only.
+// seen from the front; none: every vertex a point, a point cloud), optional
+// per-vertex normals (x 3), texture coordinates (x 2) and colors (x 3, linear
+// RGB: each vertex's Od). Read during add_mesh only.
 struct MeshArrays {
   const float* positions = nullptr;
   size_t vertex_count = 0;
@@ -82,6 +83,7 @@ struct MeshArrays {
   size_t face_count = 0;
   const float* normals = nullptr;
   const float* uvs = nullptr;
+  const float* colors = nullptr;
 };
 
 class Scene {

@@ -33,9 +33,11 @@ def _json_text(value, name):
     return _json.dumps(value)
 
 
-def _add_mesh(self, vertices, faces, normals=None, uvs=None, material=None, transform=None):
-    """Adds an object from (N, 3) vertices and (M, 3) faces; returns its index."""
-    return self._add_mesh(vertices, faces, normals, uvs, _json_text(material, "material"), transform)
+def _add_mesh(self, vertices, faces=None, normals=None, uvs=None, material=None, transform=None, colors=None):
+    """Adds an object from (N, 3) vertices and (M, 3) faces (None: a point
+    cloud, every vertex a point), with optional (N, 3) linear vertex colors;
+    returns its index."""
+    return self._add_mesh(vertices, faces, normals, uvs, colors, _json_text(material, "material"), transform)
 
 
 def _add_light(self, light):

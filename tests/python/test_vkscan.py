@@ -439,3 +439,41 @@ def test_a_posed_scene_renders_the_clis_animation_frame(renderer, tmp_path):
     assert np.array_equal(read_png_rgb(str(tmp_path / "f12.png")), out["color"])
     with pytest.raises(ValueError, match="the scene's animations are 0 'spin'"):
         scene.pose("walk", 0)
+
+
+def srgb8(c):
+    c = np.clip(c, 0, 1)
+    return np.round(255 * np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055))
+
+
+def test_a_point_cloud_from_arrays_shows_its_colors(renderer):
+    s = vkscan.Scene()
+    points = np.array([[-0.5, 0, 0], [0.5, 0, 0], [0, 0.5, 0]], dtype=np.float32)
+    rgb = np.array([[1, 0, 0], [0, 1, 0], [0.2, 0.4, 0.8]], dtype=np.float32)
+    assert s.add_mesh(points, colors=rgb) == 0
+    cam = vkscan.Camera.look_at((0, 0, 4), (0, 0, 0), near=1, far=10)
+    out = renderer.render(s, cam, aovs=("color", "ids", "object"), point_size=3, point_shape="square")
+    ids, color = out["ids"], out["color"]
+    assert len(np.unique(ids)) == 4, "the background and three points"
+    assert (out["object"][ids != 0] == 1).all()
+    for k in range(3):
+        pixels = color[ids == ids[ids != 0].min() + k]
+        assert len(pixels) == 9, "a 3 x 3 square each"
+        assert (np.abs(pixels.astype(float) - srgb8(rgb[k])) <= 1).all()
+    with pytest.raises(ValueError, match="colors: expected one per vertex"):
+        s.add_mesh(points, colors=rgb[:2])
+    with pytest.raises(ValueError, match="point_shape"):
+        renderer.render(s, cam, point_shape="star")
+
+
+def test_vertex_colors_replace_the_materials_od(renderer):
+    s = vkscan.Scene()
+    v = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], dtype=np.float32)
+    f = np.array([[0, 1, 2], [0, 2, 3]], dtype=np.uint32)
+    white = np.ones((4, 3), dtype=np.float32)
+    s.add_mesh(v, f, colors=0.5 * white, material={"Od": [1, 0, 0]})
+    s.add_light({"type": "ambient", "intensity": 1.0})
+    cam = vkscan.Camera.look_at((0, 0, 4), (0, 0, 0), near=1, far=10)
+    albedo = renderer.render(s, cam, aovs=("albedo", "ids"))
+    seen = albedo["albedo"][albedo["ids"] != 0]
+    assert len(seen) > 100 and np.allclose(seen, 0.5, atol=1e-5), "the vertices' gray, not the material's red"
