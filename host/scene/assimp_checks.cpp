@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -31,13 +32,21 @@ bool is_number(const std::string& w) {
   return !w.empty() && end == w.c_str() + w.size() && std::isfinite(v);
 }
 
+// A count read from a header as text: it may exceed every integer type, so
+// it is never cast to one (%.15g prints small counts whole).
+std::string count_text(double n) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", n);
+  return text;
+}
+
 // Every element takes a byte or more: a header that claims more than the
 // file's bytes would have Assimp allocate them first (a few bytes could
 // claim terabytes).
 void check_claim(const std::string& path, double claimed, double size) {
   if (claimed > size)
-    throw std::runtime_error(path + ": its header claims " + std::to_string((unsigned long long)claimed) +
-                             " elements, more than its " + std::to_string((unsigned long long)size) + " bytes hold");
+    throw std::runtime_error(path + ": its header claims " + count_text(claimed) + " elements, more than its " +
+                             count_text(size) + " bytes hold");
 }
 
 // A PLY file's layout as its header declares it.
@@ -128,7 +137,7 @@ void check_ply_ascii(const std::string& path, const PlyHeader& h, std::ifstream&
   for (const PlyElement& e : h.elements)
     for (double r = 0; r < e.count; ++r) {
       auto fail = [&](const std::string& why) {
-        throw std::runtime_error(path + ": " + e.name + " " + std::to_string((unsigned long long)r) + ": " + why);
+        throw std::runtime_error(path + ": " + e.name + " " + count_text(r) + ": " + why);
       };
       if (!std::getline(in, line)) fail("the file ends before its " + e.name + " elements");
       const std::vector<std::string> w = words_of(line);
@@ -160,7 +169,7 @@ void check_ply_binary(const std::string& path, const PlyHeader& h, std::ifstream
       double row = 0;
       for (const PlyProperty& p : e.properties) row += p.value_bytes;
       if (double(at) + row * e.count > size)
-        fail("the file ends before its " + std::to_string((unsigned long long)e.count) + " " + e.name + " elements");
+        fail("the file ends before its " + count_text(e.count) + " " + e.name + " elements");
       at += std::streamoff(row * e.count);
       continue;
     }
@@ -176,7 +185,7 @@ void check_ply_binary(const std::string& path, const PlyHeader& h, std::ifstream
           for (int k = 0; k < p.count_bytes; ++k)
             n |= uint64_t(b[big ? k : p.count_bytes - 1 - k]) << (8 * (p.count_bytes - 1 - k));
           if (double(n) > kMaxListLength)
-            fail(e.name + " " + std::to_string((unsigned long long)r) + ": a list of " + std::to_string(n) + " values");
+            fail(e.name + " " + count_text(r) + ": a list of " + std::to_string(n) + " values");
           at += p.count_bytes;
         }
         at += std::streamoff(n) * p.value_bytes;
@@ -238,8 +247,7 @@ void check_off(const std::string& path, double size) {
     if (k < 1 || double(w.size()) < 1 + k) fail("a face needs a vertex count k >= 1 and k vertex indices");
     for (size_t i = 1; i < w.size(); ++i) {
       if (double(i) <= k && !(is_count(w[i]) && std::atof(w[i].c_str()) < vertices))
-        fail("vertex index '" + w[i] + "' is not one of the " + std::to_string((unsigned long long)vertices) +
-             " vertices");
+        fail("vertex index '" + w[i] + "' is not one of the " + count_text(vertices) + " vertices");
       if (double(i) > k && !is_number(w[i])) fail("'" + w[i] + "' is not a number");
     }
   }
