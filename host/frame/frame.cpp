@@ -5,15 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "util/clock.h"
 #include "frame/frame_stages.h"
 #include "frame/shadows.h"
 #include "frame/tiles.h"
 
 namespace vks {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // The records of one triangle (or point) each keep their memory from frame to
 // frame, as in a render loop.

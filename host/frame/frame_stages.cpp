@@ -4,6 +4,7 @@
 #include <bit>
 #include <chrono>
 
+#include "util/clock.h"
 #include "frame/clip.h"
 #include "frame/points.h"
 #include "frame/setup.h"
@@ -12,9 +13,6 @@
 
 namespace vks {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // What becomes of one triangle: culled as a back face or outside the view
 // volume, set up as it is, or clipped first.

@@ -1,5 +1,6 @@
 #include "reference/cpu_reference.h"
 
+#include "util/clock.h"
 #include "frame/plan.h"
 
 #include "shaders/shared/texture_sample.h"
@@ -8,9 +9,6 @@
 
 namespace vks {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // Calls fn(x, y, tri) for every pixel of every job's spans, as raster.comp does.
 template <class Fn>
