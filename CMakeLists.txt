@@ -66,7 +66,7 @@ add_library(vkscan_core STATIC
   host/frame/frame.cpp host/frame/frame_stages.cpp host/frame/camera.cpp host/frame/clip.cpp host/frame/setup.cpp host/frame/tiles.cpp
   host/frame/bands.cpp host/frame/plan.cpp host/frame/wireframe.cpp host/frame/shadows.cpp host/frame/shade_constants.cpp
   host/frame/motion.cpp host/frame/points.cpp
-  host/radiosity/radiosity.cpp host/radiosity/hemicube.cpp host/radiosity/patches.cpp
+  host/radiosity/radiosity.cpp host/radiosity/hemicube.cpp host/radiosity/patches.cpp host/radiosity/closed_form.cpp
   host/reference/cpu_reference.cpp
   host/kernels/shader_compiler.cpp host/kernels/variants.cpp
   host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/points_baseline.cpp

@@ -231,8 +231,9 @@ TEST_F(Cli, RadiositySolvesSavesAndRendersAgain) {
     Outcome r = run("radiosity " VKSCAN_SCENES "/cornell.json -o " + out +
                     " --backend cpu --hemicube 32 "
                     "--max-patch-area 20000 --width 64 --height 64 --hemicube-points 2 --solver " +
-                    solver + " --export-patches " + csv + " --save " + saved);
+                    solver + " --export-patches " + csv + " --save " + saved + " --stage-times");
     ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("per row: hemicube setup"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("hemicube N = 32, 2 x 2 per patch"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::exists(out));
     std::ifstream rows(csv);
@@ -262,7 +263,8 @@ TEST_F(Cli, BadRadiosityInput) {
         std::pair{"--max-patch-area 1e-12", "makes more than"},
         std::pair{"--max-patch-area -1", "--max-patch-area must be a positive number"},
         std::pair{"--tolerance 2", "--tolerance must lie in (0, 1)"},
-        std::pair{"--hemicube-points 0", "--hemicube-points: Value 0 not in range"}}) {
+        std::pair{"--hemicube-points 0", "--hemicube-points: Value 0 not in range"},
+        std::pair{"--form-factors exact", "--form-factors"}}) {
     Outcome b = run("radiosity " + lit + " -o " + out + " --backend cpu " + flags);
     EXPECT_NE(b.code, 0) << flags;
     EXPECT_NE(b.output.find(fragment), std::string::npos) << flags << ": " << b.output;

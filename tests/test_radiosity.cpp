@@ -229,7 +229,7 @@ double furnace_shooting_error(const PatchScene& p, const std::vector<double>& F)
   ShootingOptions o;
   o.tolerance = 1e-7;
   o.max_shots = 1000000;
-  const ShootingState st = solve_shooting(p, stored_rows(F, p.patches.size()), o);
+  const ShootingState st = solve_shooting(p, reciprocal_shots(p, stored_rows(F, p.patches.size())), o);
   double worst = 0;
   for (auto& b : st.B) worst = std::max(worst, std::abs(b.r - 10.0) / 10.0);
   return worst;
@@ -325,7 +325,7 @@ TEST_F(Radiosity, CornellShootingAgreesWithGaussSeidelAndKeepsItsInvariants) {
   double last_unshot = 1e300;
   int checked = 0;
   o.on_shot = [&](const ShootingState& st, uint32_t i, const std::vector<double>& row) {
-    for (size_t j = 0; j < n; ++j) EXPECT_EQ(row[j], F[i * n + j]) << "one hemicube, the same row";
+    for (size_t j = 0; j < n; ++j) EXPECT_EQ(row[j], F[i * n + j] * (p.patches[i].area / p.patches[j].area));
     EXPECT_LE(st.unshot, last_unshot * (1 + 1e-12)) << "unshot power never grows";
     last_unshot = st.unshot;
     // B_i - dB_i is all that patch i has shot so far; the invariant of
@@ -349,7 +349,7 @@ TEST_F(Radiosity, CornellShootingAgreesWithGaussSeidelAndKeepsItsInvariants) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(balance[c], emitted[c], 1e-4 * emitted[c]);
     return true;
   };
-  ShootingState st = solve_shooting(p, hemicube_rows(p, h, w, renderer.get()), o);
+  ShootingState st = solve_shooting(p, reciprocal_shots(p, hemicube_rows(p, h, w, renderer.get())), o);
   EXPECT_GT(checked, 3);
   double differs = 0, top = 0;
   for (size_t j = 0; j < n; ++j) top = std::max(top, luminance(gs[j]));

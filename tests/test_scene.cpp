@@ -209,6 +209,8 @@ TEST_F(SceneFile, BadFilesNameTheJsonPath) {
   expect(R"({ "radiosity": { "hemicube": 51 }, )" + obj + "}",
          "/radiosity/hemicube: the hemicube resolution must be even");
   expect(R"({ "radiosity": { "hemicube_points": 17 }, )" + obj + "}", "/radiosity/hemicube_points: at most 16");
+  expect(R"({ "radiosity": { "form_factors": "exact" }, )" + obj + "}",
+         "/radiosity/form_factors: 'exact' is not one of");
   expect(R"([1, 2])", "/: expected an object");
 }
 

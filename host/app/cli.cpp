@@ -200,11 +200,17 @@ struct RadiosityFlags {
               ->check(CLI::Range(1, 16)),
           "hemicube_points");
     given(add_choice(app, "--solver", r.solver, kSolverNames, "shooting (default) or gauss-seidel"), "solver");
+    given(add_choice(app, "--form-factors", r.form_factors, kFormFactorNames,
+                     "closed-form (default: Lambert's formula where the hemicube sees a patch) or hemicube "
+                     "(the hemicube's own values)"),
+          "form_factors");
     given(app->add_option("--max-patch-area", r.max_patch_area, "largest patch area (default: the scene's, or 0.05)"),
           "max_patch_area");
     given(app->add_option("--tolerance", r.tolerance, "stop at this unshot fraction or residual (default 0.01)"),
           "tolerance");
     app->add_option("--max-shots", r.max_shots, "stop shooting after this many shots (default 100 x patches)");
+    app->add_flag("--stage-times", r.stage_times,
+                  "print the time per row of form factors in each stage (GPU timestamps: slower)");
     add_choice(app, "--ambient", ambient, kSwitchNames,
                "on (default) or off: Cohen et al. 1988's ambient term in the image");
     app->add_option("--progress", r.progress_dir, "write an image every --progress-every shots into this folder");

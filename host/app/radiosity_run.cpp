@@ -98,6 +98,25 @@ void save_solution(const std::string& path, const Mesh& m, const RadiosityOption
   std::filesystem::rename(temp, path);
 }
 
+// What a shot hands out, by --form-factors.
+ShotRow shooting_rows(const RadiosityOptions& o, const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
+                      GpuRenderer* gpu, RadiosityTimes* times) {
+  if (o.form_factors == "hemicube") return reciprocal_shots(p, hemicube_rows(p, h, w, gpu, o.hemicube_points, times));
+  return closed_form_shots(p, h, w, gpu, o.hemicube_points, times);
+}
+
+// One line of where the time went, per row of form factors (a shot's or a
+// matrix row's). Read by bench/radiosity.py.
+void print_times(const RadiosityTimes& t, uint64_t rows) {
+  const double per = 1.0 / double(std::max<uint64_t>(rows, 1));
+  const HemicubeTimes& h = t.hemicube;
+  std::fprintf(stderr,
+               "vkscan: per row: hemicube setup %.3f ms, GPU call %.3f ms (raster %.3f, sum %.3f), closed form "
+               "%.3f ms, select %.3f ms, update %.3f ms\n",
+               h.setup_ms * per, h.gpu_call_ms * per, h.raster_ms * per, h.sum_ms * per, t.closed_form_ms * per,
+               t.select_ms * per, t.update_ms * per);
+}
+
 }  // namespace
 
 static volatile std::sig_atomic_t interrupted = 0;
@@ -132,18 +151,30 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   } detach{window.get()};
   const bool tty = ::isatty(2);
   std::vector<glm::dvec3> B;
+  // --stage-times: where the time goes (the GPU's timestamps serialize
+  // lavapipe's work enough to slow it by a quarter, so only when asked).
+  RadiosityTimes times;
+  RadiosityTimes* timed = o.stage_times ? &times : nullptr;
   uint64_t shots = 0;
   double unshot_fraction = 0;
   if (o.solver == "gauss-seidel") {
+    auto progress = [&](size_t done) {
+      if (tty) std::fprintf(stderr, "\rform factors %zu / %zu", done, patches.patches.size());
+    };
+    // The textbook's gathering rows, or the closed-form shots gathered.
     std::vector<double> F =
-        form_factor_matrix(patches, hemicube_rows(patches, hs, w, gpu.get(), o.hemicube_points), [&](size_t done) {
-          if (tty) std::fprintf(stderr, "\rform factors %zu / %zu", done, patches.patches.size());
-        });
+        o.form_factors == "hemicube"
+            ? form_factor_matrix(patches, hemicube_rows(patches, hs, w, gpu.get(), o.hemicube_points, timed), progress)
+            : gathering_matrix(patches, shooting_rows(o, patches, hs, w, gpu.get(), timed), progress);
     if (tty) std::fprintf(stderr, "\n");
+    if (timed) print_times(times, patches.patches.size());
+    const auto solve = Clock::now();
     int sweeps = solve_gauss_seidel(patches, F, o.tolerance, B);
-    std::fprintf(stderr, "vkscan: gauss-seidel: %zu patches, %d sweeps\n", patches.patches.size(), sweeps);
+    std::fprintf(stderr, "vkscan: gauss-seidel: %zu patches, %d sweeps in %.2f s\n", patches.patches.size(), sweeps,
+                 std::chrono::duration<double>(Clock::now() - solve).count());
   } else {
     ShootingOptions so;
+    so.times = timed;
     so.tolerance = o.tolerance;
     so.max_shots = o.max_shots;
     auto start = Clock::now();
@@ -175,7 +206,7 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
     // Ctrl-C stops after the shot in progress: nothing more is written, and
     // every progress image written so far is complete (written atomically).
     auto previous = std::signal(SIGINT, on_interrupt);
-    ShootingState s = solve_shooting(patches, hemicube_rows(patches, hs, w, gpu.get(), o.hemicube_points), so);
+    ShootingState s = solve_shooting(patches, shooting_rows(o, patches, hs, w, gpu.get(), timed), so);
     std::signal(SIGINT, previous);
     if (tty) std::fprintf(stderr, "\n");
     if (interrupted) {
@@ -186,8 +217,13 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
     B = displayed(patches, s, o.ambient);
     shots = s.shots;
     unshot_fraction = s.unshot / s.emitted;
-    std::fprintf(stderr, "vkscan: shooting: %zu patches, %llu shots, unshot %.4f%% of the emitted power\n",
-                 patches.patches.size(), (unsigned long long)shots, 100 * unshot_fraction);
+    const double solve_s = std::chrono::duration<double>(Clock::now() - start).count();
+    std::fprintf(stderr,
+                 "vkscan: shooting: %zu patches, %llu shots, unshot %.4f%% of the emitted power, in %.2f s (%.0f "
+                 "shots/s)\n",
+                 patches.patches.size(), (unsigned long long)shots, 100 * unshot_fraction, solve_s,
+                 double(shots) / std::max(solve_s, 1e-9));
+    if (timed) print_times(times, shots);
   }
   const Mesh mesh = display_mesh(patches, B);
   render_to(o.output, mesh, o, gpu.get());
@@ -251,6 +287,7 @@ int run_radiosity_command(const Command& c) {
   if (!given("hemicube")) o.hemicube = scene.radiosity.hemicube;
   if (!given("hemicube_points")) o.hemicube_points = scene.radiosity.hemicube_points;
   if (!given("solver")) o.solver = scene.radiosity.solver;
+  if (!given("form_factors")) o.form_factors = scene.radiosity.form_factors;
   if (!given("max_patch_area")) o.max_patch_area = scene.radiosity.max_patch_area;
   if (!given("tolerance")) o.tolerance = scene.radiosity.tolerance;
   if (!(o.tolerance > 0 && o.tolerance < 1)) throw std::invalid_argument("--tolerance must lie in (0, 1)");

@@ -12,6 +12,7 @@ struct RadiosityOptions {
   int hemicube = 256;
   int hemicube_points = 1;  // k x k hemicubes averaged per patch row
   std::string solver = "shooting";
+  std::string form_factors = "closed-form";  // "hemicube": the textbook's values, no closed form
   double max_patch_area = 0.05;
   double tolerance = 0.01;
   uint64_t max_shots = 0;    // 0: 100 x patches
@@ -24,8 +25,9 @@ struct RadiosityOptions {
   bool gpu = true;
   int device = -1;
   bool validation = false;
-  bool view = false;    // --view: the refinement live in a window, then the solution in `vkscan view`
-  FrameSettings frame;  // camera, size, background of the displayed image
+  bool stage_times = false;  // --stage-times: a line of where the time went
+  bool view = false;         // --view: the refinement live in a window, then the solution in `vkscan view`
+  FrameSettings frame;       // camera, size, background of the displayed image
 };
 
 int run_radiosity(const RadiosityOptions& options, const Scene& scene);

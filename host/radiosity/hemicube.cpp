@@ -1,8 +1,10 @@
 #include "radiosity/hemicube.h"
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
+#include "util/clock.h"
 #include "shaders/shared/hemicube.h"
 #include "reference/cpu_reference.h"
 #include "vk/gpu.h"
@@ -86,28 +88,64 @@ std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& no
 }
 
 std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3& p, const glm::dvec3& normal, int n,
-                                   double spin) {
+                                   double spin, Cull cull) {
   std::vector<Frame> frames;
   const std::vector<glm::dmat4> faces = hemicube_faces(p, normal, scene.near, scene.far, spin);
   for (size_t k = 0; k < faces.size(); ++k) {
-    frames.push_back(build_depth_frame({scene.mesh}, {n, k == 0 ? n : n / 2, faces[k], Cull::back}));
+    frames.push_back(build_depth_frame({scene.mesh}, {n, k == 0 ? n : n / 2, faces[k], cull}));
   }
   return frames;
 }
 
-std::vector<uint64_t> hemicube_row(const HemicubeScene& scene, const HemicubeWeights& w, const glm::dvec3& p,
-                                   const glm::dvec3& normal, GpuRenderer* gpu, double spin) {
-  std::vector<Frame> frames = hemicube_frames(scene, p, normal, w.n, spin);
-  if (gpu) return gpu->hemicube(frames, scene.tri_patch, w.fixed, scene.patches);
-  std::vector<uint64_t> row(scene.patches, 0);
-  const size_t side_offset = size_t(w.n) * w.n;
+namespace {
+
+// The five faces rasterized by the GPU or the CPU reference: the row of
+// `weights` (none: no row) and, with `items`, the z-buffers.
+std::vector<uint64_t> render_hemicube(const HemicubeScene& scene, const std::vector<Frame>& frames,
+                                      const std::vector<uint64_t>& weights, GpuRenderer* gpu,
+                                      std::vector<std::vector<uint64_t>>* items, HemicubeTimes* times) {
+  const auto t0 = Clock::now();
+  std::vector<uint64_t> row;
+  if (gpu) {
+    GpuRenderer::HemicubeGpuTimes gpu_times;
+    row = gpu->hemicube(frames, scene.tri_patch, weights, scene.patches, items, times ? &gpu_times : nullptr);
+    if (times)
+      times->raster_ms += gpu_times.raster_ms, times->sum_ms += gpu_times.sum_ms, times->gpu_call_ms += ms_since(t0);
+    return row;
+  }
+  if (!weights.empty()) row.assign(scene.patches, 0);
+  const size_t side_offset = size_t(frames[0].width) * size_t(frames[0].height);
   for (size_t k = 0; k < frames.size(); ++k) {
     std::vector<uint64_t> zbuf = rasterize(frames[k]);
     const size_t offset = k == 0 ? 0 : side_offset;
-    for (size_t c = 0; c < zbuf.size(); ++c)
-      if (uint id = key_id(zbuf[c])) row[scene.tri_patch[id - 1]] += w.fixed[offset + c];
+    for (size_t c = 0; c < zbuf.size() && !weights.empty(); ++c)
+      if (uint id = key_id(zbuf[c])) row[scene.tri_patch[id - 1]] += weights[offset + c];
+    if (items) items->push_back(std::move(zbuf));
   }
+  if (times) times->raster_ms += ms_since(t0);
   return row;
+}
+
+}  // namespace
+
+std::vector<uint64_t> hemicube_row(const HemicubeScene& scene, const HemicubeWeights& w, const glm::dvec3& p,
+                                   const glm::dvec3& normal, GpuRenderer* gpu, double spin, HemicubeTimes* times) {
+  const auto t0 = Clock::now();
+  std::vector<Frame> frames = hemicube_frames(scene, p, normal, w.n, spin);
+  if (times) times->setup_ms += ms_since(t0), ++times->hemicubes;
+  return render_hemicube(scene, frames, w.fixed, gpu, nullptr, times);
+}
+
+HemicubeView hemicube_view(const HemicubeScene& scene, int n, const glm::dvec3& p, const glm::dvec3& normal,
+                           GpuRenderer* gpu, double spin, HemicubeTimes* times) {
+  const auto t0 = Clock::now();
+  HemicubeView view;
+  view.p = p, view.n = n;
+  view.faces = hemicube_faces(p, normal, scene.near, scene.far, spin);
+  std::vector<Frame> frames = hemicube_frames(scene, p, normal, n, spin, Cull::none);
+  if (times) times->setup_ms += ms_since(t0), ++times->hemicubes;
+  render_hemicube(scene, frames, {}, gpu, &view.items, times);
+  return view;
 }
 
 }  // namespace vks

@@ -44,11 +44,36 @@ struct HemicubeScene {
 
 // The five item-buffer frames of the hemicube at p (the rasterizer's own frames).
 std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3& p, const glm::dvec3& normal, int n,
-                                   double spin = 0);
+                                   double spin = 0, Cull cull = Cull::back);
+
+// Where hemicubes' time goes, added up over calls: the five faces' frames
+// built on the host, the call to the GPU (upload, submit, wait, read back),
+// and within it the GPU's rasters and delta form factor sums (timestamps).
+// The CPU reference's rasters and sums count as raster.
+struct HemicubeTimes {
+  double setup_ms = 0, gpu_call_ms = 0, raster_ms = 0, sum_ms = 0;
+  uint64_t hemicubes = 0;
+};
+
+// One hemicube's item buffers with the projections that made them: the
+// nearest triangle seen from p through every cell of its hemisphere.
+struct HemicubeView {
+  glm::dvec3 p{0.0};
+  std::vector<glm::dmat4> faces;             // clip from world: the top, then the sides
+  std::vector<std::vector<uint64_t>> items;  // each face's z-buffer (depth_key: depth and triangle id)
+  int n = 0;                                 // the top is n x n, a side n x n/2
+};
 
 // The form factor row in 2^-50 units: entry j is F(p -> patch j). With a GPU the
 // faces are rendered and summed by the kernels, otherwise by the CPU reference.
 std::vector<uint64_t> hemicube_row(const HemicubeScene& scene, const HemicubeWeights& w, const glm::dvec3& p,
-                                   const glm::dvec3& normal, GpuRenderer* gpu, double spin = 0);
+                                   const glm::dvec3& normal, GpuRenderer* gpu, double spin = 0,
+                                   HemicubeTimes* times = nullptr);
+
+// The item buffers of the hemicube at p, back faces drawn too: for visibility,
+// where a patch blocks from either side (a centroid inside a closed block
+// sees nothing, as nothing sees it).
+HemicubeView hemicube_view(const HemicubeScene& scene, int n, const glm::dvec3& p, const glm::dvec3& normal,
+                           GpuRenderer* gpu, double spin = 0, HemicubeTimes* times = nullptr);
 
 }  // namespace vks

@@ -1,9 +1,14 @@
 #include "radiosity/radiosity.h"
 
+#include "util/clock.h"
+#include "radiosity/closed_form.h"
+#include "util/parallel.h"
 #include "shaders/shared/hemicube.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -85,31 +90,93 @@ std::vector<SamplePoint> patch_points(const PatchScene& p, uint32_t patch, uint3
   return out;
 }
 
+// The hemicube row of patch i averaged over its sample points, and the points.
+std::vector<double> averaged_row(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
+                                 GpuRenderer* gpu, uint32_t i, const std::vector<SamplePoint>& points,
+                                 HemicubeTimes* times) {
+  std::vector<double> row(p.patches.size(), 0.0);
+  for (size_t s = 0; s < points.size(); ++s) {
+    // Each hemicube turned by the golden angle from the last (none for k = 1).
+    const double spin = 2.399963229728653 * double(s);
+    std::vector<uint64_t> fixed = hemicube_row(h, w, points[s].p, p.patches[i].normal, gpu, spin, times);
+    for (size_t j = 0; j < fixed.size(); ++j) row[j] += points[s].weight * (double(fixed[j]) / HEMICUBE_UNIT_SCALE);
+  }
+  row[i] = 0;
+  return row;
+}
+
 }  // namespace
 
 // F(patch i -> patch j) for all j, averaged over hemicubes at k x k points of
 // patch i; F_ii = 0 (a planar patch cannot see itself).
 FormFactorRow hemicube_rows(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w, GpuRenderer* gpu,
-                            int k) {
+                            int k, RadiosityTimes* times) {
   if (k < 1 || k > 16) throw std::invalid_argument("--hemicube-points must lie in [1, 16]");
-  std::vector<uint32_t> first_tri(p.patches.size(), 0);
-  for (size_t t = p.tri_patch.size(); t-- > 0;) first_tri[p.tri_patch[t]] = uint32_t(t);
+  const PatchTriangles t = patch_triangles(p);
   const Rule rule = gauss_legendre(k);
-  return [&p, &h, &w, gpu, rule, first_tri](uint32_t i) {
-    std::vector<double> row(p.patches.size(), 0.0);
-    const std::vector<SamplePoint> points = patch_points(p, i, first_tri[i], rule);
-    for (size_t s = 0; s < points.size(); ++s) {
-      // Each hemicube turned by the golden angle from the last (none for k = 1).
-      const double spin = 2.399963229728653 * double(s);
-      std::vector<uint64_t> fixed = hemicube_row(h, w, points[s].p, p.patches[i].normal, gpu, spin);
-      for (size_t j = 0; j < fixed.size(); ++j) row[j] += points[s].weight * (double(fixed[j]) / HEMICUBE_UNIT_SCALE);
-    }
-    row[i] = 0;
+  return [&p, &h, &w, gpu, rule, t, times](uint32_t i) {
+    return averaged_row(p, h, w, gpu, i, patch_points(p, i, t.first[i], rule), times ? &times->hemicube : nullptr);
+  };
+}
+
+ShotRow reciprocal_shots(const PatchScene& p, FormFactorRow rows) {
+  return [&p, rows = std::move(rows)](uint32_t i) {
+    std::vector<double> row = rows(i);
+    for (size_t j = 0; j < row.size(); ++j) row[j] *= p.patches[i].area / p.patches[j].area;
     return row;
   };
 }
 
-ShootingState solve_shooting(const PatchScene& p, const FormFactorRow& rows, const ShootingOptions& o) {
+ShotRow closed_form_shots(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w, GpuRenderer* gpu,
+                          int k, RadiosityTimes* times) {
+  if (k < 1 || k > 16) throw std::invalid_argument("--hemicube-points must lie in [1, 16]");
+  const Rule rule = gauss_legendre(k);
+  auto scene = std::make_shared<const VisibilityScene>(p, h.tri_patch);
+  // Each receiver's visibility points: 2 x 2 Gauss points, so that a shadow's
+  // edge across a patch shades it in quarters, not all or nothing.
+  auto targets = std::make_shared<std::vector<std::vector<SamplePoint>>>();
+  for (uint32_t j = 0; j < p.patches.size(); ++j)
+    targets->push_back(patch_points(p, j, scene->t.first[j], gauss_legendre(2)));
+  return [&p, &h, &w, gpu, rule, scene, targets, times](uint32_t i) {
+    const std::vector<SamplePoint> points = patch_points(p, i, scene->t.first[i], rule);
+    const Patch& shooter = p.patches[i];
+    std::vector<HemicubeView> views(points.size());
+    std::vector<PointVisibility> sees;
+    for (size_t s = 0; s < points.size(); ++s) {
+      views[s] = hemicube_view(h, w.n, points[s].p, shooter.normal, gpu, 2.399963229728653 * double(s),
+                               times ? &times->hemicube : nullptr);
+      sees.emplace_back(views[s], *scene);
+    }
+    const auto t0 = Clock::now();
+    std::vector<double> row(p.patches.size(), 0.0);
+    parallel_for(
+        p.patches.size(),
+        [&](size_t j) {
+          const Patch& receiver = p.patches[j];
+          if (j == i || glm::dot(receiver.centroid - shooter.centroid, shooter.normal) <= 0) return;
+          double visible = 0;  // the share of (i's point, j's point) pairs in sight of each other
+          for (size_t s = 0; s < points.size(); ++s)
+            for (const SamplePoint& y : (*targets)[j])
+              if (sees[s].sees(i, uint32_t(j), y.p)) visible += points[s].weight * y.weight;
+          if (visible > 0)
+            row[j] = visible * point_patch_form_factor(p, scene->t, receiver.centroid, receiver.normal, i);
+        },
+        256);
+    if (times) times->closed_form_ms += ms_since(t0);
+    return row;
+  };
+}
+
+std::vector<double> gathering_matrix(const PatchScene& p, const ShotRow& shots,
+                                     const std::function<void(size_t)>& progress) {
+  std::vector<double> F = form_factor_matrix(p, shots, progress);
+  const size_t n = p.patches.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) std::swap(F[i * n + j], F[j * n + i]);
+  return F;
+}
+
+ShootingState solve_shooting(const PatchScene& p, const ShotRow& rows, const ShootingOptions& o) {
   const size_t n = p.patches.size();
   ShootingState s;
   s.received.assign(n, glm::dvec3(0.0));
@@ -121,29 +188,35 @@ ShootingState solve_shooting(const PatchScene& p, const FormFactorRow& rows, con
   if (!(s.emitted > 0)) throw std::invalid_argument("the scene emits no light: give a material an emission");
   const uint64_t max_shots = o.max_shots ? o.max_shots : 100 * uint64_t(n);
   while (s.unshot > o.tolerance * s.emitted && s.shots < max_shots) {
+    auto t0 = Clock::now();
     uint32_t i = 0;
     double best = -1;
     for (size_t k = 0; k < n; ++k) {
       double power = luminance(s.dB[k]) * p.patches[k].area;
       if (power > best) best = power, i = uint32_t(k);
     }
+    if (o.times) o.times->select_ms += ms_since(t0);
     const std::vector<double> row = rows(i);
+    t0 = Clock::now();
     const glm::dvec3 shot = s.dB[i];
     const double ai = p.patches[i].area;
     double seen = 0;
     for (size_t j = 0; j < n; ++j) {
       if (row[j] == 0) continue;
-      seen += row[j];
-      const glm::dvec3 dr = p.patches[j].reflectance * shot * (row[j] * ai / p.patches[j].area);
+      const double aj = p.patches[j].area;
+      seen += row[j] * aj;  // power, in units of the shot's radiosity
+      const glm::dvec3 dr = p.patches[j].reflectance * shot * row[j];
       s.dB[j] += dr;
       s.B[j] += dr;
-      s.received[j] += shot * (row[j] * ai);
+      s.received[j] += shot * (row[j] * aj);
     }
-    s.escaped += shot * (ai * (1.0 - seen));
+    s.escaped += shot * (ai - seen);
     s.dB[i] = glm::dvec3(0.0);
     ++s.shots;
+    if (o.times) o.times->update_ms += ms_since(t0), t0 = Clock::now();
     s.unshot = 0;
     for (size_t k = 0; k < n; ++k) s.unshot += luminance(s.dB[k]) * p.patches[k].area;
+    if (o.times) o.times->select_ms += ms_since(t0);
     if (o.on_shot && !o.on_shot(s, i, row)) break;
   }
   return s;

@@ -42,6 +42,7 @@ inline constexpr Named<PrototypeKind> kPrototypeNames[] = {
     {"cube", PrototypeKind::cube}, {"sphere", PrototypeKind::sphere}, {"cylinder", PrototypeKind::cylinder},
     {"cone", PrototypeKind::cone}, {"torus", PrototypeKind::torus},   {"plane", PrototypeKind::plane}};
 inline constexpr Named<const char*> kSolverNames[] = {{"shooting", "shooting"}, {"gauss-seidel", "gauss-seidel"}};
+inline constexpr Named<const char*> kFormFactorNames[] = {{"closed-form", "closed-form"}, {"hemicube", "hemicube"}};
 inline constexpr Named<bool> kSwitchNames[] = {{"on", true}, {"off", false}};
 
 template <class T, size_t N>

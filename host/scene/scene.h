@@ -29,6 +29,7 @@ struct RadiositySettings {
   int hemicube = 256;
   int hemicube_points = 1;  // k x k hemicubes per patch (1: one at the centroid)
   std::string solver = "shooting";
+  std::string form_factors = "closed-form";  // or "hemicube": the hemicube's own values
   float tolerance = 0.01f;
 };
 

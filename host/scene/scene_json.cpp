@@ -173,6 +173,7 @@ void read_radiosity(Obj o, RadiositySettings& r) {
     if (r.hemicube_points > 16) o.fail(o.sub("hemicube_points"), "at most 16 (16 x 16 hemicubes per patch)");
   }
   if (o.has("solver")) r.solver = o.choice("solver", kSolverNames);
+  if (o.has("form_factors")) r.form_factors = o.choice("form_factors", kFormFactorNames);
   r.tolerance = o.number("tolerance", r.tolerance, 0, 1, true);
   o.done();
 }

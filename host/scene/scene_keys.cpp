@@ -29,7 +29,7 @@ const std::vector<SceneSection>& scene_sections() {
       {"animation", {"name", "fps", "frames", "tracks"}},
       {"track", {"camera", "object", "light", "property", "interpolation", "keys"}},
       {"key", {"time", "value"}},
-      {"radiosity", {"max_patch_area", "hemicube", "hemicube_points", "solver", "tolerance"}},
+      {"radiosity", {"max_patch_area", "hemicube", "hemicube_points", "solver", "form_factors", "tolerance"}},
   };
   return sections;
 }

@@ -105,9 +105,17 @@ class GpuRenderer {
 
   // A hemicube's form-factor row: the five item-buffer frames rasterized, each
   // cell's fixed-point delta form factor (`weights`: top N x N, then a side
-  // N x N/2) added to the patch of the triangle it sees.
+  // N x N/2) added to the patch of the triangle it sees; with `items`, each
+  // face's z-buffer too (the item buffer that closed-form form factors take
+  // visibility from). No weights: no row, the item buffers only.
+  // With `times`, the GPU's time in the rasters and in the sums is added to it.
+  struct HemicubeGpuTimes {
+    double raster_ms = 0, sum_ms = 0;
+  };
   std::vector<uint64_t> hemicube(const std::vector<Frame>& faces, const std::vector<uint32_t>& tri_patch,
-                                 const std::vector<uint64_t>& weights, uint32_t patches);
+                                 const std::vector<uint64_t>& weights, uint32_t patches,
+                                 std::vector<std::vector<uint64_t>>* items = nullptr,
+                                 HemicubeGpuTimes* times = nullptr);
 
  private:
   struct Kernels;
@@ -120,6 +128,7 @@ class GpuRenderer {
   std::vector<StageTime> run_tiles(Prepared& p);
   void download_rows(Prepared& p, int row0, int rows, FrameImages& out, bool image = true);
   Gpu& gpu_;
+  static constexpr uint32_t kHemicubeStamps = 11;  // five faces' rasters and sums
   uint64_t band_limit_ = UINT64_MAX;
   uint32_t shade_passes_;
   bool tile_path_ = true;

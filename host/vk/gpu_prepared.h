@@ -14,7 +14,8 @@
 namespace vks {
 
 struct GpuRenderer::Kernels {
-  std::map<KernelKey, Kernel> made;  // when a frame first needs them
+  std::map<KernelKey, Kernel> made;               // when a frame first needs them
+  VkQueryPool hemicube_queries = VK_NULL_HANDLE;  // made on the first timed hemicube
 };
 
 // Buffers a renderer keeps from frame to frame, each back to its pool when
