@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Regenerates the figures and tables in docs/ that come from running vkscan:
 # docs/rendering.md's options (from each command's --help) and, unless
-# --options-only, docs/performance.md's benchmark tables (bench/run.sh),
-# radiosity timing and time to the first image (bench/startup.py; alone with
+# --options-only, docs/performance.md's benchmark tables (bench/run.sh)
+# and time to the first image (bench/startup.py; alone with
 # --startup-only). Each goes between its <!-- NAME:begin --> and
 # <!-- NAME:end --> markers.
 # The Python module's frames (bench/python_frames.py) too, alone with --python-only,
 # the sequences (bench/sequence.py), alone with --sequence-only, and the point
-# cloud (bench/points.py), alone with --points-only.
+# cloud (bench/points.py), alone with --points-only, and the radiosity stages
+# (bench/radiosity.py), alone with --radiosity-only.
 # Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only | --python-only | --sequence-only |
-#                                          --points-only]
+#                                          --points-only | --radiosity-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -74,6 +75,18 @@ points() {
 }
 [ "${2:-}" = --points-only ] && { points; exit 0; }
 
+radiosity() {
+  local table
+  table=$(mktemp)
+  {
+    echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); $(date -u +%Y-%m-%d)"
+    echo
+    /usr/bin/python3 bench/radiosity.py "$build"
+  } > "$table"
+  replace docs/performance.md radiosity "$table"
+}
+[ "${2:-}" = --radiosity-only ] && { radiosity; exit 0; }
+
 options=$(mktemp)
 {
   echo "## Options"
@@ -94,18 +107,10 @@ replace docs/rendering.md options "$options"
 figures=$(mktemp)
 {
   bench/run.sh "$build" 10
-  echo
-  start=$(date +%s.%N)
-  log=$("$build/vkscan" radiosity scenes/cornell.json --hemicube 128 -o "$(mktemp -d)/cornell.png" 2>&1)
-  secs=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
-  shots=$(sed -n 's/.*shooting: \([0-9]*\) patches, \([0-9]*\) shots.*/\2/p' <<<"$log")
-  patches=$(sed -n 's/.*shooting: \([0-9]*\) patches.*/\1/p' <<<"$log")
-  rate=$(sed -n 's/.*, \([0-9]*\) shots\/s$/\1/p' <<<"$log" | tail -1)
-  printf 'Radiosity: the Cornell box, %s patches, N = 128, shooting to 1%% unshot power: %s shots in %.1f s (%s shots/s at the last report).\n' \
-    "$patches" "$shots" "$secs" "$rate"
 } > "$figures"
 replace docs/performance.md bench "$figures"
 startup
 python_frames
 sequences
 points
+radiosity
