@@ -70,7 +70,7 @@ add_library(vkscan_core STATIC
   host/reference/cpu_reference.cpp
   host/kernels/shader_compiler.cpp host/kernels/variants.cpp
   host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/points_baseline.cpp
-  host/vk/graphics_peer.cpp host/vk/gpu_renderer.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp host/vk/present.cpp
+  host/vk/graphics_peer.cpp host/vk/gpu_renderer.cpp host/vk/gpu_hemicube.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp host/vk/present.cpp
   host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})
 target_include_directories(vkscan_core PUBLIC host ${CMAKE_SOURCE_DIR} PRIVATE ${SPIRV_DIR})

@@ -112,6 +112,7 @@ class GpuRenderer {
   struct HemicubeGpuTimes {
     double raster_ms = 0, sum_ms = 0;
   };
+  static constexpr uint32_t kHemicubeStamps = 11;  // around five faces' rasters and sums
   std::vector<uint64_t> hemicube(const std::vector<Frame>& faces, const std::vector<uint32_t>& tri_patch,
                                  const std::vector<uint64_t>& weights, uint32_t patches,
                                  std::vector<std::vector<uint64_t>>* items = nullptr,
@@ -128,7 +129,6 @@ class GpuRenderer {
   std::vector<StageTime> run_tiles(Prepared& p);
   void download_rows(Prepared& p, int row0, int rows, FrameImages& out, bool image = true);
   Gpu& gpu_;
-  static constexpr uint32_t kHemicubeStamps = 11;  // five faces' rasters and sums
   uint64_t band_limit_ = UINT64_MAX;
   uint32_t shade_passes_;
   bool tile_path_ = true;
