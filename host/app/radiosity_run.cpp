@@ -122,6 +122,105 @@ void print_times(const RadiosityTimes& t, uint64_t rows) {
 static volatile std::sig_atomic_t interrupted = 0;
 static void on_interrupt(int) { interrupted = 1; }
 
+namespace {
+
+// What both solvers take.
+struct SolveInputs {
+  const RadiosityOptions& o;
+  const PatchScene& patches;
+  const HemicubeScene& hs;
+  const HemicubeWeights& w;
+  GpuRenderer* gpu;
+  RadiosityTimes* timed;  // null without --stage-times
+  bool tty;
+};
+
+std::vector<glm::dvec3> solve_by_gauss_seidel(const SolveInputs& in) {
+  const RadiosityOptions& o = in.o;
+  const PatchScene& patches = in.patches;
+  const bool tty = in.tty;
+  RadiosityTimes* timed = in.timed;
+  std::vector<glm::dvec3> B;
+  auto progress = [&](size_t done) {
+    if (tty) std::fprintf(stderr, "\rform factors %zu / %zu", done, patches.patches.size());
+  };
+  // The textbook's gathering rows, or the closed-form shots gathered.
+  std::vector<double> F =
+      o.form_factors == "hemicube"
+          ? form_factor_matrix(patches, hemicube_rows(patches, in.hs, in.w, in.gpu, o.hemicube_points, timed), progress)
+          : gathering_matrix(patches, shooting_rows(o, patches, in.hs, in.w, in.gpu, timed), progress);
+  if (tty) std::fprintf(stderr, "\n");
+  if (timed) print_times(*timed, patches.patches.size());
+  const auto solve = Clock::now();
+  int sweeps = solve_gauss_seidel(patches, F, o.tolerance, B);
+  std::fprintf(stderr, "vkscan: gauss-seidel: %zu patches, %d sweeps in %.2f s\n", patches.patches.size(), sweeps,
+               std::chrono::duration<double>(Clock::now() - solve).count());
+  return B;
+}
+
+// Progressive refinement with its progress (bar or lines, the window,
+// --progress images); false when interrupted: nothing is to be written.
+bool solve_by_shooting(const SolveInputs& in, ProgressWindow* window, std::vector<glm::dvec3>& B) {
+  const RadiosityOptions& o = in.o;
+  const PatchScene& patches = in.patches;
+  const bool tty = in.tty;
+  RadiosityTimes* timed = in.timed;
+  ShootingOptions so;
+  so.times = timed;
+  so.tolerance = o.tolerance;
+  so.max_shots = o.max_shots;
+  auto start = Clock::now();
+  so.on_shot = [&](const ShootingState& s, uint32_t, const std::vector<double>&) {
+    const double secs = std::chrono::duration<double>(Clock::now() - start).count();
+    const double frac = s.unshot / s.emitted;
+    if (tty) {
+      int bar = int(30 * std::min(1.0, std::log(frac) / std::log(o.tolerance)));
+      std::fprintf(stderr, "\r[%-30s] %llu shots, unshot %.3f%%, %.0f shots/s", std::string(bar, '=').c_str(),
+                   (unsigned long long)s.shots, 100 * frac, s.shots / std::max(secs, 1e-9));
+    } else if (s.shots % 500 == 0) {
+      std::fprintf(stderr, "vkscan: %llu shots, unshot %.3f%%, %.0f shots/s\n", (unsigned long long)s.shots, 100 * frac,
+                   s.shots / std::max(secs, 1e-9));
+    }
+    if (window && (s.shots == 1 || s.shots % uint64_t(o.progress_every) == 0)) {
+      char status[96];
+      std::snprintf(status, sizeof status, "%llu shots, unshot %.3f%%", (unsigned long long)s.shots, 100 * frac);
+      const Mesh m = display_mesh(patches, displayed(patches, s, o.ambient));
+      if (!window->show(in.gpu->render(build_frame({m}, o.frame)), status)) interrupted = 1;
+    }
+    if (!o.progress_dir.empty() && s.shots % uint64_t(o.progress_every) == 0) {
+      char name[64];
+      std::snprintf(name, sizeof name, "shot_%06llu.png", (unsigned long long)s.shots);
+      render_to((std::filesystem::path(o.progress_dir) / name).string(),
+                display_mesh(patches, displayed(patches, s, o.ambient)), o, in.gpu);
+    }
+    return interrupted == 0;
+  };
+  // Ctrl-C stops after the shot in progress: nothing more is written, and
+  // every progress image written so far is complete (written atomically).
+  auto previous = std::signal(SIGINT, on_interrupt);
+  ShootingState s = solve_shooting(patches, shooting_rows(o, patches, in.hs, in.w, in.gpu, timed), so);
+  std::signal(SIGINT, previous);
+  if (tty) std::fprintf(stderr, "\n");
+  if (interrupted) {
+    std::fprintf(stderr, "vkscan: interrupted after %llu shots (unshot %.3f%%); %s not written\n",
+                 (unsigned long long)s.shots, 100 * s.unshot / s.emitted, o.output.c_str());
+    return false;
+  }
+  B = displayed(patches, s, o.ambient);
+  const uint64_t shots = s.shots;
+  const double unshot_fraction = s.unshot / s.emitted;
+  const double solve_s = std::chrono::duration<double>(Clock::now() - start).count();
+  std::fprintf(stderr,
+               "vkscan: shooting: %zu patches, %llu shots, unshot %.4f%% of the emitted power, in %.2f s (%.0f "
+               "shots/s)\n",
+               patches.patches.size(), (unsigned long long)shots, 100 * unshot_fraction, solve_s,
+               double(shots) / std::max(solve_s, 1e-9));
+  if (timed) print_times(*timed, shots);
+  return true;
+}
+
+}  // namespace
+
 int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
   auto t0 = Clock::now();
   PatchScene patches = make_patches(scene, o.max_patch_area);
@@ -149,81 +248,15 @@ int run_radiosity(const RadiosityOptions& o, const Scene& scene) {
       if (w) w->detach();
     }
   } detach{window.get()};
-  const bool tty = ::isatty(2);
-  std::vector<glm::dvec3> B;
   // --stage-times: where the time goes (the GPU's timestamps serialize
   // lavapipe's work enough to slow it by a quarter, so only when asked).
   RadiosityTimes times;
-  RadiosityTimes* timed = o.stage_times ? &times : nullptr;
-  uint64_t shots = 0;
-  double unshot_fraction = 0;
+  const SolveInputs in{o, patches, hs, w, gpu.get(), o.stage_times ? &times : nullptr, ::isatty(2) != 0};
+  std::vector<glm::dvec3> B;
   if (o.solver == "gauss-seidel") {
-    auto progress = [&](size_t done) {
-      if (tty) std::fprintf(stderr, "\rform factors %zu / %zu", done, patches.patches.size());
-    };
-    // The textbook's gathering rows, or the closed-form shots gathered.
-    std::vector<double> F =
-        o.form_factors == "hemicube"
-            ? form_factor_matrix(patches, hemicube_rows(patches, hs, w, gpu.get(), o.hemicube_points, timed), progress)
-            : gathering_matrix(patches, shooting_rows(o, patches, hs, w, gpu.get(), timed), progress);
-    if (tty) std::fprintf(stderr, "\n");
-    if (timed) print_times(times, patches.patches.size());
-    const auto solve = Clock::now();
-    int sweeps = solve_gauss_seidel(patches, F, o.tolerance, B);
-    std::fprintf(stderr, "vkscan: gauss-seidel: %zu patches, %d sweeps in %.2f s\n", patches.patches.size(), sweeps,
-                 std::chrono::duration<double>(Clock::now() - solve).count());
-  } else {
-    ShootingOptions so;
-    so.times = timed;
-    so.tolerance = o.tolerance;
-    so.max_shots = o.max_shots;
-    auto start = Clock::now();
-    so.on_shot = [&](const ShootingState& s, uint32_t, const std::vector<double>&) {
-      const double secs = std::chrono::duration<double>(Clock::now() - start).count();
-      const double frac = s.unshot / s.emitted;
-      if (tty) {
-        int bar = int(30 * std::min(1.0, std::log(frac) / std::log(o.tolerance)));
-        std::fprintf(stderr, "\r[%-30s] %llu shots, unshot %.3f%%, %.0f shots/s", std::string(bar, '=').c_str(),
-                     (unsigned long long)s.shots, 100 * frac, s.shots / std::max(secs, 1e-9));
-      } else if (s.shots % 500 == 0) {
-        std::fprintf(stderr, "vkscan: %llu shots, unshot %.3f%%, %.0f shots/s\n", (unsigned long long)s.shots,
-                     100 * frac, s.shots / std::max(secs, 1e-9));
-      }
-      if (window && (s.shots == 1 || s.shots % uint64_t(o.progress_every) == 0)) {
-        char status[96];
-        std::snprintf(status, sizeof status, "%llu shots, unshot %.3f%%", (unsigned long long)s.shots, 100 * frac);
-        const Mesh m = display_mesh(patches, displayed(patches, s, o.ambient));
-        if (!window->show(gpu->render(build_frame({m}, o.frame)), status)) interrupted = 1;
-      }
-      if (!o.progress_dir.empty() && s.shots % uint64_t(o.progress_every) == 0) {
-        char name[64];
-        std::snprintf(name, sizeof name, "shot_%06llu.png", (unsigned long long)s.shots);
-        render_to((std::filesystem::path(o.progress_dir) / name).string(),
-                  display_mesh(patches, displayed(patches, s, o.ambient)), o, gpu.get());
-      }
-      return interrupted == 0;
-    };
-    // Ctrl-C stops after the shot in progress: nothing more is written, and
-    // every progress image written so far is complete (written atomically).
-    auto previous = std::signal(SIGINT, on_interrupt);
-    ShootingState s = solve_shooting(patches, shooting_rows(o, patches, hs, w, gpu.get(), timed), so);
-    std::signal(SIGINT, previous);
-    if (tty) std::fprintf(stderr, "\n");
-    if (interrupted) {
-      std::fprintf(stderr, "vkscan: interrupted after %llu shots (unshot %.3f%%); %s not written\n",
-                   (unsigned long long)s.shots, 100 * s.unshot / s.emitted, o.output.c_str());
-      return 130;
-    }
-    B = displayed(patches, s, o.ambient);
-    shots = s.shots;
-    unshot_fraction = s.unshot / s.emitted;
-    const double solve_s = std::chrono::duration<double>(Clock::now() - start).count();
-    std::fprintf(stderr,
-                 "vkscan: shooting: %zu patches, %llu shots, unshot %.4f%% of the emitted power, in %.2f s (%.0f "
-                 "shots/s)\n",
-                 patches.patches.size(), (unsigned long long)shots, 100 * unshot_fraction, solve_s,
-                 double(shots) / std::max(solve_s, 1e-9));
-    if (timed) print_times(times, shots);
+    B = solve_by_gauss_seidel(in);
+  } else if (!solve_by_shooting(in, window.get(), B)) {
+    return 130;
   }
   const Mesh mesh = display_mesh(patches, B);
   render_to(o.output, mesh, o, gpu.get());
