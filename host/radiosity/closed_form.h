@@ -4,14 +4,13 @@
 // near a box's edges the two differ by tens of percent, and shooting, which
 // hands patch j the share F_ij A_i / A_j of patch i's shot, then breaks the
 // furnace by percents; and its cells alias on small patches by as much.
-// Here every patch j whose centroid i's hemicube sees gets
-//   F_ij = F(c_i -> P_j)   (what i gathers, its row for Gauss-Seidel) and
-//   F_ji = F(c_j -> P_i)   (what j gathers from i's shot),
-// each point form factor F(c -> P) by Lambert's contour integral from a
-// centroid c to a patch polygon P. Both directions are the gatherer's own
-// point form factors, which sum to exactly 1 in a closed scene, and centroid
-// to centroid visibility is the same seen from either end: shooting and
-// Gauss-Seidel solve one system, and the furnace holds for any meshing.
+// Here a shot from patch i gives every patch j
+//   F_ji = V_ij F(c_j -> P_i),
+// F(c -> P) Lambert's contour integral from j's centroid to i's triangles and
+// V_ij the share of j's points that i's hemicube sees (PointVisibility). The
+// receiver's own point form factors sum to exactly 1 in a closed scene, so the
+// furnace holds for any meshing; Gauss-Seidel gathers from the same shots, so
+// the two solvers solve one system (radiosity.h: closed_form_shots).
 #pragma once
 #include <cstdint>
 #include <span>
