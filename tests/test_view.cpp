@@ -9,6 +9,10 @@
 #include <fstream>
 #include <thread>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <stb/stb_image.h>
 
 #include "cli_support.h"
@@ -67,7 +71,18 @@ class View : public Cli {
   void SetUp() override {
     if (!have("Xvfb") || !have("xdotool") || !have("xwd")) GTEST_SKIP() << "needs xvfb, xdotool and x11-apps";
     Cli::SetUp();
-    // Xvfb picks a free display itself and says which (-displayfd).
+    // Xvfb picks a free display itself and says which (-displayfd). Two
+    // starting at once (ctest -j2) can both take the same display, one lock
+    // file judged stale by the other: the test processes start theirs one
+    // at a time, the lock held until the display answers.
+    const int lock = ::open("/tmp/vkscan_tests_xvfb.lock", O_CREAT | O_RDWR, 0666);
+    if (lock >= 0) ::flock(lock, LOCK_EX);
+    struct Unlock {
+      int fd;
+      ~Unlock() {
+        if (fd >= 0) ::close(fd);  // closing releases the lock
+      }
+    } unlock{lock};
     const std::string file = (dir / "display").string();
     xvfb = std::stoi(
         run_shell("Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> '" + file + "' > /dev/null 2>&1 & echo $!")
@@ -79,6 +94,8 @@ class View : public Cli {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     ASSERT_FALSE(display.empty()) << "Xvfb did not start";
+    for (int i = 0; i < 600 && run_shell("DISPLAY=" + display + " xdotool getdisplaygeometry").code != 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   void TearDown() override {
     if (view_pid > 0) ::kill(view_pid, SIGKILL);
