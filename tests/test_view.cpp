@@ -83,7 +83,19 @@ class View : public Cli {
         if (fd >= 0) ::close(fd);  // closing releases the lock
       }
     } unlock{lock};
+    // A server that said its display but does not answer on it (seen on a
+    // machine where an earlier server's display was left half-released) is
+    // replaced, up to three times.
+    for (int attempt = 0; attempt < 3 && !answers(); ++attempt) {
+      if (xvfb > 0) ::kill(xvfb, SIGTERM);
+      display.clear();
+      start_xvfb();
+    }
+    ASSERT_TRUE(answers()) << "Xvfb did not start or does not answer on " << display;
+  }
+  void start_xvfb() {
     const std::string file = (dir / "display").string();
+    fs::remove(file);
     xvfb = std::stoi(
         run_shell("Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> '" + file + "' > /dev/null 2>&1 & echo $!")
             .output);
@@ -93,9 +105,11 @@ class View : public Cli {
       if (std::getline(in, number) && !number.empty()) display = std::string(":").append(number);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    ASSERT_FALSE(display.empty()) << "Xvfb did not start";
-    for (int i = 0; i < 600 && run_shell("DISPLAY=" + display + " xdotool getdisplaygeometry").code != 0; ++i)
+    for (int i = 0; i < 100 && !display.empty() && !answers(); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  bool answers() {
+    return !display.empty() && run_shell("DISPLAY=" + display + " xdotool getdisplaygeometry").code == 0;
   }
   void TearDown() override {
     if (view_pid > 0) ::kill(view_pid, SIGKILL);
