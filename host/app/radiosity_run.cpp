@@ -21,12 +21,11 @@
 #include "reference/cpu_reference.h"
 #include "util/image_io.h"
 #include "radiosity/radiosity.h"
+#include "util/clock.h"
 #include "vk/gpu.h"
 
 namespace vks {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The displayed radiosity as a mesh with vertex colors (unlit, interpolated).
 Mesh display_mesh(const PatchScene& p, const std::vector<glm::dvec3>& B) {

@@ -90,15 +90,16 @@ std::vector<SamplePoint> patch_points(const PatchScene& p, uint32_t patch, uint3
   return out;
 }
 
-// The hemicube row of patch i averaged over its sample points, and the points.
+// Hemicube s of a patch turned by the golden angle from the last (none for k = 1).
+double spin_of(size_t s) { return 2.399963229728653 * double(s); }
+
+// The hemicube row of patch i averaged over its sample points.
 std::vector<double> averaged_row(const PatchScene& p, const HemicubeScene& h, const HemicubeWeights& w,
                                  GpuRenderer* gpu, uint32_t i, const std::vector<SamplePoint>& points,
                                  HemicubeTimes* times) {
   std::vector<double> row(p.patches.size(), 0.0);
   for (size_t s = 0; s < points.size(); ++s) {
-    // Each hemicube turned by the golden angle from the last (none for k = 1).
-    const double spin = 2.399963229728653 * double(s);
-    std::vector<uint64_t> fixed = hemicube_row(h, w, points[s].p, p.patches[i].normal, gpu, spin, times);
+    std::vector<uint64_t> fixed = hemicube_row(h, w, points[s].p, p.patches[i].normal, gpu, spin_of(s), times);
     for (size_t j = 0; j < fixed.size(); ++j) row[j] += points[s].weight * (double(fixed[j]) / HEMICUBE_UNIT_SCALE);
   }
   row[i] = 0;
@@ -143,8 +144,8 @@ ShotRow closed_form_shots(const PatchScene& p, const HemicubeScene& h, const Hem
     std::vector<HemicubeView> views(points.size());
     std::vector<PointVisibility> sees;
     for (size_t s = 0; s < points.size(); ++s) {
-      views[s] = hemicube_view(h, w.n, points[s].p, shooter.normal, gpu, 2.399963229728653 * double(s),
-                               times ? &times->hemicube : nullptr);
+      views[s] =
+          hemicube_view(h, w.n, points[s].p, shooter.normal, gpu, spin_of(s), times ? &times->hemicube : nullptr);
       sees.emplace_back(views[s], *scene);
     }
     const auto t0 = Clock::now();
