@@ -99,6 +99,8 @@ uint32_t add_texture(TextureSet& set, int width, int height, const std::vector<g
       }
     }
   }
+  // Every texture starts at an even word: the kernels fetch texel words in pairs.
+  if (set.texels.size() % 2) set.texels.push_back(0);
   set.infos.push_back(info);
   set.names.push_back(name);
   return uint32_t(set.infos.size());

@@ -16,7 +16,7 @@ enum class TextureKind { color, height };  // sRGB base color, or linear height 
 
 struct TextureSet {
   std::vector<TextureInfo> infos;
-  std::vector<uint32_t> texels;    // every level of every texture, TEX_FORMAT_* packed
+  std::vector<uint32_t> texels;    // every level of every texture, TEX_FORMAT_* packed, each from an even word
   std::vector<std::string> names;  // what each was loaded from (a file), so that each loads once
 };
 

@@ -33,7 +33,7 @@ layout(constant_id = 8) const uint kPasses =
 #include "shared/shade_words.h"
 #define TEXTURE_HEAD(i) texture_head_at(texture_texels, i)
 #define TEXTURE_LEVEL_OFFSET(i, level) texture_level_offset_at(texture_texels, i, level)
-#define TEXEL_WORD(i) texelFetch(texel_words, int(i)).x
+#define TEXEL_PAIR(i) texelFetch(texel_words, int((i) >> 1u)).xy
 #include "shared/texture_sample.h"
 #define FETCH_LIGHT(i) light_at(light_texels, i)
 LIGHT_CACHE(FETCH_LIGHT)

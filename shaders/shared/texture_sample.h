@@ -2,7 +2,7 @@
 // texels its footprint covers, approximated by trilinear filtering between mip
 // levels (or several trilinear probes along an anisotropic footprint). Shared
 // by shade.comp, which defines TEXTURE_HEAD(i), TEXTURE_LEVEL_OFFSET(i, level)
-// and TEXEL_WORD(i) before it includes this (texel fetches: lavapipe loads a
+// and TEXEL_PAIR(i) (words i and i + 1, i even) before it includes this (texel fetches: lavapipe loads a
 // storage buffer word by word, lane by lane, and the texture's fields were
 // loaded again for each texel a lookup reads), and the CPU reference, which
 // passes the arrays (TEXTURE_ARGS). A lookup loads its texture's TextureHead
@@ -23,7 +23,7 @@
 #define TEXEL_ARGS , texels
 #define TEXTURE_HEAD(i) texture_head(textures[i])
 #define TEXTURE_LEVEL_OFFSET(i, level) textures[i].level_offset[level]
-#define TEXEL_WORD(i) texels[i]
+#define TEXEL_PAIR(i) uvec2(texels[i], texels[(i) + 1u])
 #define FRAME_HAS(feature) true
 #define PROCEDURAL_KINDS 0xFFFFFFFFu
 #include <glm/gtc/packing.hpp>
@@ -37,43 +37,61 @@ using glm::unpackHalf2x16;
 #define PROCEDURAL_KINDS (kFeatures >> SHADE_FEATURE_PROC_SHIFT)
 #endif
 
-// Texel (x, y) of the level whose texels start at word `base`.
-SHARED_FN vec4 fetch_texel(TextureHead ti, uint base, uint level, int x, int y TEXEL_PARAMS) {
-  int w = level_size(ti.width, level), h = level_size(ti.height, level);
-  x = address_texel(x, w, ti.address);
-  y = address_texel(y, h, ti.address);
-  uint i = uint(y * w + x);
-  if (ti.format == TEX_FORMAT_R32F) {
-    float v = uintBitsToFloat(TEXEL_WORD(base + i));
+// Texel i of the level whose texels start at word `base`. `format` is the
+// caller's constant, not the texture's field: color maps are always RGBA16F
+// and height maps R32F (scene/texture.cpp), so that the other format's
+// fetches fold away (lavapipe would run both sides of a branch on the field).
+SHARED_FN vec4 fetch_texel(uint format, uint base, uint i TEXEL_PARAMS) {
+  // Words are fetched in pairs (one gather for an RGBA16F texel, not two):
+  // every texture starts at an even word (scene/texture.cpp).
+  if (format == TEX_FORMAT_R32F) {
+    uint word = base + i;
+    uvec2 pair = TEXEL_PAIR(word & ~1u);
+    float v = uintBitsToFloat((word & 1u) != 0u ? pair.y : pair.x);
     return vec4(v, v, v, 1.0f);
   }
-  vec2 rg = unpackHalf2x16(TEXEL_WORD(base + 2u * i)), ba = unpackHalf2x16(TEXEL_WORD(base + 2u * i + 1u));
+  uvec2 pair = TEXEL_PAIR(base + 2u * i);
+  vec2 rg = unpackHalf2x16(pair.x), ba = unpackHalf2x16(pair.y);
   return vec4(rg.x, rg.y, ba.x, ba.y);
 }
 
+// Texels i and i + 1 along a side of n texels, wrapped or clamped: the
+// second follows from the first without a second wrap (address_texel's).
+SHARED_FN void address_pair(int i, int n, uint address, OUT(int) first, OUT(int) second) {
+  if (address == TEX_ADDRESS_CLAMP) {
+    first = clamp(i, 0, n - 1), second = clamp(i + 1, 0, n - 1);
+  } else {
+    first = wrap_index(i, n);
+    second = first + 1 == n ? 0 : first + 1;
+  }
+}
+
 // Bilinear at texture coordinates st (texel centres at (i + 1/2) / size).
-SHARED_FN vec4 bilinear(TextureHead ti, uint base, uint level, vec2 st TEXEL_PARAMS) {
-  float w = float(level_size(ti.width, level)), h = float(level_size(ti.height, level));
-  float x = st.x * w - 0.5f, y = st.y * h - 0.5f;
+SHARED_FN vec4 bilinear(TextureHead ti, uint format, uint base, uint level, vec2 st TEXEL_PARAMS) {
+  int w = level_size(ti.width, level), h = level_size(ti.height, level);
+  float x = st.x * float(w) - 0.5f, y = st.y * float(h) - 0.5f;
   float x0 = floor(x), y0 = floor(y);
   float fx = x - x0, fy = y - y0;
-  int ix = int(x0), iy = int(y0);
-  vec4 a = fetch_texel(ti, base, level, ix, iy TEXEL_ARGS), b = fetch_texel(ti, base, level, ix + 1, iy TEXEL_ARGS);
-  vec4 c = fetch_texel(ti, base, level, ix, iy + 1 TEXEL_ARGS),
-       d = fetch_texel(ti, base, level, ix + 1, iy + 1 TEXEL_ARGS);
+  int ax, bx, ay, by;
+  address_pair(int(x0), w, ti.address, ax, bx);
+  address_pair(int(y0), h, ti.address, ay, by);
+  vec4 a = fetch_texel(format, base, uint(ay * w + ax) TEXEL_ARGS);
+  vec4 b = fetch_texel(format, base, uint(ay * w + bx) TEXEL_ARGS);
+  vec4 c = fetch_texel(format, base, uint(by * w + ax) TEXEL_ARGS);
+  vec4 d = fetch_texel(format, base, uint(by * w + bx) TEXEL_ARGS);
   vec4 top = a + (b - a) * fx, bottom = c + (d - c) * fx;
   return top + (bottom - top) * fy;
 }
 
 // Trilinear: bilinear in the two levels around lod, blended.
-SHARED_FN vec4 trilinear(uint tex, TextureHead ti, vec2 st, float lod TEXTURE_PARAMS) {
+SHARED_FN vec4 trilinear(uint tex, TextureHead ti, uint format, vec2 st, float lod TEXTURE_PARAMS) {
   float top = float(ti.levels - 1u);
   lod = clamp(lod, 0.0f, top);
   float l0 = floor(lod), f = lod - l0;
   uint level = uint(l0);
-  vec4 a = bilinear(ti, TEXTURE_LEVEL_OFFSET(tex, level), level, st TEXEL_ARGS);
+  vec4 a = bilinear(ti, format, TEXTURE_LEVEL_OFFSET(tex, level), level, st TEXEL_ARGS);
   if (f == 0.0f) return a;
-  vec4 b = bilinear(ti, TEXTURE_LEVEL_OFFSET(tex, level + 1u), level + 1u, st TEXEL_ARGS);
+  vec4 b = bilinear(ti, format, TEXTURE_LEVEL_OFFSET(tex, level + 1u), level + 1u, st TEXEL_ARGS);
   return a + (b - a) * f;
 }
 
@@ -85,11 +103,13 @@ SHARED_FN vec4 sample_texture(uint tex, vec2 st, vec2 dst_dx, vec2 dst_dy TEXTUR
   vec2 size = vec2(float(ti.width), float(ti.height));
   uint probes;
   float lod = footprint_lod(dst_dx * size, dst_dy * size, ti.max_aniso, probes);
-  if (!FRAME_HAS(SHADE_FEATURE_ANISO) || probes <= 1u) return trilinear(tex, ti, st, lod TEXTURE_ARGS);
+  if (!FRAME_HAS(SHADE_FEATURE_ANISO) || probes <= 1u)
+    return trilinear(tex, ti, TEX_FORMAT_RGBA16F, st, lod TEXTURE_ARGS);
   vec2 major = dot(dst_dx * size, dst_dx * size) >= dot(dst_dy * size, dst_dy * size) ? dst_dx : dst_dy;
   vec4 sum = vec4(0.0f);
   for (uint i = 0u; i < probes; ++i)
-    sum += trilinear(tex, ti, st + major * ((float(i) + 0.5f) / float(probes) - 0.5f), lod TEXTURE_ARGS);
+    sum += trilinear(tex, ti, TEX_FORMAT_RGBA16F, st + major * ((float(i) + 0.5f) / float(probes) - 0.5f),
+                     lod TEXTURE_ARGS);
   return sum / float(probes);
 }
 
@@ -128,10 +148,10 @@ SHARED_FN void apply_maps(INOUT(Material) m, INOUT(vec3) n, Vertex a, Vertex b, 
     uint probes;
     float lod = clamp(footprint_lod(st_dx * size, st_dy * size, 1u, probes), 0.0f, float(ti.levels - 1u));
     vec2 step = exp2(floor(lod)) / size;
-    float hs = trilinear(tex, ti, st + vec2(step.x, 0.0f), lod TEXTURE_ARGS).x -
-               trilinear(tex, ti, st - vec2(step.x, 0.0f), lod TEXTURE_ARGS).x;
-    float ht = trilinear(tex, ti, st + vec2(0.0f, step.y), lod TEXTURE_ARGS).x -
-               trilinear(tex, ti, st - vec2(0.0f, step.y), lod TEXTURE_ARGS).x;
+    float hs = trilinear(tex, ti, TEX_FORMAT_R32F, st + vec2(step.x, 0.0f), lod TEXTURE_ARGS).x -
+               trilinear(tex, ti, TEX_FORMAT_R32F, st - vec2(step.x, 0.0f), lod TEXTURE_ARGS).x;
+    float ht = trilinear(tex, ti, TEX_FORMAT_R32F, st + vec2(0.0f, step.y), lod TEXTURE_ARGS).x -
+               trilinear(tex, ti, TEX_FORMAT_R32F, st - vec2(0.0f, step.y), lod TEXTURE_ARGS).x;
     vec3 ps, pt;
     triangle_tangents(vertex_position(a), vertex_position(b), vertex_position(c), t0, t1, t2, ps, pt);
     n = bumped_normal(n, ps, pt, m.bump_scale * hs / (2.0f * step.x), m.bump_scale * ht / (2.0f * step.y));
