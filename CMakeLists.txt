@@ -36,7 +36,7 @@ find_program(GLSLANG glslangValidator REQUIRED)
 # Kernels: GLSL -> SPIR-V words (glslang's -x: a comma-separated list) that
 # host/vk/spirv.cpp includes. The depfile makes a change to a shaders/shared/
 # header rebuild the kernels that include it.
-set(SHADERS raster.comp raster_lines.comp raster_points.comp light_corners.comp hemicube_sum.comp classify.comp shade.comp tiles.comp shadow_tiles.comp peer.vert peer.frag baseline.vert baseline.frag points_baseline.vert points_baseline.frag)
+set(SHADERS raster.comp raster_lines.comp raster_points.comp light_corners.comp hemicube_sum.comp classify.comp shade.comp tiles.comp shadow_tiles.comp peer.vert peer.frag baseline.vert baseline_shadow.vert baseline.frag points_baseline.vert points_baseline.frag)
 set(SPIRV_DIR ${CMAKE_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${SPIRV_DIR})
 set(SPIRV_INCS)
@@ -69,7 +69,7 @@ add_library(vkscan_core STATIC
   host/radiosity/radiosity.cpp host/radiosity/hemicube.cpp host/radiosity/patches.cpp host/radiosity/closed_form.cpp
   host/reference/cpu_reference.cpp
   host/kernels/shader_compiler.cpp host/kernels/variants.cpp
-  host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/points_baseline.cpp
+  host/vk/buffer.cpp host/vk/check.cpp host/vk/context.cpp host/vk/devices.cpp host/vk/graphics_baseline.cpp host/vk/image.cpp host/vk/points_baseline.cpp
   host/vk/graphics_peer.cpp host/vk/gpu_renderer.cpp host/vk/gpu_hemicube.cpp host/vk/gpu_frame.cpp host/vk/kernel.cpp host/vk/present.cpp
   host/vk/raster_pipeline.cpp host/vk/spirv.cpp
   ${SPIRV_INCS})

@@ -19,33 +19,33 @@ row() {  # SCENE_NAME JSON
   if [ $first = 1 ]; then
     echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); device: $(text device "$json"); driver: $(text driver "$json"); $(date -u +%Y-%m-%d)"
     echo
-    echo "| scene | size | triangles | compute ms | graphics ms | ratio | host ms | host share | end to end | image match | bytes/pixel |"
-    echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+    echo "| scene | size | triangles | compute ms | graphics ms | ratio | host ms | host share | end to end | image match | within 8/255 | bytes/pixel |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     first=0
   fi
-  local graphics="-" ratio="-" match="-" end_to_end="-"
+  local graphics="-" ratio="-" match="-" match_8="-" end_to_end="-"
   if [ -n "$(median baseline_ms "$json")" ]; then
     graphics=$(printf %.1f "$(median baseline_ms "$json")"); ratio=$(printf %.2f "$(field ratio "$json")")
     end_to_end=$(printf %.2f "$(field end_to_end_ratio "$json")")
     match=$(printf %.4f "$(field image_match "$json")")
+    match_8=$(printf %.4f "$(field image_match_within_8 "$json")")
   fi
-  printf "| %s | %sx%s | %s | %.1f | %s | %s | %.1f | %.0f%% | %s | %s | %.1f |\n" "$1" \
+  printf "| %s | %sx%s | %s | %.1f | %s | %s | %.1f | %.0f%% | %s | %s | %s | %.1f |\n" "$1" \
     "$(field width "$json")" "$(field height "$json")" "$(field triangles "$json")" "$(median compute_ms "$json")" \
     "$graphics" "$ratio" "$(median host_ms "$json")" "$(awk "BEGIN{print 100*$(field host_share "$json")}")" \
-    "$end_to_end" "$match" "$(field bytes_per_pixel "$json")"
+    "$end_to_end" "$match" "$match_8" "$(field bytes_per_pixel "$json")"
 }
 
 declare -A ms tris px
 for scene in scenes/bench/*.json; do
   name=$(basename "$scene" .json)
-  # The graphics baseline draws neither shadows nor textures: that scene is timed alone.
-  baseline=graphics
-  [ "$name" = bunny_shadows_texture ] && baseline=none
-  json=$(bench "$scene" --baseline "$baseline")
+  json=$(bench "$scene" --baseline graphics)
   row "$name" "$json"
   ms[$name]=$(median compute_ms "$json"); tris[$name]=$(field triangles "$json")
   px[$name]=$(( $(field width "$json") * $(field height "$json") ))
 done
+# The gallery's showcase at its own size: three lights casting shadows (eight maps).
+row "showcase (scenes/)" "$(bench scenes/showcase.json --baseline graphics)"
 # The large triangles at 1080p, for the time per pixel.
 json=$(bench scenes/bench/cornell4k.json --width 1920 --height 1080 --baseline none)
 row "cornell4k at 1080p" "$json"

@@ -6,8 +6,12 @@
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 st;     // texture coordinates
+layout(location = 3) in vec3 model;  // MC, where solid procedural textures live
 layout(location = 0) out vec3 world_position;
 layout(location = 1) out vec3 world_normal;
+layout(location = 2) out vec2 texture_st;
+layout(location = 3) out vec3 model_position;
 
 layout(push_constant) uniform Push { BaselinePush pc; };
 
@@ -16,4 +20,6 @@ void main() {
   gl_Position = vec4(clip.x, -clip.y, clip.z, clip.w);
   world_position = position;
   world_normal = normal;
+  texture_st = st;
+  model_position = model;
 }

@@ -372,7 +372,7 @@ TEST_F(Cli, DumpSpirvWritesEveryModule) {
     EXPECT_EQ(magic, 0x07230203u) << e.path();
     ++modules;
   }
-  EXPECT_EQ(modules, 15);
+  EXPECT_EQ(modules, 16);
   fs::remove(out);
   expect_error(obj + " --dump-spirv " + (dir / "nowhere").string(), "--dump-spirv");
 }

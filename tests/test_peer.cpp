@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <random>
 
+#include "app/render.h"
 #include "reference/cpu_reference.h"
 #include "scene/scene.h"
 #include "support.h"
@@ -94,6 +95,70 @@ TEST_F(Peer, StanfordBunnyFullHd) {
     EXPECT_GT(covered, 200000u);
     std::printf("bunny 1920x1080 cull %s: %.6f%% of pixels agree\n", cull == Cull::back ? "back" : "none", a * 100.0);
   }
+}
+
+// The fractions of pixels within 1/255 and within 8/255 of each other.
+std::pair<double, double> matching(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  size_t within_1 = 0, within_8 = 0;
+  for (size_t p = 0; p < a.size(); ++p) {
+    int worst = 0;
+    for (int k = 0; k < 24; k += 8) worst = std::max(worst, std::abs(int((a[p] >> k) & 255) - int((b[p] >> k) & 255)));
+    within_1 += worst <= 1, within_8 += worst <= 8;
+  }
+  return {double(within_1) / double(a.size()), double(within_8) / double(a.size())};
+}
+
+// A scene file drawn by the compute path and by the benchmark's graphics
+// baseline (`vkscan bench`), which draws the same shadow maps and textures
+// with the graphics pipeline; `shadows` false: the compute path without them.
+struct BaselineCase {
+  Frame frame;
+  std::vector<uint32_t> ours, theirs;
+};
+BaselineCase baseline_case(Gpu& gpu, const std::string& scene, int width, int height, bool shadows = true) {
+  RenderOptions o;
+  o.scene = std::string(VKSCAN_SCENES) + "/" + scene;
+  o.width = width, o.height = height;
+  const Scene sc = load_scene(o.scene);
+  BaselineCase c;
+  c.frame = build_frame(sc.meshes, frame_settings(o, sc));
+  c.theirs = GraphicsBaseline(gpu, c.frame, sc.meshes).image();
+  FrameSettings s = frame_settings(o, sc);
+  s.shadows.enabled = shadows;
+  c.ours = GpuRenderer(gpu).render(build_frame(sc.meshes, s)).rgba8;
+  return c;
+}
+
+// Three lights cast shadows (directional, point: six maps, spot). The shadow
+// test is the same arithmetic (shadow.h) on maps drawn from the same
+// matrices; the two rasterizers' depths differ in their last bits, which the
+// bias absorbs, so only a PCF sample on a shadow's very edge may flip.
+TEST_F(Peer, TheBaselineDrawsTheSameShadows) {
+  if (!std::filesystem::exists(VKSCAN_BUNNY)) GTEST_SKIP() << VKSCAN_BUNNY << " missing (package glmark2-data)";
+  BaselineCase c = baseline_case(*gpu, "showcase.json", 320, 180);
+  EXPECT_EQ(c.frame.shadow_maps.size(), 8u);
+  EXPECT_GE(matching(c.ours, c.theirs).first, 0.999);
+  // Without its shadows the compute path's picture is another one.
+  EXPECT_LT(matching(baseline_case(*gpu, "showcase.json", 320, 180, false).ours, c.theirs).first, 0.95);
+}
+
+// A checker texture (trilinear) and a marble (procedural) under a spot
+// light's shadow. The hardware takes a texture's level of detail from
+// differences over 2 x 2 pixel quads, and the marble's filter width from
+// fwidth, where the compute path takes the exact derivatives of its
+// barycentrics (texture_sample.h): the checker's edges and the marble's veins
+// blend their levels a little differently, a few 8-bit steps (at 1080p 0.7% of
+// the pixels differ by more than 1/255; here, where the squares are smaller
+// on screen, 3.5%; none by more than 8 but silhouette pixels).
+TEST_F(Peer, TheBaselineDrawsTheSameTexturesWithinTheirFiltering) {
+  if (!std::filesystem::exists(VKSCAN_BUNNY)) GTEST_SKIP() << VKSCAN_BUNNY << " missing (package glmark2-data)";
+  BaselineCase c = baseline_case(*gpu, "bench/bunny_shadows_texture.json", 320, 180);
+  EXPECT_EQ(map_features(c.frame) & (SHADE_FEATURE_TEXTURE | SHADE_FEATURE_PROCEDURAL),
+            SHADE_FEATURE_TEXTURE | (1u << PROC_MARBLE) << SHADE_FEATURE_PROC_SHIFT);
+  EXPECT_EQ(c.frame.shadow_maps.size(), 1u);
+  auto [within_1, within_8] = matching(c.ours, c.theirs);
+  EXPECT_GE(within_1, 0.95);
+  EXPECT_GE(within_8, 0.9995);
 }
 
 }  // namespace

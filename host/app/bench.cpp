@@ -62,6 +62,7 @@ struct BenchResult {
   std::vector<double> host_total, compute, baseline;
   std::vector<double> png;  // encoding the frame's image as a PNG, as a sequence writes each frame
   double match = -1;        // fraction of pixels within 1/255 of the baseline's image
+  double match_8 = -1;      // within 8/255: where texture filtering differs (docs/performance.md)
   double bytes_per_pixel = 0;
 };
 
@@ -79,15 +80,29 @@ Frame time_host_stages(const Scene& scene, const FrameSettings& settings, int fr
   return frame;
 }
 
-// The fraction of pixels whose channels all lie within 1/255 of each other.
-double image_match(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+// The fraction of pixels whose channels all lie within `steps`/255 of each other.
+double image_match(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b, int steps) {
   size_t same = 0;
   for (size_t p = 0; p < a.size(); ++p) {
     int worst = 0;
     for (int k = 0; k < 24; k += 8) worst = std::max(worst, std::abs(int((a[p] >> k) & 255) - int((b[p] >> k) & 255)));
-    same += worst <= 1;
+    same += worst <= steps;
   }
   return double(same) / double(a.size());
+}
+
+// What the frame has that the graphics baseline does not draw, in words ("" if nothing).
+std::string baseline_misses(const Frame& f) {
+  std::vector<std::string> missing;
+  const uint32_t maps = map_features(f);
+  if (maps & SHADE_FEATURE_BUMP) missing.push_back("bump maps");
+  if (maps & SHADE_FEATURE_ANISO) missing.push_back("anisotropic filtering (it filters trilinearly)");
+  if (f.vertex_od) missing.push_back("vertex colors");
+  if (has_corners(f)) missing.push_back("flat or Gouraud shading (it shades Phong)");
+  if (f.wireframe != Wireframe::off) missing.push_back("lines");
+  std::string text;
+  for (size_t i = 0; i < missing.size(); ++i) text += (i ? ", " : "") + missing[i];
+  return text;
 }
 
 void time_baseline(const Command& c, Gpu& gpu, const Scene& scene, const Frame& frame, const FrameImages& ours,
@@ -99,22 +114,22 @@ void time_baseline(const Command& c, Gpu& gpu, const Scene& scene, const Frame& 
     PointsBaseline g(gpu, frame, scene.meshes);
     for (int i = 0; i < 2; ++i) g.run();
     r.baseline = time_frames("graphics", frames, [&] { g.run(); });
-    r.match = image_match(g.image(), ours.rgba8);
+    const std::vector<uint32_t> theirs = g.image();
+    r.match = image_match(theirs, ours.rgba8, 1), r.match_8 = image_match(theirs, ours.rgba8, 8);
   } else if (c.bench_baseline == "graphics") {
     if (!frame.point_colors.empty())
       std::fprintf(stderr, "vkscan: warning: the graphics baseline draws no points beside triangles\n");
-    const bool maps = map_features(frame) != 0;
-    if (maps || !frame.shadow_maps.empty())
+    const std::string missing = baseline_misses(frame);
+    if (!missing.empty())
       std::fprintf(stderr,
                    "vkscan: warning: the graphics baseline draws no %s: its image differs from the "
-                   "compute path's (set render.shadows false in the scene, or use --baseline none)\n",
-                   maps && !frame.shadow_maps.empty() ? "textures or shadows"
-                   : maps                             ? "textures"
-                                                      : "shadows");
-    GraphicsBaseline g(gpu, frame);
+                   "compute path's (or use --baseline none)\n",
+                   missing.c_str());
+    GraphicsBaseline g(gpu, frame, scene.meshes);
     for (int i = 0; i < 2; ++i) g.run();
     r.baseline = time_frames("graphics", frames, [&] { g.run(); });
-    r.match = image_match(g.image(), ours.rgba8);
+    const std::vector<uint32_t> theirs = g.image();
+    r.match = image_match(theirs, ours.rgba8, 1), r.match_8 = image_match(theirs, ours.rgba8, 8);
   } else if (c.bench_baseline == "cpu") {
     r.baseline = time_frames("cpu", std::min(frames, 3), [&] { render_cpu(frame); });
   }
@@ -145,6 +160,7 @@ void print_json(const Command& c, const FrameSettings& settings, const Frame& fr
   j["bytes_per_pixel"] = r.bytes_per_pixel;
   j["png_ms"] = to_json(stats_of(r.png));
   if (r.match >= 0) j["image_match"] = r.match;
+  if (r.match_8 >= 0) j["image_match_within_8"] = r.match_8;
   std::printf("%s\n", j.dump().c_str());
 }
 
@@ -165,7 +181,9 @@ void print_text(const Command& c, const FrameSettings& settings, const Frame& fr
     std::printf("ratio        %.2f (baseline / compute)\n", bs.median / cs.median);
     std::printf("end to end   %.2f (baseline / (compute + host))\n", bs.median / (cs.median + hs.median));
   }
-  if (r.match >= 0) std::printf("image match  %.4f%% of pixels within 1/255 of the baseline\n", 100 * r.match);
+  if (r.match >= 0)
+    std::printf("image match  %.4f%% of pixels within 1/255 of the baseline, %.4f%% within 8/255\n", 100 * r.match,
+                100 * r.match_8);
   std::printf("memory       %.1f bytes per pixel\n", r.bytes_per_pixel);
   std::printf("png encode   median %.3f ms (one thread)\n", stats_of(r.png).median);
 }

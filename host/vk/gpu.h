@@ -143,14 +143,15 @@ class GpuRenderer {
 // shading in a fragment shader and the hardware depth test.
 class GraphicsBaseline {
  public:
-  GraphicsBaseline(Gpu& gpu, const Frame& frame);
+  // `meshes`: the frame's, whose every triangle casts shadows into its maps.
+  GraphicsBaseline(Gpu& gpu, const Frame& frame, const std::vector<Mesh>& meshes);
   ~GraphicsBaseline();
-  void run();                     // one frame: clear, draw
+  void run();                     // one frame: shadow maps, clear, draw
   std::vector<uint32_t> image();  // one more frame, read back as RGBA8 (sRGB)
+  struct State;                   // host/vk/graphics_baseline.cpp's
 
  private:
   void draw(bool copy_out);
-  struct State;
   std::unique_ptr<State> s_;
 };
 

@@ -6,43 +6,6 @@
 namespace vks {
 namespace {
 
-Image create_image(Context& ctx, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect, int width,
-                   int height) {
-  Image im;
-  VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  ici.imageType = VK_IMAGE_TYPE_2D;
-  ici.format = format;
-  ici.extent = {uint32_t(width), uint32_t(height), 1};
-  ici.mipLevels = ici.arrayLayers = 1;
-  ici.samples = VK_SAMPLE_COUNT_1_BIT;
-  ici.usage = usage | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  VK_CHECK(vkCreateImage(ctx.device, &ici, nullptr, &im.image));
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(ctx.device, im.image, &req);
-  VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  mai.allocationSize = req.size;
-  for (uint32_t i = 0; i < ctx.memory.memoryTypeCount; ++i)
-    if (req.memoryTypeBits & (1u << i)) {
-      mai.memoryTypeIndex = i;
-      if (ctx.memory.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) break;
-    }
-  VK_CHECK(vkAllocateMemory(ctx.device, &mai, nullptr, &im.memory));
-  VK_CHECK(vkBindImageMemory(ctx.device, im.image, im.memory, 0));
-  VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  vci.image = im.image;
-  vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  vci.format = format;
-  vci.subresourceRange = {aspect, 0, 1, 0, 1};
-  VK_CHECK(vkCreateImageView(ctx.device, &vci, nullptr, &im.view));
-  return im;
-}
-
-void destroy_image(Context& ctx, Image& im) {
-  vkDestroyImageView(ctx.device, im.view, nullptr);
-  vkDestroyImage(ctx.device, im.image, nullptr);
-  vkFreeMemory(ctx.device, im.memory, nullptr);
-}
-
 VkShaderModule module(Context& ctx, std::span<const uint32_t> code) {
   VkShaderModuleCreateInfo smi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   smi.codeSize = code.size_bytes();
@@ -50,20 +13,6 @@ VkShaderModule module(Context& ctx, std::span<const uint32_t> code) {
   VkShaderModule m;
   VK_CHECK(vkCreateShaderModule(ctx.device, &smi, nullptr, &m));
   return m;
-}
-
-void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
-                VkAccessFlags src_access, VkAccessFlags dst_access, VkPipelineStageFlags src,
-                VkPipelineStageFlags dst) {
-  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  b.srcAccessMask = src_access;
-  b.dstAccessMask = dst_access;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
 constexpr VkPipelineStageFlags kDepthStages =
@@ -74,10 +23,13 @@ constexpr VkPipelineStageFlags kDepthStages =
 RenderTarget create_target(Context& ctx, int width, int height, VkFormat color_format) {
   RenderTarget t;
   t.width = width, t.height = height, t.color_format = color_format;
-  t.color =
-      create_image(ctx, color_format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT, width, height);
-  t.depth = create_image(ctx, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                         VK_IMAGE_ASPECT_DEPTH_BIT, width, height);
+  ImageDesc d;
+  d.width = width, d.height = height;
+  d.format = color_format, d.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  t.color = create_image(ctx, d);
+  d.format = VK_FORMAT_D32_SFLOAT, d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+  d.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+  t.depth = create_image(ctx, d);
   return t;
 }
 
@@ -90,7 +42,10 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   GraphicsPipeline p;
   std::vector<VkDescriptorSetLayoutBinding> slots(d.storage_buffers);
   for (uint32_t i = 0; i < d.storage_buffers; ++i)
-    slots[i] = {i, descriptor_type(d.texel_bindings, i), 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    slots[i] = {
+        i,
+        (d.image_bindings >> i) & 1 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : descriptor_type(d.texel_bindings, i),
+        1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo dli{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dli.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   dli.bindingCount = d.storage_buffers;
@@ -104,7 +59,8 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   pli.pPushConstantRanges = &range;
   VK_CHECK(vkCreatePipelineLayout(ctx.device, &pli, nullptr, &p.layout));
 
-  VkShaderModule vs = module(ctx, d.vert), fs = module(ctx, d.frag);
+  const bool depth_only = d.frag.empty();
+  VkShaderModule vs = module(ctx, d.vert), fs = depth_only ? VK_NULL_HANDLE : module(ctx, d.frag);
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"}};
@@ -121,6 +77,10 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   VkViewport viewport{0, 0, float(target.width), float(target.height), 0, 1};
   VkRect2D scissor{{0, 0}, {uint32_t(target.width), uint32_t(target.height)}};
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dyn{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dyn.dynamicStateCount = d.dynamic_viewport ? 2 : 0;
+  dyn.pDynamicStates = dynamic;
   vp.viewportCount = vp.scissorCount = 1;
   vp.pViewports = &viewport;
   vp.pScissors = &scissor;
@@ -140,14 +100,14 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   blend.colorWriteMask =
       VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  cb.attachmentCount = 1;
+  cb.attachmentCount = depth_only ? 0 : 1;
   cb.pAttachments = &blend;
   VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  ri.colorAttachmentCount = 1;
+  ri.colorAttachmentCount = depth_only ? 0 : 1;
   ri.pColorAttachmentFormats = &target.color_format;
   ri.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
   VkGraphicsPipelineCreateInfo gpi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-  gpi.stageCount = 2;
+  gpi.stageCount = depth_only ? 1 : 2;
   gpi.pStages = stages;
   gpi.pVertexInputState = &vin;
   gpi.pInputAssemblyState = &ia;
@@ -156,10 +116,11 @@ GraphicsPipeline create_graphics_pipeline(Context& ctx, const RenderTarget& targ
   gpi.pMultisampleState = &ms;
   gpi.pDepthStencilState = &ds;
   gpi.pColorBlendState = &cb;
+  gpi.pDynamicState = &dyn;
   gpi.layout = p.layout;
   VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &gpi, nullptr, &p.pipeline);
   vkDestroyShaderModule(ctx.device, vs, nullptr);
-  vkDestroyShaderModule(ctx.device, fs, nullptr);
+  if (fs) vkDestroyShaderModule(ctx.device, fs, nullptr);
   VK_CHECK(r);
   return p;
 }

@@ -11,14 +11,9 @@
 
 #include "vk/buffer.h"
 #include "vk/context.h"
+#include "vk/image.h"
 
 namespace vks {
-
-struct Image {
-  VkImage image = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VkImageView view = VK_NULL_HANDLE;
-};
 
 struct RenderTarget {
   int width = 0, height = 0;
@@ -30,13 +25,15 @@ RenderTarget create_target(Context& ctx, int width, int height, VkFormat color_f
 void destroy_target(Context& ctx, RenderTarget& t);
 
 struct GraphicsPipelineDesc {
-  std::span<const uint32_t> vert, frag;
+  std::span<const uint32_t> vert, frag;  // no fragment stage: a depth-only pass (no color attachment)
   uint32_t vertex_stride = 0;
   std::vector<VkVertexInputAttributeDescription> attributes;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   bool cull_back = true;                 // counter-clockwise front faces, as vkscan's
+  bool dynamic_viewport = false;         // set by the pass (vkCmdSetViewport, vkCmdSetScissor), not the target
   uint32_t storage_buffers = 0;          // bindings 0.. for the fragment stage (push descriptors)
   uint64_t texel_bindings = 0;           // those of them that are texel buffers (TEXEL_BINDING, kernels.h)
+  uint64_t image_bindings = 0;           // those that are combined image samplers (bit i: binding i)
   uint32_t push_size = 0;                // push constants for both stages
   std::vector<uint32_t> frag_constants;  // the fragment stage's uint specialization constants 0, 1, ...
 };

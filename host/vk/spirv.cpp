@@ -36,6 +36,9 @@ const uint32_t shadow_tiles_words[] = {
 const uint32_t baseline_vert_words[] = {
 #include "baseline.vert.inc"
 };
+const uint32_t baseline_shadow_vert_words[] = {
+#include "baseline_shadow.vert.inc"
+};
 const uint32_t baseline_frag_words[] = {
 #include "baseline.frag.inc"
 };
@@ -76,6 +79,7 @@ std::span<const uint32_t> shade() { return shade_words; }
 std::span<const uint32_t> tiles() { return tiles_words; }
 std::span<const uint32_t> shadow_tiles() { return shadow_tiles_words; }
 std::span<const uint32_t> baseline_vert() { return baseline_vert_words; }
+std::span<const uint32_t> baseline_shadow_vert() { return baseline_shadow_vert_words; }
 std::span<const uint32_t> baseline_frag() { return baseline_frag_words; }
 std::span<const uint32_t> points_baseline_vert() { return points_baseline_vert_words; }
 std::span<const uint32_t> points_baseline_frag() { return points_baseline_frag_words; }
@@ -94,6 +98,7 @@ std::vector<std::pair<std::string, std::span<const uint32_t>>> all() {
           {"peer.vert.spv", peer_vert()},
           {"peer.frag.spv", peer_frag()},
           {"baseline.vert.spv", baseline_vert()},
+          {"baseline_shadow.vert.spv", baseline_shadow_vert()},
           {"baseline.frag.spv", baseline_frag()},
           {"points_baseline.vert.spv", points_baseline_vert()},
           {"points_baseline.frag.spv", points_baseline_frag()}};

@@ -27,6 +27,7 @@ std::span<const uint32_t> tiles();
 std::span<const uint32_t> shadow_tiles();
 std::span<const uint32_t> peer_vert();
 std::span<const uint32_t> baseline_vert();
+std::span<const uint32_t> baseline_shadow_vert();
 std::span<const uint32_t> baseline_frag();
 std::span<const uint32_t> points_baseline_vert();
 std::span<const uint32_t> points_baseline_frag();
