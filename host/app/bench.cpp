@@ -13,13 +13,12 @@
 
 #include "app/cli.h"
 #include "reference/cpu_reference.h"
+#include "util/clock.h"
 #include "util/image_io.h"
 #include "vk/gpu.h"
 
 namespace vks {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct Stats {
   double median = 0, min = 0, max = 0;
@@ -43,7 +42,7 @@ std::vector<double> time_frames(const char* what, int frames, F&& frame) {
   for (int i = 0; i < frames; ++i) {
     auto t = Clock::now();
     frame();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+    ms.push_back(ms_since(t));
     if (tty) std::fprintf(stderr, "\r%-9s frame %d / %d  %.1f ms   ", what, i + 1, frames, ms.back());
   }
   if (tty) std::fprintf(stderr, "\r%60s\r", "");
@@ -74,7 +73,7 @@ Frame time_host_stages(const Scene& scene, const FrameSettings& settings, int fr
     auto t = Clock::now();
     frame = build_frame(scene.meshes, settings, std::move(frame));
     if (i < 2) continue;
-    r.host_total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+    r.host_total.push_back(ms_since(t));
     for (auto& st : frame.stats.host) r.host[st.name].push_back(st.ms);
   }
   return frame;

@@ -16,6 +16,7 @@
 #include "app/frame_writer.h"
 #include "app/sequence.h"
 #include "scene/names.h"
+#include "util/clock.h"
 #include "util/image_io.h"
 #include "vk/spirv.h"
 
@@ -98,10 +99,6 @@ void print_stats(const RenderOptions& o, const std::string& device, const vkscan
   for (auto& [name, ms] : r.device_ms)
     std::printf("time %-12s %.3f ms (%s)\n", name.c_str(), ms, o.backend == Backend::gpu ? "gpu" : "cpu");
   std::printf("time wall         %.3f ms (the whole render, files written)\n", job.wall_ms);
-}
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
 }  // namespace
@@ -311,7 +308,7 @@ std::vector<unsigned char> write_frame(const RenderOptions& o, const vkscan::Ima
 
 int run_render(const RenderOptions& o) {
   if (!o.dump_spirv.empty()) dump_spirv(o.dump_spirv);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   JobTimes job;
   vkscan::Scene scene = vkscan::Scene::load(o.scene);
   job.load_ms = ms_since(start);
@@ -321,7 +318,7 @@ int run_render(const RenderOptions& o) {
     std::fprintf(stderr, "vkscan: warning: %s: %s\n", o.scene.c_str(), w.c_str());
   check_size_flags(o);
   use_runtime_shaders(o);
-  const auto device_start = std::chrono::steady_clock::now();
+  const auto device_start = Clock::now();
   const int width = o.width.value_or(scene.image_size()[0]), height = o.height.value_or(scene.image_size()[1]);
   const std::unique_ptr<vkscan::Renderer> renderer = make_renderer(o, width, height);
   job.device_ms = ms_since(device_start);

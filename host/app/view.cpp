@@ -18,6 +18,7 @@
 #include "api/renderer_access.h"
 #include "app/sequence.h"
 #include "scene/names.h"
+#include "util/clock.h"
 #include "util/image_io.h"
 #include "vk/present.h"
 
@@ -136,9 +137,9 @@ bool load(Viewer& v, bool new_device) {
 void draw(Viewer& v) {
   v.dirty = false;
   try {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     vkscan::Images im = v.renderer->render(*v.scene, camera_of_view(v), vkscan::kColor, settings_of(v.o));
-    v.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    v.ms = ms_since(t0);
     v.presenter->show(im.color.data(), im.width, im.height);
     v.last = std::move(im);
   } catch (const std::exception& e) {

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/render.h"
+#include "util/clock.h"
 
 namespace fs = std::filesystem;
 
@@ -34,10 +35,10 @@ std::map<std::string, fs::file_time_type> stamps(const RenderOptions& o) { retur
 int watch_render(const RenderOptions& o) {
   for (int frame = 1;; ++frame) {
     auto seen = stamps(o);
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = Clock::now();
     try {
       int code = run_render(o);
-      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      double ms = ms_since(t0);
       std::fprintf(stderr, "vkscan: frame %d: %s in %.1f ms%s\n", frame, o.output.c_str(), ms,
                    code ? " (with validation messages)" : "");
     } catch (const std::exception& e) {

@@ -87,14 +87,21 @@ std::vector<glm::dmat4> hemicube_faces(const glm::dvec3& p, const glm::dvec3& no
   return {top * look(n, v), side * look(u, n), side * look(-u, n), side * look(v, n), side * look(-v, n)};
 }
 
+namespace {
+
+// The item-buffer frames of the five faces' projections.
+std::vector<Frame> face_frames(const HemicubeScene& scene, const std::vector<glm::dmat4>& faces, int n, Cull cull) {
+  std::vector<Frame> frames;
+  for (size_t k = 0; k < faces.size(); ++k)
+    frames.push_back(build_depth_frame({scene.mesh}, {n, k == 0 ? n : n / 2, faces[k], cull}));
+  return frames;
+}
+
+}  // namespace
+
 std::vector<Frame> hemicube_frames(const HemicubeScene& scene, const glm::dvec3& p, const glm::dvec3& normal, int n,
                                    double spin, Cull cull) {
-  std::vector<Frame> frames;
-  const std::vector<glm::dmat4> faces = hemicube_faces(p, normal, scene.near, scene.far, spin);
-  for (size_t k = 0; k < faces.size(); ++k) {
-    frames.push_back(build_depth_frame({scene.mesh}, {n, k == 0 ? n : n / 2, faces[k], cull}));
-  }
-  return frames;
+  return face_frames(scene, hemicube_faces(p, normal, scene.near, scene.far, spin), n, cull);
 }
 
 namespace {
@@ -142,7 +149,7 @@ HemicubeView hemicube_view(const HemicubeScene& scene, int n, const glm::dvec3& 
   HemicubeView view;
   view.p = p, view.n = n;
   view.faces = hemicube_faces(p, normal, scene.near, scene.far, spin);
-  std::vector<Frame> frames = hemicube_frames(scene, p, normal, n, spin, Cull::none);
+  std::vector<Frame> frames = face_frames(scene, view.faces, n, Cull::none);
   if (times) times->setup_ms += ms_since(t0), ++times->hemicubes;
   render_hemicube(scene, frames, {}, gpu, &view.items, times);
   return view;

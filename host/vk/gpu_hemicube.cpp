@@ -34,12 +34,13 @@ std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces, con
   Context& ctx = gpu_.context();
   const bool sum = !weights.empty();  // none: the item buffers only
   BufferSet buffers(ctx);
-  Buffer& patch_of = buffers.add(std::max<size_t>(tri_patch.size(), 1) * sizeof(uint32_t));
-  Buffer& cells = buffers.add(std::max<size_t>(weights.size(), 1) * sizeof(uint64_t));
-  Buffer& row = buffers.add(std::max<size_t>(patches, 1) * sizeof(uint64_t));
+  // The sums' inputs and row, where there are sums.
+  Buffer* patch_of = sum ? &buffers.add(std::max<size_t>(tri_patch.size(), 1) * sizeof(uint32_t)) : nullptr;
+  Buffer* cells = sum ? &buffers.add(weights.size() * sizeof(uint64_t)) : nullptr;
+  Buffer* row = sum ? &buffers.add(std::max<size_t>(patches, 1) * sizeof(uint64_t)) : nullptr;
   std::vector<Buffer*> zbufs;  // one per face, so that all five can be read back
   for (const Frame& f : faces) zbufs.push_back(&buffers.add(size_t(f.width) * f.height * sizeof(uint64_t)));
-  if (sum) upload(ctx, patch_of, tri_patch), upload(ctx, cells, weights);
+  if (sum) upload(ctx, *patch_of, tri_patch), upload(ctx, *cells, weights);
   std::vector<Buffer*> tris, jobs;
   for (const Frame& f : faces) {
     tris.push_back(&buffers.add(f.tris.size() * sizeof(RasterTri)));
@@ -47,7 +48,8 @@ std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces, con
     upload(ctx, *tris.back(), f.tris);
     upload(ctx, *jobs.back(), f.jobs);
   }
-  const std::vector<const Kernel*> raster_and_sum = kernels({{kRaster, {}}, {kHemicubeSum, {}}});
+  const std::vector<const Kernel*> raster_and_sum =
+      sum ? kernels({{kRaster, {}}, {kHemicubeSum, {}}}) : kernels({{kRaster, {}}});
   // With times: a timestamp before each face's raster, between it and its
   // sum, and after the last (a face's raster and sum run back to back, while
   // its z-buffer is in cache).
@@ -64,7 +66,7 @@ std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces, con
   };
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     if (times) vkCmdResetQueryPool(cmd, k_->hemicube_queries, 0, stamps);
-    vkCmdFillBuffer(cmd, row.buffer, 0, VK_WHOLE_SIZE, 0);
+    if (sum) vkCmdFillBuffer(cmd, row->buffer, 0, VK_WHOLE_SIZE, 0);
     for (Buffer* zbuf : zbufs) vkCmdFillBuffer(cmd, zbuf->buffer, 0, VK_WHOLE_SIZE, 0);
     barrier(cmd);
     for (size_t k = 0; k < faces.size(); ++k) {
@@ -79,9 +81,9 @@ std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces, con
       const uint offset = k == 0 ? 0u : uint(faces[0].width) * uint(faces[0].height);
       dispatch(ctx, cmd, *raster_and_sum[1],
                {{HEMICUBE_BINDING_ZBUF, zbufs[k]},
-                {HEMICUBE_BINDING_TRI_PATCH, &patch_of},
-                {HEMICUBE_BINDING_WEIGHTS, &cells},
-                {HEMICUBE_BINDING_ROW, &row}},
+                {HEMICUBE_BINDING_TRI_PATCH, patch_of},
+                {HEMICUBE_BINDING_WEIGHTS, cells},
+                {HEMICUBE_BINDING_ROW, row}},
                HemicubePush{uint(f.width), uint(f.height), offset, 0}, uint(f.width) * uint(f.height));
       barrier(cmd);
     }
@@ -89,7 +91,7 @@ std::vector<uint64_t> GpuRenderer::hemicube(const std::vector<Frame>& faces, con
   });
   if (times) add_stage_times(ctx, k_->hemicube_queries, stamps, *times);
   std::vector<uint64_t> out(sum ? patches : 0);
-  if (sum) download(ctx, row, out.data(), out.size() * sizeof(uint64_t));
+  if (sum) download(ctx, *row, out.data(), out.size() * sizeof(uint64_t));
   if (items) {
     items->resize(faces.size());
     for (size_t k = 0; k < faces.size(); ++k) {

@@ -8,6 +8,7 @@
 #include "vk/check.h"
 #include "vk/spirv.h"
 #include "kernels/variants.h"
+#include "util/clock.h"
 #include "util/parallel.h"
 
 namespace vks {
@@ -59,7 +60,7 @@ Kernel create_kernel(Context& ctx, std::string name, std::span<const uint32_t> s
 }
 
 void create_kernels(Context& ctx, std::span<const KernelRequest> requests) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   std::vector<uint8_t> from_cache(requests.size(), 0);
   WorkerPool::get().run(requests.size(), [&](size_t i) {
     const KernelSpec& spec = *requests[i].spec;
@@ -70,7 +71,7 @@ void create_kernels(Context& ctx, std::span<const KernelRequest> requests) {
     *requests[i].out =
         create_kernel(ctx, name, v.words, spec.bindings, spec.texel_bindings, spec.push_size, spec.group_size);
   });
-  ctx.pipeline_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ctx.pipeline_ms += ms_since(t0);
   ctx.pipelines_created += uint32_t(requests.size());
   for (uint8_t c : from_cache) ctx.variants_from_cache += c;
 }
