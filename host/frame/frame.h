@@ -211,7 +211,13 @@ std::vector<uint32_t> shade_constants(const Frame& frame, const LightGroups& lig
 // The textbook's back-face test (17.1): the plane (n, -n.a) dotted with the eye,
 // which in NPC is (0, 0, 1, 0); pulled back to WC that is the column
 // inverse(P V) * (0, 0, 1, 0). e >= 0 is a front face.
-double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc);
-double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec4& eye_npc_in_wc);
+// Inline: the vertex and triangle passes call it per vertex or triangle.
+inline double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc) {
+  return glm::dot(glm::dvec4(n, -glm::dot(n, a)), eye_npc_in_wc);
+}
+inline double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                         const glm::dvec4& eye_npc_in_wc) {
+  return backface_e(glm::cross(b - a, c - a), a, eye_npc_in_wc);
+}
 
 }  // namespace vks

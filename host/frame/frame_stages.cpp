@@ -86,14 +86,6 @@ bool is_back_face(glm::uvec3 tri, const glm::dvec3* world, const uint8_t* facing
 
 }  // namespace
 
-double backface_e(const glm::dvec3& n, const glm::dvec3& a, const glm::dvec4& eye_npc_in_wc) {
-  return glm::dot(glm::dvec4(n, -glm::dot(n, a)), eye_npc_in_wc);
-}
-
-double backface_e(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec4& eye_npc_in_wc) {
-  return backface_e(glm::cross(b - a, c - a), a, eye_npc_in_wc);
-}
-
 BoxClass classify_box(const Bounds& b, const glm::dmat4& clip_from_world) {
   unsigned all = ~0u, any = 0;
   for (int i = 0; i < 8; ++i) {

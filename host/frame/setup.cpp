@@ -9,31 +9,6 @@
 
 namespace vks {
 
-namespace {
-
-// std::lrint in the default rounding mode (to nearest, ties to even), without
-// its library call (the compiler inlines lrint only where it may skip errno):
-// adding and subtracting 1.5 * 2^52 rounds any |v| < 2^51 to an integer.
-int round_to_int(double v) {
-  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
-  if (!(std::abs(v) < 0x1p51)) return int(std::lrint(v));
-  return int(int64_t((v + kShift) - kShift));
-}
-
-}  // namespace
-
-int snap_x(float x, float w, int width) {
-  float half = float(width) * 0.5f;
-  float d = (x / w) * half + half;
-  return round_to_int(double(d) * SUBPIXEL_ONE);
-}
-
-int snap_y(float y, float w, int height) {
-  float half = float(height) * 0.5f;
-  float d = (-y / w) * half + half;
-  return round_to_int(double(d) * SUBPIXEL_ONE);
-}
-
 bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, uint id, int width, int height,
                     RasterTri& out) {
   const glm::dvec4* clip[3] = {&a, &b, &c};

@@ -3,6 +3,7 @@
 // and the raster jobs (bands of rows) of each triangle.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -12,11 +13,29 @@
 
 namespace vks {
 
+// std::lrint in the default rounding mode (to nearest, ties to even), without
+// its library call (the compiler inlines lrint only where it may skip errno):
+// adding and subtracting 1.5 * 2^52 rounds any |v| < 2^51 to an integer.
+inline int round_to_int(double v) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+  if (!(std::abs(v) < 0x1p51)) return int(std::lrint(v));
+  return int(int64_t((v + kShift) - kShift));
+}
+
 // The device coordinate of a clip-space x or y, computed in float exactly as
 // Vulkan's viewport transform does (x/w * W/2 + W/2; y flipped so row 0 is the
-// top), then rounded to 1/256 pixel.
-int snap_x(float x, float w, int width);
-int snap_y(float y, float w, int height);
+// top), then rounded to 1/256 pixel. Inline: setup calls them for every corner.
+inline int snap_x(float x, float w, int width) {
+  float half = float(width) * 0.5f;
+  float d = (x / w) * half + half;
+  return round_to_int(double(d) * SUBPIXEL_ONE);
+}
+
+inline int snap_y(float y, float w, int height) {
+  float half = float(height) * 0.5f;
+  float d = (-y / w) * half + half;
+  return round_to_int(double(d) * SUBPIXEL_ONE);
+}
 
 // Returns false for triangles that cover no pixel centre by construction
 // (zero area after snapping).
