@@ -19,8 +19,11 @@ render() { # NAME ARGS...
 }
 for scene in scenes/*.json; do
   name=$(basename "$scene" .json)
-  render "$name" "$scene"
-  render "$name.cpu" "$scene" --backend cpu --width 320 --height 180
+  # An animated scene is a sequence: its first frame alone (its name then needs no {frame}).
+  first=()
+  grep -q '"animation"' "$scene" && first=(--frames 0:1)
+  render "$name" "$scene" "${first[@]}"
+  render "$name.cpu" "$scene" --backend cpu --width 320 --height 180 "${first[@]}"
 done
 for mode in lines hidden overlay; do
   render "wireframe.$mode" scenes/wireframe.json --wireframe "$mode"

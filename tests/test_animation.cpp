@@ -317,6 +317,10 @@ TEST_F(AnimationCli, BadInputGetsOneMessage) {
   expect_failure(good + " --animation walk" + frames, "--animation walk: the scene's animations are 0 'animation'");
   expect_failure(std::string(VKSCAN_SCENES) + "/spot.json --fps 10" + frames, "--fps: no animation plays");
   expect_failure(good + " -o " + out, "a sequence needs {frame} in the name");
+  // One frame of it, picked with --frames, needs no number in its name.
+  Outcome one = run("render " + good + " --frames 1:2 -o " + out);
+  EXPECT_EQ(one.code, 0) << one.output;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 // A scene file's animation plays by default, --animation none renders it still.

@@ -197,7 +197,9 @@ struct Frames {
   int animation = -1;  // the scene's animation played, or -1
   double fps = 0;      // --fps, or 0: the animation's own
   std::array<int, 2> all{0, 1}, range{0, 1};
-  bool sequence() const { return all[1] - all[0] > 1; }
+  // More than one frame written: their names need the frame's number (one
+  // frame picked with --frames may be named plainly).
+  bool sequence() const { return range[1] - range[0] > 1; }
 };
 
 // A scene file's animation plays unless --animation none; a glTF file's
