@@ -8,9 +8,10 @@
 # The Python module's frames (bench/python_frames.py) too, alone with --python-only,
 # the sequences (bench/sequence.py), alone with --sequence-only, and the point
 # cloud (bench/points.py), alone with --points-only, and the radiosity stages
-# (bench/radiosity.py), alone with --radiosity-only.
+# (bench/radiosity.py), alone with --radiosity-only; the benchmark tables and
+# options alone with --bench-only.
 # Usage: bench/update_docs.sh [BUILD_DIR] [--options-only | --startup-only | --python-only | --sequence-only |
-#                                          --points-only | --radiosity-only]
+#                                          --points-only | --radiosity-only | --bench-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -109,6 +110,7 @@ figures=$(mktemp)
   bench/run.sh "$build" 10
 } > "$figures"
 replace docs/performance.md bench "$figures"
+[ "${2:-}" = --bench-only ] && exit 0
 startup
 python_frames
 sequences
