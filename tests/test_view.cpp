@@ -87,7 +87,7 @@ class View : public Cli {
     // machine where an earlier server's display was left half-released) is
     // replaced, up to three times.
     for (int attempt = 0; attempt < 3 && !answers(); ++attempt) {
-      if (xvfb > 0) ::kill(xvfb, SIGTERM);
+      stop_xvfb();
       display.clear();
       start_xvfb();
     }
@@ -108,12 +108,30 @@ class View : public Cli {
     for (int i = 0; i < 100 && !display.empty() && !answers(); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  // Stops the server and waits until it has exited: one still exiting when
+  // the next test's server takes the same display removes that display's
+  // socket as it goes, and the next server then stops answering.
+  void stop_xvfb() {
+    if (xvfb <= 0) return;
+    ::kill(xvfb, SIGTERM);
+    for (int i = 0; i < 200 && running(xvfb); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    xvfb = -1;
+  }
+  // Alive and not a zombie (a server whose parent shell has gone is reaped by init).
+  static bool running(int pid) {
+    if (::kill(pid, 0) != 0) return false;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    std::getline(stat, line);
+    const size_t paren = line.rfind(')');
+    return paren == std::string::npos || paren + 2 >= line.size() || line[paren + 2] != 'Z';
+  }
   bool answers() {
     return !display.empty() && run_shell("DISPLAY=" + display + " xdotool getdisplaygeometry").code == 0;
   }
   void TearDown() override {
     if (view_pid > 0) ::kill(view_pid, SIGKILL);
-    if (xvfb > 0) ::kill(xvfb, SIGTERM);
+    stop_xvfb();
     Cli::TearDown();
   }
   std::string x(const std::string& command) { return run_shell("DISPLAY=" + display + " " + command).output; }
