@@ -177,12 +177,10 @@ void create_main_pipeline(GraphicsBaseline::State& s, const GroupedLights& light
 
 // Pass 1 of every shadow map into its layer, which the main pass then samples.
 void record_shadow_passes(GraphicsBaseline::State& s, VkCommandBuffer c) {
-  constexpr VkPipelineStageFlags depth_stages =
-      VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
   transition(c, s.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_ACCESS_SHADER_READ_BIT,
              VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, depth_stages);
+             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, kDepthStages);
   for (size_t k = 0; k < s.layers.size(); ++k) {
     const ShadowMap& m = s.f.shadow_maps[k];
     VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -211,7 +209,7 @@ void record_shadow_passes(GraphicsBaseline::State& s, VkCommandBuffer c) {
   }
   transition(c, s.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-             VK_ACCESS_SHADER_READ_BIT, depth_stages, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+             VK_ACCESS_SHADER_READ_BIT, kDepthStages, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
 }
 
 void push_images(Context& ctx, VkCommandBuffer c, VkPipelineLayout layout, VkDescriptorImageInfo shadow,

@@ -4,6 +4,7 @@
 
 #include "vk/buffer.h"
 #include "vk/check.h"
+#include "shaders/shared/texture.h"
 
 namespace vks {
 
@@ -76,10 +77,9 @@ Image upload_texture(Context& ctx, VkFormat format, VkComponentMapping swizzle, 
                      std::span<const uint32_t> words, std::span<const uint32_t> level_words) {
   const uint32_t texel_words = format == VK_FORMAT_R32_SFLOAT ? 1 : 2;
   const uint32_t levels = uint32_t(level_words.size());
-  auto level_size = [](int size, uint32_t level) { return std::max(1, size >> level); };
   const size_t first = level_words[0];
-  const size_t last =
-      level_words[levels - 1] + size_t(level_size(width, levels - 1)) * level_size(height, levels - 1) * texel_words;
+  const size_t last = level_words[levels - 1] +
+                      size_t(level_size(uint(width), levels - 1)) * level_size(uint(height), levels - 1) * texel_words;
   Buffer staging = create_buffer(ctx, (last - first) * 4, 0, "a texture's staging buffer");
   upload(ctx, staging, words.data() + first, (last - first) * 4);
   ImageDesc d;
@@ -91,7 +91,7 @@ Image upload_texture(Context& ctx, VkFormat format, VkComponentMapping swizzle, 
     VkBufferImageCopy& r = regions[l];
     r.bufferOffset = (level_words[l] - first) * 4;
     r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
-    r.imageExtent = {uint32_t(level_size(width, l)), uint32_t(level_size(height, l)), 1};
+    r.imageExtent = {uint32_t(level_size(uint(width), l)), uint32_t(level_size(uint(height), l)), 1};
   }
   submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
     transition(cmd, im.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,

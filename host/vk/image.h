@@ -34,6 +34,10 @@ void destroy_image(Context& ctx, Image& im);
 // A 2D view of one layer of `im` (level 0), for rendering into that layer.
 VkImageView layer_view(Context& ctx, const Image& im, VkFormat format, VkImageAspectFlags aspect, uint32_t layer);
 
+// The stages that test and write depth, for barriers around a depth attachment.
+constexpr VkPipelineStageFlags kDepthStages =
+    VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+
 // A layout transition of every level and layer of `image`.
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
                 VkAccessFlags src_access, VkAccessFlags dst_access, VkPipelineStageFlags src, VkPipelineStageFlags dst);

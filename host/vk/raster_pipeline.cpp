@@ -15,9 +15,6 @@ VkShaderModule module(Context& ctx, std::span<const uint32_t> code) {
   return m;
 }
 
-constexpr VkPipelineStageFlags kDepthStages =
-    VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-
 }  // namespace
 
 RenderTarget create_target(Context& ctx, int width, int height, VkFormat color_format) {
