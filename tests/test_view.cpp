@@ -93,12 +93,15 @@ class View : public Cli {
     }
     ASSERT_TRUE(answers()) << "Xvfb did not start or does not answer on " << display;
   }
+  // -noreset: by default the server resets when its last client leaves (each
+  // xdotool call is one), and a client connecting during that reset is
+  // dropped before it is accepted: vkscan's "Failed to open display".
   void start_xvfb() {
     const std::string file = (dir / "display").string();
     fs::remove(file);
-    xvfb = std::stoi(
-        run_shell("Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> '" + file + "' > /dev/null 2>&1 & echo $!")
-            .output);
+    xvfb = std::stoi(run_shell("Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp -noreset 3> '" + file +
+                               "' > /dev/null 2>&1 & echo $!")
+                         .output);
     for (int i = 0; i < 1200 && display.empty(); ++i) {  // a loaded machine starts it slowly
       std::ifstream in(file);
       std::string number;
