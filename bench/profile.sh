@@ -23,11 +23,20 @@ done
 mkdir -p "$out"
 
 # Enough frames to outlast the sampling; killed once the code is copied out.
-"$build/vkscan" bench "$scene" --frames 100000 --baseline none "$@" > "$out/bench.txt" 2>&1 &
+# bench times its host stages over the same frames first, so the sampling
+# starts once the kernels' code is mapped (up to two minutes).
+"$build/vkscan" bench "$scene" --frames 3000 --baseline none "$@" > "$out/bench.txt" 2>&1 &
 pid=$!
 trap 'kill $pid 2> /dev/null || true' EXIT
-sleep 4  # loading, host stages, pipeline compilation, warm-up
-kill -0 $pid 2> /dev/null || { cat "$out/bench.txt" >&2; exit 1; }
+jit_mapped() {
+  gdb -p $pid -batch -ex "info proc mappings" 2> /dev/null | awk '$5 == "r-xp" && NF == 5 {found = 1} END {exit !found}'
+}
+for _ in $(seq 120); do
+  kill -0 $pid 2> /dev/null || { cat "$out/bench.txt" >&2; exit 1; }
+  jit_mapped && break
+  sleep 1
+done
+sleep 1  # past the warm-up frames
 perf record -F 4999 -p $pid -o "$out/perf.data" -- sleep "$seconds" > /dev/null 2>&1
 gdb -p $pid -batch -ex "info proc mappings" > "$out/maps.txt" 2> /dev/null
 dumps=()

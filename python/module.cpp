@@ -17,10 +17,11 @@ namespace py = pybind11;
 namespace {
 
 // A vector's memory handed to NumPy without a copy: the array owns it.
-template <class T>
-py::array_t<T> owned(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
-  auto* held = new std::vector<T>(std::move(v));
-  py::capsule free_when_done(held, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+template <class T, class Alloc>
+py::array_t<T> owned(std::vector<T, Alloc>&& v, std::vector<py::ssize_t> shape) {
+  using Vector = std::vector<T, Alloc>;
+  auto* held = new Vector(std::move(v));
+  py::capsule free_when_done(held, [](void* p) { delete static_cast<Vector*>(p); });
   return py::array_t<T>(shape, held->data(), free_when_done);
 }
 

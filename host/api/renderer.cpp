@@ -116,25 +116,30 @@ FrameReport report_of(const vks::Frame& f, const vks::FrameImages& im) {
 }
 
 // The AOVs asked for, from the frame's buffers: the color buffer is handed
-// over as it is (RGBA8, what a PNG holds); the rest are unpacked in parallel.
+// over as it is (RGBA8, what a PNG holds); the rest are unpacked in parallel,
+// from the buffers `from` points to (im's own, or the device's where the
+// host sees them).
 Images images_of(vks::FrameImages& im, const vks::Frame& f, const vks::Scene& scene, const vks::Camera& cam,
-                 unsigned aovs, Pixels<uint32_t> color) {
+                 unsigned aovs, Pixels<uint32_t> color, const vks::PixelViews& from) {
   Images out;
   out.color = std::move(color);
   out.width = im.width, out.height = im.height, out.exposure = f.exposure;
   out.report = report_of(f, im);
   const size_t n = size_t(im.width) * size_t(im.height);
   if ((aovs & kColor) && out.color.empty()) out.color = Pixels<uint32_t>(std::move(im.rgba8));
-  auto rgb = [&](std::vector<float>& v, auto at) {
+  auto rgb = [&](Values<float>& v, auto at) {
     v.resize(n * 3);
     vks::parallel_for(n, [&](size_t p) {
       const glm::vec3 c = at(p);
       v[3 * p] = c.x, v[3 * p + 1] = c.y, v[3 * p + 2] = c.z;
     });
   };
-  if (aovs & kLinear) rgb(out.linear, [&](size_t p) { return glm::vec3(im.color[p]); });
-  if (aovs & kNormal) rgb(out.normal, [&](size_t p) { return glm::vec3(im.aovs[p].nx, im.aovs[p].ny, im.aovs[p].nz); });
-  if (aovs & kAlbedo) rgb(out.albedo, [&](size_t p) { return glm::vec3(im.aovs[p].ar, im.aovs[p].ag, im.aovs[p].ab); });
+  const uint64_t* const keys = from.zbuf;
+  const glm::vec4* const linear = from.color;
+  const AovTexel* const texels = from.aovs;
+  if (aovs & kLinear) rgb(out.linear, [&](size_t p) { return glm::vec3(linear[p]); });
+  if (aovs & kNormal) rgb(out.normal, [&](size_t p) { return glm::vec3(texels[p].nx, texels[p].ny, texels[p].nz); });
+  if (aovs & kAlbedo) rgb(out.albedo, [&](size_t p) { return glm::vec3(texels[p].ar, texels[p].ag, texels[p].ab); });
   if (aovs & kDepth) out.depth.resize(n);
   if (aovs & kZ) out.z.resize(n);
   if (aovs & kIds) out.ids.resize(n);
@@ -142,8 +147,9 @@ Images images_of(vks::FrameImages& im, const vks::Frame& f, const vks::Scene& sc
   const std::vector<uint32_t> first = (aovs & kObject) ? vks::object_first_ids(scene.meshes) : std::vector<uint32_t>{};
   if (aovs & (kDepth | kZ | kIds | kObject))
     vks::parallel_for(n, [&](size_t p) {
-      const uint32_t id = key_id(im.zbuf[p]);
-      const float depth = key_depth(im.zbuf[p]);
+      const uint64_t key = keys[p];
+      const uint32_t id = key_id(key);
+      const float depth = key_depth(key);
       if (aovs & kDepth) out.depth[p] = depth;
       if (aovs & kZ) out.z[p] = id == 0 ? 0.0f : float(vks::view_distance(cam, depth));
       if (aovs & kIds) out.ids[p] = id;
@@ -170,8 +176,8 @@ glm::dmat4 clip_from_world(const vks::Camera& c, int width, int height) {
 }
 
 // The motion AOV of a frame whose triangle ids are `ids`, against `previous`.
-std::vector<float> motion_of(const Scene& scene, const vks::Camera& now, const Previous* previous,
-                             const std::vector<uint32_t>& ids, int width, int height) {
+Values<float> motion_of(const Scene& scene, const vks::Camera& now, const Previous* previous,
+                        const Values<uint32_t>& ids, int width, int height) {
   vks::MotionFrames m;
   m.width = width, m.height = height;
   m.clip_from_world = clip_from_world(now, width, height);
@@ -192,7 +198,7 @@ std::vector<float> motion_of(const Scene& scene, const vks::Camera& now, const P
     }
   }
   const std::vector<glm::vec2> v = vks::motion_vectors(scene.impl().scene.meshes, ids, m);
-  std::vector<float> out(v.size() * 2);
+  Values<float> out(v.size() * 2);
   for (size_t p = 0; p < v.size(); ++p) out[2 * p] = v[p].x, out[2 * p + 1] = v[p].y;
   return out;
 }
@@ -297,19 +303,23 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
   vks::Frame f = vks::build_frame(s.meshes, fs, std::move(impl_->reuse));
   vks::check_textures(s, f, impl_->gpu.get());
   const bool normal_albedo = (aovs & (kNormal | kAlbedo)) != 0;
+  constexpr unsigned kFromKeys = kDepth | kZ | kIds | kObject | kMotion;
+  const unsigned wanted = aovs | ((aovs & kMotion) ? kIds : 0u);
   vks::FrameImages im;
-  Pixels<uint32_t> color;
+  Images out;
   if (impl_->gpu) {
     // Only what the AOVs read is kept and read back: the tile path then writes
     // no z-buffer for a color-only frame, and no linear color unless asked.
-    auto prepared = impl_->renderer->prepare(f, normal_albedo, (aovs & kLinear) != 0,
-                                             (aovs & (kDepth | kZ | kIds | kObject | kMotion)) != 0);
+    auto prepared = impl_->renderer->prepare(f, normal_albedo, (aovs & kLinear) != 0, (aovs & kFromKeys) != 0);
     std::vector<vks::StageTime> times = impl_->renderer->run(*prepared);
     impl_->shadow_maps_held = impl_->renderer->keep_shadow_maps(*prepared);
     impl_->shadow_key = key;
     // The image itself is handed over, not copied, where the device allows.
     std::shared_ptr<const uint32_t> image = (aovs & kColor) ? impl_->renderer->release_image(*prepared) : nullptr;
-    im = impl_->renderer->read(*prepared, (aovs & kColor) && !image);
+    // Unpacked where they lie, before `prepared` lets go of them.
+    const vks::PixelViews in_place = impl_->renderer->in_place(*prepared);
+    im = impl_->renderer->read(*prepared, (aovs & kColor) && !image, in_place);
+    Pixels<uint32_t> color;
     if (image) {
       // The device outlives the buffer: it goes back to the device's pool.
       auto owner = std::make_shared<std::pair<std::shared_ptr<vks::Gpu>, std::shared_ptr<const uint32_t>>>(
@@ -319,10 +329,14 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
     }
     if (aovs & kShadow) im.shadow_texels = impl_->renderer->read_shadow_maps(*prepared);
     im.times = std::move(times);
+    const vks::PixelViews read_back = vks::views_of(im);
+    out = images_of(im, f, s, fs.camera, wanted, std::move(color),
+                    {in_place.zbuf ? in_place.zbuf : read_back.zbuf, in_place.color ? in_place.color : read_back.color,
+                     in_place.aovs ? in_place.aovs : read_back.aovs});
   } else {
     im = vks::render_cpu(f, normal_albedo);
+    out = images_of(im, f, s, fs.camera, wanted, {}, vks::views_of(im));
   }
-  Images out = images_of(im, f, s, fs.camera, aovs | ((aovs & kMotion) ? kIds : 0u), std::move(color));
   if (aovs & kMotion) {
     out.motion = motion_of(scene, fs.camera, previous, out.ids, impl_->width, impl_->height);
     if (!(aovs & kIds)) out.ids.clear();

@@ -33,8 +33,8 @@ void write_floats(const std::string& name, const std::string& path, int w, int h
   write_png(path, w, h, rgba);
 }
 
-template <class T>
-std::vector<float> as_floats(const std::vector<T>& v) {
+template <class Values>
+std::vector<float> as_floats(const Values& v) {
   return std::vector<float>(v.begin(), v.end());
 }
 
@@ -88,14 +88,14 @@ void write_aov(const std::string& name, const std::string& path, const vkscan::I
   }
   if (name == "object") return write_floats(name, path, w, h, 1, as_floats(im.object));
   if (name == "ids") return write_floats(name, path, w, h, 1, as_floats(im.ids));
-  if (name == "depth") return write_floats(name, path, w, h, 1, im.depth);
+  if (name == "depth") return write_floats(name, path, w, h, 1, as_floats(im.depth));
   if (name == "motion") {  // (dx, dy, 0): three channels, as PFM and EXR viewers show them
     std::vector<float> v(size_t(w) * size_t(h) * 3, 0.0f);
     for (size_t p = 0; p < size_t(w) * size_t(h); ++p) v[3 * p] = im.motion[2 * p], v[3 * p + 1] = im.motion[2 * p + 1];
     return write_floats(name, path, w, h, 3, v);
   }
   // color: linear RGB before the tone map; normal: WC xyz; albedo: Od
-  write_floats(name, path, w, h, 3, name == "color" ? im.linear : name == "normal" ? im.normal : im.albedo);
+  write_floats(name, path, w, h, 3, as_floats(name == "color" ? im.linear : name == "normal" ? im.normal : im.albedo));
 }
 
 }  // namespace vks

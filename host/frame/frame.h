@@ -163,6 +163,18 @@ struct FrameImages {
   std::vector<StageTime> times;
 };
 
+// A frame's per-pixel buffers where they lie: FrameImages' own, or the
+// device's where the host sees them (GpuRenderer::in_place); null: none.
+struct PixelViews {
+  const uint64_t* zbuf = nullptr;
+  const glm::vec4* color = nullptr;
+  const AovTexel* aovs = nullptr;
+};
+inline PixelViews views_of(const FrameImages& im) {
+  auto at = [](const auto& v) { return v.empty() ? nullptr : v.data(); };
+  return {at(im.zbuf), at(im.color), at(im.aovs)};
+}
+
 // A camera frame: every record the backends shade. `reuse`: a frame built
 // before, whose largest buffers (vertices, shading and raster records, jobs)
 // keep their memory for this one, as in a render loop.

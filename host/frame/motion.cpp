@@ -19,7 +19,7 @@ bool project(const glm::dmat4& clip_from_world, const glm::dvec3& p, int w, int 
 
 }  // namespace
 
-std::vector<glm::vec2> motion_vectors(const std::vector<Mesh>& meshes, const std::vector<uint32_t>& ids,
+std::vector<glm::vec2> motion_vectors(const std::vector<Mesh>& meshes, std::span<const uint32_t> ids,
                                       const MotionFrames& m) {
   if (!m.previous_models.empty() && m.previous_models.size() != meshes.size())
     throw std::invalid_argument("previous transforms: one per object");

@@ -7,6 +7,7 @@
 // frame's model matrix and camera. The background, and a point behind the
 // previous camera, get 0.
 #pragma once
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,7 +25,7 @@ struct MotionFrames {
 };
 
 // (dx, dy) per pixel, rows top to bottom; `ids` the frame's triangle ids.
-std::vector<glm::vec2> motion_vectors(const std::vector<Mesh>& meshes, const std::vector<uint32_t>& ids,
+std::vector<glm::vec2> motion_vectors(const std::vector<Mesh>& meshes, std::span<const uint32_t> ids,
                                       const MotionFrames& frames);
 
 }  // namespace vks

@@ -5,6 +5,7 @@
 #include <climits>
 #include <memory>
 
+#include "include/vkscan/unfilled.h"
 #include "util/parallel.h"
 #include "frame/setup.h"
 
@@ -18,20 +19,10 @@ struct TileSpan {
   uint32_t tri, first, last;
 };
 
-// An allocator whose resize() leaves the new elements unwritten: the spans
-// are written before they are read, and sized ahead (see span_block).
-template <class T>
-struct Unfilled : std::allocator<T> {
-  template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
-  }
-};
-
 // A block of consecutive triangles: its tile spans in triangle order, and per
 // tile how many of them it lists there (later: where the next one goes).
 struct Block {
-  std::vector<TileSpan, Unfilled<TileSpan>> spans;
+  vkscan::Values<TileSpan> spans;  // resized unwritten: written before they are read, sized ahead (span_block)
   std::vector<uint32_t> count;
 };
 

@@ -78,8 +78,14 @@ class GpuRenderer {
   // tile path neither clears nor writes one (read() then returns none).
   std::shared_ptr<Prepared> prepare(const Frame& frame, bool aovs = false, bool color = true, bool zbuf = true);
   std::vector<StageTime> run(Prepared& prepared);
-  // `image`: read the 8-bit image back too (else take it with release_image).
-  FrameImages read(Prepared& prepared, bool image = true);
+  // `image`: read the 8-bit image back too (else take it with release_image);
+  // the per-pixel buffers `in_place` has are not read back.
+  FrameImages read(Prepared& prepared, bool image = true, const PixelViews& in_place = {});
+  // The z-buffer, linear color and AOV buffers the frame keeps, in the
+  // device's memory where the host sees it and the frame is one band (else
+  // null: read() them); valid while `prepared` lives. Unpacked from there,
+  // a 1080p frame's keys are not copied first.
+  PixelViews in_place(const Prepared& prepared) const;
   // The 8-bit image's buffer itself, handed over where the host sees the
   // device's memory and the frame is one band (else null: read() it): it
   // goes back to this renderer's pool when the last copy of the pointer goes.
@@ -127,7 +133,8 @@ class GpuRenderer {
   void select_kernels(Prepared& p, const LightGroups& groups);
   std::vector<StageTime> run_band(Prepared& p, size_t band);
   std::vector<StageTime> run_tiles(Prepared& p);
-  void download_rows(Prepared& p, int row0, int rows, FrameImages& out, bool image = true);
+  void download_rows(Prepared& p, int row0, int rows, FrameImages& out, bool image = true,
+                     const PixelViews& in_place = {});
   Gpu& gpu_;
   uint64_t band_limit_ = UINT64_MAX;
   uint32_t shade_passes_;

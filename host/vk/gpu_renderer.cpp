@@ -294,19 +294,21 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
 
 // The per-pixel buffers' first `rows` rows, downloaded to row `row0` of `out`
 // (sized for the whole frame on first use).
-void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& out, bool image) {
+void GpuRenderer::download_rows(Prepared& p, int row0, int rows, FrameImages& out, bool image,
+                                const PixelViews& in_place) {
   Context& ctx = gpu_.context();
   auto fit = [&](auto& v, bool wanted) {
     if (wanted && v.size() != p.pixels) v.resize(p.pixels);
   };
-  fit(out.rgba8, image), fit(out.zbuf, p.keep_zbuf), fit(out.color, p.write_color), fit(out.lines, p.wire);
-  fit(out.aovs, p.aovs);
+  const bool zbuf = p.keep_zbuf && !in_place.zbuf, color = p.write_color && !in_place.color,
+             aovs = p.aovs && !in_place.aovs;
+  fit(out.rgba8, image), fit(out.zbuf, zbuf), fit(out.color, color), fit(out.lines, p.wire), fit(out.aovs, aovs);
   const uint64_t px = uint64_t(p.f.width) * uint64_t(rows), at = uint64_t(p.f.width) * uint64_t(row0);
-  if (p.keep_zbuf) download(ctx, *p.zbuf, out.zbuf.data() + at, px * sizeof(uint64_t));
-  if (p.write_color) download(ctx, *p.color, out.color.data() + at, px * sizeof(glm::vec4));
+  if (zbuf) download(ctx, *p.zbuf, out.zbuf.data() + at, px * sizeof(uint64_t));
+  if (color) download(ctx, *p.color, out.color.data() + at, px * sizeof(glm::vec4));
   if (image) download(ctx, *p.image, out.rgba8.data() + at, px * sizeof(uint32_t));
   if (p.wire) download(ctx, *p.lbuf, out.lines.data() + at, px * sizeof(uint32_t));
-  if (p.aovs) download(ctx, *p.aov, out.aovs.data() + at, px * sizeof(AovTexel));
+  if (aovs) download(ctx, *p.aov, out.aovs.data() + at, px * sizeof(AovTexel));
 }
 
 std::vector<StageTime> GpuRenderer::run(Prepared& p) {
@@ -325,10 +327,10 @@ std::vector<StageTime> GpuRenderer::run(Prepared& p) {
   return total;
 }
 
-FrameImages GpuRenderer::read(Prepared& p, bool image) {
+FrameImages GpuRenderer::read(Prepared& p, bool image, const PixelViews& in_place) {
   FrameImages out;
   if (p.plan.bands.size() == 1) {
-    download_rows(p, 0, p.f.height, out, image);
+    download_rows(p, 0, p.f.height, out, image, in_place);
   } else {
     out = std::move(p.banded);
   }
@@ -337,6 +339,14 @@ FrameImages GpuRenderer::read(Prepared& p, bool image) {
   download(gpu_.context(), *p.counters, &covered, sizeof(covered));
   out.covered = covered;
   return out;
+}
+
+PixelViews GpuRenderer::in_place(const Prepared& p) const {
+  if (p.plan.bands.size() != 1) return {};
+  auto mapped = [](const Buffer* b, bool kept) { return kept && b->size ? b->mapped : nullptr; };
+  return {static_cast<const uint64_t*>(mapped(p.zbuf, p.keep_zbuf)),
+          static_cast<const glm::vec4*>(mapped(p.color, p.write_color)),
+          static_cast<const AovTexel*>(mapped(p.aov, p.aovs))};
 }
 
 std::shared_ptr<const uint32_t> GpuRenderer::release_image(Prepared& p) {

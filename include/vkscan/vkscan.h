@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "unfilled.h"
+
 namespace vks {
 class Gpu;
 }
@@ -233,14 +235,14 @@ struct Images {
   // One uint32 per pixel, its bytes in memory red, green, blue and 255 (the
   // PNG's pixels as RGBA8).
   Pixels<uint32_t> color;
-  std::vector<float> linear, depth, z, normal, albedo;
-  std::vector<uint32_t> ids, object;
+  Values<float> linear, depth, z, normal, albedo;
+  Values<uint32_t> ids, object;
   std::vector<ShadowMaps> shadow_maps;  // with kShadow: one per light of the frame, in order
   // With kMotion, 2 per pixel: the displacement in pixels (x right, y down)
   // from the pixel's centre to where the surface point it shows was in the
   // previous frame (Previous), camera and object motion both; 0 for the
   // background and where nothing moved.
-  std::vector<float> motion;
+  Values<float> motion;
   double exposure = 1;  // the factor `linear` is scaled by before the tone map
   FrameReport report;
 };
