@@ -85,7 +85,8 @@ target_link_libraries(vkscan_core PUBLIC Vulkan::Vulkan glm::glm tinyobjloader::
 
 # The library API (include/vkscan/vkscan.h), and the frame settings every
 # command shares with it.
-add_library(vkscan_api STATIC host/api/scene.cpp host/api/scene_animation.cpp host/api/renderer.cpp host/api/frame_settings.cpp)
+add_library(vkscan_api STATIC host/api/scene.cpp host/api/scene_animation.cpp host/api/renderer.cpp host/api/frame_settings.cpp
+  host/api/encode.cpp)
 target_include_directories(vkscan_api PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(vkscan_api PUBLIC vkscan_core)
 

@@ -5,8 +5,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <libdeflate.h>
 #include <malloc.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -177,6 +179,50 @@ py::dict render(vkscan::Renderer& r, const vkscan::Scene& s, const vkscan::Camer
   return out;
 }
 
+// vkscan.encode_png: an (H, W, 3) uint8 array, any strides (the color AOV is
+// a view of the renderer's RGBA buffer), to the PNG `vkscan render` writes.
+py::bytes encode_png(const py::object& rgb) {
+  if (!py::isinstance<py::array_t<uint8_t>>(rgb))
+    throw py::value_error("rgb: expected a uint8 array of shape (H, W, 3)");
+  const auto a = py::reinterpret_borrow<py::array>(rgb);
+  if (a.ndim() != 3 || a.shape(2) != 3 || a.shape(0) < 1 || a.shape(1) < 1)
+    throw py::value_error("rgb: expected a uint8 array of shape (H, W, 3), H and W at least 1");
+  py::array pixels = a.strides(2) == 1 ? a : py::array(py::array_t<uint8_t, py::array::c_style>::ensure(a));
+  const auto* data = static_cast<const uint8_t*>(pixels.data());
+  std::vector<unsigned char> png;
+  {
+    py::gil_scoped_release free_python;
+    png = vkscan::encode_png(int(pixels.shape(1)), int(pixels.shape(0)), data, pixels.strides(1), pixels.strides(0));
+  }
+  return py::bytes(reinterpret_cast<const char*>(png.data()), png.size());
+}
+
+// vkscan.batch's .npz entries: (CRC-32, raw DEFLATE at `level`) of a buffer,
+// by libdeflate (the PNG writer's), several times as fast as zlib.
+py::tuple deflate_raw(const py::object& data, int level) {
+  if (level < 1 || level > 12) throw py::value_error("level: from 1 to 12");
+  Py_buffer view;
+  if (PyObject_GetBuffer(data.ptr(), &view, PyBUF_SIMPLE) != 0) {
+    PyErr_Clear();
+    throw py::value_error("data: expected a contiguous bytes-like object");
+  }
+  std::unique_ptr<Py_buffer, void (*)(Py_buffer*)> release(&view, PyBuffer_Release);
+  const auto* bytes = static_cast<const unsigned char*>(view.buf);
+  const size_t size = size_t(view.len);
+  std::vector<unsigned char> out;
+  uint32_t crc = 0;
+  {
+    py::gil_scoped_release free_python;
+    std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> c(libdeflate_alloc_compressor(level),
+                                                                               libdeflate_free_compressor);
+    if (!c) throw std::runtime_error("deflate: out of memory");
+    out.resize(libdeflate_deflate_compress_bound(c.get(), size));
+    out.resize(libdeflate_deflate_compress(c.get(), bytes, size, out.data(), out.size()));
+    crc = libdeflate_crc32(0, bytes, size);
+  }
+  return py::make_tuple(crc, py::bytes(reinterpret_cast<const char*>(out.data()), out.size()));
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_vkscan, m) {
@@ -188,6 +234,9 @@ PYBIND11_MODULE(_vkscan, m) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   py::register_exception<vkscan::FileNotFound>(m, "FileNotFound", PyExc_FileNotFoundError);
+  m.def("encode_png", &encode_png, py::arg("rgb"),
+        "The PNG bytes `vkscan render` writes for these (H, W, 3) uint8 pixels (the color AOV).");
+  m.def("_deflate_raw", &deflate_raw, py::arg("data"), py::arg("level"));
 
   py::class_<vkscan::Camera>(m, "Camera")
       .def_static(

@@ -1,6 +1,7 @@
 // Image output. Every file is written to a temporary name beside the target
 // and renamed into place, so a failed or interrupted run leaves no partial file.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +16,10 @@ void write_png(const std::string& path, int width, int height, const std::vector
 void write_png(const std::string& path, int width, int height, const uint32_t* rgba8);  // width x height of them
 // The same PNG's bytes, for a stream.
 std::vector<unsigned char> encode_png(int width, int height, const uint32_t* rgba8);
+// The same of 8-bit RGB pixels anywhere in memory: pixel (x, y)'s red at
+// rgb + y * row_stride + x * pixel_stride, its green and blue after it.
+std::vector<unsigned char> encode_png(int width, int height, const uint8_t* rgb, ptrdiff_t pixel_stride,
+                                      ptrdiff_t row_stride);
 
 // Linear floats (`channels` 1 or 3 per pixel, row 0 at the top) -> PFM, whose
 // rows are stored bottom to top, little endian (negative scale).

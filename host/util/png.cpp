@@ -30,21 +30,18 @@ struct FreeCompressor {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
-}  // namespace
-
-std::vector<unsigned char> encode_png(int width, int height, const uint32_t* rgba8) {
+// The PNG of rows filtered by Up: pixel(x, y, c) is channel c (red, green,
+// blue) of pixel (x, y).
+template <class Pixel>
+std::vector<unsigned char> encode_filtered(int width, int height, Pixel pixel) {
   // The filtered rows: a filter byte (2: Up), then red, green, blue per pixel.
   const size_t row = size_t(width) * 3 + 1;
   std::vector<unsigned char> rows(row * size_t(height));
   for (int y = 0; y < height; ++y) {
     unsigned char* out = &rows[row * size_t(y)];
-    const uint32_t* now = rgba8 + size_t(y) * size_t(width);
-    const uint32_t* above = y ? now - width : nullptr;
     out[0] = 2;
-    for (int x = 0; x < width; ++x) {
-      const uint32_t p = now[x], u = above ? above[x] : 0u;
-      for (int c = 0; c < 3; ++c) out[1 + 3 * x + c] = uint8_t((p >> (8 * c)) - (u >> (8 * c)));
-    }
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c) out[1 + 3 * x + c] = uint8_t(pixel(x, y, c) - (y ? pixel(x, y - 1, c) : 0u));
   }
   thread_local std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(libdeflate_alloc_compressor(6));
   if (!compressor) throw std::runtime_error("cannot encode a PNG: out of memory");
@@ -62,6 +59,20 @@ std::vector<unsigned char> encode_png(int width, int height, const uint32_t* rgb
   chunk(png, "IDAT", idat.data(), idat.size());
   chunk(png, "IEND", nullptr, 0);
   return png;
+}
+
+}  // namespace
+
+std::vector<unsigned char> encode_png(int width, int height, const uint32_t* rgba8) {
+  return encode_filtered(width, height, [&](int x, int y, int c) {
+    return (rgba8[size_t(y) * size_t(width) + size_t(x)] >> (8 * c)) & 0xFFu;
+  });
+}
+
+std::vector<unsigned char> encode_png(int width, int height, const uint8_t* rgb, ptrdiff_t pixel_stride,
+                                      ptrdiff_t row_stride) {
+  return encode_filtered(width, height,
+                         [&](int x, int y, int c) { return unsigned(rgb[y * row_stride + x * pixel_stride + c]); });
 }
 
 }  // namespace vks

@@ -7,6 +7,7 @@
 // std::runtime_error for a bad file or a device failure.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -259,6 +260,14 @@ LookAt resolve_camera(const Scene& scene, const Camera& camera, int width, int h
 // now on, in place of the built-in ones. Throws std::runtime_error with the
 // compiler's messages.
 void use_shaders(const std::string& folder, const std::vector<std::string>& defines = {});
+
+// The PNG `vkscan render` writes (8-bit RGB, the rows filtered by Up and
+// deflated by libdeflate at level 6) of width x height pixels whose red byte
+// lies at rgb + y * row_stride + x * pixel_stride, green and blue after it:
+// for Images::color, (bytes of color.data(), 4, 4 * width); for a NumPy
+// (H, W, 3) uint8 array, its strides. The same pixels give the same bytes.
+std::vector<unsigned char> encode_png(int width, int height, const uint8_t* rgb, std::ptrdiff_t pixel_stride,
+                                      std::ptrdiff_t row_stride);
 
 // The frame before, for the motion AOV: its camera, and each object's model
 // matrix then, in scene order (empty: the objects did not move).

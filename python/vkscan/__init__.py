@@ -17,12 +17,15 @@ that casts none). `Renderer(w, h, device="cpu")` renders with the CPU
 reference instead of a Vulkan device. Bad arguments raise ValueError naming the
 argument; a missing file FileNotFoundError; a bad file or a device failure
 RuntimeError, with the message `vkscan render` prints.
+
+`vkscan.encode_png(out["color"])` gives the PNG bytes `vkscan render -o`
+writes for the same frame.
 """
 import json as _json
 
-from ._vkscan import Camera, Renderer, Scene
+from ._vkscan import Camera, Renderer, Scene, encode_png
 
-__all__ = ["Camera", "Renderer", "Scene"]
+__all__ = ["Camera", "Renderer", "Scene", "encode_png"]
 
 
 def _json_text(value, name):

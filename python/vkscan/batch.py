@@ -27,10 +27,9 @@ import io
 import json
 import os
 import re
+import struct
 import sys
 import time
-import zipfile
-import zlib
 
 import numpy as np
 
@@ -115,30 +114,34 @@ def camera_of(cam):
 
 
 def png_bytes(rgb):
-    """An 8-bit RGB PNG, filter 0 on every row, zlib level 6: the same bytes for the same pixels."""
-    h, w, _ = rgb.shape
-    raw = np.zeros((h, 1 + 3 * w), np.uint8)
-    raw[:, 1:] = rgb.reshape(h, 3 * w)
-
-    def chunk(kind, body):
-        return len(body).to_bytes(4, "big") + kind + body + zlib.crc32(kind + body).to_bytes(4, "big")
-
-    header = w.to_bytes(4, "big") + h.to_bytes(4, "big") + bytes([8, 2, 0, 0, 0])
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw.tobytes(), 6)) +
-            chunk(b"IEND", b""))
+    """The PNG `vkscan render` writes for these pixels (vkscan.encode_png): the same bytes for the same pixels."""
+    return vkscan.encode_png(rgb)
 
 
 def npz_bytes(arrays):
-    """np.load reads it; entries in name order with a fixed date, so the bytes depend on the arrays alone."""
-    out = io.BytesIO()
-    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-        for name in sorted(arrays):
-            body = io.BytesIO()
-            np.lib.format.write_array(body, np.ascontiguousarray(arrays[name]), allow_pickle=False)
-            info = zipfile.ZipInfo(name + ".npy", date_time=(1980, 1, 1, 0, 0, 0))
-            info.compress_type = zipfile.ZIP_DEFLATED
-            z.writestr(info, body.getvalue())
-    return out.getvalue()
+    """np.load reads it: one .npy entry per array in name order, deflated by libdeflate at level 6, with a fixed
+    date, so the bytes depend on the arrays alone. Written here rather than by zipfile, whose zlib took longer than
+    the frame (a 1080p depth array 43 ms)."""
+    entries, directory = [], []
+    offset = 0
+    for name in sorted(arrays):
+        body = io.BytesIO()
+        np.lib.format.write_array(body, np.ascontiguousarray(arrays[name]), allow_pickle=False)
+        data = body.getbuffer()
+        crc, packed = vkscan._vkscan._deflate_raw(data, 6)
+        if len(data) > 0xFFFFFFFF or offset > 0xFFFFFFFF:
+            raise ValueError(f"{name}: larger than a zip without its 64-bit extension holds")
+        file_name = (name + ".npy").encode()
+        # version 2.0, no flags, deflate, 00:00 on 1980-01-01 (DOS date 0x21), CRC-32, sizes
+        fields = struct.pack("<HHHHHIII", 20, 0, 8, 0, 0x21, crc, len(packed), len(data))
+        local = struct.pack("<I", 0x04034B50) + fields + struct.pack("<HH", len(file_name), 0) + file_name
+        directory.append(struct.pack("<IH", 0x02014B50, 20) + fields +
+                         struct.pack("<HHHHHII", len(file_name), 0, 0, 0, 0, 0, offset) + file_name)
+        entries += [local, packed]
+        offset += len(local) + len(packed)
+    central = b"".join(directory)
+    end = struct.pack("<IHHHHIIH", 0x06054B50, 0, 0, len(directory), len(directory), len(central), offset, 0)
+    return b"".join(entries) + central + end
 
 
 # One worker process's renderers (by image size) and loaded scenes.

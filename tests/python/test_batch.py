@@ -11,6 +11,8 @@ import sys
 import numpy as np
 import pytest
 
+import vkscan
+
 BUNNY = os.environ.get("VKSCAN_BUNNY", "/usr/share/glmark2/models/bunny.obj")
 SCENES = os.environ["VKSCAN_SCENES"]
 
@@ -53,6 +55,8 @@ def test_two_workers_and_one_process_write_the_same_files(tmp_path):
     assert sorted(arrays.files) == ["color", "depth", "object"]
     assert arrays["color"].shape == (48, 64, 3) and arrays["object"].dtype == np.uint32
     assert arrays["object"].max() == 1 and (arrays["depth"] > 0).any()
+    # The PNG is the one `vkscan render` writes for the job's pixels.
+    assert (alone / "view_000.png").read_bytes() == vkscan.encode_png(arrays["color"])
 
 
 def test_a_failed_job_is_named_the_rest_complete_and_a_rerun_skips_the_done(tmp_path):

@@ -106,8 +106,9 @@ def test_every_aov_equals_the_cli(renderer, tmp_path, scene):
     assert np.array_equal(read_pfm(files["normal"]), out["normal"])
     assert np.array_equal(read_pfm(files["albedo"]), out["albedo"])
     assert out["color"].dtype == np.uint8 and out["color"].shape == (H, W, 3)
-    # The 8-bit image: the CLI's PNG's pixels.
+    # The 8-bit image: the CLI's PNG's pixels, and encoded, the CLI's PNG itself.
     assert np.array_equal(read_png_rgb(str(tmp_path / "cli.png")), out["color"])
+    assert vkscan.encode_png(out["color"]) == (tmp_path / "cli.png").read_bytes()
     assert out["object"].max() >= 1 and (out["object"] == 0).any()
 
 
@@ -477,3 +478,14 @@ def test_vertex_colors_replace_the_materials_od(renderer):
     albedo = renderer.render(s, cam, aovs=("albedo", "ids"))
     seen = albedo["albedo"][albedo["ids"] != 0]
     assert len(seen) > 100 and np.allclose(seen, 0.5, atol=1e-5), "the vertices' gray, not the material's red"
+
+
+def test_encode_png_takes_any_layout_and_refuses_what_is_not_rgb8(renderer, tmp_path):
+    color = renderer.render(vkscan.Scene.load(os.path.join(SCENES, "showcase.json")), vkscan.Camera.look_at(**CAMERA))["color"]
+    for layout in (np.ascontiguousarray(color), np.asfortranarray(color), color[::-1, ::-1], color[:, :, ::-1]):
+        path = tmp_path / "layout.png"
+        path.write_bytes(vkscan.encode_png(layout))
+        assert np.array_equal(read_png_rgb(str(path)), layout)
+    for bad in (color.astype(np.float32), color[:, :, :2], color[:, :, 0], np.zeros((0, 4, 3), np.uint8), "pixels"):
+        with pytest.raises(ValueError, match="rgb"):
+            vkscan.encode_png(bad)
