@@ -112,9 +112,19 @@ if(VKSCAN_PYTHON)
   target_link_libraries(_vkscan PRIVATE vkscan_api)
   set(VKSCAN_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
   set_target_properties(_vkscan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VKSCAN_PYTHON_DIR}/vkscan)
+  # The package's Python files, each copied when it changes (not only when
+  # the extension relinks).
   file(GLOB VKSCAN_PY CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/vkscan/*.py)
-  add_custom_command(TARGET _vkscan POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VKSCAN_PY} ${VKSCAN_PYTHON_DIR}/vkscan/)
+  set(VKSCAN_PY_COPIES "")
+  foreach(py ${VKSCAN_PY})
+    get_filename_component(name ${py} NAME)
+    set(copy ${VKSCAN_PYTHON_DIR}/vkscan/${name})
+    add_custom_command(OUTPUT ${copy} COMMAND ${CMAKE_COMMAND} -E make_directory ${VKSCAN_PYTHON_DIR}/vkscan
+                       COMMAND ${CMAKE_COMMAND} -E copy ${py} ${copy} DEPENDS ${py})
+    list(APPEND VKSCAN_PY_COPIES ${copy})
+  endforeach()
+  add_custom_target(vkscan_python_files ALL DEPENDS ${VKSCAN_PY_COPIES})
+  add_dependencies(_vkscan vkscan_python_files)
   execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('purelib', 'deb_system'))"
                   OUTPUT_VARIABLE VKSCAN_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
   install(DIRECTORY ${VKSCAN_PYTHON_DIR}/vkscan DESTINATION ${VKSCAN_PYTHON_SITE})
