@@ -3,8 +3,10 @@
 // culling, homogeneous clipping and the default camera.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
 #include <random>
+#include <thread>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -65,6 +67,35 @@ TEST(HostStages, ParallelForVisitsEveryIndexOnceCallAfterCall) {
     }
     EXPECT_EQ(next, n) << n << " indices";
   }
+}
+
+// Several threads calling at once (several Renderers on several threads)
+// and a call from inside a block: one call has the pool, the others run
+// their blocks on their own threads; every index once, no thread waiting on
+// another's call. Each thread's cache-warming pass runs at least once.
+TEST(HostStages, ParallelForCalledFromSeveralThreadsAndFromInsideABlock) {
+  constexpr int kThreads = 4, kRounds = 50;
+  std::atomic<int> wrong = 0, passes = 0;
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&] {
+      for (int round = 0; round < kRounds; ++round) {
+        std::vector<int> visits(20000, 0);
+        vks::parallel_for(visits.size(), [&](size_t i) {
+          ++visits[i];
+          if (i % 5000 == 0)
+            vks::parallel_for(
+                3, [&](size_t) {}, 1);  // nested: runs in place
+        });
+        wrong += int(visits.size()) - int(std::count(visits.begin(), visits.end(), 1));
+        std::atomic<int> mine = 0;
+        vks::WorkerPool::get().on_every_thread([&] { ++passes, ++mine; });
+        wrong += mine == 0;  // the pass ran
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(passes, kThreads * kRounds);
 }
 
 template <class T>

@@ -26,7 +26,10 @@ namespace vks {
 // machines' two cores ran the same block 1.6x slower than the other). A thread
 // that ran out of work spins for kSpin before it sleeps: a frame's stages
 // call run() a few microseconds apart, and waking a sleeping thread cost 27 us
-// a call here.
+// a call here. One call has the pool at a time: a call made while another
+// thread's has it, or from inside a block, runs its blocks one after another
+// on its own thread (several Renderers on several threads each build their
+// frames alone rather than wait; the same blocks, so the same results).
 class WorkerPool {
  public:
   static WorkerPool& get() {
@@ -37,6 +40,45 @@ class WorkerPool {
   // block(b) for every b in [0, blocks); returns when all are done, rethrowing
   // the first exception a block threw.
   void run(size_t blocks, const std::function<void(size_t)>& block) {
+    std::unique_lock<std::mutex> one_call(calls_, std::defer_lock);
+    if (in_block || !one_call.try_lock()) {
+      for (size_t b = 0; b < blocks; ++b) block(b);
+      return;
+    }
+    run_held(blocks, block);
+  }
+  // fn() once on every thread of the pool, the caller's included, all at
+  // the same time: for work whose point is where it runs (each core's caches
+  // warmed), not what it returns. Each waits until every thread has taken
+  // one, so that no thread takes two. Where the pool is another call's, fn()
+  // runs once, on the caller's thread.
+  void on_every_thread(const std::function<void()>& fn) {
+    std::unique_lock<std::mutex> one_call(calls_, std::defer_lock);
+    if (in_block || !one_call.try_lock()) return fn();
+    const size_t threads = workers() + 1;
+    std::atomic<size_t> arrived = 0;
+    run_held(threads, [&](size_t) {
+      arrived.fetch_add(1, std::memory_order_acq_rel);
+      while (arrived.load(std::memory_order_acquire) < threads) std::this_thread::yield();
+      fn();
+    });
+  }
+  ~WorkerPool() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+      generation_.fetch_add(1, std::memory_order_release);
+    }
+    wake_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+
+ private:
+  static constexpr std::chrono::microseconds kSpin{50};
+  static inline thread_local bool in_block = false;  // this thread runs a block of some call
+
+  // run() with calls_ held.
+  void run_held(size_t blocks, const std::function<void(size_t)>& block) {
     {
       std::lock_guard<std::mutex> lock(m_);
       job_ = &block, blocks_ = blocks, failed_ = nullptr;
@@ -51,19 +93,6 @@ class WorkerPool {
     job_ = nullptr;
     if (failed_) std::rethrow_exception(failed_);
   }
-  ~WorkerPool() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      stop_ = true;
-      generation_.fetch_add(1, std::memory_order_release);
-    }
-    wake_.notify_all();
-    for (std::thread& t : threads_) t.join();
-  }
-
- private:
-  static constexpr std::chrono::microseconds kSpin{50};
-
   template <class Busy>
   static void spin_while(Busy&& busy) {
     const auto until = std::chrono::steady_clock::now() + kSpin;
@@ -76,8 +105,11 @@ class WorkerPool {
   void claim_blocks(const std::function<void(size_t)>& block, size_t blocks) {
     for (size_t b; (b = next_.fetch_add(1)) < blocks;) {
       try {
+        in_block = true;
         block(b);
+        in_block = false;
       } catch (...) {
+        in_block = false;
         std::lock_guard<std::mutex> lock(m_);
         if (!failed_) failed_ = std::current_exception();
       }
@@ -105,6 +137,7 @@ class WorkerPool {
       if (--joined_ == 0) done_.notify_all();
     }
   }
+  std::mutex calls_;  // held by the call that has the pool
   std::mutex m_;
   std::condition_variable wake_, done_;
   // The call in progress (under m_): its blocks, and the workers working on it.

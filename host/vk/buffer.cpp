@@ -1,5 +1,7 @@
 #include "vk/buffer.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -125,6 +127,22 @@ void upload(Context& ctx, Buffer& b, const void* data, size_t bytes) {
     vkCmdCopyBuffer(cmd, staging.buffer, b.buffer, 1, &region);
   });
   destroy_buffer(ctx, staging);
+}
+
+void share_with_every_core(const Context& ctx, std::initializer_list<std::pair<const Buffer*, size_t>> parts) {
+  WorkerPool& pool = WorkerPool::get();
+  if (ctx.props.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU || pool.workers() == 0 || pool.workers() + 1 > kShareThreads)
+    return;
+  std::atomic<uint64_t> sink = 0;  // what was read, so that the reads stay
+  pool.on_every_thread([&] {
+    uint64_t sum = 0;
+    for (const auto& [b, bytes] : parts) {
+      if (!b->mapped) continue;
+      const auto* line = static_cast<const volatile uint8_t*>(b->mapped);
+      for (size_t at = 0; at < std::min<size_t>(bytes, b->size); at += 64) sum += line[at];
+    }
+    sink.fetch_add(sum, std::memory_order_relaxed);
+  });
 }
 
 void download(Context& ctx, const Buffer& b, void* data, size_t bytes) {

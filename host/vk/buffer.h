@@ -4,9 +4,11 @@
 #pragma once
 #include <cstddef>
 #include <deque>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <span>
+#include <utility>
 #include <vector>
 #include <vulkan/vulkan.h>
 
@@ -52,6 +54,18 @@ void destroy_buffer(Context& ctx, Buffer& b);
 
 void upload(Context& ctx, Buffer& b, const void* data, size_t bytes);
 void download(Context& ctx, const Buffer& b, void* data, size_t bytes);
+
+// On a CPU device of up to kShareThreads threads, every core reads the
+// first `bytes` of each buffer once, a byte per cache line, before the
+// kernels do (elsewhere nothing). The host has just written each part on one
+// core; where the cores do not share their caches (these 2-core virtual
+// machines, some of the time), the kernels' scattered reads of another
+// core's lines each wait on a remote miss, and this sequential pass is
+// cheaper than those: a 1080p bunny frame through the API took 0.91 of the
+// time in one phase of the machine, the same in another. Not measured on
+// more cores, where every core would read the whole: left out there.
+constexpr size_t kShareThreads = 8;
+void share_with_every_core(const Context& ctx, std::initializer_list<std::pair<const Buffer*, size_t>> parts);
 
 template <class T>
 void upload(Context& ctx, Buffer& b, std::span<const T> v) {

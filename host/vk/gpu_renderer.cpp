@@ -284,6 +284,12 @@ std::shared_ptr<GpuRenderer::Prepared> GpuRenderer::prepare(const Frame& f, bool
   add_map_buffers(ctx, *p, *kept_);
   add_texture_buffers(ctx, *p, *kept_, pool_);
   upload_records(ctx, *p, lights);
+  // The records the kernels read pixel by pixel.
+  share_with_every_core(ctx, {{p->tris, f.tris.size() * sizeof(RasterTri)},
+                              {p->shade, f.shade.size() * sizeof(TriShade)},
+                              {p->vertices, f.vertices.size() * sizeof(Vertex)},
+                              {p->tile_entries, f.tiles.size() * sizeof(TileEntry)},
+                              {p->tile_tris, f.tile_tris.size() * sizeof(uint32_t)}});
   pool_->trim();  // what the earlier frames left and this one did not take
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;

@@ -2,6 +2,7 @@
 import os
 import resource
 import subprocess
+import threading
 import zlib
 
 import numpy as np
@@ -489,3 +490,27 @@ def test_encode_png_takes_any_layout_and_refuses_what_is_not_rgb8(renderer, tmp_
     for bad in (color.astype(np.float32), color[:, :, :2], color[:, :, 0], np.zeros((0, 4, 3), np.uint8), "pixels"):
         with pytest.raises(ValueError, match="rgb"):
             vkscan.encode_png(bad)
+
+
+def test_renderers_on_several_threads_render_what_one_renders_alone():
+    scene = vkscan.Scene.load(BUNNY)
+    cams = [vkscan.Camera.look_at((3 * np.sin(a), 1.5, 3 * np.cos(a)), (0, 0.5, 0)) for a in np.linspace(0, 6, 4)]
+    alone = vkscan.Renderer(96, 72)
+    want = [alone.render(scene, c, ("color", "depth")) for c in cams]
+    wrong = []
+
+    def work(k):
+        r = vkscan.Renderer(96, 72)
+        for _ in range(3):
+            for i, c in enumerate(cams):
+                out = r.render(scene, c, ("color", "depth"))
+                if not (np.array_equal(out["color"], want[i]["color"]) and np.array_equal(out["depth"], want[i]["depth"])):
+                    wrong.append((k, i))
+
+    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+    assert not any(t.is_alive() for t in threads), "a thread's frames never finished"
+    assert wrong == []
