@@ -5,13 +5,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <libdeflate.h>
 #include <malloc.h>
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "util/image_io.h"
 #include "vkscan/vkscan.h"
 
 namespace py = pybind11;
@@ -197,28 +197,20 @@ py::bytes encode_png(const py::object& rgb) {
   return py::bytes(reinterpret_cast<const char*>(png.data()), png.size());
 }
 
-// vkscan.batch's .npz entries: (CRC-32, raw DEFLATE at `level`) of a buffer,
-// by libdeflate (the PNG writer's), several times as fast as zlib.
-py::tuple deflate_raw(const py::object& data, int level) {
-  if (level < 1 || level > 12) throw py::value_error("level: from 1 to 12");
+// vkscan.batch's .npz entries: (CRC-32, raw DEFLATE at the PNG writer's
+// level) of a buffer, by libdeflate, several times as fast as zlib.
+py::tuple deflate_raw(const py::object& data) {
   Py_buffer view;
   if (PyObject_GetBuffer(data.ptr(), &view, PyBUF_SIMPLE) != 0) {
     PyErr_Clear();
     throw py::value_error("data: expected a contiguous bytes-like object");
   }
   std::unique_ptr<Py_buffer, void (*)(Py_buffer*)> release(&view, PyBuffer_Release);
-  const auto* bytes = static_cast<const unsigned char*>(view.buf);
-  const size_t size = size_t(view.len);
   std::vector<unsigned char> out;
   uint32_t crc = 0;
   {
     py::gil_scoped_release free_python;
-    std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> c(libdeflate_alloc_compressor(level),
-                                                                               libdeflate_free_compressor);
-    if (!c) throw std::runtime_error("deflate: out of memory");
-    out.resize(libdeflate_deflate_compress_bound(c.get(), size));
-    out.resize(libdeflate_deflate_compress(c.get(), bytes, size, out.data(), out.size()));
-    crc = libdeflate_crc32(0, bytes, size);
+    out = vks::deflate_raw(view.buf, size_t(view.len), crc);
   }
   return py::make_tuple(crc, py::bytes(reinterpret_cast<const char*>(out.data()), out.size()));
 }
@@ -236,7 +228,7 @@ PYBIND11_MODULE(_vkscan, m) {
   py::register_exception<vkscan::FileNotFound>(m, "FileNotFound", PyExc_FileNotFoundError);
   m.def("encode_png", &encode_png, py::arg("rgb"),
         "The PNG bytes `vkscan render` writes for these (H, W, 3) uint8 pixels (the color AOV).");
-  m.def("_deflate_raw", &deflate_raw, py::arg("data"), py::arg("level"));
+  m.def("_deflate_raw", &deflate_raw, py::arg("data"));
 
   py::class_<vkscan::Camera>(m, "Camera")
       .def_static(

@@ -329,10 +329,7 @@ Images Renderer::render(const Scene& scene, const Camera& camera, unsigned aovs,
     }
     if (aovs & kShadow) im.shadow_texels = impl_->renderer->read_shadow_maps(*prepared);
     im.times = std::move(times);
-    const vks::PixelViews read_back = vks::views_of(im);
-    out = images_of(im, f, s, fs.camera, wanted, std::move(color),
-                    {in_place.zbuf ? in_place.zbuf : read_back.zbuf, in_place.color ? in_place.color : read_back.color,
-                     in_place.aovs ? in_place.aovs : read_back.aovs});
+    out = images_of(im, f, s, fs.camera, wanted, std::move(color), vks::views_of(im, in_place));
   } else {
     im = vks::render_cpu(f, normal_albedo);
     out = images_of(im, f, s, fs.camera, wanted, {}, vks::views_of(im));

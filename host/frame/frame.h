@@ -170,9 +170,10 @@ struct PixelViews {
   const glm::vec4* color = nullptr;
   const AovTexel* aovs = nullptr;
 };
-inline PixelViews views_of(const FrameImages& im) {
-  auto at = [](const auto& v) { return v.empty() ? nullptr : v.data(); };
-  return {at(im.zbuf), at(im.color), at(im.aovs)};
+// Those of `in_place` it has, else im's own.
+inline PixelViews views_of(const FrameImages& im, const PixelViews& in_place = {}) {
+  auto at = [](const auto* mapped, const auto& v) { return mapped ? mapped : v.empty() ? nullptr : v.data(); };
+  return {at(in_place.zbuf, im.zbuf), at(in_place.color, im.color), at(in_place.aovs, im.aovs)};
 }
 
 // A camera frame: every record the backends shade. `reuse`: a frame built

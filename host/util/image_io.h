@@ -20,6 +20,8 @@ std::vector<unsigned char> encode_png(int width, int height, const uint32_t* rgb
 // rgb + y * row_stride + x * pixel_stride, its green and blue after it.
 std::vector<unsigned char> encode_png(int width, int height, const uint8_t* rgb, ptrdiff_t pixel_stride,
                                       ptrdiff_t row_stride);
+// Raw DEFLATE of `bytes` at the PNG's level (a zip entry's data), and their CRC-32 in `crc`.
+std::vector<unsigned char> deflate_raw(const void* data, size_t bytes, uint32_t& crc);
 
 // Linear floats (`channels` 1 or 3 per pixel, row 0 at the top) -> PFM, whose
 // rows are stored bottom to top, little endian (negative scale).

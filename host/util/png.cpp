@@ -30,6 +30,13 @@ struct FreeCompressor {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
+// This thread's level-6 compressor, made on its first use.
+libdeflate_compressor* compressor() {
+  thread_local std::unique_ptr<libdeflate_compressor, FreeCompressor> c(libdeflate_alloc_compressor(6));
+  if (!c) throw std::runtime_error("cannot compress: out of memory");
+  return c.get();
+}
+
 // The PNG of rows filtered by Up: pixel(x, y, c) is channel c (red, green,
 // blue) of pixel (x, y).
 template <class Pixel>
@@ -43,10 +50,9 @@ std::vector<unsigned char> encode_filtered(int width, int height, Pixel pixel) {
     for (int x = 0; x < width; ++x)
       for (int c = 0; c < 3; ++c) out[1 + 3 * x + c] = uint8_t(pixel(x, y, c) - (y ? pixel(x, y - 1, c) : 0u));
   }
-  thread_local std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(libdeflate_alloc_compressor(6));
-  if (!compressor) throw std::runtime_error("cannot encode a PNG: out of memory");
-  std::vector<unsigned char> idat(libdeflate_zlib_compress_bound(compressor.get(), rows.size()));
-  idat.resize(libdeflate_zlib_compress(compressor.get(), rows.data(), rows.size(), idat.data(), idat.size()));
+  libdeflate_compressor* const c = compressor();
+  std::vector<unsigned char> idat(libdeflate_zlib_compress_bound(c, rows.size()));
+  idat.resize(libdeflate_zlib_compress(c, rows.data(), rows.size(), idat.data(), idat.size()));
   if (idat.empty()) throw std::runtime_error("cannot encode a PNG");
 
   std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
@@ -73,6 +79,14 @@ std::vector<unsigned char> encode_png(int width, int height, const uint8_t* rgb,
                                       ptrdiff_t row_stride) {
   return encode_filtered(width, height,
                          [&](int x, int y, int c) { return unsigned(rgb[y * row_stride + x * pixel_stride + c]); });
+}
+
+std::vector<unsigned char> deflate_raw(const void* data, size_t bytes, uint32_t& crc) {
+  libdeflate_compressor* const c = compressor();
+  std::vector<unsigned char> out(libdeflate_deflate_compress_bound(c, bytes));
+  out.resize(libdeflate_deflate_compress(c, data, bytes, out.data(), out.size()));
+  crc = libdeflate_crc32(0, data, bytes);
+  return out;
 }
 
 }  // namespace vks

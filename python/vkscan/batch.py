@@ -128,7 +128,7 @@ def npz_bytes(arrays):
         body = io.BytesIO()
         np.lib.format.write_array(body, np.ascontiguousarray(arrays[name]), allow_pickle=False)
         data = body.getbuffer()
-        crc, packed = vkscan._vkscan._deflate_raw(data, 6)
+        crc, packed = vkscan._vkscan._deflate_raw(data)
         if len(data) > 0xFFFFFFFF or offset > 0xFFFFFFFF:
             raise ValueError(f"{name}: larger than a zip without its 64-bit extension holds")
         file_name = (name + ".npy").encode()
