@@ -33,7 +33,7 @@ LIGHT_CACHE(FETCH_LIGHT)  // as shade.comp reads them
 #define DEPTH_TEXEL_LIT(MAP, TX, TY, D, BIAS, LAYER) \
   shadow_depth_lit(MAP, texelFetch(shadow_depth, ivec3(TX, TY, int(LAYER)), 0).r, D, BIAS)
 
-float light_visibility(Light l, vec3 p, vec3 n) {
+float light_visibility(Light l, uint i, vec3 p, vec3 n) {
   uint k = shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p);
   ShadowMap m = shadow_map_at(shadow_map_texels, k);
   vec3 to_light;

@@ -46,7 +46,7 @@ void shade_pixel(uint p) {
 // (RUN_LIST_MAX_GROUPS).
 void main() {
   pc = push;
-  load_lights();
+  load_frame_constants();
   uint lane = gl_LocalInvocationID.x % RUN_PIXELS;
   const uint per_group = kPasses * RUNS_PER_PASS;
   uint next_chunk = gl_NumWorkGroups.x * per_group - (kPasses - 1u) * RUNS_PER_PASS;

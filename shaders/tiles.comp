@@ -93,7 +93,7 @@ uint shade_tile_column(uint tile) {
 // device, whose cost per invocation was about a tenth of a tile's; 1 on a GPU).
 void main() {
   pc = push.shade;
-  load_lights();
+  load_frame_constants();
   set_lane_linear(SHADE_GROUP_SIZE);
   uint first = lane_linear / TILE_WIDTH * kPasses;
   uint covered_here = 0u;  // this lane's, summed over the subgroup at the end

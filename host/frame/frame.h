@@ -95,6 +95,8 @@ struct FrameStats {
   std::vector<StageTime> host;   // host stage times
 };
 
+constexpr uint kNoMaterial = ~0u;  // Frame::shared_material: none, or several
+
 struct Frame {
   int width = 0, height = 0;
   glm::vec3 background{0.0f};
@@ -112,6 +114,9 @@ struct Frame {
   std::vector<Vertex> vertices;  // WC, of every object not culled by its box
   std::vector<TriShade> shade;   // per original triangle, indexed by id - 1
   std::vector<Material> materials;
+  // The material of every triangle the frame shades where they share one
+  // (the kernels then load it once, SHADE_FEATURE_ONE_MATERIAL), else kNoMaterial.
+  uint shared_material = kNoMaterial;
   std::vector<Light> lights;
   bool needs_corners = false;  // some triangle is shaded flat or Gouraud
   bool highlights = false;     // some lit triangle's material has ks != 0 (lighting.h: lit_term)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <functional>
 
 #include "util/clock.h"
 #include "frame/clip.h"
@@ -231,6 +232,14 @@ void FrameBuilder::add_mesh_shading(const Mesh& mesh, const MeshPass& pass) {
         for (int k = 0; k < 3; ++k) c.c[3 * i + k] = mesh.colors[t[i]][k];
       f_.given_corners.push_back(c);
     }
+  }
+  if (!mesh.triangles.empty() && !materials_mixed_) {
+    const uint first = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials.front();
+    const bool uniform =
+        mesh.tri_materials.empty() || std::adjacent_find(mesh.tri_materials.begin(), mesh.tri_materials.end(),
+                                                         std::not_equal_to<>()) == mesh.tri_materials.end();
+    materials_mixed_ = !uniform || (f_.shared_material != kNoMaterial && f_.shared_material != first);
+    f_.shared_material = materials_mixed_ ? kNoMaterial : first;
   }
   auto highlight = [&](uint material) { return f_.materials[material].ks != 0.0f; };
   f_.highlights |= !pass.given && (mesh.tri_materials.empty()

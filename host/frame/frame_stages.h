@@ -93,6 +93,7 @@ class FrameBuilder {
   std::vector<BoxClass> where_;
   std::unique_ptr<glm::dvec4[]> clip_;  // every visible object's clip-space vertices, one after another
   size_t clip_used_ = 0, tris_used_ = 0;
+  bool materials_mixed_ = false;  // the shaded triangles have more than one material
   uint id_ = 1, first_face_ = 1, vertex_offset_ = 0, point_id_ = 1;
   std::vector<TriangleBlock> blocks_;
   std::vector<ClipCandidate> to_clip_;

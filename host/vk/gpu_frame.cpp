@@ -90,7 +90,7 @@ ShadePush shade_push(const Frame& f, const GpuRenderer::Prepared::Pass& pass, in
           pass.tri_base,
           pass.vertex_base,
           f.point_id_base,
-          0,
+          f.shared_material == kNoMaterial ? 0u : f.shared_material,
           0,
           0};
 }

@@ -167,16 +167,16 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
 
 // C = the sum of the lights' terms, written once for both sides: LIGHTS(i) is
 // light i of the grouped array (a kernel's load, or the reference's
-// lights[i]), G its LightGroups; VIS(l, p, n) is the fraction of light l that
-// reaches p (its shadow test, textbook 18.3): a shadowed point keeps only the
-// ambient terms.
+// lights[i]), G its LightGroups; VIS(l, i, p, n) is the fraction of light l
+// (LIGHTS(i)) that reaches p (its shadow test, textbook 18.3): a shadowed
+// point keeps only the ambient terms.
 #define LIGHTS_OF_TYPE_(KIND, ARGS, begin, end, LIGHTS, m, p, n, to_eye, VIS, spec, result) \
   for (uint li_ = (begin); li_ < (end); ++li_) {                                            \
     Light l_ = LIGHTS(li_);                                                                 \
     vec3 to_light_;                                                                         \
     vec3 ie_ = KIND ARGS;                                                                   \
     vec3 term_ = lit_term(ie_, to_light_, m, n, to_eye, spec);                              \
-    if (l_.shadow_map != 0u) term_ *= VIS(l_, p, n);                                        \
+    if (l_.shadow_map != 0u) term_ *= VIS(l_, li_, p, n);                                   \
     result += term_;                                                                        \
   }
 #define SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, VIS)                                                        \
@@ -191,6 +191,6 @@ SHARED_FN vec3 facing_normal(Material m, vec3 n, vec3 to_eye) {
                     (G).specular != 0u, result)                                                                        \
   }
 #define SUM_LIGHTS(result, LIGHTS, G, m, p, n, to_eye) SUM_LIGHTS_VIS(result, LIGHTS, G, m, p, n, to_eye, NO_SHADOWS)
-#define NO_SHADOWS(l, p, n) 1.0f
+#define NO_SHADOWS(l, i, p, n) 1.0f
 
 #endif

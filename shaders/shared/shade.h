@@ -103,6 +103,14 @@
 #define SHADE_FEATURE_ANISO 64u       // a texture is filtered anisotropically (max_aniso > 1)
 #define SHADE_FEATURE_VERTEX_OD 128u  // some triangle's vertices carry their own Od (vertex colors)
 #define SHADE_FEATURE_POINTS 0x8000u  // the frame draws point primitives (points.h)
+// The frame's triangles share one material (ShadePush::material): the
+// kernels load it once, not per pixel.
+#define SHADE_FEATURE_ONE_MATERIAL 0x10000u
+// Else bits 17-20: how many materials the frame has where they are at most
+// MATERIAL_CACHE_MAX (the kernels load them once and a pixel picks its
+// triangle's), 0 where more (each pixel loads its own).
+#define SHADE_FEATURE_MATERIALS_SHIFT 17u
+#define MATERIAL_CACHE_MAX 8u
 // Bit 8 + PROC_* for each kind of procedural texture in the frame (texture.h):
 // wood and marble each sum eight octaves of noise.
 #define SHADE_FEATURE_PROC_SHIFT 8u
@@ -134,10 +142,13 @@ SHARED_STRUCT(Vertex, 64);
 // for any visible part, so clipped pieces share their original's record and
 // get correctly interpolated attributes.
 struct TriShade {
+  // The vertices and the planes first: the three texels Phong shading reads
+  // where the frame's kernel needs neither the material index (one
+  // material), nor the mode (Phong only), nor vertex colors.
   uint v0, v1, v2;
-  uint material;
-  uint shading;  // SHADING_*
   float e0x, e0y, e0z, e1x, e1y, e1z, e2x, e2y, e2z;
+  uint material;
+  uint shading;    // SHADING_*
   uint vertex_od;  // 1: the vertices' Od replaces the material's (vertex colors)
   uint pad0;       // to 4 texels of 16 bytes (shade_words.h)
 };
@@ -191,7 +202,8 @@ struct ShadePush {
   uint id_begin, id_end;
   uint tri_base, vertex_base;
   uint point_id_base;  // the first point's id (Frame::point_id_base): ids from it on are points
-  uint pad0, pad1, pad2;
+  uint material;       // every triangle's, where SHADE_FEATURE_ONE_MATERIAL (Frame::shared_material)
+  uint pad1, pad2;
 };
 SHARED_STRUCT(ShadePush, 96);
 

@@ -1,7 +1,7 @@
 // GLSL only: what shade.comp and tiles.comp share: the bindings and
 // specialization constants of the shading pass and the shading of one pixel
 // once its visible triangle is known. A kernel declares, before including it,
-// its push constants as `pc` (a ShadePush, shade.h), calls load_lights() at
+// its push constants as `pc` (a ShadePush, shade.h), calls load_frame_constants() at
 // the top of main() and then finds each pixel's triangle: shade.comp reads
 // the z-buffer, tiles.comp computes it.
 #ifndef VKSCAN_SHADE_KERNEL_H
@@ -39,12 +39,42 @@ layout(constant_id = 8) const uint kPasses =
 LIGHT_CACHE(FETCH_LIGHT)
 #define LIGHT_AT(i) light_cache[i]
 
+// What every pixel would otherwise load again: the frame's material
+// (SHADE_FEATURE_ONE_MATERIAL) or its few materials, and the map of each
+// directional or spot light (one each; a point light's six are picked per
+// pixel), loaded by load_frame_constants() at the top of main().
+const uint kCachedMaterials = (kFeatures >> SHADE_FEATURE_MATERIALS_SHIFT) & 15u;
+Material material_cache[MATERIAL_CACHE_MAX];
+ShadowMap light_map_cache[kSpotEnd + 1u];
+void load_frame_constants() {
+  load_lights();
+  if ((kFeatures & SHADE_FEATURE_ONE_MATERIAL) != 0u) material_cache[0] = material_at(material_texels, pc.material);
+  for (uint j = 0u; j < kCachedMaterials; ++j) material_cache[j] = material_at(material_texels, j);
+  if ((kFeatures & SHADE_FEATURE_SHADOWS) == 0u) return;
+  for (uint i = kAmbientEnd; i < kSpotEnd; ++i)  // a light without a map takes map 0, never read
+    if (i < kDirectionalEnd || i >= kPointEnd)
+      light_map_cache[i] = shadow_map_at(shadow_map_texels, max(light_cache[i].shadow_map, 1u) - 1u);
+}
+
+// Triangle t's material.
+Material material_of(TriShade t) {
+  if ((kFeatures & SHADE_FEATURE_ONE_MATERIAL) != 0u) return material_cache[0];
+  if (kCachedMaterials == 0u) return material_at(material_texels, t.material);
+  Material m = material_cache[0];
+  for (uint j = 1u; j < kCachedMaterials; ++j)  // constant bounds: selects, not loads
+    if (t.material == j) m = material_cache[j];
+  return m;
+}
+
 #define FETCH_SHADOW(i) packUint2x32(texelFetch(shadow_texels, int(i)).xy)
 
-// The fraction of light l that reaches p (pass 2 of textbook 18.3).
-float light_visibility(Light l, vec3 p, vec3 n) {
-  ShadowMap m =
-      shadow_map_at(shadow_map_texels, shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p));
+// The fraction of light l (light i of the frame) that reaches p (pass 2 of textbook 18.3).
+float light_visibility(Light l, uint i, vec3 p, vec3 n) {
+  ShadowMap m = light_map_cache[i];
+  if (i >= kDirectionalEnd && i < kPointEnd) {  // a point light: constant once the light loop is unrolled
+    vec3 at = vec3(l.px, l.py, l.pz);
+    m = shadow_map_at(shadow_map_texels, shadow_map_of(l.shadow_map - 1u, l.shadow_maps, at, p));
+  }
   vec3 to_light;
   incident_light(l, p, to_light);
   float v;
@@ -65,7 +95,7 @@ struct ShadeInputs {
 ShadeInputs shade_inputs(uint id) {
   ShadeInputs s;
   s.t = tri_shade_at(tri_texels, id - 1u - pc.tri_base);
-  s.m = material_at(material_texels, s.t.material);
+  s.m = material_of(s.t);
   s.v0 = vertex_at(vertex_texels, s.t.v0 - pc.vertex_base);
   s.v1 = vertex_at(vertex_texels, s.t.v1 - pc.vertex_base);
   s.v2 = vertex_at(vertex_texels, s.t.v2 - pc.vertex_base);

@@ -24,13 +24,13 @@ SHARED_FN uint64_t zbuf_key(usamplerBuffer zbuf_texels, uint p) {
 }
 
 SHARED_FN TriShade tri_shade_at(usamplerBuffer tri_texels, uint i) {
-  uvec4 a = TEXEL_(tri_texels, 4u * i), b = TEXEL_(tri_texels, 4u * i + 1u);
-  vec4 c = F4_(TEXEL_(tri_texels, 4u * i + 2u)), d = F4_(TEXEL_(tri_texels, 4u * i + 3u));
+  uvec4 a = TEXEL_(tri_texels, 4u * i), d = TEXEL_(tri_texels, 4u * i + 3u);
+  vec4 b = F4_(TEXEL_(tri_texels, 4u * i + 1u)), c = F4_(TEXEL_(tri_texels, 4u * i + 2u));
   TriShade t;
-  t.v0 = a.x, t.v1 = a.y, t.v2 = a.z, t.material = a.w;
-  t.shading = b.x, t.e0x = F4_(b.y), t.e0y = F4_(b.z), t.e0z = F4_(b.w);
-  t.e1x = c.x, t.e1y = c.y, t.e1z = c.z, t.e2x = c.w;
-  t.e2y = d.x, t.e2z = d.y, t.vertex_od = floatBitsToUint(d.z), t.pad0 = 0u;
+  t.v0 = a.x, t.v1 = a.y, t.v2 = a.z, t.e0x = F4_(a.w);
+  t.e0y = b.x, t.e0z = b.y, t.e1x = b.z, t.e1y = b.w;
+  t.e1z = c.x, t.e2x = c.y, t.e2y = c.z, t.e2z = c.w;
+  t.material = d.x, t.shading = d.y, t.vertex_od = d.z, t.pad0 = 0u;
   return t;
 }
 
