@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <tuple>
 
 #include "reference/cpu_reference.h"
@@ -117,6 +118,35 @@ TEST_F(GpuVsCpu, NoHighlightComputedWhereNoLitMaterialHasOne) {
   EXPECT_TRUE(cpu_without.rgba8 == cpu_with.rgba8);
   m.material = 0;
   EXPECT_TRUE(build_frame({m}, s).highlights) << "the default material has ks = 0.2";
+}
+
+// The kernels load a frame's materials once where its triangles share one
+// (SHADE_FEATURE_ONE_MATERIAL) or it has at most MATERIAL_CACHE_MAX (a pixel
+// picks its triangle's from them), else each pixel loads its own: every way,
+// each triangle shows its own material, as the reference shows it.
+TEST_F(GpuVsCpu, EachTriangleShowsItsOwnMaterialCachedOrNot) {
+  GpuRenderer renderer(*gpu);
+  for (uint n : {1u, 3u, MATERIAL_CACHE_MAX - 1, MATERIAL_CACHE_MAX + 4}) {
+    SCOPED_TRACE(std::to_string(n) + " materials besides the default");
+    FrameSettings s = test::settings(200, 150, {0.2f, 0.3f, 2.2f}, {0, 0, 0}, Cull::none);
+    for (uint k = 0; k < n; ++k) {
+      Material m = FrameSettings::default_material();
+      m.odr = float(k + 1) / float(n), m.odg = 1.0f - m.odr, m.odb = float(k % 2), m.oe = float(2 + 3 * k);
+      s.materials.push_back(m);
+    }
+    Mesh grid = test::grid(12, 1.0f);
+    for (size_t t = 0; t < grid.triangles.size(); ++t) grid.tri_materials.push_back(1 + uint(t % n));
+    Frame f = build_frame({grid}, s);
+    EXPECT_EQ(f.shared_material, n == 1 ? 1u : kNoMaterial);
+    FrameImages g = renderer.render(f), r = render_cpu(f);
+    std::set<uint32_t> colors(r.rgba8.begin(), r.rgba8.end());
+    EXPECT_GT(colors.size(), n) << "each material shows";
+    int worst = 0;
+    for (size_t p = 0; p < r.rgba8.size(); ++p)
+      for (int k = 0; k < 24; k += 8)
+        worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+    EXPECT_LE(worst, 1) << "8-bit channels";
+  }
 }
 
 // A dispatch of more groups than one grid dimension holds (65,535 on
