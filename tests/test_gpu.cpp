@@ -121,13 +121,14 @@ TEST_F(GpuVsCpu, NoHighlightComputedWhereNoLitMaterialHasOne) {
 }
 
 // The kernels load a frame's materials once where its triangles share one
-// (SHADE_FEATURE_ONE_MATERIAL) or it has at most MATERIAL_CACHE_MAX (a pixel
-// picks its triangle's from them), else each pixel loads its own: every way,
-// each triangle shows its own material, as the reference shows it.
+// (SHADE_FEATURE_ONE_MATERIAL) or, where an invocation shades many tiles (a
+// CPU device's passes), it has at most MATERIAL_CACHE_MAX (a pixel picks its
+// triangle's from them); else each pixel loads its own. Every way, each
+// triangle shows its own material, as the reference shows it.
 TEST_F(GpuVsCpu, EachTriangleShowsItsOwnMaterialCachedOrNot) {
-  GpuRenderer renderer(*gpu);
+  GpuRenderer many_passes(*gpu), one_pass(*gpu);
+  one_pass.set_shade_passes(1);
   for (uint n : {1u, 3u, MATERIAL_CACHE_MAX - 1, MATERIAL_CACHE_MAX + 4}) {
-    SCOPED_TRACE(std::to_string(n) + " materials besides the default");
     FrameSettings s = test::settings(200, 150, {0.2f, 0.3f, 2.2f}, {0, 0, 0}, Cull::none);
     for (uint k = 0; k < n; ++k) {
       Material m = FrameSettings::default_material();
@@ -138,14 +139,19 @@ TEST_F(GpuVsCpu, EachTriangleShowsItsOwnMaterialCachedOrNot) {
     for (size_t t = 0; t < grid.triangles.size(); ++t) grid.tri_materials.push_back(1 + uint(t % n));
     Frame f = build_frame({grid}, s);
     EXPECT_EQ(f.shared_material, n == 1 ? 1u : kNoMaterial);
-    FrameImages g = renderer.render(f), r = render_cpu(f);
+    const FrameImages r = render_cpu(f);
     std::set<uint32_t> colors(r.rgba8.begin(), r.rgba8.end());
     EXPECT_GT(colors.size(), n) << "each material shows";
-    int worst = 0;
-    for (size_t p = 0; p < r.rgba8.size(); ++p)
-      for (int k = 0; k < 24; k += 8)
-        worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
-    EXPECT_LE(worst, 1) << "8-bit channels";
+    for (GpuRenderer* renderer : {&many_passes, &one_pass}) {
+      SCOPED_TRACE(std::to_string(n) + " materials besides the default, " +
+                   (renderer == &one_pass ? "one tile" : "many tiles") + " per invocation");
+      FrameImages g = renderer->render(f);
+      int worst = 0;
+      for (size_t p = 0; p < r.rgba8.size(); ++p)
+        for (int k = 0; k < 24; k += 8)
+          worst = std::max(worst, std::abs(int((g.rgba8[p] >> k) & 255) - int((r.rgba8[p] >> k) & 255)));
+      EXPECT_LE(worst, 1) << "8-bit channels";
+    }
   }
 }
 

@@ -18,10 +18,13 @@ uint map_features(const Frame& f) {
   return features == 0 ? 0 : features | SHADE_FEATURE_MAPS;
 }
 
-// SHADE_FEATURE_ONE_MATERIAL, or the count of materials the kernels cache.
-uint materials_constant(const Frame& f) {
+// SHADE_FEATURE_ONE_MATERIAL, or the count of materials the kernels cache:
+// only where an invocation shades many pixels (`passes` > 1, a CPU device),
+// which repays the loads and the registers the cache holds.
+uint materials_constant(const Frame& f, uint passes) {
   if (f.shared_material != kNoMaterial) return SHADE_FEATURE_ONE_MATERIAL;
-  return f.materials.size() <= MATERIAL_CACHE_MAX ? uint(f.materials.size()) << SHADE_FEATURE_MATERIALS_SHIFT : 0u;
+  if (passes <= 1 || f.materials.size() > MATERIAL_CACHE_MAX) return 0u;
+  return uint(f.materials.size()) << SHADE_FEATURE_MATERIALS_SHIFT;
 }
 
 std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint outputs, uint passes) {
@@ -30,7 +33,7 @@ std::vector<uint32_t> shade_constants(const Frame& f, const LightGroups& g, uint
   const uint features = (f.shadow_maps.empty() ? 0u : SHADE_FEATURE_SHADOWS) | map_features(f) |
                         (phong ? SHADE_FEATURE_PHONG : 0u) | (has_corners(f) ? SHADE_FEATURE_CORNERS : 0u) |
                         (f.vertex_od ? SHADE_FEATURE_VERTEX_OD : 0u) | (f.points.empty() ? 0u : SHADE_FEATURE_POINTS) |
-                        materials_constant(f);
+                        materials_constant(f, passes);
   const uint pcf = f.shadow_maps.empty() ? 0u : f.shadow_maps[0].pcf;  // one for all maps (shadow.h)
   for (const ShadowMap& m : f.shadow_maps)
     if (m.pcf != pcf) throw std::logic_error("shadow maps of one frame with different pcf radii");

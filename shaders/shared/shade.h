@@ -107,8 +107,9 @@
 // kernels load it once, not per pixel.
 #define SHADE_FEATURE_ONE_MATERIAL 0x10000u
 // Else bits 17-20: how many materials the frame has where they are at most
-// MATERIAL_CACHE_MAX (the kernels load them once and a pixel picks its
-// triangle's), 0 where more (each pixel loads its own).
+// MATERIAL_CACHE_MAX and an invocation shades many pixels (a CPU device): the
+// kernels load them once and a pixel picks its triangle's; 0 where not (each
+// pixel loads its own).
 #define SHADE_FEATURE_MATERIALS_SHIFT 17u
 #define MATERIAL_CACHE_MAX 8u
 // Bit 8 + PROC_* for each kind of procedural texture in the frame (texture.h):
