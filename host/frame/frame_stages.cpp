@@ -233,18 +233,20 @@ void FrameBuilder::add_mesh_shading(const Mesh& mesh, const MeshPass& pass) {
       f_.given_corners.push_back(c);
     }
   }
+  // One scan of the triangles' materials serves both: whether they share
+  // one (the frame's shared_material) and whether any has a highlight.
+  const uint first = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials.front();
+  const bool uniform =
+      mesh.tri_materials.empty() || std::adjacent_find(mesh.tri_materials.begin(), mesh.tri_materials.end(),
+                                                       std::not_equal_to<>()) == mesh.tri_materials.end();
   if (!mesh.triangles.empty() && !materials_mixed_) {
-    const uint first = mesh.tri_materials.empty() ? mesh.material : mesh.tri_materials.front();
-    const bool uniform =
-        mesh.tri_materials.empty() || std::adjacent_find(mesh.tri_materials.begin(), mesh.tri_materials.end(),
-                                                         std::not_equal_to<>()) == mesh.tri_materials.end();
     materials_mixed_ = !uniform || (f_.shared_material != kNoMaterial && f_.shared_material != first);
     f_.shared_material = materials_mixed_ ? kNoMaterial : first;
   }
   auto highlight = [&](uint material) { return f_.materials[material].ks != 0.0f; };
-  f_.highlights |= !pass.given && (mesh.tri_materials.empty()
-                                       ? highlight(mesh.material)
-                                       : std::any_of(mesh.tri_materials.begin(), mesh.tri_materials.end(), highlight));
+  f_.highlights |=
+      !pass.given &&
+      (uniform ? highlight(first) : std::any_of(mesh.tri_materials.begin(), mesh.tri_materials.end(), highlight));
 }
 
 // One pass over the mesh's triangles: each one's shading record, its verdict,
