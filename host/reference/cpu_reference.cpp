@@ -114,7 +114,7 @@ FrameImages render_cpu(const Frame& f, bool aovs) {
   auto ts = Clock::now();
   std::vector<uint64_t> shadow_texels = rasterize_shadow_maps(f);
   double t_shadows = ms_since(ts);
-  auto fetch = [&](uint i) { return shadow_texels[i]; };
+  auto fetch = [&](uint i) { return uint(shadow_texels[i] >> 32); };  // the depth bits
   auto visibility = [&](const Light& l, uint, glm::vec3 p, glm::vec3 normal) {
     const ShadowMap& m = f.shadow_maps[shadow_map_of(l.shadow_map - 1, l.shadow_maps, glm::vec3(l.px, l.py, l.pz), p)];
     glm::vec3 to_light;

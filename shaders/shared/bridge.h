@@ -43,6 +43,11 @@ inline uint floatBitsToUint(float f) {
   std::memcpy(&u, &f, 4);
   return u;
 }
+inline int floatBitsToInt(float f) {
+  int i;
+  std::memcpy(&i, &f, 4);
+  return i;
+}
 using glm::uvec4;
 inline vec4 uintBitsToFloat(uvec4 u) {
   return vec4(uintBitsToFloat(u.x), uintBitsToFloat(u.y), uintBitsToFloat(u.z), uintBitsToFloat(u.w));

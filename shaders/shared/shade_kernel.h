@@ -66,7 +66,8 @@ Material material_of(TriShade t) {
   return m;
 }
 
-#define FETCH_SHADOW(i) packUint2x32(texelFetch(shadow_texels, int(i)).xy)
+// A shadow texel's depth bits: the high word of its z-buffer key (shadow.h).
+#define FETCH_SHADOW(i) texelFetch(shadow_texels, int(i)).y
 
 // The fraction of light l (light i of the frame) that reaches p (pass 2 of textbook 18.3).
 float light_visibility(Light l, uint i, vec3 p, vec3 n) {

@@ -46,19 +46,22 @@ SHARED_FN float shadow_bias(ShadowMap m, float d, float cos_ln) {
   return texel * (m.bias_constant + m.bias_slope * tan_angle);
 }
 
-// Lit if nothing nearer the light was drawn there (a reversed depth of 0: the
-// map's clear value), or the occluder is not nearer than the point by more
-// than the bias. `depth` is a map texel's reversed depth.
-SHARED_FN bool shadow_depth_lit(ShadowMap m, float depth, float point_distance, float bias) {
-  if (depth == 0.0f) return true;
-  return point_distance <= shadow_distance(m, depth) + bias;
+// The largest reversed depth an occluder may have and still let the light
+// reach a point at distance d from it, plus bias: shadow_distance is
+// decreasing in the depth, so the point is lit where a texel's depth is at
+// most this (one comparison a texel, not a distance computed for each).
+// Negative where d is beyond the far plane; +infinity at or before the light.
+SHARED_FN float shadow_lit_depth(ShadowMap m, float point_distance, float bias) {
+  float d = point_distance - bias;
+  if (m.kind == SHADOW_ORTHO) return (m.far - d) / (m.far - m.near);
+  if (d <= 0.0f) return uintBitsToFloat(0x7F800000u);
+  return (m.near * m.far / d - m.near) / (m.far - m.near);
 }
 
-// The same for a texel of the maps' z-buffer keys (0: nothing drawn).
-SHARED_FN bool shadow_lit(ShadowMap m, uint64_t stored, float point_distance, float bias) {
-  if (stored == uint64_t(0)) return true;
-  return shadow_depth_lit(m, key_depth(stored), point_distance, bias);
-}
+// The bits the texels are compared with: a depth of 0 (nothing drawn there,
+// or drawn at the far plane) always lets the light through. Non-negative
+// floats order like their bits, so a texel's depth bits are compared as ints.
+SHARED_FN int shadow_lit_bits(float lit_depth) { return max(floatBitsToInt(lit_depth), 0); }
 
 // Which of a point light's six maps (+x, -x, +y, -y, +z, -z) sees direction d.
 SHARED_FN uint cube_face(vec3 d) {
@@ -74,10 +77,11 @@ SHARED_FN uint shadow_map_of(uint first, uint count, vec3 light_position, vec3 p
 }
 
 // The (2 pcf + 1)^2 samples around p's texel, as a fraction lit.
-// TEXEL_LIT(MAP, TX, TY, D, BIAS, ARG) says whether texel (TX, TY) of MAP lets
-// the light reach a point at distance D: SHADOW_VISIBILITY reads the maps'
-// shared buffer of z-buffer keys, FETCH(i) its entry i (the kernel's buffer or
-// the reference's vector); the graphics baseline reads a depth image's layer.
+// TEXEL_LIT(MAP, TX, TY, LIT_BITS, ARG) says whether texel (TX, TY) of MAP
+// lets the light reach the point, its depth's bits at most LIT_BITS
+// (shadow_lit_bits): SHADOW_VISIBILITY reads the maps' shared buffer of
+// z-buffer keys, FETCH(i) the depth bits of its entry i (the kernel's buffer
+// or the reference's vector); the graphics baseline reads a depth image's layer.
 // Every map of a frame has the same pcf (ShadowSettings): shade.comp takes it
 // as a specialization constant, kShadowPcf, so that the loops are unrolled.
 #ifdef __cplusplus
@@ -85,23 +89,24 @@ SHARED_FN uint shadow_map_of(uint first, uint count, vec3 light_position, vec3 p
 #else
 #define PCF_RADIUS(MAP) int(kShadowPcf)
 #endif
-#define SHADOW_VISIBILITY_BY(result, MAP, p, cos_ln, TEXEL_LIT, ARG)            \
-  {                                                                             \
-    vec3 q_ = shadow_project(MAP, p);                                           \
-    float d_ = shadow_distance(MAP, q_.z);                                      \
-    float bias_ = shadow_bias(MAP, d_, cos_ln);                                 \
-    int r_ = PCF_RADIUS(MAP), n_ = int(MAP.size);                               \
-    int cx_ = int(floor(q_.x)), cy_ = int(floor(q_.y));                         \
-    float lit_ = 0.0f;                                                          \
-    for (int dy_ = -r_; dy_ <= r_; ++dy_)                                       \
-      for (int dx_ = -r_; dx_ <= r_; ++dx_) {                                   \
-        int x_ = clamp(cx_ + dx_, 0, n_ - 1), y_ = clamp(cy_ + dy_, 0, n_ - 1); \
-        if (TEXEL_LIT(MAP, x_, y_, d_, bias_, ARG)) lit_ += 1.0f;               \
-      }                                                                         \
-    result = lit_ / float((2 * r_ + 1) * (2 * r_ + 1));                         \
+#define SHADOW_VISIBILITY_BY(result, MAP, p, cos_ln, TEXEL_LIT, ARG)                          \
+  {                                                                                           \
+    vec3 q_ = shadow_project(MAP, p);                                                         \
+    float d_ = shadow_distance(MAP, q_.z);                                                    \
+    int lit_bits_ = shadow_lit_bits(shadow_lit_depth(MAP, d_, shadow_bias(MAP, d_, cos_ln))); \
+    int r_ = PCF_RADIUS(MAP), n_ = int(MAP.size);                                             \
+    int cx_ = int(floor(q_.x)), cy_ = int(floor(q_.y));                                       \
+    float lit_ = 0.0f;                                                                        \
+    for (int dy_ = -r_; dy_ <= r_; ++dy_)                                                     \
+      for (int dx_ = -r_; dx_ <= r_; ++dx_) {                                                 \
+        int x_ = clamp(cx_ + dx_, 0, n_ - 1), y_ = clamp(cy_ + dy_, 0, n_ - 1);               \
+        if (TEXEL_LIT(MAP, x_, y_, lit_bits_, ARG)) lit_ += 1.0f;                             \
+      }                                                                                       \
+    result = lit_ / float((2 * r_ + 1) * (2 * r_ + 1));                                       \
   }
-#define SHADOW_KEY_LIT_(MAP, TX, TY, D, BIAS, FETCH) \
-  shadow_lit(MAP, FETCH(MAP.offset + uint((TY) * int(MAP.size) + (TX))), D, BIAS)
+// FETCH(i): texel i's depth bits (the high word of its z-buffer key).
+#define SHADOW_KEY_LIT_(MAP, TX, TY, LIT_BITS, FETCH) \
+  (int(FETCH(MAP.offset + uint((TY) * int(MAP.size) + (TX)))) <= (LIT_BITS))
 #define SHADOW_VISIBILITY(result, MAP, p, cos_ln, FETCH) \
   SHADOW_VISIBILITY_BY(result, MAP, p, cos_ln, SHADOW_KEY_LIT_, FETCH)
 
