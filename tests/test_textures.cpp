@@ -11,6 +11,7 @@
 #include "reference/cpu_reference.h"
 #include "support.h"
 #include "scene/texture.h"
+#include "shaders/shared/texture_sample.h"
 
 namespace vks {
 namespace {
@@ -75,18 +76,37 @@ FrameImages render_both(const Frame& f, bool aovs = false) {
 
 int channel(uint32_t rgba, int k) { return int((rgba >> (8 * k)) & 255u); }
 
-// Repeat addressing's i mod n against integer arithmetic, for indices far
-// outside the texture (tiled coordinates) and next to multiples of n.
-TEST(Textures, WrappedIndexIsTheExactModulus) {
+// Repeat addressing tiles the texture: a bilinear lookup far outside [0, 1)
+// (tiled coordinates, both signs) blends the same four texels, i mod n, as
+// one inside it, the last and first texels across the seam. Texel values are
+// multiples of 1/16 (exact in half floats); the coordinates' float rounding
+// at |st| < 64 moves a sample by under 1e-5 texels, so the blend is within
+// 1e-4 of the exact one.
+TEST(Textures, RepeatAddressingBlendsTexelsModuloTheSize) {
   std::mt19937 rng(5);
-  for (int k = 0; k < 300000; ++k) {
-    const int n = k % 3 == 0 ? 1 << (k % 15) : 1 + int(rng() % 16384);
-    const int64_t i = k % 2 ? int64_t(rng() % (1u << 31)) - (int64_t(1) << 30)
-                            : int64_t(n) * (int64_t(rng() % 131072) - 65536) + int64_t(k % 5) - 2;
-    if (i <= -(int64_t(1) << 30) || i >= (int64_t(1) << 30)) continue;
-    const int64_t want = ((i % n) + n) % n;
-    ASSERT_EQ(wrap_index(int(i), n), want) << i << " mod " << n;
-    ASSERT_EQ(address_texel(int(i), n, TEX_ADDRESS_REPEAT), want);
+  for (glm::ivec2 size : {glm::ivec2(5, 3), glm::ivec2(8, 4), glm::ivec2(1, 7)}) {
+    std::vector<glm::vec4> texels(size.x * size.y);
+    for (glm::vec4& t : texels) t = glm::vec4(float(rng() % 17), float(rng() % 17), float(rng() % 17), 16) / 16.0f;
+    auto set = one_texture(size.x, size.y, texels, TextureKind::color);
+    const TextureInfo& info = set->infos[0];
+    auto texel = [&](int x, int y) {
+      return texels[((y % size.y) + size.y) % size.y * size.x + ((x % size.x) + size.x) % size.x];
+    };
+    for (int k = 0; k < 20000; ++k) {
+      // Texel (i, j) of tile (tx, ty), offset (fx, fy) towards the next texel.
+      const int i = int(rng() % size.x), j = int(rng() % size.y), tx = int(rng() % 120) - 60,
+                ty = int(rng() % 120) - 60;
+      const float fx = float(rng() % 17) / 16.0f, fy = float(rng() % 17) / 16.0f;
+      const glm::vec2 st(tx + (i + 0.5f + fx) / size.x, ty + (j + 0.5f + fy) / size.y);
+      const glm::vec4 top = glm::mix(texel(i, j), texel(i + 1, j), fx);
+      const glm::vec4 bottom = glm::mix(texel(i, j + 1), texel(i + 1, j + 1), fx);
+      const glm::vec4 want = glm::mix(top, bottom, fy);
+      const glm::vec4 got =
+          bilinear(texture_head(info), TEX_FORMAT_RGBA16F, info.level_offset[0], 0, st, set->texels.data());
+      for (int c = 0; c < 4; ++c)
+        ASSERT_NEAR(got[c], want[c], 1e-4f)
+            << size.x << "x" << size.y << " at " << st.x << ", " << st.y << " channel " << c;
+    }
   }
 }
 

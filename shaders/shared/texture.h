@@ -44,23 +44,6 @@ SHARED_FN TextureHead texture_head(TextureInfo t) {
 
 SHARED_FN int level_size(uint size, uint level) { return max(1, int(size >> level)); }
 
-// i mod n in [0, n) for |i| < 2^30 and 0 < n <= 2^14, exactly, without an
-// integer division (lavapipe divides lane by lane, two per texel lookup). The
-// first float quotient leaves a remainder within n + 2^8 of 0, the second one
-// within n of [0, n), and one step corrects that; the products wrap as uints,
-// and the true remainder is small.
-SHARED_FN int wrap_index(int i, int n) {
-  int r = int(uint(i) - uint(int(floor(float(i) / float(n)))) * uint(n));
-  r = int(uint(r) - uint(int(floor(float(r) / float(n)))) * uint(n));
-  return r < 0 ? r + n : r >= n ? r - n : r;
-}
-
-// Texel index i along a side of n texels, wrapped or clamped.
-SHARED_FN int address_texel(int i, int n, uint address) {
-  if (address == TEX_ADDRESS_CLAMP) return clamp(i, 0, n - 1);
-  return wrap_index(i, n);
-}
-
 // The level of detail of a footprint whose pixel steps are dx and dy in level-0
 // texels (OpenGL 4.6, 8.14.1: rho = max(|dx|, |dy|), lambda = log2 rho), and for
 // anisotropic filtering (EXT_texture_filter_anisotropic) the number of probes

@@ -55,13 +55,14 @@ SHARED_FN vec4 fetch_texel(uint format, uint base, uint i TEXEL_PARAMS) {
   return vec4(rg.x, rg.y, ba.x, ba.y);
 }
 
-// Texels i and i + 1 along a side of n texels, wrapped or clamped: the
-// second follows from the first without a second wrap (address_texel's).
+// Texels i and i + 1 along a side of n texels, clamped, or wrapped where i
+// lies in [-1, n - 1] (bilinear's repeat coordinates are taken into [0, 1)
+// first: a modulus of a tiled coordinate was four divisions a bilinear lookup).
 SHARED_FN void address_pair(int i, int n, uint address, OUT(int) first, OUT(int) second) {
   if (address == TEX_ADDRESS_CLAMP) {
     first = clamp(i, 0, n - 1), second = clamp(i + 1, 0, n - 1);
   } else {
-    first = wrap_index(i, n);
+    first = i < 0 ? i + n : i;
     second = first + 1 == n ? 0 : first + 1;
   }
 }
@@ -69,6 +70,7 @@ SHARED_FN void address_pair(int i, int n, uint address, OUT(int) first, OUT(int)
 // Bilinear at texture coordinates st (texel centres at (i + 1/2) / size).
 SHARED_FN vec4 bilinear(TextureHead ti, uint format, uint base, uint level, vec2 st TEXEL_PARAMS) {
   int w = level_size(ti.width, level), h = level_size(ti.height, level);
+  if (ti.address != TEX_ADDRESS_CLAMP) st -= floor(st);  // exact: x - floor(x) loses no bit
   float x = st.x * float(w) - 0.5f, y = st.y * float(h) - 0.5f;
   float x0 = floor(x), y0 = floor(y);
   float fx = x - x0, fy = y - y0;
