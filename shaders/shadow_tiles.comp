@@ -1,33 +1,39 @@
 #version 460
 // Pass 1 of the shadows (textbook 18.3) on the tile path (shared/tiles.h):
-// the nearest triangle at each texel of a shadow map, found column by column
-// as tiles.comp finds the view's, and stored as the z-buffer key raster.comp
-// would leave there. No atomics and no second pass: each texel is written
-// once, by the invocation that walks its column.
+// the nearest depth at each texel of a shadow map, found column by column as
+// tiles.comp finds the view's nearest triangle, and stored as the high word
+// of the z-buffer key raster.comp would leave there (the low word, which
+// triangle it is, stays 0: the lookups read the depth alone, shadow.h). No
+// atomics and no second pass: each texel is written once, by the invocation
+// that walks its column.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/tiles.h"
 #extension GL_EXT_control_flow_attributes : require
 
 layout(local_size_x = SHADE_GROUP_SIZE) in;
 
-layout(std430, binding = SHADOW_TILES_BINDING_TEXELS) writeonly buffer Texels { uint64_t texels[]; };
+layout(std430, binding = SHADOW_TILES_BINDING_TEXELS) writeonly buffer Texels { uint texel_words[]; };
 layout(binding = SHADOW_TILES_BINDING_ENTRIES) uniform usamplerBuffer tile_texels;
 layout(binding = SHADOW_TILES_BINDING_TILE_TRIS) uniform usamplerBuffer tile_tri_texels;
 layout(binding = SHADOW_TILES_BINDING_RASTER_TRIS) uniform usamplerBuffer raster_tri_texels;
 layout(push_constant) uniform Push { ShadowTilesPush push; };
 ShadowTilesPush pc;  // = push, read at the top of main() (bridge.h: PUSH_ONCE)
 
+#define TILE_KEY uint  // the depth's bits: which triangle it is, the lookups do not ask
+#define TILE_KEY_OF(depth, id) floatBitsToUint(depth)
 #include "shared/tile_columns.h"
 
 void store_tile_column(uint tile) {
   uvec4 entry = texelFetch(tile_texels, int(tile));
   int x = int(entry.x + lane_linear % TILE_WIDTH), y0 = int(entry.y);
-  uint64_t key[TILE_ROWS];
-  for (uint r = 0u; r < TILE_ROWS; ++r) key[r] = uint64_t(0);
-  nearest_of_listed(entry, x, y0, key);
+  uint depth[TILE_ROWS];
+  for (uint r = 0u; r < TILE_ROWS; ++r) depth[r] = 0u;
+  nearest_of_listed(entry, x, y0, depth);
   [[unroll]] for (uint r = 0u; r < TILE_ROWS; ++r) {
     uint y = uint(y0) + r;
-    if (uint(x) < pc.size && y < pc.size && key[r] != uint64_t(0)) texels[pc.offset + y * pc.size + uint(x)] = key[r];
+    // A key's high word (little-endian): the buffer's texels are 64-bit keys.
+    if (uint(x) < pc.size && y < pc.size && depth[r] != 0u)
+      texel_words[2u * (pc.offset + y * pc.size + uint(x)) + 1u] = depth[r];
   }
 }
 

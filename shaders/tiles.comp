@@ -32,6 +32,8 @@ ShadePush pc;  // = push.shade, read at the top of main() (bridge.h: PUSH_ONCE)
 layout(constant_id = 9) const uint kListed = TILE_LISTED_SEVERAL;
 const bool kPreloaded = kListed != 0u && kListed <= TILE_PRELOAD_MAX;
 
+#define TILE_KEY uint64_t  // which triangle is nearest: the shading needs its id
+#define TILE_KEY_OF(depth, id) depth_key(depth, id)
 #include "shared/tile_columns.h"
 
 // Column lane_linear % TILE_WIDTH of tile `tile` of the dispatch's

@@ -169,17 +169,24 @@ TEST(Shadows, MapsOnTheTilePathEqualTheRasterizedOnes) {
   s.shadows.resolution = 256;
   Frame f = build_frame({ground_square(), ball}, s);
   ASSERT_EQ(f.shadow_frames.size(), 7u);
-  const std::vector<uint64_t> reference = render_cpu(f).shadow_texels;
+  // The depths, the keys' high words: the lookups read nothing else, and
+  // the tile path leaves which triangle it is (the low word) 0.
+  auto depths = [](const std::vector<uint64_t>& keys) {
+    std::vector<uint32_t> high(keys.size());
+    for (size_t i = 0; i < keys.size(); ++i) high[i] = uint32_t(keys[i] >> 32);
+    return high;
+  };
+  const std::vector<uint32_t> reference = depths(render_cpu(f).shadow_texels);
   size_t drawn = 0;
-  for (uint64_t k : reference) drawn += k != 0;
+  for (uint32_t depth : reference) drawn += depth != 0;
   EXPECT_GT(drawn, reference.size() / 4);
   for (const Frame& sf : f.shadow_frames) EXPECT_FALSE(sf.tiles.empty()) << "the tile path";
-  EXPECT_TRUE(GpuRenderer(*test::shared_gpu().gpu).render(f, false, true).shadow_texels == reference);
+  EXPECT_TRUE(depths(GpuRenderer(*test::shared_gpu().gpu).render(f, false, true).shadow_texels) == reference);
   for (Frame& sf : f.shadow_frames) {  // the same maps rasterized
     sf.tiles.clear(), sf.tile_tris.clear(), sf.tiles_in_group = {};
     make_raster_jobs(sf, sf.jobs);
   }
-  EXPECT_TRUE(GpuRenderer(*test::shared_gpu().gpu).render(f, false, true).shadow_texels == reference);
+  EXPECT_TRUE(depths(GpuRenderer(*test::shared_gpu().gpu).render(f, false, true).shadow_texels) == reference);
 }
 
 }  // namespace
