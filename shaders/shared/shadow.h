@@ -46,11 +46,12 @@ SHARED_FN float shadow_bias(ShadowMap m, float d, float cos_ln) {
   return texel * (m.bias_constant + m.bias_slope * tan_angle);
 }
 
-// The largest reversed depth an occluder may have and still let the light
-// reach a point at distance d from it, plus bias: shadow_distance is
-// decreasing in the depth, so the point is lit where a texel's depth is at
-// most this (one comparison a texel, not a distance computed for each).
-// Negative where d is beyond the far plane; +infinity at or before the light.
+// The largest reversed depth a texel may hold and still let the light reach
+// a point at distance point_distance: the point is lit where
+// point_distance <= shadow_distance(depth) + bias, and shadow_distance
+// decreases with the depth, so one comparison a texel with this depth
+// replaces a distance computed for each. Negative where the point, less the
+// bias, lies beyond the far plane; +infinity where it lies at the light.
 SHARED_FN float shadow_lit_depth(ShadowMap m, float point_distance, float bias) {
   float d = point_distance - bias;
   if (m.kind == SHADOW_ORTHO) return (m.far - d) / (m.far - m.near);
