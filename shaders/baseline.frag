@@ -31,7 +31,7 @@ LIGHT_CACHE(FETCH_LIGHT)  // as shade.comp reads them
 
 // Texel (x, y) of map `layer`, compared as shade.comp compares its map's keys.
 #define DEPTH_TEXEL_LIT(MAP, TX, TY, LIT_BITS, LAYER) \
-  (floatBitsToInt(texelFetch(shadow_depth, ivec3(TX, TY, int(LAYER)), 0).r) <= (LIT_BITS))
+  shadow_texel_lit(floatBitsToUint(texelFetch(shadow_depth, ivec3(TX, TY, int(LAYER)), 0).r), LIT_BITS)
 
 float light_visibility(Light l, uint i, vec3 p, vec3 n) {
   uint k = shadow_map_of(l.shadow_map - 1u, l.shadow_maps, vec3(l.px, l.py, l.pz), p);

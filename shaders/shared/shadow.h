@@ -46,23 +46,25 @@ SHARED_FN float shadow_bias(ShadowMap m, float d, float cos_ln) {
   return texel * (m.bias_constant + m.bias_slope * tan_angle);
 }
 
-// The largest reversed depth a texel may hold and still let the light reach
-// a point at distance point_distance: the point is lit where
+// The bits of the largest reversed depth a texel may hold and still let the
+// light reach a point at distance point_distance: the point is lit where
 // point_distance <= shadow_distance(depth) + bias, and shadow_distance
-// decreases with the depth, so one comparison a texel with this depth
-// replaces a distance computed for each. Negative where the point, less the
-// bias, lies beyond the far plane; +infinity where it lies at the light.
-SHARED_FN float shadow_lit_depth(ShadowMap m, float point_distance, float bias) {
+// decreases with the depth, so one comparison a texel with these bits
+// replaces a distance computed for each (non-negative floats order like
+// their bits). A depth of 0 (nothing drawn there, or drawn at the far plane)
+// always lets the light through: the bits are at least 0, also where the
+// point, less the bias, lies beyond the far plane; +infinity's where it lies
+// at the light.
+SHARED_FN int shadow_lit_bits(ShadowMap m, float point_distance, float bias) {
   float d = point_distance - bias;
-  if (m.kind == SHADOW_ORTHO) return (m.far - d) / (m.far - m.near);
-  if (d <= 0.0f) return uintBitsToFloat(0x7F800000u);
-  return (m.near * m.far / d - m.near) / (m.far - m.near);
+  if (m.kind != SHADOW_ORTHO && d <= 0.0f) return 0x7F800000;
+  float depth =
+      m.kind == SHADOW_ORTHO ? (m.far - d) / (m.far - m.near) : (m.near * m.far / d - m.near) / (m.far - m.near);
+  return max(floatBitsToInt(depth), 0);
 }
 
-// The bits the texels are compared with: a depth of 0 (nothing drawn there,
-// or drawn at the far plane) always lets the light through. Non-negative
-// floats order like their bits, so a texel's depth bits are compared as ints.
-SHARED_FN int shadow_lit_bits(float lit_depth) { return max(floatBitsToInt(lit_depth), 0); }
+// Whether a texel whose depth has these bits lets the light through.
+SHARED_FN bool shadow_texel_lit(uint depth_bits, int lit_bits) { return int(depth_bits) <= lit_bits; }
 
 // Which of a point light's six maps (+x, -x, +y, -y, +z, -z) sees direction d.
 SHARED_FN uint cube_face(vec3 d) {
@@ -90,24 +92,24 @@ SHARED_FN uint shadow_map_of(uint first, uint count, vec3 light_position, vec3 p
 #else
 #define PCF_RADIUS(MAP) int(kShadowPcf)
 #endif
-#define SHADOW_VISIBILITY_BY(result, MAP, p, cos_ln, TEXEL_LIT, ARG)                          \
-  {                                                                                           \
-    vec3 q_ = shadow_project(MAP, p);                                                         \
-    float d_ = shadow_distance(MAP, q_.z);                                                    \
-    int lit_bits_ = shadow_lit_bits(shadow_lit_depth(MAP, d_, shadow_bias(MAP, d_, cos_ln))); \
-    int r_ = PCF_RADIUS(MAP), n_ = int(MAP.size);                                             \
-    int cx_ = int(floor(q_.x)), cy_ = int(floor(q_.y));                                       \
-    float lit_ = 0.0f;                                                                        \
-    for (int dy_ = -r_; dy_ <= r_; ++dy_)                                                     \
-      for (int dx_ = -r_; dx_ <= r_; ++dx_) {                                                 \
-        int x_ = clamp(cx_ + dx_, 0, n_ - 1), y_ = clamp(cy_ + dy_, 0, n_ - 1);               \
-        if (TEXEL_LIT(MAP, x_, y_, lit_bits_, ARG)) lit_ += 1.0f;                             \
-      }                                                                                       \
-    result = lit_ / float((2 * r_ + 1) * (2 * r_ + 1));                                       \
+#define SHADOW_VISIBILITY_BY(result, MAP, p, cos_ln, TEXEL_LIT, ARG)            \
+  {                                                                             \
+    vec3 q_ = shadow_project(MAP, p);                                           \
+    float d_ = shadow_distance(MAP, q_.z);                                      \
+    int lit_bits_ = shadow_lit_bits(MAP, d_, shadow_bias(MAP, d_, cos_ln));     \
+    int r_ = PCF_RADIUS(MAP), n_ = int(MAP.size);                               \
+    int cx_ = int(floor(q_.x)), cy_ = int(floor(q_.y));                         \
+    float lit_ = 0.0f;                                                          \
+    for (int dy_ = -r_; dy_ <= r_; ++dy_)                                       \
+      for (int dx_ = -r_; dx_ <= r_; ++dx_) {                                   \
+        int x_ = clamp(cx_ + dx_, 0, n_ - 1), y_ = clamp(cy_ + dy_, 0, n_ - 1); \
+        if (TEXEL_LIT(MAP, x_, y_, lit_bits_, ARG)) lit_ += 1.0f;               \
+      }                                                                         \
+    result = lit_ / float((2 * r_ + 1) * (2 * r_ + 1));                         \
   }
 // FETCH(i): texel i's depth bits (the high word of its z-buffer key).
 #define SHADOW_KEY_LIT_(MAP, TX, TY, LIT_BITS, FETCH) \
-  (int(FETCH(MAP.offset + uint((TY) * int(MAP.size) + (TX)))) <= (LIT_BITS))
+  shadow_texel_lit(FETCH(MAP.offset + uint((TY) * int(MAP.size) + (TX))), LIT_BITS)
 #define SHADOW_VISIBILITY(result, MAP, p, cos_ln, FETCH) \
   SHADOW_VISIBILITY_BY(result, MAP, p, cos_ln, SHADOW_KEY_LIT_, FETCH)
 
