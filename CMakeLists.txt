@@ -65,7 +65,7 @@ add_library(vkscan_core STATIC
   host/scene/gltf.cpp host/scene/gltf_accessors.cpp host/scene/gltf_animation.cpp host/scene/assimp.cpp host/scene/assimp_checks.cpp host/scene/normals.cpp host/scene/prototypes.cpp host/scene/texture.cpp
   host/frame/frame.cpp host/frame/frame_stages.cpp host/frame/camera.cpp host/frame/clip.cpp host/frame/setup.cpp host/frame/tiles.cpp
   host/frame/bands.cpp host/frame/plan.cpp host/frame/wireframe.cpp host/frame/shadows.cpp host/frame/shade_constants.cpp
-  host/frame/motion.cpp host/frame/points.cpp
+  host/frame/motion.cpp host/frame/points.cpp host/frame/vertex_pass.cpp
   host/radiosity/radiosity.cpp host/radiosity/hemicube.cpp host/radiosity/patches.cpp host/radiosity/closed_form.cpp
   host/reference/cpu_reference.cpp
   host/kernels/shader_compiler.cpp host/kernels/variants.cpp

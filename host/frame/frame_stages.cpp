@@ -9,6 +9,7 @@
 #include "frame/clip.h"
 #include "frame/points.h"
 #include "frame/setup.h"
+#include "frame/vertex_pass.h"
 #include "frame/wireframe.h"
 #include "util/parallel.h"
 
@@ -180,42 +181,19 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
   out.facing.resize(vertex_facing ? mesh.positions.size() : 0);
   out.clip = std::span<glm::dvec4>(clip_.get() + clip_used_, mesh.positions.size());
   clip_used_ += mesh.positions.size();
-  parallel_blocks(mesh.positions.size(), [&](size_t, size_t begin, size_t end) {
-    // What the loop reads but never changes, in locals: through the captures
-    // it would be reloaded per vertex (a store of a double might change a
-    // matrix, as far as the compiler knows).
-    const glm::dmat4 to_world = model, to_clip = view_.clip_from_world;
-    const glm::dmat3 to_world_normal = normal_matrix;
-    const glm::dvec4 eye = view_.eye_npc;
-    const glm::vec3* const positions = mesh.positions.data();
-    const glm::vec3* const normals = has_normals ? mesh.normals.data() : nullptr;
-    const glm::vec2* const uvs = mesh.uvs.empty() ? nullptr : mesh.uvs.data();
-    const glm::vec3* const ods = mesh.vertex_od.empty() ? nullptr : mesh.vertex_od.data();
-    glm::dvec3* const world_out = out.world.empty() ? nullptr : out.world.data();
-    glm::dvec3* const normal_out = out.normals.empty() ? nullptr : out.normals.data();
-    uint8_t* const facing_out = out.facing.empty() ? nullptr : out.facing.data();
-    glm::dvec4* const clip_out = out.clip.data();
-    Vertex* const vertices = shaded ? f_.vertices.data() + vertex_offset_ : nullptr;
-    for (size_t i = begin; i < end; ++i) {
-      const glm::vec3 mc = positions[i];
-      const glm::dvec3 w(to_world * glm::dvec4(glm::dvec3(mc), 1.0));
-      if (world_out) world_out[i] = w;
-      clip_out[i] = to_clip * glm::dvec4(w, 1.0);
-      if (!vertices) continue;  // raster records only
-      glm::dvec3 n(0.0);
-      if (normals) {
-        n = to_world_normal * glm::dvec3(normals[i]);
-        const double len = glm::length(n);
-        n = len > 0 ? n / len : n;
-        if (normal_out) normal_out[i] = n;
-        facing_out[i] = backface_e(n, w, eye) >= 0;
-      }
-      const glm::vec2 uv = uvs ? uvs[i] : glm::vec2(0.0f);
-      const glm::vec3 od = ods ? ods[i] : glm::vec3(0.0f);
-      vertices[i] = {float(w.x), float(w.y), float(w.z), float(n.x), float(n.y), float(n.z), uv.x, uv.y,
-                     mc.x,       mc.y,       mc.z,       od.x,       od.y,       od.z,       0.0f, 0.0f};
-    }
-  });
+  VertexPass pass;
+  pass.to_world = model, pass.to_clip = view_.clip_from_world, pass.to_world_normal = normal_matrix;
+  pass.eye = view_.eye_npc;
+  pass.positions = mesh.positions.data();
+  pass.normals = has_normals ? mesh.normals.data() : nullptr;
+  pass.uvs = mesh.uvs.empty() ? nullptr : mesh.uvs.data();
+  pass.ods = mesh.vertex_od.empty() ? nullptr : mesh.vertex_od.data();
+  pass.world = out.world.empty() ? nullptr : out.world.data();
+  pass.world_normals = out.normals.empty() ? nullptr : out.normals.data();
+  pass.facing = out.facing.empty() ? nullptr : out.facing.data();
+  pass.clip = out.clip.data();
+  pass.vertices = shaded ? f_.vertices.data() + vertex_offset_ : nullptr;
+  parallel_blocks(mesh.positions.size(), [&](size_t, size_t begin, size_t end) { run_vertex_pass(pass, begin, end); });
 }
 
 // What the mesh adds to the frame's shading: given corner colors
