@@ -14,7 +14,7 @@ set(BUNNY /usr/share/glmark2/models/bunny.obj)
 add_executable(vkscan_tests test_raster.cpp test_viewing.cpp test_gpu.cpp test_peer.cpp test_cli.cpp
   test_lighting.cpp test_prototypes.cpp test_scene.cpp test_lines.cpp test_radiosity.cpp test_radiosity_closed_form.cpp test_shadows.cpp
   test_textures.cpp test_texture_files.cpp test_gltf.cpp test_bands.cpp
-  test_tiles.cpp test_shaders.cpp test_texel_words.cpp test_scene_doc.cpp test_kernel_variants.cpp test_messy.cpp test_fuzz_corpus.cpp test_sequences.cpp test_animation.cpp test_view.cpp test_formats.cpp test_radiosity_export.cpp test_points_colors.cpp
+  test_tiles.cpp test_shaders.cpp test_texel_words.cpp test_scene_doc.cpp test_kernel_variants.cpp test_messy.cpp test_fuzz_corpus.cpp test_sequences.cpp test_animation.cpp test_view.cpp test_formats.cpp test_radiosity_export.cpp test_points_colors.cpp test_vertex_pass.cpp
   fuzz/targets.cpp)
 target_link_libraries(vkscan_tests PRIVATE vkscan_cli GTest::gtest_main)
 target_compile_definitions(vkscan_tests PRIVATE VKSCAN_EXE="$<TARGET_FILE:vkscan>" VKSCAN_BUNNY="${BUNNY}"

@@ -130,6 +130,7 @@ void FrameBuilder::classify_objects() {
   // Not zero-filled (a vector's resize would be 3% of the host frame): each
   // visible object's vertex pass writes its part.
   clip_ = std::make_unique_for_overwrite<glm::dvec4[]>(visible_vertices);
+  if (records_) device_ = std::make_unique_for_overwrite<DeviceCorner[]>(visible_vertices);  // transform_vertices
   cull_ms_ += ms_since(t0);
 }
 
@@ -148,7 +149,7 @@ void FrameBuilder::add_mesh(size_t m, const PassOptions& options) {
   } else {
     const auto t0 = Clock::now();
     MeshVertices v;
-    transform_vertices(mesh, options, v);
+    transform_vertices(mesh, options, where_[m] == BoxClass::inside, v);
     const MeshPass pass{shade_base, options.force_shading ? options.shading : mesh.shading.value_or(options.shading),
                         !mesh.colors.empty(), options.cull == Cull::back && mesh.cull};
     if (records_) add_mesh_shading(mesh, pass);
@@ -168,7 +169,7 @@ void FrameBuilder::add_mesh(size_t m, const PassOptions& options) {
 }
 
 // MC -> WC -> clip space per vertex, with the vertex records of a camera frame.
-void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& options, MeshVertices& out) {
+void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& options, bool inside, MeshVertices& out) {
   const glm::dmat4 model(mesh.model);
   const bool has_normals = !mesh.normals.empty();
   const glm::dmat3 normal_matrix = glm::inverse(glm::transpose(glm::dmat3(model)));
@@ -180,6 +181,15 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
   out.normals.resize(edges && vertex_facing ? mesh.positions.size() : 0);
   out.facing.resize(vertex_facing ? mesh.positions.size() : 0);
   out.clip = std::span<glm::dvec4>(clip_.get() + clip_used_, mesh.positions.size());
+  // A camera frame's mesh inside the view volume sets up every triangle that
+  // faces the eye (half of a closed one's, three corners each): its vertices
+  // are converted to device coordinates here, once for all the triangles that
+  // share them (six in a closed mesh). Where a mesh crosses the volume's
+  // bounds, few of its triangles may be set up (a cube shadow map's face sees
+  // a sixth of the scene): setup converts their corners itself.
+  const bool convert = records_ && inside && !mesh.triangles.empty() && options.wireframe != Wireframe::lines;
+  out.device =
+      std::span<DeviceCorner>(convert ? device_.get() + clip_used_ : nullptr, convert ? mesh.positions.size() : 0);
   clip_used_ += mesh.positions.size();
   VertexPass pass;
   pass.to_world = model, pass.to_clip = view_.clip_from_world, pass.to_world_normal = normal_matrix;
@@ -192,6 +202,8 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
   pass.world_normals = out.normals.empty() ? nullptr : out.normals.data();
   pass.facing = out.facing.empty() ? nullptr : out.facing.data();
   pass.clip = out.clip.data();
+  pass.device = convert ? out.device.data() : nullptr;
+  pass.width = view_.width, pass.height = view_.height;
   pass.vertices = shaded ? f_.vertices.data() + vertex_offset_ : nullptr;
   parallel_blocks(mesh.positions.size(), [&](size_t, size_t begin, size_t end) { run_vertex_pass(pass, begin, end); });
 }
@@ -245,6 +257,7 @@ size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOp
     // (an offset added to each index, by a store of a uint).
     const glm::uvec3* const triangles = mesh.triangles.data();
     const glm::dvec4* const corner = v.clip.data();
+    const DeviceCorner* const device = v.device.empty() ? nullptr : v.device.data();
     TriShade* const shade = records_ ? f_.shade.data() + shade_base : nullptr;
     uint32_t* const face_ids = records_ ? f_.tri_faces.data() + shade_base : nullptr;
     const uint32_t* const faces_of = mesh.tri_faces.empty() ? nullptr : mesh.tri_faces.data();
@@ -272,6 +285,8 @@ size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOp
       if (k + 8 < end) {  // corners fetched ahead: a scanned mesh's triangles jump about
         const glm::uvec3 ahead = triangles[k + 8];
         for (int c = 0; c < 3; ++c) __builtin_prefetch(&corner[ahead[c]]);
+        if (device)
+          for (int c = 0; c < 3; ++c) __builtin_prefetch(&device[ahead[c]]);
       }
       const Verdict verdict_k = solid ? verdict(tri) : kOutside;
       if (shade) {
@@ -285,8 +300,10 @@ size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOp
       if (verdict_k == kClip)
         out.to_clip.push_back({{clip_at + tri.x, clip_at + tri.y, clip_at + tri.z}, id_base + uint(k)});
       if (verdict_k != kDirect) continue;
-      if (!setup_triangle(corner[tri.x], corner[tri.y], corner[tri.z], id_base + uint(k), width, height,
-                          out.tris.emplace_back()))
+      RasterTri& set_up = out.tris.emplace_back();
+      if (device
+              ? !setup_triangle(device[tri.x], device[tri.y], device[tri.z], id_base + uint(k), set_up)
+              : !setup_triangle(corner[tri.x], corner[tri.y], corner[tri.z], id_base + uint(k), width, height, set_up))
         out.tris.pop_back();
     }
     out.backface = backface, out.outside = outside;

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "frame/frame.h"
+#include "frame/setup.h"
 
 namespace vks {
 
@@ -32,6 +33,7 @@ FrameView make_view(const glm::dmat4& clip_from_world, int width, int height);
 // What the vertex pass keeps of one mesh past itself.
 struct MeshVertices {
   std::span<glm::dvec4> clip;       // clip-space positions
+  std::span<DeviceCorner> device;   // the same in device coordinates, where converted ahead
   std::vector<glm::dvec3> world;    // WC positions, where read (the plane back-face test, edges)
   std::vector<glm::dvec3> normals;  // WC normals, where read (edges)
   std::vector<uint8_t> facing;      // per vertex with a normal: it faces the eye
@@ -81,7 +83,7 @@ class FrameBuilder {
   double clip_ms() const { return clip_ms_; }
 
  private:
-  void transform_vertices(const Mesh& mesh, const PassOptions& options, MeshVertices& out);
+  void transform_vertices(const Mesh& mesh, const PassOptions& options, bool inside, MeshVertices& out);
   void add_mesh_shading(const Mesh& mesh, const MeshPass& pass);
   size_t triangle_pass(size_t m, const MeshVertices& v, const PassOptions& options, const MeshPass& pass);
   void join_blocks(size_t used);
@@ -91,7 +93,8 @@ class FrameBuilder {
   const bool records_;
   Frame& f_;
   std::vector<BoxClass> where_;
-  std::unique_ptr<glm::dvec4[]> clip_;  // every visible object's clip-space vertices, one after another
+  std::unique_ptr<glm::dvec4[]> clip_;      // every visible object's clip-space vertices, one after another
+  std::unique_ptr<DeviceCorner[]> device_;  // and their device coordinates, where converted ahead
   size_t clip_used_ = 0, tris_used_ = 0;
   bool materials_mixed_ = false;  // the shaded triangles have more than one material
   uint id_ = 1, first_face_ = 1, vertex_offset_ = 0, point_id_ = 1;

@@ -9,17 +9,15 @@
 
 namespace vks {
 
-bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, uint id, int width, int height,
-                    RasterTri& out) {
-  const glm::dvec4* clip[3] = {&a, &b, &c};
-  int64_t x[3], y[3];
-  double z[3];
-  for (int i = 0; i < 3; ++i) {
-    const glm::vec4 corner(*clip[i]);  // the precision a vertex shader output has
-    x[i] = snap_x(corner.x, corner.w, width);
-    y[i] = snap_y(corner.y, corner.w, height);
-    z[i] = double(corner.z) / double(corner.w);
-  }
+namespace {
+
+// The one body of both setup_triangle overloads, inlined into each: called
+// from one into the other, the corners went through memory (the depth
+// frames' setup took a fifth longer).
+[[gnu::always_inline]] inline bool set_up(const DeviceCorner& a, const DeviceCorner& b, const DeviceCorner& c, uint id,
+                                          RasterTri& out) {
+  int64_t x[3] = {a.x, b.x, c.x}, y[3] = {a.y, b.y, c.y};
+  double z[3] = {a.z, b.z, c.z};
   int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
   if (area2 == 0) return false;
   if (area2 < 0) {  // canonical orientation: positive edge functions inside
@@ -37,6 +35,18 @@ bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& 
   out.dzdy = float((dx1 * dz2 - dx2 * dz1) / double(area2));
   out.id = id;
   return true;
+}
+
+}  // namespace
+
+bool setup_triangle(const DeviceCorner& a, const DeviceCorner& b, const DeviceCorner& c, uint id, RasterTri& out) {
+  return set_up(a, b, c, id, out);
+}
+
+bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, uint id, int width, int height,
+                    RasterTri& out) {
+  return set_up(device_corner(a, width, height), device_corner(b, width, height), device_corner(c, width, height), id,
+                out);
 }
 
 void make_jobs(const RasterTri& t, uint index, int width, int height, std::vector<RasterJob>& jobs) {

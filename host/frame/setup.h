@@ -24,7 +24,8 @@ inline int round_to_int(double v) {
 
 // The device coordinate of a clip-space x or y, computed in float exactly as
 // Vulkan's viewport transform does (x/w * W/2 + W/2; y flipped so row 0 is the
-// top), then rounded to 1/256 pixel. Inline: setup calls them for every corner.
+// top), then rounded to 1/256 pixel. Inline: called for every vertex or
+// corner set up.
 inline int snap_x(float x, float w, int width) {
   float half = float(width) * 0.5f;
   float d = (x / w) * half + half;
@@ -37,8 +38,22 @@ inline int snap_y(float y, float w, int height) {
   return round_to_int(double(d) * SUBPIXEL_ONE);
 }
 
+// A clip-space vertex in device coordinates: x and y snapped (snap_x,
+// snap_y), z over w (NDC depth): what setup reads of a triangle's corners.
+// Meaningful only in front of the eye (w > 0): setup converts only the
+// corners of triangles inside the view volume.
+struct DeviceCorner {
+  int x, y;
+  double z;
+};
+inline DeviceCorner device_corner(const glm::dvec4& clip, int width, int height) {
+  const glm::vec4 c(clip);  // the precision a vertex shader output has
+  return {snap_x(c.x, c.w, width), snap_y(c.y, c.w, height), double(c.z) / double(c.w)};
+}
+
 // Returns false for triangles that cover no pixel centre by construction
 // (zero area after snapping).
+bool setup_triangle(const DeviceCorner& a, const DeviceCorner& b, const DeviceCorner& c, uint id, RasterTri& out);
 bool setup_triangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, uint id, int width, int height,
                     RasterTri& out);
 inline bool setup_triangle(const glm::dvec4 clip[3], uint id, int width, int height, RasterTri& out) {

@@ -16,6 +16,8 @@ namespace {
 // the vertex pass 20% faster than one vertex at a time.
 using Double2 = double __attribute__((vector_size(2 * sizeof(double))));
 using Float2 = float __attribute__((vector_size(2 * sizeof(float))));
+using Float4 = float __attribute__((vector_size(4 * sizeof(float))));
+using Int2 = int64_t __attribute__((vector_size(2 * sizeof(int64_t))));
 
 // Component c of the vertices i and i + 1.
 [[gnu::always_inline]] inline Double2 lanes(const glm::vec3* v, size_t i, int c) {
@@ -46,6 +48,7 @@ void transform_one(const VertexPass& p, size_t i) {
   const glm::dvec3 w(p.to_world * glm::dvec4(glm::dvec3(mc), 1.0));
   if (p.world) p.world[i] = w;
   p.clip[i] = p.to_clip * glm::dvec4(w, 1.0);
+  if (p.device) p.device[i] = device_corner(p.clip[i], p.width, p.height);
   if (!p.vertices) return;  // raster records only
   glm::dvec3 n(0.0);
   if (p.normals) {
@@ -79,6 +82,35 @@ void transform_one(const VertexPass& p, size_t i) {
   }
 }
 
+// round_to_int (setup.h) of both lanes: where |v| < 2^51 the low word of
+// v + 1.5 * 2^52 is the rounded integer, as round_to_int's conversion keeps it.
+[[gnu::always_inline]] inline void round_pair(Double2 v, int out[2]) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+  const Int2 in_range = (v < 0x1p51) & (v > -0x1p51);
+  if (in_range[0] && in_range[1]) {
+    const Int2 bits = reinterpret_cast<Int2>(v + kShift);
+    out[0] = int(bits[0]), out[1] = int(bits[1]);
+  } else {
+    out[0] = round_to_int(v[0]), out[1] = round_to_int(v[1]);
+  }
+}
+
+// device_corner of the two vertices whose clip coordinates are c: its float
+// operations lane by lane, x and y of both divided by their w at once.
+[[gnu::always_inline]] inline void device_pair(const VertexPass& p, size_t i, const Double2 c[4]) {
+  Float2 f[4];
+  for (int r = 0; r < 4; ++r) f[r] = __builtin_convertvector(c[r], Float2);
+  const Float4 ndc = Float4{f[0][0], f[0][1], -f[1][0], -f[1][1]} / Float4{f[3][0], f[3][1], f[3][0], f[3][1]};
+  const Float4 half = Float4{float(p.width), float(p.width), float(p.height), float(p.height)} * 0.5f;
+  const Float4 d = ndc * half + half;
+  const Double2 x = __builtin_convertvector(Float2{d[0], d[1]}, Double2) * double(SUBPIXEL_ONE);
+  const Double2 y = __builtin_convertvector(Float2{d[2], d[3]}, Double2) * double(SUBPIXEL_ONE);
+  const Double2 z = __builtin_convertvector(f[2], Double2) / __builtin_convertvector(f[3], Double2);
+  int xi[2], yi[2];
+  round_pair(x, xi), round_pair(y, yi);
+  for (int k = 0; k < 2; ++k) p.device[i + k] = {xi[k], yi[k], z[k]};
+}
+
 [[gnu::always_inline]] inline void transform_pair(const VertexPass& p, size_t i) {
   const Double2 mx = lanes(p.positions, i, 0), my = lanes(p.positions, i, 1), mz = lanes(p.positions, i, 2);
   Double2 w[3], c[4];
@@ -88,6 +120,7 @@ void transform_one(const VertexPass& p, size_t i) {
     p.clip[i + k] = {c[0][k], c[1][k], c[2][k], c[3][k]};
     if (p.world) p.world[i + k] = {w[0][k], w[1][k], w[2][k]};
   }
+  if (p.device) device_pair(p, i, c);
   if (!p.vertices) return;  // raster records only
   Double2 n[3] = {};
   if (p.normals) normals_of_pair(p, i, w, n);

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "frame/setup.h"
 #include "shaders/shared/shade.h"
 
 namespace vks {
@@ -22,9 +23,11 @@ struct VertexPass {
   const glm::vec3* ods = nullptr;
   glm::dvec3* world = nullptr;  // WC positions
   glm::dvec3* world_normals = nullptr;
-  uint8_t* facing = nullptr;   // per vertex: its normal faces the eye (where normals)
-  glm::dvec4* clip = nullptr;  // always written
-  Vertex* vertices = nullptr;  // the shading's records (normals and facing only with these)
+  uint8_t* facing = nullptr;       // per vertex: its normal faces the eye (where normals)
+  glm::dvec4* clip = nullptr;      // always written
+  DeviceCorner* device = nullptr;  // the same in device coordinates (setup.h: device_corner)
+  int width = 0, height = 0;       // the image's, for device
+  Vertex* vertices = nullptr;      // the shading's records (normals and facing only with these)
 };
 
 // Vertices [begin, end) of the pass.
