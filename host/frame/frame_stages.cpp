@@ -188,8 +188,7 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
   // bounds, few of its triangles may be set up (a cube shadow map's face sees
   // a sixth of the scene): setup converts their corners itself.
   const bool convert = records_ && inside && !mesh.triangles.empty() && options.wireframe != Wireframe::lines;
-  out.device =
-      std::span<DeviceCorner>(convert ? device_.get() + clip_used_ : nullptr, convert ? mesh.positions.size() : 0);
+  if (convert) out.device = std::span<DeviceCorner>(device_.get() + clip_used_, mesh.positions.size());
   clip_used_ += mesh.positions.size();
   VertexPass pass;
   pass.to_world = model, pass.to_clip = view_.clip_from_world, pass.to_world_normal = normal_matrix;
@@ -202,7 +201,7 @@ void FrameBuilder::transform_vertices(const Mesh& mesh, const PassOptions& optio
   pass.world_normals = out.normals.empty() ? nullptr : out.normals.data();
   pass.facing = out.facing.empty() ? nullptr : out.facing.data();
   pass.clip = out.clip.data();
-  pass.device = convert ? out.device.data() : nullptr;
+  pass.device = out.device.data();  // null where not converted
   pass.width = view_.width, pass.height = view_.height;
   pass.vertices = shaded ? f_.vertices.data() + vertex_offset_ : nullptr;
   parallel_blocks(mesh.positions.size(), [&](size_t, size_t begin, size_t end) { run_vertex_pass(pass, begin, end); });
@@ -257,7 +256,7 @@ size_t FrameBuilder::triangle_pass(size_t m, const MeshVertices& v, const PassOp
     // (an offset added to each index, by a store of a uint).
     const glm::uvec3* const triangles = mesh.triangles.data();
     const glm::dvec4* const corner = v.clip.data();
-    const DeviceCorner* const device = v.device.empty() ? nullptr : v.device.data();
+    const DeviceCorner* const device = v.device.data();  // null where not converted
     TriShade* const shade = records_ ? f_.shade.data() + shade_base : nullptr;
     uint32_t* const face_ids = records_ ? f_.tri_faces.data() + shade_base : nullptr;
     const uint32_t* const faces_of = mesh.tri_faces.empty() ? nullptr : mesh.tri_faces.data();
